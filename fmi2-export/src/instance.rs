@@ -1,0 +1,620 @@
+//! A model instance behind the FMI 2.0 call-sequence rules, in safe Rust.
+//!
+//! The C entry points in [`crate::ffi`] are thin wrappers over [`Instance`]; Rust tests and
+//! tools drive models through the same type, so in-process runs and runs through a C importer
+//! follow the same code path.
+
+use serde::{Deserialize, Serialize};
+
+use crate::model::{Env, Log, Model, ModelError, Severity, Values};
+use crate::spec::{Causality, Value, Variability, Vr};
+
+/// FMI 2.0 status codes, in the C numbering.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+#[repr(i32)]
+pub enum Status {
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+    Pending = 5,
+}
+
+/// The states of the FMI 2.0 Co-Simulation state machine (spec. section 4.2.4).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum State {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+impl State {
+    fn bit(self) -> u16 {
+        1 << (self as u16)
+    }
+}
+
+const INST: u16 = 1 << 0;
+const INIT: u16 = 1 << 1;
+const STEP: u16 = 1 << 2;
+const FAILED: u16 = 1 << 3;
+const TERM: u16 = 1 << 4;
+const ERR: u16 = 1 << 5;
+const ANY_BUT_FATAL: u16 = INST | INIT | STEP | FAILED | TERM | ERR;
+
+/// The C functions, for the legality table and messages.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Call {
+    SetDebugLogging,
+    SetupExperiment,
+    EnterInitializationMode,
+    ExitInitializationMode,
+    Terminate,
+    Reset,
+    GetValue,
+    SetValue,
+    GetFmuState,
+    SetFmuState,
+    FreeFmuState,
+    SerializeFmuState,
+    DeserializeFmuState,
+    GetDirectionalDerivative,
+    SetRealInputDerivatives,
+    GetRealOutputDerivatives,
+    DoStep,
+    CancelStep,
+    GetStatus,
+}
+
+impl Call {
+    /// The states in which the call is legal (FMI 2.0 CS state machine).
+    fn allowed(self) -> u16 {
+        match self {
+            Call::SetDebugLogging => ANY_BUT_FATAL,
+            Call::SetupExperiment => INST,
+            Call::EnterInitializationMode => INST,
+            Call::ExitInitializationMode => INIT,
+            Call::Terminate => STEP | FAILED,
+            Call::Reset => ANY_BUT_FATAL,
+            Call::GetValue => INIT | STEP | FAILED | TERM | ERR,
+            Call::SetValue => INST | INIT | STEP,
+            Call::GetFmuState | Call::SetFmuState | Call::SerializeFmuState => {
+                INST | INIT | STEP | FAILED | TERM | ERR
+            }
+            Call::FreeFmuState | Call::DeserializeFmuState => {
+                INST | INIT | STEP | FAILED | TERM | ERR
+            }
+            Call::GetDirectionalDerivative => INIT | STEP | FAILED | TERM | ERR,
+            Call::SetRealInputDerivatives => INST | INIT | STEP,
+            Call::GetRealOutputDerivatives => STEP | FAILED | TERM | ERR,
+            Call::DoStep => STEP,
+            Call::CancelStep => 0,
+            Call::GetStatus => STEP | FAILED | TERM,
+        }
+    }
+
+    pub fn c_name(self) -> &'static str {
+        match self {
+            Call::SetDebugLogging => "fmi2SetDebugLogging",
+            Call::SetupExperiment => "fmi2SetupExperiment",
+            Call::EnterInitializationMode => "fmi2EnterInitializationMode",
+            Call::ExitInitializationMode => "fmi2ExitInitializationMode",
+            Call::Terminate => "fmi2Terminate",
+            Call::Reset => "fmi2Reset",
+            Call::GetValue => "fmi2Get*",
+            Call::SetValue => "fmi2Set*",
+            Call::GetFmuState => "fmi2GetFMUstate",
+            Call::SetFmuState => "fmi2SetFMUstate",
+            Call::FreeFmuState => "fmi2FreeFMUstate",
+            Call::SerializeFmuState => "fmi2SerializeFMUstate",
+            Call::DeserializeFmuState => "fmi2DeSerializeFMUstate",
+            Call::GetDirectionalDerivative => "fmi2GetDirectionalDerivative",
+            Call::SetRealInputDerivatives => "fmi2SetRealInputDerivatives",
+            Call::GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
+            Call::DoStep => "fmi2DoStep",
+            Call::CancelStep => "fmi2CancelStep",
+            Call::GetStatus => "fmi2Get*Status",
+        }
+    }
+}
+
+/// Receives every message of an instance: (status, category, message).
+pub type Logger = Box<dyn FnMut(Status, &str, &str) + Send>;
+
+/// Log categories this layer uses, declared in modelDescription.xml.
+pub const LOG_CATEGORIES: &[(&str, &str)] = &[
+    ("logStatusError", "Errors: illegal calls, bad arguments, model failures"),
+    ("logStatusWarning", "Warnings"),
+    ("logEvents", "Model messages"),
+    ("logCalls", "Every FMI call (verbose)"),
+];
+
+/// Everything that a saved FMU state holds.
+#[derive(Serialize, Deserialize)]
+struct Snapshot<M> {
+    state: State,
+    values: Values,
+    dirty: bool,
+    start_time: f64,
+    stop_time: Option<f64>,
+    steps_h: Option<f64>,
+    run_start: f64,
+    step_count: u64,
+    time: f64,
+    model: M,
+}
+
+/// A saved FMU state: the serialized snapshot bytes.
+pub struct SavedState(pub Vec<u8>);
+
+/// A model instance.
+pub struct Instance<M: Model> {
+    pub name: String,
+    env: Env,
+    state: State,
+    values: Values,
+    /// An input or parameter changed since the last `evaluate`.
+    dirty: bool,
+    start_time: f64,
+    stop_time: Option<f64>,
+    /// The communication step of the current run of equal steps, and how many were taken.
+    /// Time is `run_start + step_count * h`, so it never accumulates round-off.
+    steps_h: Option<f64>,
+    run_start: f64,
+    step_count: u64,
+    time: f64,
+    model: M,
+    logger: Option<Logger>,
+    logging_on: bool,
+    categories: Vec<String>,
+    last_status: Status,
+}
+
+struct LogAdapter<'a> {
+    logger: &'a mut Option<Logger>,
+    on: bool,
+}
+
+impl Log for LogAdapter<'_> {
+    fn log(&mut self, category: &str, message: &str) {
+        if self.on {
+            if let Some(l) = self.logger.as_mut() {
+                l(Status::Ok, category, message);
+            }
+        }
+    }
+}
+
+impl<M: Model> Instance<M> {
+    /// fmi2Instantiate: checks the GUID and creates the model.
+    pub fn instantiate(
+        name: &str,
+        guid: &str,
+        env: Env,
+        logger: Option<Logger>,
+        logging_on: bool,
+    ) -> Result<Self, String> {
+        let spec = M::spec();
+        let mut logger = logger;
+        if guid != spec.guid {
+            let msg = format!(
+                "GUID mismatch: the importer expects {guid}, this binary of {} is {}; \
+                 modelDescription.xml and the binary come from different builds",
+                spec.info.model_name, spec.guid
+            );
+            if let Some(l) = logger.as_mut() {
+                l(Status::Error, "logStatusError", &msg);
+            }
+            return Err(msg);
+        }
+        let model = match M::new(&env) {
+            Ok(m) => m,
+            Err(e) => {
+                if let Some(l) = logger.as_mut() {
+                    l(Status::Error, "logStatusError", &e.message);
+                }
+                return Err(e.message);
+            }
+        };
+        Ok(Instance {
+            name: name.to_string(),
+            env,
+            state: State::Instantiated,
+            values: Values::from_spec(spec),
+            dirty: true,
+            start_time: 0.0,
+            stop_time: None,
+            steps_h: None,
+            run_start: 0.0,
+            step_count: 0,
+            time: 0.0,
+            model,
+            logger,
+            logging_on,
+            categories: Vec::new(),
+            last_status: Status::Ok,
+        })
+    }
+
+    pub fn state(&self) -> State {
+        self.state
+    }
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    pub fn values(&self) -> &Values {
+        &self.values
+    }
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+    pub fn last_status(&self) -> Status {
+        self.last_status
+    }
+
+    /// Sends a message to the importer's logger, honouring fmi2SetDebugLogging for
+    /// non-error categories.
+    pub fn log(&mut self, status: Status, category: &str, message: &str) {
+        let wanted = status >= Status::Warning
+            || (self.logging_on
+                && (self.categories.is_empty() || self.categories.iter().any(|c| c == category)));
+        if wanted {
+            if let Some(l) = self.logger.as_mut() {
+                l(status, category, message);
+            }
+        }
+    }
+
+    /// Logs an error and returns `Status::Error` (the call sequence was illegal or an argument
+    /// was bad; the instance state does not change).
+    pub fn reject(&mut self, message: &str) -> Status {
+        self.log(Status::Error, "logStatusError", message);
+        Status::Error
+    }
+
+    fn check(&mut self, call: Call) -> Result<(), Status> {
+        if call.allowed() & self.state.bit() != 0 {
+            Ok(())
+        } else {
+            let msg = format!("{} is not allowed in state {:?}", call.c_name(), self.state);
+            Err(self.reject(&msg))
+        }
+    }
+
+    /// Records a model failure: Discard leaves the instance usable after a step failure,
+    /// Error and Fatal move it to the matching state.
+    fn fail(&mut self, e: ModelError, during_step: bool) -> Status {
+        let status = match e.severity {
+            Severity::Discard => Status::Discard,
+            Severity::Error => Status::Error,
+            Severity::Fatal => Status::Fatal,
+        };
+        self.log(status, "logStatusError", &e.message);
+        self.state = match (e.severity, during_step) {
+            (Severity::Discard, true) => State::StepFailed,
+            (Severity::Discard, false) => self.state,
+            (Severity::Error, _) => State::Error,
+            (Severity::Fatal, _) => State::Fatal,
+        };
+        self.last_status = status;
+        status
+    }
+
+    /// Called by the C layer when model code panicked: the instance cannot be trusted again.
+    pub fn poison(&mut self, message: &str) -> Status {
+        self.state = State::Error;
+        self.log(Status::Error, "logStatusError", message);
+        Status::Error
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Status {
+        if let Err(s) = self.check(Call::SetDebugLogging) {
+            return s;
+        }
+        for c in categories {
+            if !LOG_CATEGORIES.iter().any(|(n, _)| n == c) {
+                return self.reject(&format!("fmi2SetDebugLogging: unknown log category {c:?}"));
+            }
+        }
+        self.logging_on = on;
+        self.categories = categories.to_vec();
+        Status::Ok
+    }
+
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
+        if let Err(s) = self.check(Call::SetupExperiment) {
+            return s;
+        }
+        if !start.is_finite() {
+            return self.reject(&format!("fmi2SetupExperiment: start time {start} is not finite"));
+        }
+        if let Some(stop) = stop {
+            if !(stop >= start) {
+                return self.reject(&format!(
+                    "fmi2SetupExperiment: stop time {stop} is before start time {start}"
+                ));
+            }
+        }
+        self.start_time = start;
+        self.stop_time = stop;
+        self.time = start;
+        self.run_start = start;
+        Status::Ok
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Status {
+        if let Err(s) = self.check(Call::EnterInitializationMode) {
+            return s;
+        }
+        self.state = State::InitializationMode;
+        Status::Ok
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Status {
+        if let Err(s) = self.check(Call::ExitInitializationMode) {
+            return s;
+        }
+        let mut log = LogAdapter { logger: &mut self.logger, on: self.logging_on };
+        match self.model.initialize(&mut self.values, &self.env, &mut log) {
+            Ok(()) => {
+                self.dirty = false;
+                self.state = State::StepComplete;
+                self.time = self.start_time;
+                self.run_start = self.start_time;
+                self.step_count = 0;
+                self.steps_h = None;
+                Status::Ok
+            }
+            Err(e) => self.fail(e, false),
+        }
+    }
+
+    pub fn terminate(&mut self) -> Status {
+        if let Err(s) = self.check(Call::Terminate) {
+            return s;
+        }
+        self.state = State::Terminated;
+        Status::Ok
+    }
+
+    pub fn reset(&mut self) -> Status {
+        if let Err(s) = self.check(Call::Reset) {
+            return s;
+        }
+        match M::new(&self.env) {
+            Ok(m) => {
+                self.model = m;
+                self.values = Values::from_spec(M::spec());
+                self.dirty = true;
+                self.state = State::Instantiated;
+                self.start_time = 0.0;
+                self.stop_time = None;
+                self.steps_h = None;
+                self.run_start = 0.0;
+                self.step_count = 0;
+                self.time = 0.0;
+                self.last_status = Status::Ok;
+                Status::Ok
+            }
+            Err(e) => self.fail(e, false),
+        }
+    }
+
+    /// Brings direct-feedthrough outputs up to date before a read.
+    fn refresh(&mut self) -> Result<(), Status> {
+        if self.dirty && matches!(self.state, State::InitializationMode | State::StepComplete) {
+            let mut log = LogAdapter { logger: &mut self.logger, on: self.logging_on };
+            if let Err(e) = self.model.evaluate(&mut self.values, &mut log) {
+                return Err(self.fail(e, false));
+            }
+            self.dirty = false;
+        }
+        Ok(())
+    }
+
+    /// fmi2Get*: reads each value reference into `out` via `read`; a wrong type or unknown
+    /// value reference is an error naming it.
+    pub fn get<T>(
+        &mut self,
+        vrs: &[Vr],
+        out: &mut [T],
+        type_name: &str,
+        read: impl Fn(&Value) -> Option<T>,
+    ) -> Status {
+        if let Err(s) = self.check(Call::GetValue) {
+            return s;
+        }
+        if vrs.len() != out.len() {
+            return self.reject("fmi2Get*: value and reference arrays differ in length");
+        }
+        if let Err(s) = self.refresh() {
+            return s;
+        }
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            match self.values.get(*vr).map(&read) {
+                Some(Some(v)) => *o = v,
+                Some(None) => {
+                    let name = &M::spec().variables[*vr as usize].name;
+                    let msg = format!("fmi2Get{type_name}: variable {name} (vr {vr}) is not {type_name}");
+                    return self.reject(&msg);
+                }
+                None => {
+                    let msg = format!("fmi2Get{type_name}: unknown value reference {vr}");
+                    return self.reject(&msg);
+                }
+            }
+        }
+        Status::Ok
+    }
+
+    /// fmi2Set*: checks each variable may be set now (causality, variability, state) and that
+    /// Reals are finite, then writes all of them or none.
+    pub fn set(&mut self, vrs: &[Vr], vals: Vec<Value>) -> Status {
+        if let Err(s) = self.check(Call::SetValue) {
+            return s;
+        }
+        if vrs.len() != vals.len() {
+            return self.reject("fmi2Set*: value and reference arrays differ in length");
+        }
+        let spec = M::spec();
+        for (vr, v) in vrs.iter().zip(&vals) {
+            let Some(def) = spec.var(*vr) else {
+                let msg = format!("fmi2Set{}: unknown value reference {vr}", v.type_name());
+                return self.reject(&msg);
+            };
+            if std::mem::discriminant(&def.start) != std::mem::discriminant(v) {
+                let msg = format!(
+                    "fmi2Set{}: variable {} (vr {vr}) is {}",
+                    v.type_name(),
+                    def.name,
+                    def.start.type_name()
+                );
+                return self.reject(&msg);
+            }
+            let settable = match (def.causality, self.state) {
+                (Causality::Input, _) => true,
+                (Causality::Parameter, State::Instantiated | State::InitializationMode) => {
+                    def.variability != Variability::Constant
+                }
+                (Causality::Parameter, State::StepComplete) => {
+                    def.variability == Variability::Tunable
+                }
+                _ => false,
+            };
+            if !settable {
+                let msg = format!(
+                    "fmi2Set{}: variable {} ({:?}, {:?}) cannot be set in state {:?}",
+                    v.type_name(),
+                    def.name,
+                    def.causality,
+                    def.variability,
+                    self.state
+                );
+                return self.reject(&msg);
+            }
+            if let Value::Real(x) = v {
+                if !x.is_finite() {
+                    let msg = format!("fmi2SetReal: {} = {x} is not a finite number", def.name);
+                    return self.reject(&msg);
+                }
+            }
+        }
+        for (vr, v) in vrs.iter().zip(vals) {
+            if let Some(slot) = self.values.get_mut(*vr) {
+                *slot = v;
+            }
+        }
+        self.dirty = true;
+        Status::Ok
+    }
+
+    /// fmi2DoStep with the communication point checked against the instance's own clock.
+    pub fn do_step(&mut self, t: f64, h: f64, new_step: bool) -> Status {
+        let _ = new_step;
+        if let Err(s) = self.check(Call::DoStep) {
+            return s;
+        }
+        if !(h > 0.0) || !h.is_finite() {
+            return self.reject(&format!("fmi2DoStep: communication step size {h} must be > 0"));
+        }
+        // Accept a point that matches the internal clock to within a few ulps of the larger
+        // of |t| and h; anything else means the importer and the FMU disagree about time.
+        let tol = 16.0 * f64::EPSILON * self.time.abs().max(h).max(1.0);
+        if (t - self.time).abs() > tol {
+            return self.reject(&format!(
+                "fmi2DoStep: communication point {t} does not match the FMU's time {}",
+                self.time
+            ));
+        }
+        if let Some(stop) = self.stop_time {
+            if t + h > stop + tol {
+                return self.reject(&format!(
+                    "fmi2DoStep: step to {} goes past the stop time {stop}",
+                    t + h
+                ));
+            }
+        }
+        if let Err(s) = self.refresh() {
+            return s;
+        }
+        let mut log = LogAdapter { logger: &mut self.logger, on: self.logging_on };
+        match self.model.do_step(&mut self.values, self.time, h, &mut log) {
+            Ok(()) => {
+                if self.steps_h != Some(h) {
+                    self.steps_h = Some(h);
+                    self.run_start = self.time;
+                    self.step_count = 0;
+                }
+                self.step_count += 1;
+                self.time = self.run_start + self.step_count as f64 * h;
+                // Outputs reflect inputs held over the step; a new input set marks them stale.
+                self.dirty = false;
+                self.last_status = Status::Ok;
+                Status::Ok
+            }
+            Err(e) => self.fail(e, true),
+        }
+    }
+
+    pub fn get_status_check(&mut self) -> Status {
+        match self.check(Call::GetStatus) {
+            Ok(()) => Status::Ok,
+            Err(s) => s,
+        }
+    }
+
+    pub fn check_call(&mut self, call: Call) -> Status {
+        match self.check(call) {
+            Ok(()) => Status::Ok,
+            Err(s) => s,
+        }
+    }
+
+    pub fn save_state(&mut self) -> Result<SavedState, Status> {
+        self.check(Call::GetFmuState)?;
+        let snap = Snapshot {
+            state: self.state,
+            values: self.values.clone(),
+            dirty: self.dirty,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            steps_h: self.steps_h,
+            run_start: self.run_start,
+            step_count: self.step_count,
+            time: self.time,
+            model: &self.model,
+        };
+        let bytes = postcard::to_stdvec(&snap)
+            .map_err(|e| self.reject(&format!("fmi2GetFMUstate: serialization failed: {e}")))?;
+        Ok(SavedState(bytes))
+    }
+
+    pub fn restore_state(&mut self, bytes: &[u8]) -> Status {
+        if let Err(s) = self.check(Call::SetFmuState) {
+            return s;
+        }
+        match postcard::from_bytes::<Snapshot<M>>(bytes) {
+            Ok(snap) => {
+                self.state = snap.state;
+                self.values = snap.values;
+                self.dirty = snap.dirty;
+                self.start_time = snap.start_time;
+                self.stop_time = snap.stop_time;
+                self.steps_h = snap.steps_h;
+                self.step_count = snap.step_count;
+                self.time = snap.time;
+                self.model = snap.model;
+                self.run_start = snap.run_start;
+                Status::Ok
+            }
+            Err(e) => self.reject(&format!(
+                "fmi2SetFMUstate: the state is not a state of this FMU ({e})"
+            )),
+        }
+    }
+}

@@ -1,0 +1,14 @@
+//! The FMI 2.0 Co-Simulation export layer of exo-cosim.
+//!
+//! A model crate implements [`Model`] (physics plus one variable table built with
+//! [`SpecBuilder`]) and writes `fmi2_export::export_fmu!(MyModel);` in its `lib.rs`. This crate
+//! supplies every `fmi2*` C entry point, the call-sequence rules, logging, FMU state
+//! save/restore/serialization, and the generated `modelDescription.xml` and documentation.
+
+pub mod instance;
+pub mod model;
+pub mod spec;
+
+pub use instance::{Instance, SavedState, State, Status};
+pub use model::{Env, Log, Model, ModelError, ModelResult, NoLog, Severity, Values};
+pub use spec::{Causality, Initial, ModelInfo, ModelSpec, SpecBuilder, Value, VarDef, Variability, Vr};

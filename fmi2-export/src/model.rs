@@ -1,0 +1,186 @@
+//! What a model implements. Everything FMI-specific (call sequence, C types, pointers, logging,
+//! state serialization) lives in the layer; a model sees only its variables and time.
+
+use std::path::PathBuf;
+
+use serde::{de::DeserializeOwned, Serialize};
+
+use crate::spec::{ModelSpec, Value, Vr};
+
+/// How bad a model failure is; mapped onto fmi2Discard / fmi2Error / fmi2Fatal.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Severity {
+    Discard,
+    Error,
+    Fatal,
+}
+
+/// A model failure with the reason a user reads in the master's log.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ModelError {
+    pub severity: Severity,
+    pub message: String,
+}
+
+impl ModelError {
+    pub fn error(message: impl Into<String>) -> Self {
+        ModelError { severity: Severity::Error, message: message.into() }
+    }
+    pub fn discard(message: impl Into<String>) -> Self {
+        ModelError { severity: Severity::Discard, message: message.into() }
+    }
+    pub fn fatal(message: impl Into<String>) -> Self {
+        ModelError { severity: Severity::Fatal, message: message.into() }
+    }
+}
+
+impl From<String> for ModelError {
+    fn from(s: String) -> Self {
+        ModelError::error(s)
+    }
+}
+
+impl From<&str> for ModelError {
+    fn from(s: &str) -> Self {
+        ModelError::error(s)
+    }
+}
+
+impl std::fmt::Display for ModelError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+pub type ModelResult<T = ()> = Result<T, ModelError>;
+
+/// The current values of every variable, indexed by value reference.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Values {
+    values: Vec<Value>,
+}
+
+impl Values {
+    /// Every variable at its start value.
+    pub fn from_spec(spec: &ModelSpec) -> Self {
+        Values { values: spec.variables.iter().map(|v| v.start.clone()).collect() }
+    }
+
+    pub fn len(&self) -> usize {
+        self.values.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty()
+    }
+
+    pub fn get(&self, vr: Vr) -> Option<&Value> {
+        self.values.get(vr as usize)
+    }
+    pub fn get_mut(&mut self, vr: Vr) -> Option<&mut Value> {
+        self.values.get_mut(vr as usize)
+    }
+
+    /// The Real at `vr`. Model code passes its own value references, so a wrong type is a bug
+    /// in the model; the layer turns the panic into fmi2Error.
+    pub fn real(&self, vr: Vr) -> f64 {
+        match self.values.get(vr as usize) {
+            Some(Value::Real(x)) => *x,
+            other => panic!("value reference {vr} is not a Real: {other:?}"),
+        }
+    }
+    pub fn set_real(&mut self, vr: Vr, x: f64) {
+        match self.values.get_mut(vr as usize) {
+            Some(Value::Real(v)) => *v = x,
+            other => panic!("value reference {vr} is not a Real: {other:?}"),
+        }
+    }
+    pub fn integer(&self, vr: Vr) -> i32 {
+        match self.values.get(vr as usize) {
+            Some(Value::Integer(x)) => *x,
+            other => panic!("value reference {vr} is not an Integer: {other:?}"),
+        }
+    }
+    pub fn set_integer(&mut self, vr: Vr, x: i32) {
+        match self.values.get_mut(vr as usize) {
+            Some(Value::Integer(v)) => *v = x,
+            other => panic!("value reference {vr} is not an Integer: {other:?}"),
+        }
+    }
+    pub fn boolean(&self, vr: Vr) -> bool {
+        match self.values.get(vr as usize) {
+            Some(Value::Boolean(x)) => *x,
+            other => panic!("value reference {vr} is not a Boolean: {other:?}"),
+        }
+    }
+    pub fn set_boolean(&mut self, vr: Vr, x: bool) {
+        match self.values.get_mut(vr as usize) {
+            Some(Value::Boolean(v)) => *v = x,
+            other => panic!("value reference {vr} is not a Boolean: {other:?}"),
+        }
+    }
+    pub fn string(&self, vr: Vr) -> &str {
+        match self.values.get(vr as usize) {
+            Some(Value::String(x)) => x,
+            other => panic!("value reference {vr} is not a String: {other:?}"),
+        }
+    }
+    pub fn set_string(&mut self, vr: Vr, x: &str) {
+        match self.values.get_mut(vr as usize) {
+            Some(Value::String(v)) => {
+                v.clear();
+                v.push_str(x)
+            }
+            other => panic!("value reference {vr} is not a String: {other:?}"),
+        }
+    }
+}
+
+/// Where the model runs: given at instantiation.
+#[derive(Clone, Debug, Default)]
+pub struct Env {
+    pub instance_name: String,
+    /// The FMU's unpacked `resources/` folder, when the importer gave a `file:` URI.
+    pub resources: Option<PathBuf>,
+}
+
+/// Messages from model code, forwarded to the importer's logger with the instance name.
+pub trait Log {
+    fn log(&mut self, category: &str, message: &str);
+}
+
+/// A log that drops everything (for in-process use and tests).
+pub struct NoLog;
+impl Log for NoLog {
+    fn log(&mut self, _category: &str, _message: &str) {}
+}
+
+/// A model exported through the FMI 2.0 layer.
+///
+/// The model struct holds only internal state (integrator state, physics world); inputs,
+/// outputs and parameters live in [`Values`]. `Serialize + Deserialize` is what makes
+/// fmi2GetFMUstate / fmi2SerializeFMUstate work: a serialized model plus its `Values` must
+/// continue bit-identically.
+pub trait Model: Sized + Serialize + DeserializeOwned + 'static {
+    /// The variable table, built once.
+    fn spec() -> &'static ModelSpec;
+
+    /// Called by fmi2Instantiate and fmi2Reset. Parameters are still at their start values.
+    fn new(env: &Env) -> ModelResult<Self>;
+
+    /// Called by fmi2ExitInitializationMode: parameters and initial inputs are final. Check
+    /// them, build what depends on them, and compute the initial outputs and calculated
+    /// parameters.
+    fn initialize(&mut self, values: &mut Values, env: &Env, log: &mut dyn Log) -> ModelResult;
+
+    /// Recompute outputs that depend directly on inputs (declared with `depends_on`). Called by
+    /// the layer before a get when an input changed since the last evaluation. Models without
+    /// direct feedthrough keep the default.
+    fn evaluate(&mut self, values: &mut Values, log: &mut dyn Log) -> ModelResult {
+        let _ = (values, log);
+        Ok(())
+    }
+
+    /// Advance from `t` to `t + h`, with inputs held over the interval.
+    fn do_step(&mut self, values: &mut Values, t: f64, h: f64, log: &mut dyn Log)
+        -> ModelResult;
+}

@@ -1,0 +1,301 @@
+//! The variable table: the single hand-written description of a model's interface.
+//!
+//! A model builds one [`ModelSpec`] with [`SpecBuilder`]. Runtime dispatch (get/set by value
+//! reference), the GUID, `modelDescription.xml` and the HTML documentation are all derived from
+//! it, so they cannot disagree.
+
+use std::fmt::Write as _;
+
+/// Value reference. In exo-cosim a value reference is the variable's index in the table.
+pub type Vr = u32;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+/// A scalar value of one of the four FMI 2.0 base types.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+impl Value {
+    pub fn type_name(&self) -> &'static str {
+        match self {
+            Value::Real(_) => "Real",
+            Value::Integer(_) => "Integer",
+            Value::Boolean(_) => "Boolean",
+            Value::String(_) => "String",
+        }
+    }
+}
+
+/// One row of the variable table.
+#[derive(Clone, Debug)]
+pub struct VarDef {
+    pub name: String,
+    pub vr: Vr,
+    pub description: String,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+    /// Start value; its variant fixes the variable's type.
+    pub start: Value,
+    pub unit: Option<String>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    /// For outputs: the inputs this output depends on directly (direct feedthrough).
+    pub depends_on: Vec<Vr>,
+}
+
+impl VarDef {
+    /// Whether the FMI 2.0 rules let `modelDescription.xml` carry a start value for this variable.
+    pub fn has_start(&self) -> bool {
+        !matches!(self.initial, Some(Initial::Calculated))
+    }
+}
+
+/// Static facts about a model besides its variables.
+#[derive(Clone, Debug)]
+pub struct ModelInfo {
+    pub model_name: String,
+    /// The C symbol prefix and the shared library's file name.
+    pub model_identifier: String,
+    pub description: String,
+    pub author: String,
+    pub version: String,
+    pub needs_resources: bool,
+    pub default_start: f64,
+    pub default_stop: f64,
+    pub default_step: f64,
+    /// Free-form paragraphs for the generated documentation page (HTML-escaped on output).
+    pub documentation: Vec<String>,
+}
+
+/// The full interface of a model.
+#[derive(Clone, Debug)]
+pub struct ModelSpec {
+    pub info: ModelInfo,
+    pub variables: Vec<VarDef>,
+    /// Derived from everything above; changes whenever the interface changes.
+    pub guid: String,
+}
+
+impl ModelSpec {
+    pub fn var(&self, vr: Vr) -> Option<&VarDef> {
+        self.variables.get(vr as usize)
+    }
+
+    pub fn by_name(&self, name: &str) -> Option<&VarDef> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// Value reference of a variable by name. Panics when absent: for model code that looks up
+    /// its own table once at start-up, where absence is a programming error caught by tests.
+    pub fn vr(&self, name: &str) -> Vr {
+        self.by_name(name)
+            .unwrap_or_else(|| panic!("no variable named {name} in {}", self.info.model_name))
+            .vr
+    }
+}
+
+/// Builds a [`ModelSpec`]; value references are assigned in declaration order.
+pub struct SpecBuilder {
+    info: ModelInfo,
+    vars: Vec<VarDef>,
+}
+
+/// Handle to the row just added, to refine it.
+pub struct VarBuilder<'a> {
+    def: &'a mut VarDef,
+}
+
+impl<'a> VarBuilder<'a> {
+    pub fn unit(self, unit: &str) -> Self {
+        self.def.unit = Some(unit.to_string());
+        self
+    }
+    pub fn min(self, v: f64) -> Self {
+        self.def.min = Some(v);
+        self
+    }
+    pub fn max(self, v: f64) -> Self {
+        self.def.max = Some(v);
+        self
+    }
+    pub fn range(self, lo: f64, hi: f64) -> Self {
+        self.min(lo).max(hi)
+    }
+    /// Declares direct feedthrough from these inputs (outputs only).
+    pub fn depends_on(self, inputs: &[Vr]) -> Self {
+        self.def.depends_on = inputs.to_vec();
+        self
+    }
+    pub fn variability(self, v: Variability) -> Self {
+        self.def.variability = v;
+        self
+    }
+    pub fn initial(self, i: Initial) -> Self {
+        self.def.initial = Some(i);
+        self
+    }
+    pub fn vr(&self) -> Vr {
+        self.def.vr
+    }
+}
+
+impl SpecBuilder {
+    pub fn new(info: ModelInfo) -> Self {
+        SpecBuilder { info, vars: Vec::new() }
+    }
+
+    fn push(
+        &mut self,
+        name: &str,
+        causality: Causality,
+        start: Value,
+        description: &str,
+    ) -> VarBuilder<'_> {
+        assert!(
+            !self.vars.iter().any(|v| v.name == name),
+            "duplicate variable name {name}"
+        );
+        let continuous = matches!(start, Value::Real(_));
+        let (variability, initial) = match causality {
+            Causality::Parameter => (Variability::Fixed, Some(Initial::Exact)),
+            Causality::CalculatedParameter => (Variability::Fixed, Some(Initial::Calculated)),
+            Causality::Input => (
+                if continuous { Variability::Continuous } else { Variability::Discrete },
+                None,
+            ),
+            Causality::Output => (
+                if continuous { Variability::Continuous } else { Variability::Discrete },
+                Some(Initial::Calculated),
+            ),
+            Causality::Local => (
+                if continuous { Variability::Continuous } else { Variability::Discrete },
+                Some(Initial::Calculated),
+            ),
+            Causality::Independent => (Variability::Continuous, None),
+        };
+        let vr = self.vars.len() as Vr;
+        self.vars.push(VarDef {
+            name: name.to_string(),
+            vr,
+            description: description.to_string(),
+            causality,
+            variability,
+            initial,
+            start,
+            unit: None,
+            min: None,
+            max: None,
+            depends_on: Vec::new(),
+        });
+        VarBuilder { def: self.vars.last_mut().expect("just pushed") }
+    }
+
+    /// A fixed parameter (set before or during initialization).
+    pub fn parameter(&mut self, name: &str, start: Value, description: &str) -> VarBuilder<'_> {
+        self.push(name, Causality::Parameter, start, description)
+    }
+    /// A parameter computed by the model during initialization.
+    pub fn calculated_parameter(
+        &mut self,
+        name: &str,
+        start: Value,
+        description: &str,
+    ) -> VarBuilder<'_> {
+        self.push(name, Causality::CalculatedParameter, start, description)
+    }
+    pub fn input(&mut self, name: &str, start: Value, description: &str) -> VarBuilder<'_> {
+        self.push(name, Causality::Input, start, description)
+    }
+    /// An output; `start` gives its type and the value it holds before the model computes it.
+    pub fn output(&mut self, name: &str, start: Value, description: &str) -> VarBuilder<'_> {
+        self.push(name, Causality::Output, start, description)
+    }
+    pub fn local(&mut self, name: &str, start: Value, description: &str) -> VarBuilder<'_> {
+        self.push(name, Causality::Local, start, description)
+    }
+
+    pub fn build(self) -> ModelSpec {
+        let mut spec = ModelSpec { info: self.info, variables: self.vars, guid: String::new() };
+        for v in &spec.variables {
+            for d in &v.depends_on {
+                let dep = spec
+                    .variables
+                    .get(*d as usize)
+                    .unwrap_or_else(|| panic!("{} depends on unknown value reference {d}", v.name));
+                assert!(
+                    dep.causality == Causality::Input,
+                    "{} depends on {}, which is not an input",
+                    v.name,
+                    dep.name
+                );
+            }
+        }
+        spec.guid = guid_of(&spec);
+        spec
+    }
+}
+
+/// 64-bit FNV-1a, twice with different seeds: stable across platforms and releases, unlike
+/// `std`'s hasher, so the GUID only changes when the interface does.
+fn fnv1a(seed: u64, data: &[u8]) -> u64 {
+    let mut h = seed;
+    for b in data {
+        h ^= u64::from(*b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    h
+}
+
+fn guid_of(spec: &ModelSpec) -> String {
+    let mut text = String::new();
+    let i = &spec.info;
+    let _ = write!(text, "{}|{}|{}|", i.model_name, i.model_identifier, i.version);
+    for v in &spec.variables {
+        let _ = write!(
+            text,
+            "{}|{}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?};",
+            v.name, v.vr, v.causality, v.variability, v.initial, v.start, v.unit, v.min, v.max,
+            v.depends_on
+        );
+    }
+    let a = fnv1a(0xcbf2_9ce4_8422_2325, text.as_bytes());
+    let b = fnv1a(0x8422_2325_cbf2_9ce4, text.as_bytes());
+    format!(
+        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
+        (a >> 32) as u32,
+        (a >> 16) as u16,
+        a as u16,
+        (b >> 48) as u16,
+        b & 0xffff_ffff_ffff
+    )
+}

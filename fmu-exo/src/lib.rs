@@ -1,0 +1,1 @@
+//! exo-cosim exo FMU.

@@ -1,0 +1,1 @@
+//! exo-cosim human FMU.
