@@ -1,1 +1,468 @@
-//! FMI 2.0 model-description schema types.
+//! FMI 2.0 `modelDescription.xml` as plain Rust data.
+//!
+//! One schema serves both directions: the FMUs render their description from their variable
+//! tables with [`ModelDescription::to_xml`], and the master reads any FMU's description with
+//! [`ModelDescription::parse`]. Parsing is tolerant of elements this crate does not model
+//! (vendor annotations, unit definitions, ModelExchange details) and strict about the ones it
+//! does: a malformed document is reported with its line.
+
+use serde::{Deserialize, Serialize};
+
+mod error;
+pub use error::Error;
+
+/// `<fmiModelDescription>`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(rename = "fmiModelDescription")]
+pub struct ModelDescription {
+    #[serde(rename = "@fmiVersion")]
+    pub fmi_version: String,
+    #[serde(rename = "@modelName")]
+    pub model_name: String,
+    #[serde(rename = "@guid")]
+    pub guid: String,
+    #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
+    pub description: Option<String>,
+    #[serde(rename = "@author", default, skip_serializing_if = "Option::is_none")]
+    pub author: Option<String>,
+    #[serde(rename = "@version", default, skip_serializing_if = "Option::is_none")]
+    pub version: Option<String>,
+    #[serde(rename = "@generationTool", default, skip_serializing_if = "Option::is_none")]
+    pub generation_tool: Option<String>,
+    #[serde(rename = "@variableNamingConvention", default, skip_serializing_if = "Option::is_none")]
+    pub variable_naming_convention: Option<String>,
+    #[serde(rename = "@numberOfEventIndicators", default, skip_serializing_if = "Option::is_none")]
+    pub number_of_event_indicators: Option<u32>,
+    #[serde(rename = "CoSimulation", default, skip_serializing_if = "Option::is_none")]
+    pub co_simulation: Option<CoSimulation>,
+    #[serde(rename = "ModelExchange", default, skip_serializing_if = "Option::is_none")]
+    pub model_exchange: Option<ModelExchange>,
+    #[serde(rename = "UnitDefinitions", default, skip_serializing_if = "Option::is_none")]
+    pub unit_definitions: Option<UnitDefinitions>,
+    #[serde(rename = "LogCategories", default, skip_serializing_if = "Option::is_none")]
+    pub log_categories: Option<LogCategories>,
+    #[serde(rename = "DefaultExperiment", default, skip_serializing_if = "Option::is_none")]
+    pub default_experiment: Option<DefaultExperiment>,
+    #[serde(rename = "ModelVariables")]
+    pub model_variables: ModelVariables,
+    #[serde(rename = "ModelStructure")]
+    pub model_structure: ModelStructure,
+}
+
+/// `<CoSimulation>` capabilities.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct CoSimulation {
+    #[serde(rename = "@modelIdentifier")]
+    pub model_identifier: String,
+    #[serde(rename = "@needsExecutionTool", default, skip_serializing_if = "Option::is_none")]
+    pub needs_execution_tool: Option<bool>,
+    #[serde(rename = "@canHandleVariableCommunicationStepSize", default, skip_serializing_if = "Option::is_none")]
+    pub can_handle_variable_communication_step_size: Option<bool>,
+    #[serde(rename = "@canInterpolateInputs", default, skip_serializing_if = "Option::is_none")]
+    pub can_interpolate_inputs: Option<bool>,
+    #[serde(rename = "@maxOutputDerivativeOrder", default, skip_serializing_if = "Option::is_none")]
+    pub max_output_derivative_order: Option<u32>,
+    #[serde(rename = "@canRunAsynchronuously", default, skip_serializing_if = "Option::is_none")]
+    pub can_run_asynchronuously: Option<bool>,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess", default, skip_serializing_if = "Option::is_none")]
+    pub can_be_instantiated_only_once_per_process: Option<bool>,
+    #[serde(rename = "@canNotUseMemoryManagementFunctions", default, skip_serializing_if = "Option::is_none")]
+    pub can_not_use_memory_management_functions: Option<bool>,
+    #[serde(rename = "@canGetAndSetFMUstate", default, skip_serializing_if = "Option::is_none")]
+    pub can_get_and_set_fmu_state: Option<bool>,
+    #[serde(rename = "@canSerializeFMUstate", default, skip_serializing_if = "Option::is_none")]
+    pub can_serialize_fmu_state: Option<bool>,
+    #[serde(rename = "@providesDirectionalDerivative", default, skip_serializing_if = "Option::is_none")]
+    pub provides_directional_derivative: Option<bool>,
+}
+
+/// `<ModelExchange>`: only recognised, so that a dual-interface FMU parses.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ModelExchange {
+    #[serde(rename = "@modelIdentifier")]
+    pub model_identifier: String,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct UnitDefinitions {
+    #[serde(rename = "Unit", default)]
+    pub units: Vec<Unit>,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Unit {
+    #[serde(rename = "@name")]
+    pub name: String,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct LogCategories {
+    #[serde(rename = "Category", default)]
+    pub categories: Vec<Category>,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Category {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
+    pub description: Option<String>,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct DefaultExperiment {
+    #[serde(rename = "@startTime", default, skip_serializing_if = "Option::is_none")]
+    pub start_time: Option<f64>,
+    #[serde(rename = "@stopTime", default, skip_serializing_if = "Option::is_none")]
+    pub stop_time: Option<f64>,
+    #[serde(rename = "@tolerance", default, skip_serializing_if = "Option::is_none")]
+    pub tolerance: Option<f64>,
+    #[serde(rename = "@stepSize", default, skip_serializing_if = "Option::is_none")]
+    pub step_size: Option<f64>,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ModelVariables {
+    #[serde(rename = "ScalarVariable", default)]
+    pub variables: Vec<ScalarVariable>,
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    #[default]
+    Local,
+    Independent,
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    #[default]
+    Continuous,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+/// `<ScalarVariable>` with exactly one of the type elements set.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ScalarVariable {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@valueReference")]
+    pub value_reference: u32,
+    #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
+    pub description: Option<String>,
+    #[serde(rename = "@causality", default)]
+    pub causality: Causality,
+    #[serde(rename = "@variability", default)]
+    pub variability: Variability,
+    #[serde(rename = "@initial", default, skip_serializing_if = "Option::is_none")]
+    pub initial: Option<Initial>,
+    #[serde(rename = "Real", default, skip_serializing_if = "Option::is_none")]
+    pub real: Option<RealType>,
+    #[serde(rename = "Integer", default, skip_serializing_if = "Option::is_none")]
+    pub integer: Option<IntegerType>,
+    #[serde(rename = "Boolean", default, skip_serializing_if = "Option::is_none")]
+    pub boolean: Option<BooleanType>,
+    #[serde(rename = "String", default, skip_serializing_if = "Option::is_none")]
+    pub string: Option<StringType>,
+    #[serde(rename = "Enumeration", default, skip_serializing_if = "Option::is_none")]
+    pub enumeration: Option<IntegerType>,
+}
+
+/// The base type of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+    Enumeration,
+}
+
+impl std::fmt::Display for VarType {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            VarType::Real => "Real",
+            VarType::Integer => "Integer",
+            VarType::Boolean => "Boolean",
+            VarType::String => "String",
+            VarType::Enumeration => "Enumeration",
+        })
+    }
+}
+
+impl ScalarVariable {
+    /// The variable's base type; `None` when the element has no type child (invalid FMI).
+    pub fn var_type(&self) -> Option<VarType> {
+        if self.real.is_some() {
+            Some(VarType::Real)
+        } else if self.integer.is_some() {
+            Some(VarType::Integer)
+        } else if self.boolean.is_some() {
+            Some(VarType::Boolean)
+        } else if self.string.is_some() {
+            Some(VarType::String)
+        } else if self.enumeration.is_some() {
+            Some(VarType::Enumeration)
+        } else {
+            None
+        }
+    }
+
+    /// The start value as text, as written in the XML.
+    pub fn start_text(&self) -> Option<String> {
+        if let Some(r) = &self.real {
+            return r.start.map(|v| format!("{v}"));
+        }
+        if let Some(i) = self.integer.as_ref().or(self.enumeration.as_ref()) {
+            return i.start.map(|v| v.to_string());
+        }
+        if let Some(b) = &self.boolean {
+            return b.start.map(|v| v.to_string());
+        }
+        self.string.as_ref().and_then(|s| s.start.clone())
+    }
+
+    pub fn unit(&self) -> Option<&str> {
+        self.real.as_ref().and_then(|r| r.unit.as_deref())
+    }
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct RealType {
+    #[serde(rename = "@declaredType", default, skip_serializing_if = "Option::is_none")]
+    pub declared_type: Option<String>,
+    #[serde(rename = "@unit", default, skip_serializing_if = "Option::is_none")]
+    pub unit: Option<String>,
+    #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]
+    pub min: Option<f64>,
+    #[serde(rename = "@max", default, skip_serializing_if = "Option::is_none")]
+    pub max: Option<f64>,
+    #[serde(rename = "@nominal", default, skip_serializing_if = "Option::is_none")]
+    pub nominal: Option<f64>,
+    #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
+    pub start: Option<f64>,
+    #[serde(rename = "@derivative", default, skip_serializing_if = "Option::is_none")]
+    pub derivative: Option<u32>,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct IntegerType {
+    #[serde(rename = "@declaredType", default, skip_serializing_if = "Option::is_none")]
+    pub declared_type: Option<String>,
+    #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]
+    pub min: Option<i32>,
+    #[serde(rename = "@max", default, skip_serializing_if = "Option::is_none")]
+    pub max: Option<i32>,
+    #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
+    pub start: Option<i32>,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct BooleanType {
+    #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
+    pub start: Option<bool>,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct StringType {
+    #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
+    pub start: Option<String>,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ModelStructure {
+    #[serde(rename = "Outputs", default, skip_serializing_if = "Option::is_none")]
+    pub outputs: Option<Unknowns>,
+    #[serde(rename = "Derivatives", default, skip_serializing_if = "Option::is_none")]
+    pub derivatives: Option<Unknowns>,
+    #[serde(rename = "InitialUnknowns", default, skip_serializing_if = "Option::is_none")]
+    pub initial_unknowns: Option<Unknowns>,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Unknowns {
+    #[serde(rename = "Unknown", default)]
+    pub unknowns: Vec<Unknown>,
+}
+
+/// `<Unknown index="..." dependencies="...">`: indices are 1-based positions in ModelVariables.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Unknown {
+    #[serde(rename = "@index")]
+    pub index: u32,
+    /// `None`: the attribute is absent, meaning "depends on all knowns".
+    #[serde(
+        rename = "@dependencies",
+        default,
+        skip_serializing_if = "Option::is_none",
+        with = "index_list"
+    )]
+    pub dependencies: Option<Vec<u32>>,
+    #[serde(
+        rename = "@dependenciesKind",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub dependencies_kind: Option<String>,
+}
+
+/// Whitespace-separated index lists, as FMI writes them in attributes.
+mod index_list {
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(v: &Option<Vec<u32>>, s: S) -> Result<S::Ok, S::Error> {
+        match v {
+            Some(list) => {
+                let text: Vec<String> = list.iter().map(|i| i.to_string()).collect();
+                s.serialize_str(&text.join(" "))
+            }
+            None => s.serialize_none(),
+        }
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Option<Vec<u32>>, D::Error> {
+        let text: Option<String> = Option::deserialize(d)?;
+        match text {
+            None => Ok(None),
+            Some(t) => t
+                .split_whitespace()
+                .map(|w| {
+                    w.parse::<u32>().map_err(|_| {
+                        serde::de::Error::custom(format!("dependency index {w:?} is not a number"))
+                    })
+                })
+                .collect::<Result<Vec<_>, _>>()
+                .map(Some),
+        }
+    }
+}
+
+impl ModelDescription {
+    /// Parses a `modelDescription.xml` document.
+    pub fn parse(xml: &str) -> Result<Self, Error> {
+        error::check_well_formed(xml)?;
+        let md: ModelDescription =
+            quick_xml::de::from_str(xml).map_err(|e| Error::Schema { message: e.to_string() })?;
+        md.check()?;
+        Ok(md)
+    }
+
+    /// Reads and parses a file; errors name the file.
+    pub fn from_file(path: &std::path::Path) -> Result<Self, Error> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })?;
+        Self::parse(&text).map_err(|e| e.in_file(path))
+    }
+
+    /// Consistency rules a parser must enforce beyond XML shape.
+    fn check(&self) -> Result<(), Error> {
+        let n = self.model_variables.variables.len() as u32;
+        let mut seen = std::collections::BTreeMap::new();
+        for (i, v) in self.model_variables.variables.iter().enumerate() {
+            if v.var_type().is_none() {
+                return Err(Error::Schema {
+                    message: format!("ScalarVariable {:?} has no type element", v.name),
+                });
+            }
+            if let Some(prev) = seen.insert(v.name.as_str(), i) {
+                return Err(Error::Schema {
+                    message: format!(
+                        "ScalarVariable name {:?} appears twice (positions {} and {})",
+                        v.name,
+                        prev + 1,
+                        i + 1
+                    ),
+                });
+            }
+        }
+        let lists = [
+            ("Outputs", &self.model_structure.outputs),
+            ("Derivatives", &self.model_structure.derivatives),
+            ("InitialUnknowns", &self.model_structure.initial_unknowns),
+        ];
+        for (what, list) in lists {
+            for u in list.iter().flat_map(|l| &l.unknowns) {
+                let deps = u.dependencies.iter().flatten();
+                for idx in std::iter::once(&u.index).chain(deps) {
+                    if *idx == 0 || *idx > n {
+                        return Err(Error::Schema {
+                            message: format!(
+                                "ModelStructure/{what}: index {idx} is outside 1..={n}"
+                            ),
+                        });
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Renders the document, two-space indented, with an XML declaration.
+    pub fn to_xml(&self) -> Result<String, Error> {
+        let mut body = String::new();
+        let mut ser = quick_xml::se::Serializer::new(&mut body);
+        ser.indent(' ', 2);
+        self.serialize(ser).map_err(|e| Error::Schema { message: e.to_string() })?;
+        Ok(format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"))
+    }
+
+    /// The variable with this name.
+    pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {
+        self.model_variables.variables.iter().find(|v| v.name == name)
+    }
+
+    /// The variable at a 1-based ModelStructure index.
+    pub fn by_index(&self, index: u32) -> Option<&ScalarVariable> {
+        index
+            .checked_sub(1)
+            .and_then(|i| self.model_variables.variables.get(i as usize))
+    }
+
+    /// Outputs (by name) that depend directly on inputs, with those inputs' names: the
+    /// direct-feedthrough edges a master must order. An absent `dependencies` attribute means
+    /// "may depend on every input".
+    pub fn feedthrough(&self) -> Vec<(String, Vec<String>)> {
+        let inputs: Vec<&ScalarVariable> = self
+            .model_variables
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Input)
+            .collect();
+        let mut out = Vec::new();
+        for u in self.model_structure.outputs.iter().flat_map(|l| &l.unknowns) {
+            let Some(var) = self.by_index(u.index) else { continue };
+            let deps: Vec<String> = match &u.dependencies {
+                None => inputs.iter().map(|v| v.name.clone()).collect(),
+                Some(list) => list
+                    .iter()
+                    .filter_map(|i| self.by_index(*i))
+                    .filter(|v| v.causality == Causality::Input)
+                    .map(|v| v.name.clone())
+                    .collect(),
+            };
+            if !deps.is_empty() {
+                out.push((var.name.clone(), deps));
+            }
+        }
+        out
+    }
+}

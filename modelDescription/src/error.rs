@@ -1,0 +1,79 @@
+//! Parse errors, with the line of the fault where the XML itself is broken.
+
+use quick_xml::events::Event;
+use quick_xml::Reader;
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum Error {
+    #[error("{path}: {message}")]
+    Io { path: String, message: String },
+    #[error("{}line {line}: malformed XML: {message}", file.as_deref().map(|f| format!("{f}: ")).unwrap_or_default())]
+    Xml { file: Option<String>, line: usize, message: String },
+    #[error("not a valid FMI 2.0 model description: {message}")]
+    Schema { message: String },
+    #[error("{file}: not a valid FMI 2.0 model description: {message}")]
+    SchemaInFile { file: String, message: String },
+}
+
+impl Error {
+    /// Attaches the file the document came from.
+    pub fn in_file(self, path: &std::path::Path) -> Self {
+        let file = path.display().to_string();
+        match self {
+            Error::Xml { line, message, .. } => Error::Xml { file: Some(file), line, message },
+            Error::Schema { message } => Error::SchemaInFile { file, message },
+            other => other,
+        }
+    }
+
+    /// The line of a malformed-XML error.
+    pub fn line(&self) -> Option<usize> {
+        match self {
+            Error::Xml { line, .. } => Some(*line),
+            _ => None,
+        }
+    }
+}
+
+/// 1-based line of a byte offset.
+pub fn line_of(text: &str, offset: usize) -> usize {
+    let end = offset.min(text.len());
+    text.as_bytes()[..end].iter().filter(|b| **b == b'\n').count() + 1
+}
+
+/// Reads the whole document event by event so that a syntax error is reported with the line
+/// where it happens; the serde pass that follows only reports shape errors.
+pub fn check_well_formed(xml: &str) -> Result<(), Error> {
+    let mut reader = Reader::from_str(xml);
+    reader.config_mut().check_end_names = true;
+    let mut depth = 0usize;
+    let mut saw_root = false;
+    loop {
+        let pos = reader.buffer_position() as usize;
+        match reader.read_event() {
+            Ok(Event::Eof) => break,
+            Ok(Event::Start(_)) => {
+                depth += 1;
+                saw_root = true;
+            }
+            Ok(Event::Empty(_)) => saw_root = true,
+            Ok(Event::End(_)) => depth = depth.saturating_sub(1),
+            Ok(_) => {}
+            Err(e) => {
+                let at = (reader.error_position() as usize).max(pos);
+                return Err(Error::Xml { file: None, line: line_of(xml, at), message: e.to_string() });
+            }
+        }
+    }
+    if !saw_root {
+        return Err(Error::Xml { file: None, line: 1, message: "no root element".into() });
+    }
+    if depth != 0 {
+        return Err(Error::Xml {
+            file: None,
+            line: line_of(xml, xml.len()),
+            message: "document ends inside an open element".into(),
+        });
+    }
+    Ok(())
+}
