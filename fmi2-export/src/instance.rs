@@ -124,7 +124,7 @@ impl Call {
 }
 
 /// Receives every message of an instance: (status, category, message).
-pub type Logger = Box<dyn FnMut(Status, &str, &str) + Send>;
+pub type Logger = Box<dyn FnMut(Status, &str, &str)>;
 
 /// Log categories this layer uses, declared in modelDescription.xml.
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
@@ -592,6 +592,13 @@ impl<M: Model> Instance<M> {
         let bytes = postcard::to_stdvec(&snap)
             .map_err(|e| self.reject(&format!("fmi2GetFMUstate: serialization failed: {e}")))?;
         Ok(SavedState(bytes))
+    }
+
+    /// Whether `bytes` decode as a saved state of this model.
+    pub fn validate_state(&self, bytes: &[u8]) -> Result<(), String> {
+        postcard::from_bytes::<Snapshot<M>>(bytes)
+            .map(|_| ())
+            .map_err(|e| format!("the bytes are not a serialized state of this FMU ({e})"))
     }
 
     pub fn restore_state(&mut self, bytes: &[u8]) -> Status {
