@@ -1,1 +1,3 @@
-//! exo-cosim human FMU.
+//! exo-cosim human FMU: OpenSim-compatible inverse dynamics of the lower limbs.
+
+pub mod multibody;

@@ -1,0 +1,286 @@
+//! Joints: a general q-dependent transform from the joint's parent frame F to its child frame M,
+//! in OpenSim's `SpatialTransform` form (three rotations about axes of the successively rotated
+//! frame, then three translations along F's axes), each axis driven by a [`Function`] of one
+//! coordinate. Pin, slider, universal and weld joints are special cases.
+
+use nalgebra::{Matrix3, Vector3};
+use serde::{Deserialize, Serialize};
+
+use super::function::Function;
+use super::MultibodyError;
+
+/// One axis of a spatial transform: a unit direction and the function of a coordinate that
+/// gives the angle (rotation axes, rad) or distance (translation axes, m) along it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TransformAxis {
+    pub axis: Vector3<f64>,
+    pub function: Function,
+    /// Index of the tree coordinate the function reads; `None` only for constant functions.
+    pub coord: Option<usize>,
+}
+
+impl TransformAxis {
+    /// An axis that never moves (angle or distance 0).
+    pub fn fixed(axis: Vector3<f64>) -> Self {
+        TransformAxis {
+            axis,
+            function: Function::Constant(0.0),
+            coord: None,
+        }
+    }
+    /// Angle or distance equal to the coordinate itself.
+    pub fn identity(axis: Vector3<f64>, coord: usize) -> Self {
+        TransformAxis {
+            axis,
+            function: Function::identity(),
+            coord: Some(coord),
+        }
+    }
+}
+
+/// A joint between a parent frame F (fixed in the parent body) and the child body's frame M.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Joint {
+    /// rotation1..3: R_FM = R(a1, θ1)·R(a2, θ2)·R(a3, θ3), each axis expressed in the frame
+    /// produced by the rotations before it.
+    pub rotations: [TransformAxis; 3],
+    /// translation1..3: the origin of M sits at Σ t_k e_k in F.
+    pub translations: [TransformAxis; 3],
+    /// The distinct coordinates this joint reads, in first-use order (rotations, then translations).
+    coords: Vec<usize>,
+}
+
+/// Kinematics of M relative to F at (q, q̇, q̈).
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct JointKin {
+    /// Orientation of M in F.
+    pub rot: Matrix3<f64>,
+    /// Origin of M in F.
+    pub pos: Vector3<f64>,
+    /// Angular velocity of M relative to F, in M.
+    pub w: Vector3<f64>,
+    /// Angular acceleration of M relative to F, in M.
+    pub dw: Vector3<f64>,
+    /// Velocity and acceleration of M's origin relative to F, in F.
+    pub v: Vector3<f64>,
+    pub a: Vector3<f64>,
+    /// The rotation axes in M.
+    pub u: [Vector3<f64>; 3],
+    /// d(angle or distance)/dq of each axis (rotations, then translations).
+    pub d1: [f64; 6],
+}
+
+/// Rotation matrix about a unit axis (Rodrigues).
+#[inline]
+pub fn axis_angle(u: &Vector3<f64>, theta: f64) -> Matrix3<f64> {
+    let (s, c) = theta.sin_cos();
+    let t = 1.0 - c;
+    let (x, y, z) = (u.x, u.y, u.z);
+    Matrix3::new(
+        t * x * x + c,
+        t * x * y - s * z,
+        t * x * z + s * y,
+        t * x * y + s * z,
+        t * y * y + c,
+        t * y * z - s * x,
+        t * x * z - s * y,
+        t * y * z + s * x,
+        t * z * z + c,
+    )
+}
+
+impl Joint {
+    /// A general spatial transform. Axes are normalised; a non-constant function needs a coordinate.
+    pub fn custom(
+        rotations: [TransformAxis; 3],
+        translations: [TransformAxis; 3],
+    ) -> Result<Self, MultibodyError> {
+        let mut rotations = rotations;
+        let mut translations = translations;
+        let mut coords = Vec::new();
+        for (k, ax) in rotations
+            .iter_mut()
+            .chain(translations.iter_mut())
+            .enumerate()
+        {
+            let n = ax.axis.norm();
+            if !(n.is_finite() && n > 0.0) {
+                return Err(MultibodyError::Invalid(format!(
+                    "transform axis {} has direction {:?}, which is not a usable direction",
+                    k + 1,
+                    ax.axis.as_slice()
+                )));
+            }
+            ax.axis /= n;
+            if let Some(c) = ax.coord {
+                if !coords.contains(&c) {
+                    coords.push(c);
+                }
+            } else if !ax.function.is_constant() {
+                return Err(MultibodyError::Invalid(format!(
+                    "transform axis {} has a non-constant function but no coordinate",
+                    k + 1
+                )));
+            }
+        }
+        Ok(Joint {
+            rotations,
+            translations,
+            coords,
+        })
+    }
+
+    /// A revolute (pin) joint about `axis` (in F), angle = coordinate `coord`.
+    pub fn revolute(axis: Vector3<f64>, coord: usize) -> Result<Self, MultibodyError> {
+        let (b, c) = other_two(&axis);
+        Joint::custom(
+            [
+                TransformAxis::identity(axis, coord),
+                TransformAxis::fixed(b),
+                TransformAxis::fixed(c),
+            ],
+            translations_fixed(),
+        )
+    }
+
+    /// A prismatic (slider) joint along `axis` (in F).
+    pub fn prismatic(axis: Vector3<f64>, coord: usize) -> Result<Self, MultibodyError> {
+        let (b, c) = other_two(&axis);
+        Joint::custom(
+            rotations_fixed(),
+            [
+                TransformAxis::identity(axis, coord),
+                TransformAxis::fixed(b),
+                TransformAxis::fixed(c),
+            ],
+        )
+    }
+
+    /// Two rotations: about F's x, then about the rotated y (OpenSim's `UniversalJoint`).
+    pub fn universal(c1: usize, c2: usize) -> Result<Self, MultibodyError> {
+        Joint::custom(
+            [
+                TransformAxis::identity(Vector3::x(), c1),
+                TransformAxis::identity(Vector3::y(), c2),
+                TransformAxis::fixed(Vector3::z()),
+            ],
+            translations_fixed(),
+        )
+    }
+
+    /// No relative motion.
+    pub fn weld() -> Self {
+        Joint::custom(rotations_fixed(), translations_fixed()).expect("unit axes")
+    }
+
+    /// The tree coordinates this joint reads.
+    pub fn coords(&self) -> &[usize] {
+        &self.coords
+    }
+
+    pub(crate) fn max_coord(&self) -> Option<usize> {
+        self.coords.iter().copied().max()
+    }
+
+    /// Kinematics at (q, q̇, q̈); `q`, `qd`, `qdd` are the whole tree's coordinate vectors.
+    #[inline]
+    pub(crate) fn kin(&self, q: &[f64], qd: &[f64], qdd: &[f64]) -> JointKin {
+        // θ, θ̇, θ̈ of each axis by the chain rule.
+        let mut th = [[0.0f64; 3]; 6];
+        let mut d1 = [0.0f64; 6];
+        for (k, ax) in self.rotations.iter().chain(&self.translations).enumerate() {
+            th[k] = match ax.coord {
+                None => [ax.function.eval(0.0)[0], 0.0, 0.0],
+                Some(c) => {
+                    let [f, f1, f2] = ax.function.eval(q[c]);
+                    d1[k] = f1;
+                    [f, f1 * qd[c], f2 * qd[c] * qd[c] + f1 * qdd[c]]
+                }
+            };
+        }
+        let r1 = axis_angle(&self.rotations[0].axis, th[0][0]);
+        let r2 = axis_angle(&self.rotations[1].axis, th[1][0]);
+        let r3 = axis_angle(&self.rotations[2].axis, th[2][0]);
+        let r23 = r2 * r3;
+        let rot = r1 * r23;
+        // The rotation axes expressed in M.
+        let u3 = self.rotations[2].axis;
+        let u2 = r3.transpose() * self.rotations[1].axis;
+        let u1 = r23.transpose() * self.rotations[0].axis;
+        let w3 = u3 * th[2][1];
+        let w2 = u2 * th[1][1];
+        let w1 = u1 * th[0][1];
+        let w = w1 + w2 + w3;
+        // M-frame components of u1 and u2 turn with M relative to frames 1 and 2.
+        let dw =
+            u1 * th[0][2] + u2 * th[1][2] + u3 * th[2][2] - (w2 + w3).cross(&w1) - w3.cross(&w2);
+        let mut pos = Vector3::zeros();
+        let mut v = Vector3::zeros();
+        let mut a = Vector3::zeros();
+        for (k, ax) in self.translations.iter().enumerate() {
+            let t = th[3 + k];
+            pos += ax.axis * t[0];
+            v += ax.axis * t[1];
+            a += ax.axis * t[2];
+        }
+        JointKin {
+            rot,
+            pos,
+            w,
+            dw,
+            v,
+            a,
+            u: [u1, u2, u3],
+            d1,
+        }
+    }
+
+    /// Adds to `tau` the generalized forces of this joint's coordinates for the force `f` and
+    /// moment `n` (about M's origin) transmitted across the joint, both in M: each coordinate's
+    /// share is the power of (f, n) per unit of its speed.
+    #[inline]
+    pub(crate) fn project(
+        &self,
+        kin: &JointKin,
+        f: &Vector3<f64>,
+        n: &Vector3<f64>,
+        tau: &mut [f64],
+    ) {
+        let f_in_f = kin.rot * f;
+        for (k, ax) in self.rotations.iter().enumerate() {
+            if let Some(c) = ax.coord {
+                tau[c] += kin.d1[k] * kin.u[k].dot(n);
+            }
+        }
+        for (k, ax) in self.translations.iter().enumerate() {
+            if let Some(c) = ax.coord {
+                tau[c] += kin.d1[3 + k] * ax.axis.dot(&f_in_f);
+            }
+        }
+    }
+}
+
+fn rotations_fixed() -> [TransformAxis; 3] {
+    [
+        TransformAxis::fixed(Vector3::x()),
+        TransformAxis::fixed(Vector3::y()),
+        TransformAxis::fixed(Vector3::z()),
+    ]
+}
+
+fn translations_fixed() -> [TransformAxis; 3] {
+    rotations_fixed()
+}
+
+/// Two unit vectors completing `a` to a right-handed orthonormal triad (for unused axes).
+fn other_two(a: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    let a = a.normalize();
+    let trial = if a.x.abs() < 0.9 {
+        Vector3::x()
+    } else {
+        Vector3::y()
+    };
+    let b = a.cross(&trial).normalize();
+    let c = a.cross(&b);
+    (b, c)
+}

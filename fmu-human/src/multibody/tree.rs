@@ -1,0 +1,428 @@
+//! The kinematic tree and its recursive Newton–Euler inverse dynamics.
+
+use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
+use serde::{Deserialize, Serialize};
+
+use super::joint::{Joint, JointKin};
+use super::MultibodyError;
+
+/// A rigid transform: the orientation and origin of a frame, expressed in its parent frame.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Pose {
+    pub rot: Matrix3<f64>,
+    pub pos: Vector3<f64>,
+}
+
+impl Pose {
+    pub fn identity() -> Self {
+        Pose {
+            rot: Matrix3::identity(),
+            pos: Vector3::zeros(),
+        }
+    }
+    pub fn translation(pos: Vector3<f64>) -> Self {
+        Pose {
+            rot: Matrix3::identity(),
+            pos,
+        }
+    }
+    /// Orientation from body-fixed X-Y-Z angles (OpenSim's frame `orientation`), R = Rx·Ry·Rz.
+    pub fn from_xyz_body_fixed(angles: Vector3<f64>, pos: Vector3<f64>) -> Self {
+        let rot = super::joint::axis_angle(&Vector3::x(), angles.x)
+            * super::joint::axis_angle(&Vector3::y(), angles.y)
+            * super::joint::axis_angle(&Vector3::z(), angles.z);
+        Pose { rot, pos }
+    }
+    /// self ∘ other: `other` is expressed in `self`'s frame.
+    pub fn compose(&self, other: &Pose) -> Pose {
+        Pose {
+            rot: self.rot * other.rot,
+            pos: self.pos + self.rot * other.pos,
+        }
+    }
+    pub fn inverse(&self) -> Pose {
+        let rt = self.rot.transpose();
+        Pose {
+            rot: rt,
+            pos: -(rt * self.pos),
+        }
+    }
+    /// A point given in this frame, expressed in the parent frame.
+    pub fn apply(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        self.pos + self.rot * p
+    }
+}
+
+/// Mass properties of a body in its own frame.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct MassProps {
+    pub mass: f64,
+    /// Centre of mass in the body frame.
+    pub com: Vector3<f64>,
+    /// Inertia about the centre of mass, in body-frame axes.
+    pub inertia: Matrix3<f64>,
+}
+
+impl MassProps {
+    /// Mass properties re-expressed in another frame fixed to the same body, whose pose in the
+    /// current body frame is `frame`.
+    pub fn in_frame(&self, frame: &Pose) -> MassProps {
+        let rt = frame.rot.transpose();
+        MassProps {
+            mass: self.mass,
+            com: rt * (self.com - frame.pos),
+            inertia: rt * self.inertia * frame.rot,
+        }
+    }
+}
+
+/// Parent of a body: the ground (inertial frame) or an earlier body.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Parent {
+    Ground,
+    Body(usize),
+}
+
+/// A body and the joint that connects it to its parent.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Body {
+    pub name: String,
+    pub parent: Parent,
+    /// The joint's parent frame F, in the parent body's frame (or the ground frame).
+    pub parent_frame: Pose,
+    /// Moves the body's frame relative to F; the body's frame is the joint's child frame M.
+    pub joint: Joint,
+    pub mass: MassProps,
+}
+
+/// A generalized coordinate of the tree.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Coordinate {
+    pub name: String,
+    pub default_value: f64,
+}
+
+/// Builds a [`Tree`]; bodies must be added parents first.
+#[derive(Clone, Debug)]
+pub struct TreeBuilder {
+    gravity: Vector3<f64>,
+    coords: Vec<Coordinate>,
+    bodies: Vec<Body>,
+}
+
+impl TreeBuilder {
+    /// An empty tree with the gravity vector (m/s², ground frame), e.g. (0, −9.80665, 0).
+    pub fn new(gravity: Vector3<f64>) -> Self {
+        TreeBuilder {
+            gravity,
+            coords: Vec::new(),
+            bodies: Vec::new(),
+        }
+    }
+
+    /// Adds a generalized coordinate and returns its index.
+    pub fn add_coordinate(&mut self, name: &str, default_value: f64) -> usize {
+        self.coords.push(Coordinate {
+            name: name.to_string(),
+            default_value,
+        });
+        self.coords.len() - 1
+    }
+
+    /// Adds a body and returns its index.
+    pub fn add_body(
+        &mut self,
+        name: &str,
+        parent: Parent,
+        parent_frame: Pose,
+        joint: Joint,
+        mass: MassProps,
+    ) -> Result<usize, MultibodyError> {
+        if let Parent::Body(p) = parent {
+            if p >= self.bodies.len() {
+                return Err(MultibodyError::Invalid(format!(
+                    "body {name}: parent index {p} is not an earlier body"
+                )));
+            }
+        }
+        if let Some(c) = joint.max_coord() {
+            if c >= self.coords.len() {
+                return Err(MultibodyError::Invalid(format!(
+                    "body {name}: joint uses coordinate {c}, but only {} exist",
+                    self.coords.len()
+                )));
+            }
+        }
+        let finite = mass.mass.is_finite()
+            && mass.com.iter().all(|v| v.is_finite())
+            && mass.inertia.iter().all(|v| v.is_finite())
+            && parent_frame
+                .rot
+                .iter()
+                .chain(parent_frame.pos.iter())
+                .all(|v| v.is_finite());
+        if !finite || mass.mass < 0.0 {
+            return Err(MultibodyError::Invalid(format!(
+                "body {name}: mass properties or frame are not finite, or the mass is negative"
+            )));
+        }
+        self.bodies.push(Body {
+            name: name.to_string(),
+            parent,
+            parent_frame,
+            joint,
+            mass,
+        });
+        Ok(self.bodies.len() - 1)
+    }
+
+    pub fn build(self) -> Tree {
+        Tree {
+            gravity: self.gravity,
+            coords: self.coords,
+            bodies: self.bodies,
+        }
+    }
+}
+
+/// A kinematic tree of rigid bodies with q-dependent joints (see the module docs).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Tree {
+    gravity: Vector3<f64>,
+    coords: Vec<Coordinate>,
+    bodies: Vec<Body>,
+}
+
+/// Scratch space for [`Tree::inverse_dynamics_into`], so repeated calls do not allocate.
+#[derive(Clone, Debug, Default)]
+pub struct Workspace {
+    kin: Vec<JointKin>,
+    rot: Vec<Matrix3<f64>>,
+    r: Vec<Vector3<f64>>,
+    w: Vec<Vector3<f64>>,
+    dw: Vec<Vector3<f64>>,
+    a: Vec<Vector3<f64>>,
+    f: Vec<Vector3<f64>>,
+    n: Vec<Vector3<f64>>,
+}
+
+impl Workspace {
+    fn fit(&mut self, nb: usize) {
+        if self.kin.len() != nb {
+            self.kin = vec![JointKin::default(); nb];
+            self.rot = vec![Matrix3::zeros(); nb];
+            for v in [
+                &mut self.r,
+                &mut self.w,
+                &mut self.dw,
+                &mut self.a,
+                &mut self.f,
+                &mut self.n,
+            ] {
+                *v = vec![Vector3::zeros(); nb];
+            }
+        }
+    }
+}
+
+fn check(what: &'static str, x: &[f64], n: usize) -> Result<(), MultibodyError> {
+    if x.len() != n {
+        return Err(MultibodyError::Length {
+            what,
+            expected: n,
+            got: x.len(),
+        });
+    }
+    if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+        return Err(MultibodyError::NonFinite {
+            what,
+            index: i,
+            value: x[i],
+        });
+    }
+    Ok(())
+}
+
+impl Tree {
+    pub fn gravity(&self) -> Vector3<f64> {
+        self.gravity
+    }
+    pub fn bodies(&self) -> &[Body] {
+        &self.bodies
+    }
+    pub fn coordinates(&self) -> &[Coordinate] {
+        &self.coords
+    }
+    /// Number of generalized coordinates (= generalized speeds).
+    pub fn nq(&self) -> usize {
+        self.coords.len()
+    }
+    pub fn coordinate_index(&self, name: &str) -> Option<usize> {
+        self.coords.iter().position(|c| c.name == name)
+    }
+    pub fn body_index(&self, name: &str) -> Option<usize> {
+        self.bodies.iter().position(|b| b.name == name)
+    }
+    /// Every coordinate at its default value.
+    pub fn default_q(&self) -> Vec<f64> {
+        self.coords.iter().map(|c| c.default_value).collect()
+    }
+
+    /// The generalized forces τ that produce the accelerations `qdd` at (q, q̇) under gravity:
+    /// τ = M(q) q̈ + C(q, q̇) q̇ + G(q).
+    pub fn inverse_dynamics(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+    ) -> Result<DVector<f64>, MultibodyError> {
+        let mut tau = DVector::zeros(self.nq());
+        self.inverse_dynamics_into(&mut Workspace::default(), q, qd, qdd, tau.as_mut_slice())?;
+        Ok(tau)
+    }
+
+    /// [`Tree::inverse_dynamics`] into `tau`, reusing `ws`.
+    pub fn inverse_dynamics_into(
+        &self,
+        ws: &mut Workspace,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+        tau: &mut [f64],
+    ) -> Result<(), MultibodyError> {
+        let n = self.nq();
+        check("q", q, n)?;
+        check("qd", qd, n)?;
+        check("qdd", qdd, n)?;
+        if tau.len() != n {
+            return Err(MultibodyError::Length {
+                what: "tau",
+                expected: n,
+                got: tau.len(),
+            });
+        }
+        self.rnea(ws, q, qd, qdd, self.gravity, tau);
+        Ok(())
+    }
+
+    /// Recursive Newton–Euler with classical accelerations, all quantities in body frames.
+    /// Gravity enters as an upward acceleration of the ground.
+    fn rnea(
+        &self,
+        ws: &mut Workspace,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+        gravity: Vector3<f64>,
+        tau: &mut [f64],
+    ) {
+        let nb = self.bodies.len();
+        ws.fit(nb);
+        let zero = Vector3::zeros();
+        for (i, b) in self.bodies.iter().enumerate() {
+            let k = b.joint.kin(q, qd, qdd);
+            // Child frame in the parent's frame and its motion relative to the parent.
+            let rot = b.parent_frame.rot * k.rot;
+            let r = b.parent_frame.apply(&k.pos);
+            let rd = b.parent_frame.rot * k.v;
+            let rdd = b.parent_frame.rot * k.a;
+            let (wp, dwp, ap) = match b.parent {
+                Parent::Ground => (zero, zero, -gravity),
+                Parent::Body(p) => (ws.w[p], ws.dw[p], ws.a[p]),
+            };
+            let rt = rot.transpose();
+            let wp_c = rt * wp;
+            let w = wp_c + k.w;
+            let dw = rt * dwp + k.dw + wp_c.cross(&k.w);
+            let a = rt * (ap + dwp.cross(&r) + wp.cross(&wp.cross(&r)) + 2.0 * wp.cross(&rd) + rdd);
+            // Newton–Euler for the body, about its frame origin.
+            let m = &b.mass;
+            let ac = a + dw.cross(&m.com) + w.cross(&w.cross(&m.com));
+            let f = ac * m.mass;
+            let iw = m.inertia * w;
+            let nmom = m.inertia * dw + w.cross(&iw) + m.com.cross(&f);
+            ws.kin[i] = k;
+            ws.rot[i] = rot;
+            ws.r[i] = r;
+            ws.w[i] = w;
+            ws.dw[i] = dw;
+            ws.a[i] = a;
+            ws.f[i] = f;
+            ws.n[i] = nmom;
+        }
+        tau.iter_mut().for_each(|t| *t = 0.0);
+        for i in (0..nb).rev() {
+            let b = &self.bodies[i];
+            let (f, nm) = (ws.f[i], ws.n[i]);
+            b.joint.project(&ws.kin[i], &f, &nm, tau);
+            if let Parent::Body(p) = b.parent {
+                let fp = ws.rot[i] * f;
+                let np = ws.rot[i] * nm + ws.r[i].cross(&fp);
+                ws.f[p] += fp;
+                ws.n[p] += np;
+            }
+        }
+    }
+
+    /// The joint-space mass matrix M(q) (symmetric positive semi-definite), column j being the
+    /// generalized forces of a unit acceleration of coordinate j at rest without gravity.
+    pub fn mass_matrix(&self, q: &[f64]) -> Result<DMatrix<f64>, MultibodyError> {
+        let n = self.nq();
+        check("q", q, n)?;
+        let mut ws = Workspace::default();
+        let zero = vec![0.0; n];
+        let mut e = vec![0.0; n];
+        let mut m = DMatrix::zeros(n, n);
+        let mut col = vec![0.0; n];
+        for j in 0..n {
+            e[j] = 1.0;
+            self.rnea(&mut ws, q, &zero, &e, Vector3::zeros(), &mut col);
+            e[j] = 0.0;
+            m.column_mut(j).copy_from_slice(&col);
+        }
+        // Symmetrize away round-off so Cholesky sees an exactly symmetric matrix.
+        let mt = m.transpose();
+        Ok((m + mt) * 0.5)
+    }
+
+    /// The bias forces C(q, q̇) q̇ + G(q): inverse dynamics at zero acceleration.
+    pub fn bias(&self, q: &[f64], qd: &[f64]) -> Result<DVector<f64>, MultibodyError> {
+        let zero = vec![0.0; self.nq()];
+        self.inverse_dynamics(q, qd, &zero)
+    }
+
+    /// Forward dynamics q̈ = M(q)⁻¹ (τ − bias(q, q̇)).
+    pub fn forward_dynamics(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        tau: &[f64],
+    ) -> Result<DVector<f64>, MultibodyError> {
+        check("tau", tau, self.nq())?;
+        let m = self.mass_matrix(q)?;
+        let rhs = DVector::from_column_slice(tau) - self.bias(q, qd)?;
+        let chol = m.cholesky().ok_or(MultibodyError::Singular)?;
+        Ok(chol.solve(&rhs))
+    }
+
+    /// The pose of every body frame in the ground frame.
+    pub fn body_poses(&self, q: &[f64]) -> Result<Vec<Pose>, MultibodyError> {
+        let n = self.nq();
+        check("q", q, n)?;
+        let zero = vec![0.0; n];
+        let mut out: Vec<Pose> = Vec::with_capacity(self.bodies.len());
+        for b in &self.bodies {
+            let k = b.joint.kin(q, &zero, &zero);
+            let local = b.parent_frame.compose(&Pose {
+                rot: k.rot,
+                pos: k.pos,
+            });
+            let pose = match b.parent {
+                Parent::Ground => local,
+                Parent::Body(p) => out[p].compose(&local),
+            };
+            out.push(pose);
+        }
+        Ok(out)
+    }
+}
