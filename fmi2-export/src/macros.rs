@@ -8,7 +8,7 @@
 macro_rules! export_fmu {
     ($model:ty) => {
         #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        mod __fmi2_entry_points {
+        pub mod __fmi2_entry_points {
             use super::*;
             use ::std::ffi::{c_char, c_int, c_void};
             use $crate::ffi as f;
