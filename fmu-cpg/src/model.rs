@@ -1,0 +1,505 @@
+//! The adaptive CPG (paper eqs. 4-9) as a state vector integrated by classic RK4 at a fixed
+//! internal step inside `do_step`, inputs held over the communication step.
+
+use fmi2_export::{Env, Log, Model, ModelError, ModelResult, ModelSpec, Values};
+use serde::{Deserialize, Serialize};
+
+use crate::barrier::{Barrier, Mapped};
+use crate::variables::{self, Vars, NJ, S};
+
+/// State layout: omega, omega', then per joint [phi, z_rho, z_rho', z_xi, z_xi', E, T].
+pub const NX: usize = 2 + 7 * NJ;
+const OM: usize = 0;
+const OMD: usize = 1;
+const PHI: usize = 0;
+const ZR: usize = 1;
+const ZRD: usize = 2;
+const ZX: usize = 3;
+const ZXD: usize = 4;
+const EE: usize = 5;
+const TT: usize = 6;
+
+fn ix(j: usize, k: usize) -> usize {
+    2 + 7 * j + k
+}
+
+type X = [f64; NX];
+
+/// Continuous dead zone: sign(tau) max(|tau| - threshold, 0).
+pub fn dead_zone(tau: f64, threshold: f64) -> f64 {
+    let m = (tau.abs() - threshold).max(0.0);
+    if tau < 0.0 {
+        -m
+    } else {
+        m
+    }
+}
+
+/// Every parameter, read once at initialization.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Params {
+    pub adaptation: bool,
+    pub omega0: f64,
+    pub gamma_omega: f64,
+    pub gamma_rho: f64,
+    pub gamma_xi: f64,
+    pub psi: [f64; NJ],
+    pub lambda: [f64; NJ],
+    pub beta: [f64; NJ],
+    pub a_rho: [f64; NJ],
+    pub a_xi: [f64; NJ],
+    pub tau_dz: [f64; NJ],
+    pub phi0: [f64; NJ],
+    pub eta: [[f64; NJ]; NJ],
+    pub rho_barrier: Barrier,
+    pub xi_barrier: [Barrier; NJ],
+    pub c: [[f64; S]; NJ],
+    pub d: [[f64; S]; NJ],
+    pub dt: f64,
+}
+
+impl Params {
+    /// Reads and checks the parameters; errors name the offending variable.
+    pub fn read(values: &Values, v: &Vars, spec: &ModelSpec) -> ModelResult<Params> {
+        let name = |vr| spec.variables[vr as usize].name.clone();
+        let real = |vr| -> ModelResult<f64> {
+            let x = values.real(vr);
+            if x.is_finite() {
+                Ok(x)
+            } else {
+                Err(ModelError::error(format!(
+                    "parameter {} = {x} is not finite",
+                    name(vr)
+                )))
+            }
+        };
+        let positive = |vr| -> ModelResult<f64> {
+            let x = real(vr)?;
+            if x > 0.0 {
+                Ok(x)
+            } else {
+                Err(ModelError::error(format!(
+                    "parameter {} = {x} must be > 0",
+                    name(vr)
+                )))
+            }
+        };
+        let arr =
+            |vrs: &[u32; NJ], f: &dyn Fn(u32) -> ModelResult<f64>| -> ModelResult<[f64; NJ]> {
+                let mut out = [0.0; NJ];
+                for (o, vr) in out.iter_mut().zip(vrs) {
+                    *o = f(*vr)?;
+                }
+                Ok(out)
+            };
+        let dt = positive(v.dt_internal)?;
+        if dt > 1.0 {
+            return Err(ModelError::error(format!(
+                "parameter dt_internal = {dt} s is larger than 1 s"
+            )));
+        }
+        let tau_dz = arr(&v.tau_dz, &|vr| {
+            let x = real(vr)?;
+            if x >= 0.0 {
+                Ok(x)
+            } else {
+                Err(ModelError::error(format!(
+                    "parameter {} = {x} must be >= 0",
+                    name(vr)
+                )))
+            }
+        })?;
+        let mut eta = [[0.0; NJ]; NJ];
+        for (j, row) in v.eta.iter().enumerate() {
+            for (k, vr) in row.iter().enumerate() {
+                if let Some(vr) = vr {
+                    eta[j][k] = real(*vr)?;
+                }
+            }
+        }
+        let mut c = [[0.0; S]; NJ];
+        let mut d = [[0.0; S]; NJ];
+        for j in 0..NJ {
+            for l in 0..S {
+                c[j][l] = real(v.c[j][l])?;
+                d[j][l] = real(v.d[j][l])?;
+            }
+        }
+
+        let (rho_min, rho_th_lo, k_lo) =
+            (real(v.rho_min)?, real(v.rho_th_lo)?, positive(v.k_rho_lo)?);
+        let (rho_th_hi, rho_max, k_hi) =
+            (real(v.rho_th_hi)?, real(v.rho_max)?, positive(v.k_rho_hi)?);
+        if !(rho_min < rho_th_lo && rho_th_lo <= rho_th_hi && rho_th_hi < rho_max) {
+            return Err(ModelError::error(format!(
+                "parameters must satisfy rho_min < rho_th_lo <= rho_th_hi < rho_max, got \
+                 {rho_min} < {rho_th_lo} <= {rho_th_hi} < {rho_max}"
+            )));
+        }
+        let rho_barrier = Barrier::new(rho_min, rho_th_lo, k_lo, rho_th_hi, rho_max, k_hi);
+        let a_rho = arr(&v.a_rho, &|vr| {
+            let x = real(vr)?;
+            if x > rho_min && x < rho_max {
+                Ok(x)
+            } else {
+                Err(ModelError::error(format!(
+                    "parameter {} = {x} must lie strictly between rho_min = {rho_min} and rho_max = {rho_max}",
+                    name(vr)
+                )))
+            }
+        })?;
+        let xi_th = real(v.xi_th)?;
+        let xi_dev_max = real(v.xi_dev_max)?;
+        if !(xi_th >= 0.0 && xi_th < xi_dev_max) {
+            return Err(ModelError::error(format!(
+                "parameters must satisfy 0 <= xi_th < xi_dev_max, got xi_th = {xi_th}, xi_dev_max = {xi_dev_max}"
+            )));
+        }
+        let (k_xi_lo, k_xi_hi) = (positive(v.k_xi_lo)?, positive(v.k_xi_hi)?);
+        let a_xi = arr(&v.a_xi, &real)?;
+        let xi_barrier = a_xi.map(|a| {
+            Barrier::new(
+                a - xi_dev_max,
+                a - xi_th,
+                k_xi_lo,
+                a + xi_th,
+                a + xi_dev_max,
+                k_xi_hi,
+            )
+        });
+
+        Ok(Params {
+            adaptation: values.boolean(v.adaptation),
+            omega0: real(v.omega0)?,
+            gamma_omega: positive(v.gamma_omega)?,
+            gamma_rho: positive(v.gamma_rho)?,
+            gamma_xi: positive(v.gamma_xi)?,
+            psi: arr(&v.psi, &real)?,
+            lambda: arr(&v.lambda, &real)?,
+            beta: arr(&v.beta, &real)?,
+            a_rho,
+            a_xi,
+            tau_dz,
+            phi0: arr(&v.phi0, &real)?,
+            eta,
+            rho_barrier,
+            xi_barrier,
+            c,
+            d,
+            dt,
+        })
+    }
+}
+
+/// Inputs as the laws use them, fixed over a communication step.
+#[derive(Clone, Copy, Debug)]
+struct Held {
+    qd: [f64; NJ],
+    /// dz(-tau_int): the human's torque on the exoskeleton, dead-zoned.
+    tau_h: [f64; NJ],
+}
+
+/// Everything eq. 9 needs at one instant, for one joint.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointRef {
+    pub q: f64,
+    pub qd: f64,
+    pub qdd: f64,
+    pub rho: f64,
+    pub xi: f64,
+}
+
+/// The CPG model: parameters (fixed after initialization) and the integrator state.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Cpg {
+    pub params: Option<Params>,
+    /// The state vector (length NX); a Vec because serde has no impls for arrays this long.
+    pub x: Vec<f64>,
+}
+
+/// Critically damped second-order law: x'' = g ((g/4)(target - x) - x').
+fn law(g: f64, target: f64, x: f64, xd: f64) -> f64 {
+    g * (0.25 * g * (target - x) - xd)
+}
+
+impl Cpg {
+    fn params(&self) -> ModelResult<&Params> {
+        self.params
+            .as_ref()
+            .ok_or_else(|| ModelError::error("the CPG is not initialized"))
+    }
+
+    /// Phase rates phi_j' = omega + sum_k eta_jk sin(phi_j - phi_k - dphi_jk).
+    fn phase_rates(p: &Params, x: &X, omega: f64) -> [f64; NJ] {
+        let mut r = [omega; NJ];
+        for (j, rj) in r.iter_mut().enumerate() {
+            for k in 0..NJ {
+                let eta = p.eta[j][k];
+                if eta != 0.0 {
+                    let arg = x[ix(j, PHI)] - x[ix(k, PHI)] - (p.phi0[j] - p.phi0[k]);
+                    *rj += eta * arg.sin();
+                }
+            }
+        }
+        r
+    }
+
+    /// Phase accelerations phi_j'' = omega' + sum_k eta_jk cos(.) (phi_j' - phi_k').
+    fn phase_accels(p: &Params, x: &X, omega_d: f64, rates: &[f64; NJ]) -> [f64; NJ] {
+        let mut a = [omega_d; NJ];
+        for (j, aj) in a.iter_mut().enumerate() {
+            for k in 0..NJ {
+                let eta = p.eta[j][k];
+                if eta != 0.0 {
+                    let arg = x[ix(j, PHI)] - x[ix(k, PHI)] - (p.phi0[j] - p.phi0[k]);
+                    *aj += eta * arg.cos() * (rates[j] - rates[k]);
+                }
+            }
+        }
+        a
+    }
+
+    /// The right-hand side of the state equation.
+    fn deriv(p: &Params, x: &X, u: &Held) -> X {
+        let mut dx = [0.0; NX];
+        let omega = if p.adaptation {
+            let target = p.omega0 + (0..NJ).map(|k| p.psi[k] * x[ix(k, EE)]).sum::<f64>();
+            dx[OM] = x[OMD];
+            dx[OMD] = law(p.gamma_omega, target, x[OM], x[OMD]);
+            x[OM]
+        } else {
+            p.omega0
+        };
+        let rates = Self::phase_rates(p, x, omega);
+        for j in 0..NJ {
+            dx[ix(j, PHI)] = rates[j];
+            if p.adaptation {
+                let e = x[ix(j, EE)];
+                let t = x[ix(j, TT)];
+                dx[ix(j, ZR)] = x[ix(j, ZRD)];
+                dx[ix(j, ZRD)] = law(
+                    p.gamma_rho,
+                    p.a_rho[j] + p.lambda[j] * e,
+                    x[ix(j, ZR)],
+                    x[ix(j, ZRD)],
+                );
+                dx[ix(j, ZX)] = x[ix(j, ZXD)];
+                dx[ix(j, ZXD)] = law(
+                    p.gamma_xi,
+                    p.a_xi[j] + p.beta[j] * t,
+                    x[ix(j, ZX)],
+                    x[ix(j, ZXD)],
+                );
+            }
+            dx[ix(j, EE)] = u.tau_h[j] * u.qd[j];
+            dx[ix(j, TT)] = u.tau_h[j];
+        }
+        dx
+    }
+
+    fn rk4(p: &Params, x: &mut X, u: &Held, h: f64) {
+        let axpy = |x: &X, a: f64, k: &X| {
+            let mut y = *x;
+            for i in 0..NX {
+                y[i] += a * k[i];
+            }
+            y
+        };
+        let k1 = Self::deriv(p, x, u);
+        let k2 = Self::deriv(p, &axpy(x, 0.5 * h, &k1), u);
+        let k3 = Self::deriv(p, &axpy(x, 0.5 * h, &k2), u);
+        let k4 = Self::deriv(p, &axpy(x, h, &k3), u);
+        for i in 0..NX {
+            x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+    }
+
+    /// How a communication step of length h is split: (full steps of dt, final short step).
+    /// A step within 1e-9 dt of a multiple of dt is that multiple, so grids that are multiples
+    /// of dt take identical internal steps.
+    pub fn substeps(h: f64, dt: f64) -> (u64, f64) {
+        let ratio = h / dt;
+        let n = ratio.round();
+        if n >= 1.0 && (h - n * dt).abs() <= 1e-9 * dt {
+            return (n as u64, 0.0);
+        }
+        let n = ratio.floor();
+        (n as u64, h - n * dt)
+    }
+
+    fn state(&self) -> ModelResult<X> {
+        <X>::try_from(self.x.as_slice()).map_err(|_| {
+            ModelError::error(format!(
+                "CPG state has {} entries, expected {NX}",
+                self.x.len()
+            ))
+        })
+    }
+
+    /// The reference of every joint, the shared frequency and the phases, from the state.
+    pub fn reference(p: &Params, x: &X) -> ([JointRef; NJ], f64, [f64; NJ]) {
+        let (omega, omega_d, omega_dd) = if p.adaptation {
+            let target = p.omega0 + (0..NJ).map(|k| p.psi[k] * x[ix(k, EE)]).sum::<f64>();
+            (x[OM], x[OMD], law(p.gamma_omega, target, x[OM], x[OMD]))
+        } else {
+            (p.omega0, 0.0, 0.0)
+        };
+        let _ = omega_dd;
+        let rates = Self::phase_rates(p, x, omega);
+        let accels = Self::phase_accels(p, x, omega_d, &rates);
+        let mut out = [JointRef {
+            q: 0.0,
+            qd: 0.0,
+            qdd: 0.0,
+            rho: 0.0,
+            xi: 0.0,
+        }; NJ];
+        let mut phis = [0.0; NJ];
+        for j in 0..NJ {
+            let (r, xi) = if p.adaptation {
+                let zr = x[ix(j, ZR)];
+                let zrd = x[ix(j, ZRD)];
+                let zrdd = law(
+                    p.gamma_rho,
+                    p.a_rho[j] + p.lambda[j] * x[ix(j, EE)],
+                    zr,
+                    zrd,
+                );
+                let zx = x[ix(j, ZX)];
+                let zxd = x[ix(j, ZXD)];
+                let zxdd = law(p.gamma_xi, p.a_xi[j] + p.beta[j] * x[ix(j, TT)], zx, zxd);
+                (
+                    p.rho_barrier.from_z(zr, zrd, zrdd),
+                    p.xi_barrier[j].from_z(zx, zxd, zxdd),
+                )
+            } else {
+                (
+                    Mapped {
+                        x: p.a_rho[j],
+                        xd: 0.0,
+                        xdd: 0.0,
+                    },
+                    Mapped {
+                        x: p.a_xi[j],
+                        xd: 0.0,
+                        xdd: 0.0,
+                    },
+                )
+            };
+            let phi = x[ix(j, PHI)];
+            phis[j] = phi;
+            // F, F', F'' of the Fourier sum at phi.
+            let (mut f, mut f1, mut f2) = (0.0, 0.0, 0.0);
+            for l in 0..S {
+                let lf = (l + 1) as f64;
+                let (sn, cs) = (lf * phi).sin_cos();
+                let (c, d) = (p.c[j][l], p.d[j][l]);
+                f += c * cs + d * sn;
+                f1 += lf * (d * cs - c * sn);
+                f2 -= lf * lf * (c * cs + d * sn);
+            }
+            let pd = rates[j];
+            let pdd = accels[j];
+            out[j] = JointRef {
+                q: xi.x + r.x * f,
+                qd: xi.xd + r.xd * f + r.x * f1 * pd,
+                qdd: xi.xdd + r.xdd * f + 2.0 * r.xd * f1 * pd + r.x * (f2 * pd * pd + f1 * pdd),
+                rho: r.x,
+                xi: xi.x,
+            };
+        }
+        (out, omega, phis)
+    }
+
+    fn write_outputs(&self, values: &mut Values) -> ModelResult {
+        let p = self.params()?;
+        let x = self.state()?;
+        let v = variables::vars();
+        let (refs, omega, phis) = Self::reference(p, &x);
+        values.set_real(v.omega, omega);
+        for j in 0..NJ {
+            values.set_real(v.q_ref[j], refs[j].q);
+            values.set_real(v.qd_ref[j], refs[j].qd);
+            values.set_real(v.qdd_ref[j], refs[j].qdd);
+            values.set_real(v.phi[j], phis[j]);
+            values.set_real(v.rho[j], refs[j].rho);
+            values.set_real(v.xi[j], refs[j].xi);
+            values.set_real(v.e[j], x[ix(j, EE)]);
+            values.set_real(v.t[j], x[ix(j, TT)]);
+        }
+        Ok(())
+    }
+}
+
+impl Model for Cpg {
+    fn spec() -> &'static ModelSpec {
+        variables::spec()
+    }
+
+    fn new(_env: &Env) -> ModelResult<Self> {
+        Ok(Cpg {
+            params: None,
+            x: vec![0.0; NX],
+        })
+    }
+
+    fn initialize(&mut self, values: &mut Values, _env: &Env, _log: &mut dyn Log) -> ModelResult {
+        let p = Params::read(values, variables::vars(), variables::spec())?;
+        let mut x = [0.0; NX];
+        x[OM] = p.omega0;
+        for j in 0..NJ {
+            x[ix(j, PHI)] = p.phi0[j];
+            x[ix(j, ZR)] = p.rho_barrier.to_z(p.a_rho[j]);
+            x[ix(j, ZX)] = p.xi_barrier[j].to_z(p.a_xi[j]);
+        }
+        self.x = x.to_vec();
+        self.params = Some(p);
+        self.write_outputs(values)
+    }
+
+    fn do_step(&mut self, values: &mut Values, _t: f64, h: f64, _log: &mut dyn Log) -> ModelResult {
+        let v = variables::vars();
+        let spec = variables::spec();
+        let p = self.params()?.clone();
+        let mut held = Held {
+            qd: [0.0; NJ],
+            tau_h: [0.0; NJ],
+        };
+        for j in 0..NJ {
+            held.qd[j] = values.real(v.qd[j]);
+            held.tau_h[j] = dead_zone(-values.real(v.tau_int[j]), p.tau_dz[j]);
+        }
+        let (n, rest) = Self::substeps(h, p.dt);
+        if n > 1_000_000_000 {
+            return Err(ModelError::error(format!(
+                "communication step {h} s is more than 1e9 internal steps of dt_internal = {} s",
+                p.dt
+            )));
+        }
+        let mut x = self.state()?;
+        for _ in 0..n {
+            Self::rk4(&p, &mut x, &held, p.dt);
+        }
+        if rest > 0.0 {
+            Self::rk4(&p, &mut x, &held, rest);
+        }
+        if let Some(i) = x.iter().position(|xi| !xi.is_finite()) {
+            let what = match i {
+                OM | OMD => "omega".to_string(),
+                _ => {
+                    let j = (i - 2) / 7;
+                    let k = (i - 2) % 7;
+                    let q = ["phi", "rho", "rho", "xi", "xi", "E", "T"][k];
+                    format!("{q}_{}", variables::JOINTS[j])
+                }
+            };
+            let _ = spec;
+            return Err(ModelError::error(format!(
+                "the CPG state ({what}) is no longer finite after the step to t + {h}; \
+                 inputs qd/tau_int are too large"
+            )));
+        }
+        self.x = x.to_vec();
+        self.write_outputs(values)
+    }
+}

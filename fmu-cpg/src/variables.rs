@@ -1,0 +1,561 @@
+//! The variable table of the CPG FMU: the single hand-written description of its interface.
+//! Value references, modelDescription.xml and the documentation page all derive from it.
+
+use std::sync::LazyLock;
+
+use fmi2_export::{ModelInfo, ModelSpec, SpecBuilder, Value, Vr};
+
+use crate::fourier;
+
+/// Joint suffixes, in the project's order (the Exo-H3's joints 1..6).
+pub const JOINTS: [&str; 6] = ["r_hip", "r_knee", "r_ankle", "l_hip", "l_knee", "l_ankle"];
+/// Number of joints.
+pub const NJ: usize = 6;
+/// Number of harmonics S of eq. 9.
+pub const S: usize = fourier::HARMONICS;
+
+/// Nominal stride frequency of the paper: 0.2 Hz.
+pub const OMEGA0_DEFAULT: f64 = 2.0 * std::f64::consts::PI * 0.2;
+/// Default dead-zone threshold of the interaction torque (N·m). Ten times the Exo-H3's torque
+/// resolution (0.1 N·m) and about a tenth of the RMS interaction torque of the paper's Table I.
+pub const TAU_DZ_DEFAULT: f64 = 1.0;
+
+fn deg(x: f64) -> f64 {
+    x.to_radians()
+}
+
+/// Default initial phase of joint `j`: phi = 0 is the joint's own leg's heel strike; the right
+/// leg starts at right heel strike (the first sample of Winter's cycle) and the left leg half a
+/// stride behind, which is where Winter's left leg is at right heel strike.
+pub fn phi0_default(j: usize) -> f64 {
+    if j < 3 {
+        0.0
+    } else {
+        std::f64::consts::PI
+    }
+}
+
+/// Value references of every variable, grouped for the model.
+#[derive(Debug)]
+pub struct Vars {
+    pub q: [Vr; NJ],
+    pub qd: [Vr; NJ],
+    pub tau_int: [Vr; NJ],
+
+    pub q_ref: [Vr; NJ],
+    pub qd_ref: [Vr; NJ],
+    pub qdd_ref: [Vr; NJ],
+    pub omega: Vr,
+    pub phi: [Vr; NJ],
+    pub rho: [Vr; NJ],
+    pub xi: [Vr; NJ],
+    pub e: [Vr; NJ],
+    pub t: [Vr; NJ],
+
+    pub adaptation: Vr,
+    pub omega0: Vr,
+    pub gamma_omega: Vr,
+    pub gamma_rho: Vr,
+    pub gamma_xi: Vr,
+    pub psi: [Vr; NJ],
+    pub lambda: [Vr; NJ],
+    pub beta: [Vr; NJ],
+    pub a_rho: [Vr; NJ],
+    pub a_xi: [Vr; NJ],
+    pub tau_dz: [Vr; NJ],
+    pub phi0: [Vr; NJ],
+    /// eta[j][k], j != k; the diagonal is `None`.
+    pub eta: [[Option<Vr>; NJ]; NJ],
+    pub rho_th_hi: Vr,
+    pub rho_max: Vr,
+    pub k_rho_hi: Vr,
+    pub rho_th_lo: Vr,
+    pub rho_min: Vr,
+    pub k_rho_lo: Vr,
+    pub xi_th: Vr,
+    pub xi_dev_max: Vr,
+    pub k_xi_hi: Vr,
+    pub k_xi_lo: Vr,
+    pub c: [[Vr; S]; NJ],
+    pub d: [[Vr; S]; NJ],
+    pub dt_internal: Vr,
+}
+
+/// The documentation paragraphs (ModelInfo.documentation → documentation/index.html).
+pub fn documentation() -> Vec<String> {
+    let p = |s: &str| s.to_string();
+    vec![
+        p("The adaptive Central Pattern Generator (CPG) of the exo-cosim platform: the high-level gait \
+           controller of the paper (section II-C, eqs. 4-9), after Sharifi et al. (IEEE RA-L 2021). It \
+           generates a joint reference q_ref for the six sagittal joints r_hip r_knee r_ankle l_hip \
+           l_knee l_ankle (rad; hip and knee flexion and ankle dorsiflexion positive), with its exact \
+           first and second time derivatives qd_ref and qdd_ref for velocity and acceleration \
+           feed-forward, and adapts frequency, amplitude and offset to the interaction torque."),
+        p("Interaction metrics (eqs. 4, 5). The input tau_int_<j> is the torque the exoskeleton applies \
+           to the human. The CPG works with the human's torque on the exoskeleton, tau_h = -tau_int \
+           (Sharifi's tau_HRI), through a continuous dead zone dz(tau) = sign(tau) max(|tau| - tau_dz_<j>, 0): \
+           E_<j> = integral of dz(tau_h) qd_<j> dt (J; positive when the human pushes along the motion) \
+           and T_<j> = integral of dz(tau_h) dt (N.m.s; positive when the human pushes towards flexion). \
+           Torques inside the dead zone leave E and T unchanged. The input q_<j> is part of the \
+           interface (the exoskeleton's measured angle) but does not enter eqs. 4-9."),
+        p("Adaptation laws (eqs. 6-8). Each is the critically damped second-order law \
+           x'' = gamma ((gamma/4)(target - x) - x'), a double pole at -gamma/2 (no overshoot): \
+           omega with target Omega0 + sum_k psi_k E_k (one frequency shared by all joints); rho_j with \
+           target A_rho_j + lambda_j E_j; xi_j with target A_xi_j + beta_j T_j. With positive \
+           sensitivities the gait yields to the human: a sustained push towards flexion raises xi, \
+           pushing along the motion raises omega and rho, and the exoskeleton's resisting torque, hence \
+           |tau_int|, falls. The phases follow phi_j' = omega + sum_k eta_j_k sin(phi_j - phi_k - dphi_jk) \
+           with dphi_jk = phi0_j - phi0_k (the initial phase differences are the desired ones); \
+           eta_j_k < 0 pulls the phases together, the default eta = 0 leaves them uncoupled."),
+        p("Barriers. B_rho and B_xi are logarithmic barriers added to the target. For the upper side with \
+           threshold x_th, bound x_max, gain k, w = x_max - x_th and s = (x - x_th)/w: B(x) = 0 for \
+           x <= x_th and B(x) = k (ln((x_max - x)/w) + s + s^2/2) for x_th < x < x_max. That is the log \
+           barrier k ln((x_max - x)/w) plus the two Taylor terms that make it twice continuously \
+           differentiable at the threshold, so qd_ref and qdd_ref stay continuous; it tends to -infinity at \
+           the bound. The lower side mirrors it. With the barrier in the target, the law becomes \
+           z'' = gamma ((gamma/4)(target - z) - z') for the barrier coordinate z = x - B(x), which is x \
+           itself between the thresholds and a strictly increasing map of (x_min, x_max) onto all reals. \
+           The model integrates z (a linear, stable law, not stiff) and outputs x as the inverse map of z. \
+           Hence x stays strictly inside (x_min, x_max) for every finite forcing, by construction and not \
+           by step-size luck: the bound cannot be crossed, and in floating point x is clamped at least one \
+           ulp inside. Steady states are those of the target form, x = target + B(x). Defaults: rho \
+           thresholds 0.9 / 1.1, bounds 0.8 / 1.2, gains 1.6 (the upper side from a third-party \
+           transcription of Sharifi's code, unverified; the lower side mirrors it, because rho <= 0 \
+           would invert the gait); xi thresholds A_xi_j -/+ 5 deg, bounds A_xi_j -/+ 8 deg, gains 5 rad."),
+        p("Reference (eq. 9): q_ref_j = xi_j + rho_j sum_{l=1..6} (c_j_l cos(l phi_j) + d_j_l sin(l phi_j)). \
+           qd_ref and qdd_ref are its analytic time derivatives including the rho', xi' (states of the \
+           second-order laws), rho'', xi'', phi' and phi'' (from omega' and the coupling) terms. The \
+           default coefficients are a 6-harmonic least-squares fit (scripts/fit_fourier.py) of D. A. \
+           Winter's normal-cadence angles: RMS error 0.07 deg hip, 0.22 deg knee, 0.33 deg ankle. \
+           phi = 0 is the leg's heel strike and phi grows by 2 pi per stride; the left leg uses the right \
+           leg's coefficients half a period apart. Default initial phases: right joints 0 (the run starts \
+           at right heel strike), left joints pi. A_xi_j defaults to the cycle mean of the data and \
+           A_rho_j to 1 (the coefficients carry the amplitude)."),
+        p("Parameter adaptation = false holds omega = Omega0, rho = A_rho, xi = A_xi (the paper's run \
+           before adaptive feedback is enabled); the phases still advance and E, T still integrate and \
+           are output. Defaults: Omega0 = 2 pi 0.2 rad/s (the paper); gamma_omega = gamma_rho = gamma_xi = \
+           22 1/s, psi = 0.141 rad/(s.J), lambda = 0.056 1/J, beta = 2 rad/(N.m.s) (third-party \
+           transcription, unverified); dead-zone thresholds 1 N.m (exo-cosim's choice: ten times the \
+           Exo-H3's 0.1 N.m torque resolution)."),
+        p("Integration: the state (omega, omega', and per joint phi, the barrier coordinates of rho and \
+           xi and their rates, E, T) is advanced by classic 4th-order Runge-Kutta with the fixed internal \
+           step dt_internal (default 1 ms), inputs held over the communication step. A communication \
+           step h is split into round(h/dt_internal) full steps when h is a multiple of dt_internal to \
+           within 1e-9 dt_internal, otherwise into floor(h/dt_internal) full steps and one shorter final \
+           step. So every communication grid that is a multiple of dt_internal (one step of 0.1 s or a \
+           hundred of 1 ms) takes the same internal steps and gives bit-identical results with equal \
+           inputs. Outputs have no direct feedthrough: they are functions of the state."),
+    ]
+}
+
+fn build() -> (ModelSpec, Vars) {
+    let info = ModelInfo {
+        model_name: "cpg".to_string(),
+        model_identifier: "cpg".to_string(),
+        description: "Adaptive central pattern generator: gait reference with exact derivatives, \
+                      adapting frequency, amplitude and offset to the interaction torque"
+            .to_string(),
+        author: "exo-cosim".to_string(),
+        version: env!("CARGO_PKG_VERSION").to_string(),
+        needs_resources: false,
+        default_start: 0.0,
+        default_stop: 20.0,
+        default_step: 0.1,
+        documentation: documentation(),
+    };
+    let mut b = SpecBuilder::new(info);
+    let r = Value::Real;
+    let each = |b: &mut SpecBuilder, f: &mut dyn FnMut(&mut SpecBuilder, usize, &str) -> Vr| {
+        let mut out = [0; NJ];
+        for (j, name) in JOINTS.iter().enumerate() {
+            out[j] = f(b, j, name);
+        }
+        out
+    };
+
+    // Inputs.
+    let q = each(&mut b, &mut |b, _, j| {
+        b.input(
+            &format!("q_{j}"),
+            r(0.0),
+            &format!("Measured joint angle at {j} (not used by eqs. 4-9)"),
+        )
+        .unit("rad")
+        .vr()
+    });
+    let qd = each(&mut b, &mut |b, _, j| {
+        b.input(
+            &format!("qd_{j}"),
+            r(0.0),
+            &format!("Measured joint velocity at {j}, in eq. 4"),
+        )
+        .unit("rad/s")
+        .vr()
+    });
+    let tau_int = each(&mut b, &mut |b, _, j| {
+        b.input(
+            &format!("tau_int_{j}"),
+            r(0.0),
+            &format!("Interaction torque the exoskeleton applies to the human at {j}"),
+        )
+        .unit("N.m")
+        .vr()
+    });
+
+    // Outputs.
+    let q_ref = each(&mut b, &mut |b, _, j| {
+        b.output(
+            &format!("q_ref_{j}"),
+            r(0.0),
+            &format!("Reference joint angle at {j} (eq. 9)"),
+        )
+        .unit("rad")
+        .vr()
+    });
+    let qd_ref = each(&mut b, &mut |b, _, j| {
+        b.output(
+            &format!("qd_ref_{j}"),
+            r(0.0),
+            &format!("Exact time derivative of q_ref_{j}"),
+        )
+        .unit("rad/s")
+        .vr()
+    });
+    let qdd_ref = each(&mut b, &mut |b, _, j| {
+        b.output(
+            &format!("qdd_ref_{j}"),
+            r(0.0),
+            &format!("Exact second time derivative of q_ref_{j}"),
+        )
+        .unit("rad/s2")
+        .vr()
+    });
+    let omega = b
+        .output(
+            "omega",
+            r(OMEGA0_DEFAULT),
+            "Shared locomotion frequency (eq. 6)",
+        )
+        .unit("rad/s")
+        .vr();
+    let phi = each(&mut b, &mut |b, _, j| {
+        b.output(
+            &format!("phi_{j}"),
+            r(0.0),
+            &format!("Phase of {j}, unwrapped; 0 at heel strike"),
+        )
+        .unit("rad")
+        .vr()
+    });
+    let rho = each(&mut b, &mut |b, _, j| {
+        b.output(
+            &format!("rho_{j}"),
+            r(1.0),
+            &format!("Amplitude scale of {j} (eq. 7)"),
+        )
+        .unit("1")
+        .vr()
+    });
+    let xi = each(&mut b, &mut |b, _, j| {
+        b.output(
+            &format!("xi_{j}"),
+            r(0.0),
+            &format!("Offset (equilibrium position) of {j} (eq. 8)"),
+        )
+        .unit("rad")
+        .vr()
+    });
+    let e = each(&mut b, &mut |b, _, j| {
+        b.output(
+            &format!("E_{j}"),
+            r(0.0),
+            &format!(
+                "Interaction energy at {j} (eq. 4): work of the dead-zoned human torque -tau_int"
+            ),
+        )
+        .unit("J")
+        .vr()
+    });
+    let t = each(&mut b, &mut |b, _, j| {
+        b.output(
+            &format!("T_{j}"),
+            r(0.0),
+            &format!("Time integral of the dead-zoned human torque -tau_int at {j} (eq. 5)"),
+        )
+        .unit("N.m.s")
+        .vr()
+    });
+
+    // Parameters.
+    let adaptation = b
+        .parameter(
+            "adaptation",
+            Value::Boolean(true),
+            "true: eqs. 4-8 adapt omega, rho, xi; false: they are held at Omega0, A_rho, A_xi",
+        )
+        .vr();
+    let omega0 = b
+        .parameter(
+            "Omega0",
+            r(OMEGA0_DEFAULT),
+            "Nominal locomotion frequency (0.2 Hz stride)",
+        )
+        .unit("rad/s")
+        .vr();
+    let gamma_omega = b
+        .parameter(
+            "gamma_omega",
+            r(22.0),
+            "Convergence gain of the frequency law (double pole at -gamma/2)",
+        )
+        .unit("1/s")
+        .min(0.0)
+        .vr();
+    let gamma_rho = b
+        .parameter(
+            "gamma_rho",
+            r(22.0),
+            "Convergence gain of the amplitude laws",
+        )
+        .unit("1/s")
+        .min(0.0)
+        .vr();
+    let gamma_xi = b
+        .parameter("gamma_xi", r(22.0), "Convergence gain of the offset laws")
+        .unit("1/s")
+        .min(0.0)
+        .vr();
+    let psi = each(&mut b, &mut |b, _, j| {
+        b.parameter(
+            &format!("psi_{j}"),
+            r(0.141),
+            &format!("Sensitivity of omega to E_{j} (eq. 6)"),
+        )
+        .unit("rad/(s.J)")
+        .vr()
+    });
+    let lambda = each(&mut b, &mut |b, _, j| {
+        b.parameter(
+            &format!("lambda_{j}"),
+            r(0.056),
+            &format!("Sensitivity of rho_{j} to E_{j} (eq. 7)"),
+        )
+        .unit("1/J")
+        .vr()
+    });
+    let beta = each(&mut b, &mut |b, _, j| {
+        b.parameter(
+            &format!("beta_{j}"),
+            r(2.0),
+            &format!("Sensitivity of xi_{j} to T_{j} (eq. 8)"),
+        )
+        .unit("rad/(N.m.s)")
+        .vr()
+    });
+    let a_rho = each(&mut b, &mut |b, _, j| {
+        b.parameter(
+            &format!("A_rho_{j}"),
+            r(1.0),
+            &format!("Nominal amplitude scale of {j}"),
+        )
+        .unit("1")
+        .vr()
+    });
+    let a_xi = each(&mut b, &mut |b, k, j| {
+        b.parameter(
+            &format!("A_xi_{j}"),
+            r(fourier::XI0[k % 3]),
+            &format!("Nominal offset of {j} (default: cycle mean of Winter's data)"),
+        )
+        .unit("rad")
+        .vr()
+    });
+    let tau_dz = each(&mut b, &mut |b, _, j| {
+        b.parameter(
+            &format!("tau_dz_{j}"),
+            r(TAU_DZ_DEFAULT),
+            &format!("Dead-zone threshold of the interaction torque at {j}"),
+        )
+        .unit("N.m")
+        .min(0.0)
+        .vr()
+    });
+    let phi0 = each(&mut b, &mut |b, k, j| {
+        b.parameter(
+            &format!("phi0_{j}"),
+            r(phi0_default(k)),
+            &format!("Initial phase of {j} (0 = heel strike of its leg)"),
+        )
+        .unit("rad")
+        .vr()
+    });
+    let mut eta = [[None; NJ]; NJ];
+    for (jj, jn) in JOINTS.iter().enumerate() {
+        for (kk, kn) in JOINTS.iter().enumerate() {
+            if jj != kk {
+                eta[jj][kk] = Some(
+                    b.parameter(
+                        &format!("eta_{jn}_{kn}"),
+                        r(0.0),
+                        &format!(
+                            "Phase coupling of {jn} to {kn}: phi_{jn}' += eta sin(phi_{jn} - phi_{kn} - (phi0_{jn} - phi0_{kn})); negative attracts"
+                        ),
+                    )
+                    .unit("rad/s")
+                    .vr(),
+                );
+            }
+        }
+    }
+    let rho_th_hi = b
+        .parameter(
+            "rho_th_hi",
+            r(1.1),
+            "Amplitude above which the upper rho barrier acts",
+        )
+        .unit("1")
+        .vr();
+    let rho_max = b
+        .parameter("rho_max", r(1.2), "Upper bound of rho, never reached")
+        .unit("1")
+        .vr();
+    let k_rho_hi = b
+        .parameter("k_rho_hi", r(1.6), "Gain of the upper rho barrier")
+        .unit("1")
+        .min(0.0)
+        .vr();
+    let rho_th_lo = b
+        .parameter(
+            "rho_th_lo",
+            r(0.9),
+            "Amplitude below which the lower rho barrier acts",
+        )
+        .unit("1")
+        .vr();
+    let rho_min = b
+        .parameter("rho_min", r(0.8), "Lower bound of rho, never reached")
+        .unit("1")
+        .vr();
+    let k_rho_lo = b
+        .parameter("k_rho_lo", r(1.6), "Gain of the lower rho barrier")
+        .unit("1")
+        .min(0.0)
+        .vr();
+    let xi_th = b
+        .parameter(
+            "xi_th",
+            r(deg(5.0)),
+            "Deviation of xi from A_xi beyond which the xi barriers act",
+        )
+        .unit("rad")
+        .min(0.0)
+        .vr();
+    let xi_dev_max = b
+        .parameter(
+            "xi_dev_max",
+            r(deg(8.0)),
+            "Bound on the deviation of xi from A_xi, never reached",
+        )
+        .unit("rad")
+        .min(0.0)
+        .vr();
+    let k_xi_hi = b
+        .parameter("k_xi_hi", r(5.0), "Gain of the upper xi barrier")
+        .unit("rad")
+        .min(0.0)
+        .vr();
+    let k_xi_lo = b
+        .parameter("k_xi_lo", r(5.0), "Gain of the lower xi barrier")
+        .unit("rad")
+        .min(0.0)
+        .vr();
+    let mut c = [[0; S]; NJ];
+    let mut d = [[0; S]; NJ];
+    for (jj, jn) in JOINTS.iter().enumerate() {
+        for l in 0..S {
+            c[jj][l] = b
+                .parameter(
+                    &format!("c_{jn}_{}", l + 1),
+                    r(fourier::C[jj % 3][l]),
+                    &format!(
+                        "Fourier cosine coefficient of harmonic {} at {jn} (eq. 9)",
+                        l + 1
+                    ),
+                )
+                .unit("rad")
+                .vr();
+        }
+        for l in 0..S {
+            d[jj][l] = b
+                .parameter(
+                    &format!("d_{jn}_{}", l + 1),
+                    r(fourier::D[jj % 3][l]),
+                    &format!(
+                        "Fourier sine coefficient of harmonic {} at {jn} (eq. 9)",
+                        l + 1
+                    ),
+                )
+                .unit("rad")
+                .vr();
+        }
+    }
+    let dt_internal = b
+        .parameter("dt_internal", r(1e-3), "Fixed internal RK4 step")
+        .unit("s")
+        .min(0.0)
+        .vr();
+
+    let vars = Vars {
+        q,
+        qd,
+        tau_int,
+        q_ref,
+        qd_ref,
+        qdd_ref,
+        omega,
+        phi,
+        rho,
+        xi,
+        e,
+        t,
+        adaptation,
+        omega0,
+        gamma_omega,
+        gamma_rho,
+        gamma_xi,
+        psi,
+        lambda,
+        beta,
+        a_rho,
+        a_xi,
+        tau_dz,
+        phi0,
+        eta,
+        rho_th_hi,
+        rho_max,
+        k_rho_hi,
+        rho_th_lo,
+        rho_min,
+        k_rho_lo,
+        xi_th,
+        xi_dev_max,
+        k_xi_hi,
+        k_xi_lo,
+        c,
+        d,
+        dt_internal,
+    };
+    (b.build(), vars)
+}
+
+static SPEC: LazyLock<(ModelSpec, Vars)> = LazyLock::new(build);
+
+/// The CPG's variable table.
+pub fn spec() -> &'static ModelSpec {
+    &SPEC.0
+}
+
+/// The CPG's value references.
+pub fn vars() -> &'static Vars {
+    &SPEC.1
+}
