@@ -182,6 +182,25 @@ fn resource_path(uri: &str) -> Option<PathBuf> {
     Some(PathBuf::from(s))
 }
 
+/// Texts generated from the variable table, cached for the life of the process (one set per
+/// model type; a library holds one model).
+pub fn describe<M: Model>(what: c_int) -> *const c_char {
+    static TEXTS: std::sync::OnceLock<[CString; 3]> = std::sync::OnceLock::new();
+    let found = catch_unwind(|| {
+        let texts = TEXTS.get_or_init(|| {
+            let spec = M::spec();
+            let c = |s: String| CString::new(s.replace('\0', " ")).unwrap_or_default();
+            [
+                c(crate::xml::model_description_xml(spec)),
+                c(crate::xml::documentation_html(spec)),
+                c(crate::xml::variables_markdown(spec)),
+            ]
+        });
+        usize::try_from(what).ok().and_then(|i| texts.get(i)).map(|s| s.as_ptr())
+    });
+    found.ok().flatten().unwrap_or(std::ptr::null())
+}
+
 pub fn get_types_platform() -> *const c_char {
     c"default".as_ptr()
 }

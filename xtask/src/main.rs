@@ -1,1 +1,173 @@
-fn main() {}
+//! `cargo run -p xtask -- <task>`: packaging tasks that need more than a shell script.
+//!
+//! - `package [--profile release|debug]`: packs every FMU into `target/fmu/<name>.fmu`,
+//!   byte-identical on rebuild, and fails if a committed `modelDescription.xml` is stale.
+//! - `describe`: rewrites the committed `modelDescription.xml` of every FMU crate.
+//!
+//! The model description is taken from the compiled library itself (its
+//! `exo_cosim_describe` export), so the XML, the GUID and the binary in an FMU always agree.
+
+use std::fs;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use model_description::ModelDescription;
+
+/// An FMU the workspace builds: archive name, crate folder, library file stem.
+struct FmuCrate {
+    name: &'static str,
+    dir: &'static str,
+    lib: &'static str,
+}
+
+const FMUS: &[FmuCrate] = &[FmuCrate { name: "fixture", dir: "tests/fmu-fixture", lib: "fmu_fixture" }];
+
+struct Described {
+    xml: String,
+    html: String,
+    markdown: String,
+}
+
+fn describe(lib_path: &Path) -> Result<Described, String> {
+    // SAFETY: the library is one of this workspace's FMUs, built by cargo just before; loading
+    // it runs no initialisers with side effects.
+    let lib = unsafe { libloading::Library::new(lib_path) }
+        .map_err(|e| format!("{}: cannot load: {e}", lib_path.display()))?;
+    // SAFETY: the symbol has this signature in every library built with fmi2-export.
+    let f: libloading::Symbol<unsafe extern "C" fn(i32) -> *const std::ffi::c_char> =
+        unsafe { lib.get(b"exo_cosim_describe\0") }.map_err(|e| {
+            format!("{}: no exo_cosim_describe symbol (not built with export_fmu!?): {e}", lib_path.display())
+        })?;
+    let text = |what: i32| -> Result<String, String> {
+        // SAFETY: the function returns null or a NUL-terminated string that lives as long as
+        // the library, which outlives this call.
+        let p = unsafe { f(what) };
+        if p.is_null() {
+            return Err(format!("{}: exo_cosim_describe({what}) returned null", lib_path.display()));
+        }
+        // SAFETY: non-null, NUL-terminated, alive while `lib` is loaded.
+        Ok(unsafe { std::ffi::CStr::from_ptr(p) }.to_string_lossy().into_owned())
+    };
+    Ok(Described { xml: text(0)?, html: text(1)?, markdown: text(2)? })
+}
+
+/// A zip whose bytes depend only on the file list and contents.
+fn write_zip(out: &Path, files: &[(String, Vec<u8>)]) -> Result<(), String> {
+    let mut buf = std::io::Cursor::new(Vec::new());
+    {
+        let mut zip = zip::ZipWriter::new(&mut buf);
+        let opts = zip::write::SimpleFileOptions::default()
+            .compression_method(zip::CompressionMethod::Deflated)
+            .compression_level(Some(6))
+            .last_modified_time(zip::DateTime::default())
+            .unix_permissions(0o644);
+        for (name, data) in files {
+            zip.start_file(name.as_str(), opts).map_err(|e| format!("{name}: {e}"))?;
+            zip.write_all(data).map_err(|e| format!("{name}: {e}"))?;
+        }
+        zip.finish().map_err(|e| e.to_string())?;
+    }
+    let tmp = out.with_extension("fmu.part");
+    fs::write(&tmp, buf.into_inner()).map_err(|e| format!("{}: {e}", tmp.display()))?;
+    fs::rename(&tmp, out).map_err(|e| format!("{}: {e}", out.display()))
+}
+
+fn collect_dir(root: &Path, dir: &Path, prefix: &str, out: &mut Vec<(String, Vec<u8>)>) -> Result<(), String> {
+    let mut entries: Vec<PathBuf> = fs::read_dir(dir)
+        .map_err(|e| format!("{}: {e}", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .collect();
+    entries.sort();
+    for p in entries {
+        let rel = p.strip_prefix(root).map_err(|e| e.to_string())?;
+        let name = format!("{prefix}{}", rel.to_string_lossy().replace('\\', "/"));
+        if p.is_dir() {
+            collect_dir(root, &p, prefix, out)?;
+        } else {
+            out.push((name, fs::read(&p).map_err(|e| format!("{}: {e}", p.display()))?));
+        }
+    }
+    Ok(())
+}
+
+fn package(root: &Path, profile: &str) -> Result<(), String> {
+    let out_dir = root.join("target/fmu");
+    fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    for fmu in FMUS {
+        let lib = root.join(format!("target/{profile}/lib{}.so", fmu.lib));
+        let d = describe(&lib)?;
+        let md = ModelDescription::parse(&d.xml).map_err(|e| format!("{}: generated XML: {e}", fmu.name))?;
+        let id = md
+            .co_simulation
+            .as_ref()
+            .map(|c| c.model_identifier.clone())
+            .ok_or_else(|| format!("{}: no CoSimulation element", fmu.name))?;
+        let committed = root.join(fmu.dir).join("modelDescription.xml");
+        match fs::read_to_string(&committed) {
+            Ok(text) if text == d.xml => {}
+            Ok(_) => {
+                return Err(format!(
+                    "{} is stale: the variable table changed; run `cargo run -p xtask -- describe` and commit it",
+                    committed.display()
+                ))
+            }
+            Err(e) => return Err(format!("{}: {e} (run `cargo run -p xtask -- describe`)", committed.display())),
+        }
+        let mut files = vec![
+            ("modelDescription.xml".to_string(), d.xml.into_bytes()),
+            (format!("binaries/linux64/{id}.so"), fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?),
+            ("documentation/index.html".to_string(), d.html.into_bytes()),
+        ];
+        let res = root.join(fmu.dir).join("resources");
+        if res.is_dir() {
+            collect_dir(&res, &res, "resources/", &mut files)?;
+        }
+        let out = out_dir.join(format!("{}.fmu", fmu.name));
+        write_zip(&out, &files)?;
+        fs::write(out_dir.join(format!("{}.variables.md", fmu.name)), d.markdown)
+            .map_err(|e| e.to_string())?;
+        println!("packed {}", out.strip_prefix(root).unwrap_or(&out).display());
+    }
+    Ok(())
+}
+
+fn write_descriptions(root: &Path, profile: &str) -> Result<(), String> {
+    for fmu in FMUS {
+        let lib = root.join(format!("target/{profile}/lib{}.so", fmu.lib));
+        let d = describe(&lib)?;
+        let path = root.join(fmu.dir).join("modelDescription.xml");
+        fs::write(&path, d.xml).map_err(|e| format!("{}: {e}", path.display()))?;
+        println!("wrote {}", path.strip_prefix(root).unwrap_or(&path).display());
+    }
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).parent().map(Path::to_path_buf).unwrap_or_default();
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let profile = args
+        .iter()
+        .position(|a| a == "--profile")
+        .and_then(|i| args.get(i + 1))
+        .map(String::as_str)
+        .unwrap_or("release");
+    let result = match args.first().map(String::as_str) {
+        Some("package") => package(&root, profile),
+        Some("describe") => write_descriptions(&root, profile),
+        Some("list") => {
+            for f in FMUS {
+                println!("{} {} {}", f.name, f.dir, f.lib);
+            }
+            Ok(())
+        }
+        _ => Err("usage: xtask package|describe|list [--profile release|debug]".to_string()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
