@@ -241,7 +241,9 @@ pub unsafe fn instantiate<M: Model>(
         if fmu_type != FMI2_CO_SIMULATION {
             return fail(
                 &mut logger,
-                &format!("fmi2Instantiate: fmuType {fmu_type} requested; this FMU is Co-Simulation only"),
+                &format!(
+                    "fmi2Instantiate: fmuType {fmu_type} requested; this FMU is Co-Simulation only"
+                ),
             );
         }
         // SAFETY: as above.
@@ -464,8 +466,7 @@ unsafe fn set_values<M: Model, T: Copy>(
 ) -> Fmi2Status {
     let body = |comp: &mut Component<M>| {
         // SAFETY: arrays of length `n` per the FMI contract.
-        let (Some(vrs), Some(vals)) = (unsafe { slice(vr, n) }, unsafe { slice(value, n) })
-        else {
+        let (Some(vrs), Some(vals)) = (unsafe { slice(vr, n) }, unsafe { slice(value, n) }) else {
             return comp.inst.reject(&format!("fmi2Set{what}: null array"));
         };
         let mut converted = Vec::with_capacity(n);
@@ -791,7 +792,11 @@ unsafe fn status_query<M: Model, T>(
 
 /// # Safety
 /// FMI contract.
-pub unsafe fn get_status<M: Model>(c: Fmi2Component, kind: c_int, out: *mut Fmi2Status) -> Fmi2Status {
+pub unsafe fn get_status<M: Model>(
+    c: Fmi2Component,
+    kind: c_int,
+    out: *mut Fmi2Status,
+) -> Fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
         status_query::<M, Fmi2Status>(c, kind, out, |inst, k| {
@@ -803,7 +808,11 @@ pub unsafe fn get_status<M: Model>(c: Fmi2Component, kind: c_int, out: *mut Fmi2
 
 /// # Safety
 /// FMI contract.
-pub unsafe fn get_real_status<M: Model>(c: Fmi2Component, kind: c_int, out: *mut f64) -> Fmi2Status {
+pub unsafe fn get_real_status<M: Model>(
+    c: Fmi2Component,
+    kind: c_int,
+    out: *mut f64,
+) -> Fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
         status_query::<M, f64>(c, kind, out, |inst, k| {
@@ -814,7 +823,11 @@ pub unsafe fn get_real_status<M: Model>(c: Fmi2Component, kind: c_int, out: *mut
 
 /// # Safety
 /// FMI contract.
-pub unsafe fn get_integer_status<M: Model>(c: Fmi2Component, kind: c_int, out: *mut c_int) -> Fmi2Status {
+pub unsafe fn get_integer_status<M: Model>(
+    c: Fmi2Component,
+    kind: c_int,
+    out: *mut c_int,
+) -> Fmi2Status {
     // SAFETY: forwarded contract.
     unsafe { status_query::<M, c_int>(c, kind, out, |_, _| None) }
 }

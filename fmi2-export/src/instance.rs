@@ -440,7 +440,8 @@ impl<M: Model> Instance<M> {
                 Some(Some(v)) => *o = v,
                 Some(None) => {
                     let name = &M::spec().variables[*vr as usize].name;
-                    let msg = format!("fmi2Get{type_name}: variable {name} (vr {vr}) is not {type_name}");
+                    let msg =
+                        format!("fmi2Get{type_name}: variable {name} (vr {vr}) is not {type_name}");
                     return self.reject(&msg);
                 }
                 None => {
@@ -619,9 +620,9 @@ impl<M: Model> Instance<M> {
                 self.run_start = snap.run_start;
                 Status::Ok
             }
-            Err(e) => self.reject(&format!(
-                "fmi2SetFMUstate: the state is not a state of this FMU ({e})"
-            )),
+            Err(e) => {
+                self.reject(&format!("fmi2SetFMUstate: the state is not a state of this FMU ({e})"))
+            }
         }
     }
 }

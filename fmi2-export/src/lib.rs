@@ -11,7 +11,9 @@ pub mod spec;
 
 pub use instance::{Instance, SavedState, State, Status};
 pub use model::{Env, Log, Model, ModelError, ModelResult, NoLog, Severity, Values};
-pub use spec::{Causality, Initial, ModelInfo, ModelSpec, SpecBuilder, Value, VarDef, Variability, Vr};
+pub use spec::{
+    Causality, Initial, ModelInfo, ModelSpec, SpecBuilder, Value, VarDef, Variability, Vr,
+};
 
 pub mod ffi;
 mod macros;

@@ -181,6 +181,5 @@ pub trait Model: Sized + Serialize + DeserializeOwned + 'static {
     }
 
     /// Advance from `t` to `t + h`, with inputs held over the interval.
-    fn do_step(&mut self, values: &mut Values, t: f64, h: f64, log: &mut dyn Log)
-        -> ModelResult;
+    fn do_step(&mut self, values: &mut Values, t: f64, h: f64, log: &mut dyn Log) -> ModelResult;
 }

@@ -181,18 +181,14 @@ impl SpecBuilder {
         start: Value,
         description: &str,
     ) -> VarBuilder<'_> {
-        assert!(
-            !self.vars.iter().any(|v| v.name == name),
-            "duplicate variable name {name}"
-        );
+        assert!(!self.vars.iter().any(|v| v.name == name), "duplicate variable name {name}");
         let continuous = matches!(start, Value::Real(_));
         let (variability, initial) = match causality {
             Causality::Parameter => (Variability::Fixed, Some(Initial::Exact)),
             Causality::CalculatedParameter => (Variability::Fixed, Some(Initial::Calculated)),
-            Causality::Input => (
-                if continuous { Variability::Continuous } else { Variability::Discrete },
-                None,
-            ),
+            Causality::Input => {
+                (if continuous { Variability::Continuous } else { Variability::Discrete }, None)
+            }
             Causality::Output => (
                 if continuous { Variability::Continuous } else { Variability::Discrete },
                 Some(Initial::Calculated),
@@ -284,7 +280,15 @@ fn guid_of(spec: &ModelSpec) -> String {
         let _ = write!(
             text,
             "{}|{}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?};",
-            v.name, v.vr, v.causality, v.variability, v.initial, v.start, v.unit, v.min, v.max,
+            v.name,
+            v.vr,
+            v.causality,
+            v.variability,
+            v.initial,
+            v.start,
+            v.unit,
+            v.min,
+            v.max,
             v.depends_on
         );
     }

@@ -72,7 +72,9 @@ pub fn model_description(spec: &ModelSpec) -> md::ModelDescription {
                 })
             }
             Value::Boolean(x) => sv.boolean = Some(md::BooleanType { start: start.then_some(*x) }),
-            Value::String(x) => sv.string = Some(md::StringType { start: start.then(|| x.clone()) }),
+            Value::String(x) => {
+                sv.string = Some(md::StringType { start: start.then(|| x.clone()) })
+            }
         }
         variables.push(sv);
     }
@@ -146,7 +148,10 @@ pub fn model_description(spec: &ModelSpec) -> md::ModelDescription {
         log_categories: Some(md::LogCategories {
             categories: LOG_CATEGORIES
                 .iter()
-                .map(|(n, d)| md::Category { name: n.to_string(), description: Some(d.to_string()) })
+                .map(|(n, d)| md::Category {
+                    name: n.to_string(),
+                    description: Some(d.to_string()),
+                })
                 .collect(),
         }),
         default_experiment: Some(md::DefaultExperiment {
@@ -167,9 +172,9 @@ pub fn model_description(spec: &ModelSpec) -> md::ModelDescription {
 
 /// The `modelDescription.xml` text of a spec.
 pub fn model_description_xml(spec: &ModelSpec) -> String {
-    model_description(spec)
-        .to_xml()
-        .unwrap_or_else(|e| panic!("rendering the model description of {}: {e}", spec.info.model_name))
+    model_description(spec).to_xml().unwrap_or_else(|e| {
+        panic!("rendering the model description of {}: {e}", spec.info.model_name)
+    })
 }
 
 fn esc(s: &str) -> String {
@@ -280,7 +285,9 @@ pub fn documentation_html(spec: &ModelSpec) -> String {
 
 /// Markdown table of a spec's variables, for the README.
 pub fn variables_markdown(spec: &ModelSpec) -> String {
-    let mut s = String::from("| variable | causality | type | unit | default | meaning |\n|---|---|---|---|---|---|\n");
+    let mut s = String::from(
+        "| variable | causality | type | unit | default | meaning |\n|---|---|---|---|---|---|\n",
+    );
     for v in &spec.variables {
         let _ = writeln!(
             s,

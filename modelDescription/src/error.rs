@@ -61,7 +61,11 @@ pub fn check_well_formed(xml: &str) -> Result<(), Error> {
             Ok(_) => {}
             Err(e) => {
                 let at = (reader.error_position() as usize).max(pos);
-                return Err(Error::Xml { file: None, line: line_of(xml, at), message: e.to_string() });
+                return Err(Error::Xml {
+                    file: None,
+                    line: line_of(xml, at),
+                    message: e.to_string(),
+                });
             }
         }
     }

@@ -29,7 +29,11 @@ pub struct ModelDescription {
     pub version: Option<String>,
     #[serde(rename = "@generationTool", default, skip_serializing_if = "Option::is_none")]
     pub generation_tool: Option<String>,
-    #[serde(rename = "@variableNamingConvention", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@variableNamingConvention",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub variable_naming_convention: Option<String>,
     #[serde(rename = "@numberOfEventIndicators", default, skip_serializing_if = "Option::is_none")]
     pub number_of_event_indicators: Option<u32>,
@@ -56,23 +60,43 @@ pub struct CoSimulation {
     pub model_identifier: String,
     #[serde(rename = "@needsExecutionTool", default, skip_serializing_if = "Option::is_none")]
     pub needs_execution_tool: Option<bool>,
-    #[serde(rename = "@canHandleVariableCommunicationStepSize", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@canHandleVariableCommunicationStepSize",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub can_handle_variable_communication_step_size: Option<bool>,
     #[serde(rename = "@canInterpolateInputs", default, skip_serializing_if = "Option::is_none")]
     pub can_interpolate_inputs: Option<bool>,
-    #[serde(rename = "@maxOutputDerivativeOrder", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@maxOutputDerivativeOrder",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub max_output_derivative_order: Option<u32>,
     #[serde(rename = "@canRunAsynchronuously", default, skip_serializing_if = "Option::is_none")]
     pub can_run_asynchronuously: Option<bool>,
-    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@canBeInstantiatedOnlyOncePerProcess",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub can_be_instantiated_only_once_per_process: Option<bool>,
-    #[serde(rename = "@canNotUseMemoryManagementFunctions", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@canNotUseMemoryManagementFunctions",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub can_not_use_memory_management_functions: Option<bool>,
     #[serde(rename = "@canGetAndSetFMUstate", default, skip_serializing_if = "Option::is_none")]
     pub can_get_and_set_fmu_state: Option<bool>,
     #[serde(rename = "@canSerializeFMUstate", default, skip_serializing_if = "Option::is_none")]
     pub can_serialize_fmu_state: Option<bool>,
-    #[serde(rename = "@providesDirectionalDerivative", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@providesDirectionalDerivative",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     pub provides_directional_derivative: Option<bool>,
 }
 
@@ -315,11 +339,7 @@ pub struct Unknown {
         with = "index_list"
     )]
     pub dependencies: Option<Vec<u32>>,
-    #[serde(
-        rename = "@dependenciesKind",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@dependenciesKind", default, skip_serializing_if = "Option::is_none")]
     pub dependencies_kind: Option<String>,
 }
 
@@ -366,10 +386,8 @@ impl ModelDescription {
 
     /// Reads and parses a file; errors name the file.
     pub fn from_file(path: &std::path::Path) -> Result<Self, Error> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
-            path: path.display().to_string(),
-            message: e.to_string(),
-        })?;
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| Error::Io { path: path.display().to_string(), message: e.to_string() })?;
         Self::parse(&text).map_err(|e| e.in_file(path))
     }
 
@@ -432,9 +450,7 @@ impl ModelDescription {
 
     /// The variable at a 1-based ModelStructure index.
     pub fn by_index(&self, index: u32) -> Option<&ScalarVariable> {
-        index
-            .checked_sub(1)
-            .and_then(|i| self.model_variables.variables.get(i as usize))
+        index.checked_sub(1).and_then(|i| self.model_variables.variables.get(i as usize))
     }
 
     /// Outputs (by name) that depend directly on inputs, with those inputs' names: the

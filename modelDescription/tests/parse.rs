@@ -56,7 +56,10 @@ fn round_trips_through_its_own_writer() {
 
 #[test]
 fn malformed_xml_reports_the_line() {
-    let broken = SAMPLE.replace("<Real unit=\"m\" start=\"1\"/></ScalarVariable>", "<Real unit=\"m\" start=\"1\"></ScalarVariable>");
+    let broken = SAMPLE.replace(
+        "<Real unit=\"m\" start=\"1\"/></ScalarVariable>",
+        "<Real unit=\"m\" start=\"1\"></ScalarVariable>",
+    );
     let err = ModelDescription::parse(&broken).unwrap_err();
     assert_eq!(err.line(), Some(12), "{err}");
     assert!(err.to_string().contains("line 12"), "{err}");

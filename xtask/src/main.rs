@@ -21,7 +21,8 @@ struct FmuCrate {
     lib: &'static str,
 }
 
-const FMUS: &[FmuCrate] = &[FmuCrate { name: "fixture", dir: "tests/fmu-fixture", lib: "fmu_fixture" }];
+const FMUS: &[FmuCrate] =
+    &[FmuCrate { name: "fixture", dir: "tests/fmu-fixture", lib: "fmu_fixture" }];
 
 struct Described {
     xml: String,
@@ -37,14 +38,20 @@ fn describe(lib_path: &Path) -> Result<Described, String> {
     // SAFETY: the symbol has this signature in every library built with fmi2-export.
     let f: libloading::Symbol<unsafe extern "C" fn(i32) -> *const std::ffi::c_char> =
         unsafe { lib.get(b"exo_cosim_describe\0") }.map_err(|e| {
-            format!("{}: no exo_cosim_describe symbol (not built with export_fmu!?): {e}", lib_path.display())
+            format!(
+                "{}: no exo_cosim_describe symbol (not built with export_fmu!?): {e}",
+                lib_path.display()
+            )
         })?;
     let text = |what: i32| -> Result<String, String> {
         // SAFETY: the function returns null or a NUL-terminated string that lives as long as
         // the library, which outlives this call.
         let p = unsafe { f(what) };
         if p.is_null() {
-            return Err(format!("{}: exo_cosim_describe({what}) returned null", lib_path.display()));
+            return Err(format!(
+                "{}: exo_cosim_describe({what}) returned null",
+                lib_path.display()
+            ));
         }
         // SAFETY: non-null, NUL-terminated, alive while `lib` is loaded.
         Ok(unsafe { std::ffi::CStr::from_ptr(p) }.to_string_lossy().into_owned())
@@ -73,7 +80,12 @@ fn write_zip(out: &Path, files: &[(String, Vec<u8>)]) -> Result<(), String> {
     fs::rename(&tmp, out).map_err(|e| format!("{}: {e}", out.display()))
 }
 
-fn collect_dir(root: &Path, dir: &Path, prefix: &str, out: &mut Vec<(String, Vec<u8>)>) -> Result<(), String> {
+fn collect_dir(
+    root: &Path,
+    dir: &Path,
+    prefix: &str,
+    out: &mut Vec<(String, Vec<u8>)>,
+) -> Result<(), String> {
     let mut entries: Vec<PathBuf> = fs::read_dir(dir)
         .map_err(|e| format!("{}: {e}", dir.display()))?
         .filter_map(|e| e.ok().map(|e| e.path()))
@@ -97,7 +109,8 @@ fn package(root: &Path, profile: &str) -> Result<(), String> {
     for fmu in FMUS {
         let lib = root.join(format!("target/{profile}/lib{}.so", fmu.lib));
         let d = describe(&lib)?;
-        let md = ModelDescription::parse(&d.xml).map_err(|e| format!("{}: generated XML: {e}", fmu.name))?;
+        let md = ModelDescription::parse(&d.xml)
+            .map_err(|e| format!("{}: generated XML: {e}", fmu.name))?;
         let id = md
             .co_simulation
             .as_ref()
@@ -116,7 +129,10 @@ fn package(root: &Path, profile: &str) -> Result<(), String> {
         }
         let mut files = vec![
             ("modelDescription.xml".to_string(), d.xml.into_bytes()),
-            (format!("binaries/linux64/{id}.so"), fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?),
+            (
+                format!("binaries/linux64/{id}.so"),
+                fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?,
+            ),
             ("documentation/index.html".to_string(), d.html.into_bytes()),
         ];
         let res = root.join(fmu.dir).join("resources");
@@ -144,7 +160,10 @@ fn write_descriptions(root: &Path, profile: &str) -> Result<(), String> {
 }
 
 fn main() -> ExitCode {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).parent().map(Path::to_path_buf).unwrap_or_default();
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_default();
     let args: Vec<String> = std::env::args().skip(1).collect();
     let profile = args
         .iter()

@@ -52,26 +52,35 @@ pub static SPEC: LazyLock<(ModelSpec, Vars)> = LazyLock::new(|| {
     let count_in = b.input("count_in", Value::Integer(0), "Integer input, copied to n_offset").vr();
     let flag_in = b.input("flag_in", Value::Boolean(false), "Boolean input").vr();
     let x = b.output("x", Value::Real(0.0), "Integral of u").unit("1").vr();
-    let y = b
-        .output("y", Value::Real(0.0), "k·u, direct feedthrough")
-        .unit("1")
-        .depends_on(&[u])
-        .vr();
+    let y =
+        b.output("y", Value::Real(0.0), "k·u, direct feedthrough").unit("1").depends_on(&[u]).vr();
     let n_steps = b.output("n_steps", Value::Integer(0), "Steps taken plus count_in").vr();
     let positive = b.output("positive", Value::Boolean(false), "x > 0 or flag_in").vr();
     let label = b.output("label", Value::String(String::new()), "Text naming the step count").vr();
     let k = b.parameter("k", Value::Real(2.0), "Feedthrough gain").unit("1").vr();
     let x0 = b.parameter("x0", Value::Real(0.0), "Initial value of x").unit("1").vr();
     let fail_at = b
-        .parameter("fail_at", Value::Real(-1.0), "A step reaching this time returns fmi2Error (<0: never)")
+        .parameter(
+            "fail_at",
+            Value::Real(-1.0),
+            "A step reaching this time returns fmi2Error (<0: never)",
+        )
         .unit("s")
         .vr();
     let discard_at = b
-        .parameter("discard_at", Value::Real(-1.0), "A step reaching this time returns fmi2Discard (<0: never)")
+        .parameter(
+            "discard_at",
+            Value::Real(-1.0),
+            "A step reaching this time returns fmi2Discard (<0: never)",
+        )
         .unit("s")
         .vr();
     let panic_at = b
-        .parameter("panic_at", Value::Real(-1.0), "A step reaching this time panics in model code (<0: never)")
+        .parameter(
+            "panic_at",
+            Value::Real(-1.0),
+            "A step reaching this time panics in model code (<0: never)",
+        )
         .unit("s")
         .vr();
     let nan_at = b
@@ -85,8 +94,22 @@ pub static SPEC: LazyLock<(ModelSpec, Vars)> = LazyLock::new(|| {
         .vr();
     let spec = b.build();
     let vars = Vars {
-        u, x, y, n_steps, positive, label, k, x0, fail_at, discard_at, panic_at, nan_at, tag,
-        twice_k, count_in, flag_in,
+        u,
+        x,
+        y,
+        n_steps,
+        positive,
+        label,
+        k,
+        x0,
+        fail_at,
+        discard_at,
+        panic_at,
+        nan_at,
+        tag,
+        twice_k,
+        count_in,
+        flag_in,
     };
     (spec, vars)
 });

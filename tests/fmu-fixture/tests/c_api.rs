@@ -151,7 +151,11 @@ fn instance_name_is_copied_and_messages_carry_it() {
     };
     assert_eq!(inst, "left_leg");
     assert_eq!(cat, "logStatusError");
-    assert!(last_message().contains("fmi2DoStep is not allowed in state Instantiated"), "{}", last_message());
+    assert!(
+        last_message().contains("fmi2DoStep is not allowed in state Instantiated"),
+        "{}",
+        last_message()
+    );
 }
 
 #[test]
@@ -173,7 +177,11 @@ fn illegal_call_sequences_return_error() {
         assert_eq!(fmi2Terminate(f.c), OK);
         assert_eq!(step(&f, 0.0, 0.1), ERROR);
         assert_eq!(fmi2Reset(f.c), OK);
-        assert_eq!(fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0), OK, "reset returns to instantiated");
+        assert_eq!(
+            fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0),
+            OK,
+            "reset returns to instantiated"
+        );
     }
 }
 
@@ -263,7 +271,11 @@ fn a_panic_in_model_code_becomes_fmi2error_not_an_abort() {
     }
     assert_eq!(step(&f, 0.0, 0.1), OK);
     assert_eq!(step(&f, 0.1, 0.1), ERROR);
-    assert!(last_message().contains("model code panicked: fixture asked to panic"), "{}", last_message());
+    assert!(
+        last_message().contains("model code panicked: fixture asked to panic"),
+        "{}",
+        last_message()
+    );
     // The instance is in the error state: only reset, free, get and state calls are allowed.
     assert_eq!(step(&f, 0.2, 0.1), ERROR);
     // SAFETY: valid instance.
@@ -375,7 +387,11 @@ fn serialized_state_restores_into_another_instance() {
         assert_eq!(fmi2GetFMUstate(a.c, &mut s), OK);
         assert_eq!(fmi2SerializedFMUstateSize(a.c, s, &mut size), OK);
         let mut buf = vec![0u8; size];
-        assert_eq!(fmi2SerializeFMUstate(a.c, s, buf.as_mut_ptr(), size - 1), ERROR, "short buffer");
+        assert_eq!(
+            fmi2SerializeFMUstate(a.c, s, buf.as_mut_ptr(), size - 1),
+            ERROR,
+            "short buffer"
+        );
         assert_eq!(fmi2SerializeFMUstate(a.c, s, buf.as_mut_ptr(), size), OK);
         fmi2FreeFMUstate(a.c, &mut s);
         buf
@@ -403,7 +419,10 @@ fn unsupported_optional_functions_say_so() {
     let f = ready();
     // SAFETY: valid instance; the arrays are never read by these functions.
     unsafe {
-        assert_eq!(fmi2GetDirectionalDerivative(f.c, null(), 0, null(), 0, null(), null_mut()), ERROR);
+        assert_eq!(
+            fmi2GetDirectionalDerivative(f.c, null(), 0, null(), 0, null(), null_mut()),
+            ERROR
+        );
         assert!(last_message().contains("not provided"));
         assert_eq!(fmi2SetRealInputDerivatives(f.c, null(), 0, null(), null()), ERROR);
         assert_eq!(fmi2GetRealOutputDerivatives(f.c, null(), 0, null(), null_mut()), ERROR);
