@@ -1,1 +1,25 @@
-//! cosim-master library.
+//! cosim-master: an SSP-driven FMI 2.0 Co-Simulation master.
+//!
+//! Layers, from the file formats up:
+//! - [`ssp`] reads `.ssp` / `.ssd` / `.ssv` into plain data and writes SSPs;
+//! - [`fmu`] unpacks an FMU, reads its model description and loads its binary (the only unsafe
+//!   code of the master);
+//! - [`slave`] is the safe interface the algorithm drives, with a mock for tests;
+//! - [`system`] resolves an SSP against the FMUs' model descriptions and validates it;
+//! - [`algorithm`] is the fixed-step zero-order-hold master (Jacobi or Gauss–Seidel);
+//! - [`observer`] writes results (CSV, or memory for tests);
+//! - [`execution`] ties them together; [`cli`] is the command line.
+
+pub mod algorithm;
+pub mod cli;
+pub mod error;
+pub mod execution;
+pub mod fmu;
+pub mod modeldesc;
+pub mod observer;
+pub mod slave;
+pub mod ssp;
+pub mod system;
+pub mod xml;
+
+pub use error::{Error, Result};

@@ -1,0 +1,409 @@
+//! Fixed-step co-simulation with zero-order hold.
+//!
+//! Communication points are `t_n = start + n·h` (a step counter, never an accumulated sum).
+//! At each point, connected values are propagated in topological order of the direct
+//! feedthrough (ModelStructure dependencies): a connection whose source output depends on an
+//! input is handled after the connection that sets that input. A cycle of such dependencies is
+//! an algebraic loop, reported with its variables.
+//!
+//! - Jacobi: all FMUs step from the values exchanged at `t_n`, in element order.
+//! - Gauss–Seidel: FMUs step one after the other in element order; before its step each FMU's
+//!   inputs are set from the current outputs of their sources, so it sees the outputs at
+//!   `t_{n+1}` of the FMUs already stepped.
+//!
+//! After the steps, a full propagation at `t_{n+1}` makes inputs and direct-feedthrough outputs
+//! consistent for recording and for the next step.
+//!
+//! Statuses: Warning is logged; Discard stops at the last successful time; Error and Fatal stop
+//! with the FMU's last message.
+
+use crate::error::Error;
+use crate::modeldesc::{Causality, Value, VarType};
+use crate::slave::{Slave, Status};
+use crate::system::{System, VarRef};
+use std::collections::BTreeSet;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    Jacobi,
+    GaussSeidel,
+}
+
+/// Which dependencies order the propagation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Phase {
+    Initialization,
+    Step,
+}
+
+pub struct Master {
+    pub system: System,
+    slaves: Vec<Box<dyn Slave>>,
+    method: Method,
+    start: f64,
+    stop: f64,
+    h: f64,
+    steps_done: u64,
+    steps_total: u64,
+    init_order: Vec<usize>,
+    step_order: Vec<usize>,
+    /// Gauss–Seidel: per component, the connections into its inputs, in `step_order`.
+    gs_inputs: Vec<Vec<usize>>,
+    /// Messages of Warning statuses and other non-fatal events, in order.
+    pub warnings: Vec<String>,
+    quiet: bool,
+}
+
+fn vr(sys: &System, r: VarRef) -> u32 {
+    sys.var(r).value_reference
+}
+
+/// Indices of the variables that `var` of `model` depends on in `phase`.
+fn dependencies(sys: &System, r: VarRef, phase: Phase) -> Vec<usize> {
+    let m = &sys.components[r.comp].model;
+    let all = |with_params: bool| -> Vec<usize> {
+        m.variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == Causality::Input || (with_params && v.causality == Causality::Parameter))
+            .map(|(i, _)| i)
+            .collect()
+    };
+    if phase == Phase::Initialization {
+        match m.initial_dependencies(r.var) {
+            Some(Some(d)) => return d.to_vec(),
+            Some(None) => return all(true),
+            None => {}
+        }
+    }
+    match m.output_dependencies(r.var) {
+        Some(Some(d)) => d.to_vec(),
+        Some(None) => all(false),
+        None => Vec::new(),
+    }
+}
+
+/// Orders connections so that each is propagated after those feeding the inputs its source
+/// depends on. `use_conn` filters the connections that take part.
+fn order(sys: &System, phase: Phase, use_conn: &dyn Fn(usize) -> bool) -> Result<Vec<usize>, Error> {
+    let nodes: Vec<usize> = (0..sys.connections.len()).filter(|&i| use_conn(i)).collect();
+    let deps: Vec<Vec<usize>> = nodes.iter().map(|&j| dependencies(sys, sys.connections[j].from, phase)).collect();
+    // pred[b] = connections that must come before b.
+    let mut indeg = vec![0usize; nodes.len()];
+    let mut succ: Vec<Vec<usize>> = vec![Vec::new(); nodes.len()];
+    for (a, &i) in nodes.iter().enumerate() {
+        let to = sys.connections[i].to;
+        for (b, &j) in nodes.iter().enumerate() {
+            let from = sys.connections[j].from;
+            if to.comp == from.comp && deps[b].contains(&to.var) {
+                succ[a].push(b);
+                indeg[b] += 1;
+            }
+        }
+    }
+    let mut ready: BTreeSet<usize> = (0..nodes.len()).filter(|&b| indeg[b] == 0).collect();
+    let mut out = Vec::with_capacity(nodes.len());
+    while let Some(a) = ready.pop_first() {
+        out.push(nodes[a]);
+        for &b in &succ[a] {
+            indeg[b] -= 1;
+            if indeg[b] == 0 {
+                ready.insert(b);
+            }
+        }
+    }
+    if out.len() < nodes.len() {
+        // Walk predecessors inside the remainder to print one cycle.
+        let rest: Vec<usize> = (0..nodes.len()).filter(|&b| indeg[b] > 0).collect();
+        let mut cycle = vec![rest[0]];
+        loop {
+            let cur = *cycle.last().unwrap_or(&rest[0]);
+            let Some(&prev) = rest.iter().find(|&&a| succ[a].contains(&cur)) else { break };
+            if let Some(pos) = cycle.iter().position(|&c| c == prev) {
+                cycle.drain(..pos);
+                break;
+            }
+            cycle.push(prev);
+        }
+        cycle.reverse();
+        let text: Vec<String> = cycle
+            .iter()
+            .map(|&b| {
+                let c = &sys.connections[nodes[b]];
+                format!("{} → {}", sys.var_name(c.from), sys.var_name(c.to))
+            })
+            .collect();
+        return Err(Error::AlgebraicLoop(format!(
+            "{} (direct feedthrough in every FMU of the loop{}); break the loop with an FMU whose output does not depend on its input",
+            text.join(", then "),
+            if phase == Phase::Initialization { ", during initialization" } else { "" }
+        )));
+    }
+    Ok(out)
+}
+
+impl Master {
+    /// Builds the master; fails on a bad time grid or an algebraic loop.
+    pub fn new(system: System, slaves: Vec<Box<dyn Slave>>, method: Method, start: f64, stop: f64, h: f64) -> Result<Master, Error> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(Error::Usage(format!("step size must be positive, got {h}")));
+        }
+        if !(start.is_finite() && stop.is_finite() && stop >= start) {
+            return Err(Error::Usage(format!("stop time {stop} must not be before start time {start}")));
+        }
+        if slaves.len() != system.components.len() {
+            return Err(Error::Usage(format!("{} slaves for {} components", slaves.len(), system.components.len())));
+        }
+        let x = (stop - start) / h;
+        let mut steps_total = x.round();
+        let mut warnings = Vec::new();
+        if (x - steps_total).abs() > 1e-9 * x.max(1.0) {
+            steps_total = x.floor();
+            warnings.push(format!(
+                "stop − start = {} is not a multiple of the step {h}; the run ends at t = {}",
+                stop - start,
+                start + steps_total * h
+            ));
+        }
+        let to_input = |i: usize| system.var(system.connections[i].to).causality == Causality::Input;
+        let init_order = order(&system, Phase::Initialization, &|_| true)?;
+        let step_order = order(&system, Phase::Step, &to_input)?;
+        let mut gs_inputs = vec![Vec::new(); system.components.len()];
+        for &i in &step_order {
+            gs_inputs[system.connections[i].to.comp].push(i);
+        }
+        Ok(Master {
+            system,
+            slaves,
+            method,
+            start,
+            stop,
+            h,
+            steps_done: 0,
+            steps_total: steps_total as u64,
+            init_order,
+            step_order,
+            gs_inputs,
+            warnings,
+            quiet: crate::fmu::QUIET.load(std::sync::atomic::Ordering::Relaxed),
+        })
+    }
+
+    pub fn time(&self) -> f64 {
+        self.start + self.steps_done as f64 * self.h
+    }
+    pub fn steps_done(&self) -> u64 {
+        self.steps_done
+    }
+    pub fn steps_total(&self) -> u64 {
+        self.steps_total
+    }
+    pub fn is_finished(&self) -> bool {
+        self.steps_done >= self.steps_total
+    }
+    pub fn step_size(&self) -> f64 {
+        self.h
+    }
+
+    fn warn(&mut self, msg: String) {
+        if !self.quiet {
+            eprintln!("warning: {msg}");
+        }
+        self.warnings.push(msg);
+    }
+
+    fn check(&mut self, comp: usize, call: &str, st: Status, t: f64) -> Result<(), Error> {
+        let name = &self.system.components[comp].name;
+        match st {
+            Status::Ok => Ok(()),
+            Status::Warning => {
+                let msg = self.slaves[comp].last_message();
+                let text = format!("{name}: {call} returned Warning at t = {t}{}", msg.map(|m| format!(": {m}")).unwrap_or_default());
+                self.warn(text);
+                Ok(())
+            }
+            Status::Discard if call == "fmi2DoStep" => Err(Error::Discard {
+                component: name.clone(),
+                time: t,
+                message: self.slaves[comp].last_message(),
+            }),
+            s => Err(Error::Simulation {
+                component: name.clone(),
+                call: call.to_string(),
+                status: s.name().to_string(),
+                time: t,
+                message: self.slaves[comp].last_message(),
+            }),
+        }
+    }
+
+    /// Reads one variable.
+    pub fn get(&mut self, r: VarRef) -> Result<Value, Error> {
+        let t = self.time();
+        let v = vr(&self.system, r);
+        let ty = self.system.var(r).ty.base();
+        let slave = &mut self.slaves[r.comp];
+        let (st, value) = match ty {
+            VarType::Real => {
+                let mut x = [0.0];
+                (slave.get_real(&[v], &mut x), Value::Real(x[0]))
+            }
+            VarType::Integer | VarType::Enumeration => {
+                let mut x = [0];
+                (slave.get_integer(&[v], &mut x), Value::Integer(x[0]))
+            }
+            VarType::Boolean => {
+                let mut x = [false];
+                (slave.get_boolean(&[v], &mut x), Value::Boolean(x[0]))
+            }
+            VarType::String => {
+                let mut x = [String::new()];
+                let st = slave.get_string(&[v], &mut x);
+                let [s] = x;
+                (st, Value::String(s))
+            }
+        };
+        let call = format!("get of {}", self.system.var(r).name);
+        self.check(r.comp, &call, st, t)?;
+        Ok(value)
+    }
+
+    /// Writes one variable.
+    pub fn set(&mut self, r: VarRef, value: &Value) -> Result<(), Error> {
+        let t = self.time();
+        let v = vr(&self.system, r);
+        let slave = &mut self.slaves[r.comp];
+        let st = match value {
+            Value::Real(x) => slave.set_real(&[v], &[*x]),
+            Value::Integer(x) => slave.set_integer(&[v], &[*x]),
+            Value::Boolean(x) => slave.set_boolean(&[v], &[*x]),
+            Value::String(x) => slave.set_string(&[v], std::slice::from_ref(x)),
+        };
+        let call = format!("set of {}", self.system.var(r).name);
+        self.check(r.comp, &call, st, t)
+    }
+
+    /// Propagates connection `i`. A non-finite Real is passed on but reported in `bad` (the
+    /// first one), so the communication point can still be recorded before the run stops.
+    fn propagate(&mut self, i: usize, bad: &mut Option<Error>) -> Result<(), Error> {
+        let c = self.system.connections[i].clone();
+        let mut value = self.get(c.from)?;
+        if let Value::Real(x) = &mut value {
+            if !x.is_finite() && bad.is_none() {
+                *bad = Some(Error::NotFinite {
+                    component: self.system.components[c.from.comp].name.clone(),
+                    variable: self.system.var(c.from).name.clone(),
+                    value: *x,
+                    time: self.time(),
+                });
+            }
+            if let Some(t) = c.transform {
+                *x = t.factor * *x + t.offset;
+            }
+        }
+        self.set(c.to, &value)
+    }
+
+    fn exchange(&mut self, phase: Phase) -> Result<Option<Error>, Error> {
+        let order = match phase {
+            Phase::Initialization => std::mem::take(&mut self.init_order),
+            Phase::Step => std::mem::take(&mut self.step_order),
+        };
+        let mut bad = None;
+        let mut result = Ok(());
+        for &i in &order {
+            result = self.propagate(i, &mut bad);
+            if result.is_err() {
+                break;
+            }
+        }
+        match phase {
+            Phase::Initialization => self.init_order = order,
+            Phase::Step => self.step_order = order,
+        }
+        result.map(|_| bad)
+    }
+
+    /// Instantiated slaves → initialized, inputs consistent at the start time. A non-finite
+    /// output found on the way is returned as `Ok(Some(error))`, for the caller to record the
+    /// start point first.
+    pub fn initialize(&mut self) -> Result<Option<Error>, Error> {
+        let (start, stop) = (self.start, self.stop);
+        for c in 0..self.slaves.len() {
+            let st = self.slaves[c].setup_experiment(start, Some(stop));
+            self.check(c, "fmi2SetupExperiment", st, start)?;
+        }
+        for c in 0..self.slaves.len() {
+            let st = self.slaves[c].enter_initialization_mode();
+            self.check(c, "fmi2EnterInitializationMode", st, start)?;
+        }
+        for p in self.system.parameters.clone() {
+            self.set(p.var, &p.value).map_err(|e| match e {
+                Error::Simulation { component, call, status, time, message } => Error::Simulation {
+                    component,
+                    call: format!("{call} (value {} from {})", p.value, p.origin),
+                    status,
+                    time,
+                    message,
+                },
+                e => e,
+            })?;
+        }
+        let bad_init = self.exchange(Phase::Initialization)?;
+        for c in 0..self.slaves.len() {
+            let st = self.slaves[c].exit_initialization_mode();
+            self.check(c, "fmi2ExitInitializationMode", st, start)?;
+        }
+        let bad = self.exchange(Phase::Step)?;
+        Ok(bad_init.or(bad))
+    }
+
+    /// One communication step `t_n → t_{n+1}`. `Ok(Some(e))`: the step completed but an output
+    /// is not finite (record, then stop with `e`).
+    pub fn step(&mut self) -> Result<Option<Error>, Error> {
+        let t = self.time();
+        let h = self.h;
+        match self.method {
+            Method::Jacobi => {
+                for c in 0..self.slaves.len() {
+                    let st = self.slaves[c].do_step(t, h);
+                    self.check(c, "fmi2DoStep", st, t)?;
+                }
+            }
+            Method::GaussSeidel => {
+                let mut bad = None;
+                for c in 0..self.slaves.len() {
+                    for k in 0..self.gs_inputs[c].len() {
+                        let i = self.gs_inputs[c][k];
+                        self.propagate(i, &mut bad)?;
+                    }
+                    let st = self.slaves[c].do_step(t, h);
+                    self.check(c, "fmi2DoStep", st, t)?;
+                }
+                if let Some(e) = bad {
+                    // A non-finite value fed a step; the outputs at t_{n+1} are still recorded.
+                    self.steps_done += 1;
+                    let _ = self.exchange(Phase::Step)?;
+                    return Ok(Some(e));
+                }
+            }
+        }
+        self.steps_done += 1;
+        self.exchange(Phase::Step)
+    }
+
+    /// fmi2Terminate on every slave; failures become warnings (the results are complete).
+    pub fn terminate(&mut self) {
+        let t = self.time();
+        for c in 0..self.slaves.len() {
+            let st = self.slaves[c].terminate();
+            if st != Status::Ok {
+                let name = self.system.components[c].name.clone();
+                self.warn(format!("{name}: fmi2Terminate returned {} at t = {t}", st.name()));
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests;

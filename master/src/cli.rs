@@ -1,0 +1,216 @@
+//! The command line: `cosim-master run FILE` and `cosim-master inspect FILE`.
+
+use crate::algorithm::Method;
+use crate::error::{exit_code, Error};
+use crate::execution::{self, RunOptions};
+use crate::observer::{CsvObserver, Observer};
+use clap::{Parser, Subcommand, ValueEnum};
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "cosim-master",
+    version,
+    about = "Run FMI 2.0 Co-Simulation FMUs coupled by an SSP system structure",
+    long_about = "Run FMI 2.0 Co-Simulation FMUs coupled by an SSP 1.0 system structure, with a \
+fixed communication step and zero-order hold between steps.\n\n\
+Exit codes: 0 success; 1 the simulation failed (an FMU returned Error/Fatal/Discard or a \
+non-finite output; the results up to that point are in the output file); 2 command-line usage; \
+3 invalid scenario, FMU or parameter file; 4 a file could not be read or written."
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum Algorithm {
+    /// Every FMU steps from the values exchanged at the start of the step.
+    Jacobi,
+    /// FMUs step in element order; each sees the outputs of those already stepped.
+    GaussSeidel,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Simulate a scenario: an .ssp archive, an unpacked .ssd, or a single .fmu.
+    Run {
+        /// The .ssp, .ssd or .fmu file.
+        file: PathBuf,
+        /// Start time in s [default: the scenario's DefaultExperiment, else 0].
+        #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+        start_time: Option<f64>,
+        /// Stop time in s [default: the scenario's DefaultExperiment].
+        #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+        stop_time: Option<f64>,
+        /// Communication step in s [default: the osp:FixedStepAlgorithm or oms:FixedStepMaster
+        /// annotation; for a lone FMU its DefaultExperiment stepSize].
+        #[arg(long, value_name = "SECONDS")]
+        step: Option<f64>,
+        /// Co-simulation algorithm.
+        #[arg(long, value_enum, default_value = "jacobi")]
+        algorithm: Algorithm,
+        /// Set a parameter or input start value: component.variable=value (repeatable; applied
+        /// after every other binding).
+        #[arg(long = "param", value_name = "COMPONENT.VARIABLE=VALUE")]
+        params: Vec<String>,
+        /// An .ssv parameter set with component.variable names, applied after the scenario's
+        /// own bindings (repeatable).
+        #[arg(long = "parameter-set", value_name = "FILE.ssv")]
+        parameter_sets: Vec<PathBuf>,
+        /// Results file (CSV: time, then component.variable columns).
+        #[arg(long, short, default_value = "results.csv")]
+        output: PathBuf,
+        /// Variables to record, as glob patterns over component.variable (repeatable)
+        /// [default: every connected output; for a single FMU every output].
+        #[arg(long, value_name = "PATTERN")]
+        record: Vec<String>,
+        /// Print no FMU log messages, warnings, progress or summary (errors still go to stderr).
+        #[arg(long, short)]
+        quiet: bool,
+        /// Report where the time went: in FMU calls and in the master, per step, FMU and
+        /// exchanged variable.
+        #[arg(long)]
+        timing: bool,
+    },
+    /// Describe a scenario or FMU: components, variables, connections, parameters, experiment.
+    Inspect {
+        /// The .ssp, .ssd or .fmu file.
+        file: PathBuf,
+    },
+}
+
+/// Runs the command line and returns the process exit code.
+pub fn main_with_args<I, T>(args: I) -> i32
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    let cli = match Cli::try_parse_from(args) {
+        Ok(c) => c,
+        Err(e) => {
+            let _ = e.print();
+            return if e.use_stderr() { exit_code::USAGE } else { exit_code::OK };
+        }
+    };
+    match execute(cli) {
+        Ok(()) => exit_code::OK,
+        Err(e) => {
+            eprintln!("error: {e}");
+            e.exit_code()
+        }
+    }
+}
+
+fn execute(cli: Cli) -> Result<(), Error> {
+    match cli.command {
+        Command::Run { file, start_time, stop_time, step, algorithm, params, parameter_sets, output, record, quiet, timing } => {
+            crate::fmu::QUIET.store(quiet, std::sync::atomic::Ordering::Relaxed);
+            let opts = RunOptions {
+                start: start_time,
+                stop: stop_time,
+                step,
+                method: match algorithm {
+                    Algorithm::Jacobi => Method::Jacobi,
+                    Algorithm::GaussSeidel => Method::GaussSeidel,
+                },
+                params,
+                parameter_sets,
+                record,
+                timing,
+                progress: !quiet,
+            };
+            let mut csv = CsvObserver::create(&output)?;
+            let mut observers: [&mut dyn Observer; 1] = [&mut csv];
+            let summary = execution::run(&file, &opts, &mut observers).map_err(|e| {
+                if !quiet {
+                    eprintln!("results up to the failure are in {}", output.display());
+                }
+                e
+            })?;
+            if let Some(t) = &summary.timing {
+                eprintln!("{}", t.report());
+            }
+            if !quiet {
+                eprintln!(
+                    "{} steps to t = {}; results in {}{}",
+                    summary.steps,
+                    summary.end_time,
+                    output.display(),
+                    if summary.warnings.is_empty() { String::new() } else { format!(" ({} warnings)", summary.warnings.len()) }
+                );
+            }
+            Ok(())
+        }
+        Command::Inspect { file } => {
+            print!("{}", inspect(&file)?);
+            Ok(())
+        }
+    }
+}
+
+/// The text `cosim-master inspect` prints.
+pub fn inspect(file: &std::path::Path) -> Result<String, Error> {
+    let (loaded, _) = execution::load(file, false)?;
+    let s = &loaded.scenario;
+    let sys = &loaded.system;
+    let mut o = String::new();
+    if loaded.single_fmu {
+        let _ = writeln!(o, "FMU {}", s.file);
+    } else {
+        let _ = writeln!(o, "scenario {} ({}), system {}", s.name, s.file, s.system_name);
+    }
+    let md = loaded.single_fmu.then(|| &sys.components[0].model);
+    let show = |x: Option<f64>| x.map(|v| format!("{v}")).unwrap_or_else(|| "-".into());
+    let start = s.start_time.or(md.and_then(|m| m.default_start));
+    let stop = s.stop_time.or(md.and_then(|m| m.default_stop));
+    let step = s.step_size.or(md.and_then(|m| m.default_step));
+    let _ = writeln!(
+        o,
+        "experiment: start {} s, stop {} s, step {} s{}",
+        show(start),
+        show(stop),
+        show(step),
+        s.step_source.as_ref().map(|x| format!(" (from {x})")).unwrap_or_default()
+    );
+    let _ = writeln!(o, "\ncomponents ({}):", sys.components.len());
+    for c in &sys.components {
+        let m = &c.model;
+        let _ = writeln!(
+            o,
+            "  {}: {} (model {}, FMI {}, guid {})",
+            c.name,
+            c.path.display(),
+            m.model_name,
+            m.fmi_version,
+            m.guid
+        );
+        let _ = writeln!(o, "    {:<28} {:<20} {:<12} {:<8} {:<8} start", "variable", "causality", "variability", "type", "unit");
+        for v in &m.variables {
+            let _ = writeln!(
+                o,
+                "    {:<28} {:<20} {:<12} {:<8} {:<8} {}",
+                v.name,
+                v.causality.name(),
+                v.variability,
+                v.ty.name(),
+                v.unit.as_deref().unwrap_or("-"),
+                v.start.as_ref().map(|x| x.to_string()).unwrap_or_else(|| "-".into())
+            );
+        }
+    }
+    let _ = writeln!(o, "\nconnections ({}):", sys.connections.len());
+    for c in &sys.connections {
+        let t = c.transform.map(|t| format!("  (× {} + {})", t.factor, t.offset)).unwrap_or_default();
+        let _ = writeln!(o, "  {} -> {}{t}", sys.var_name(c.from), sys.var_name(c.to));
+    }
+    let _ = writeln!(o, "\nparameter bindings ({}):", sys.parameters.len());
+    for p in &sys.parameters {
+        let _ = writeln!(o, "  {} = {}  ({})", sys.var_name(p.var), p.value, p.origin);
+    }
+    for w in &s.warnings {
+        let _ = writeln!(o, "warning: {w}");
+    }
+    Ok(o)
+}

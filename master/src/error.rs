@@ -1,0 +1,97 @@
+//! The master's one error type. Every variant names what it is about: the file and line, the
+//! component and variable, the simulation time.
+
+use std::path::PathBuf;
+
+pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// Malformed XML or an XML document that does not follow its schema.
+    #[error("{file}:{line}: {message}")]
+    Xml { file: String, line: usize, message: String },
+
+    /// A well-formed SSP whose content is inconsistent (unknown component, type mismatch, …).
+    #[error("{file}: {message}")]
+    Scenario { file: String, message: String },
+
+    /// A file that is not the archive it should be, or lacks an entry.
+    #[error("{file}: {message}")]
+    Archive { file: String, message: String },
+
+    /// An FMU that cannot be used (wrong version, no Co-Simulation, missing binary or symbol).
+    #[error("FMU {file}: {message}")]
+    Fmu { file: String, message: String },
+
+    /// A bad --param / --parameter-set / --record / option value.
+    #[error("{0}")]
+    Usage(String),
+
+    /// Direct-feedthrough outputs that depend on each other through connections.
+    #[error("algebraic loop: {0}")]
+    AlgebraicLoop(String),
+
+    /// An FMU call failed during the run.
+    #[error("{component}: {call} returned {status} at t = {time}{}", message.as_ref().map(|m| format!(": {m}")).unwrap_or_default())]
+    Simulation {
+        component: String,
+        call: String,
+        status: String,
+        time: f64,
+        message: Option<String>,
+    },
+
+    /// An FMU output became NaN or infinite.
+    #[error("{component}.{variable} is {value} at t = {time}")]
+    NotFinite { component: String, variable: String, value: f64, time: f64 },
+
+    /// An FMU asked to stop (fmi2Discard); results up to `time` are valid.
+    #[error("{component}: doStep returned Discard at t = {time}; simulation stopped at the last successful time {time}{}", message.as_ref().map(|m| format!(": {m}")).unwrap_or_default())]
+    Discard { component: String, time: f64, message: Option<String> },
+
+    #[error("{}: {source}", path.display())]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+}
+
+/// Process exit codes of `cosim-master`.
+pub mod exit_code {
+    /// Success.
+    pub const OK: i32 = 0;
+    /// The simulation started but did not finish (FMU error, NaN output, Discard).
+    pub const SIMULATION_FAILED: i32 = 1;
+    /// Command-line usage error (also clap's code).
+    pub const USAGE: i32 = 2;
+    /// The scenario, FMU or parameter file is invalid: nothing was simulated.
+    pub const INVALID_INPUT: i32 = 3;
+    /// Reading or writing a file failed.
+    pub const IO: i32 = 4;
+}
+
+impl Error {
+    pub fn exit_code(&self) -> i32 {
+        match self {
+            Error::Simulation { .. } | Error::NotFinite { .. } | Error::Discard { .. } => {
+                exit_code::SIMULATION_FAILED
+            }
+            Error::Usage(_) => exit_code::USAGE,
+            Error::Io { .. } => exit_code::IO,
+            Error::Xml { .. }
+            | Error::Scenario { .. }
+            | Error::Archive { .. }
+            | Error::Fmu { .. }
+            | Error::AlgebraicLoop(_) => exit_code::INVALID_INPUT,
+        }
+    }
+
+    pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+        Error::Io { path: path.into(), source }
+    }
+
+    pub fn scenario(file: impl Into<String>, message: impl Into<String>) -> Self {
+        Error::Scenario { file: file.into(), message: message.into() }
+    }
+}

@@ -1,0 +1,487 @@
+//! Loads a scenario (`.ssp`, `.ssd` or a single `.fmu`), builds the slaves and the master, and
+//! runs it to the stop time, feeding the observers at every communication point.
+
+use crate::algorithm::{Master, Method};
+use crate::error::Error;
+use crate::fmu::Fmu;
+use crate::modeldesc::{Causality, ModelInfo, Value};
+use crate::observer::Observer;
+use crate::slave::{Slave, Status};
+use crate::ssp::{self, ComponentDecl, Scenario};
+use crate::system::{System, VarRef};
+use std::cell::Cell;
+use std::collections::HashMap;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::rc::Rc;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+#[derive(Clone, Debug)]
+pub struct RunOptions {
+    pub start: Option<f64>,
+    pub stop: Option<f64>,
+    pub step: Option<f64>,
+    pub method: Method,
+    /// `component.variable=value`, applied last (in order).
+    pub params: Vec<String>,
+    /// `.ssv` files with `component.variable` names, applied after the scenario's bindings.
+    pub parameter_sets: Vec<PathBuf>,
+    /// Glob patterns (`*`, `?`) over `component.variable`; empty = the default selection.
+    pub record: Vec<String>,
+    pub timing: bool,
+    pub progress: bool,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        RunOptions {
+            start: None,
+            stop: None,
+            step: None,
+            method: Method::Jacobi,
+            params: Vec::new(),
+            parameter_sets: Vec::new(),
+            record: Vec::new(),
+            timing: false,
+            progress: false,
+        }
+    }
+}
+
+/// A scenario with its FMUs' model descriptions, resolved into a [`System`].
+pub struct Loaded {
+    pub scenario: Scenario,
+    pub system: System,
+    pub single_fmu: bool,
+}
+
+fn is_fmu(path: &Path) -> bool {
+    path.extension().and_then(|e| e.to_str()).map(|e| e.eq_ignore_ascii_case("fmu")) == Some(true)
+}
+
+/// Reads the scenario and the model descriptions. With `load`, the FMUs are unpacked and their
+/// binaries loaded (returned per component); without, only the descriptions are read.
+pub fn load(path: &Path, load: bool) -> Result<(Loaded, Vec<Arc<Fmu>>), Error> {
+    if !path.exists() {
+        return Err(Error::io(path, std::io::Error::new(std::io::ErrorKind::NotFound, "no such file")));
+    }
+    let single_fmu = is_fmu(path);
+    let scenario = if single_fmu {
+        let name = path.file_stem().and_then(|s| s.to_str()).unwrap_or("fmu").to_string();
+        Scenario {
+            name: name.clone(),
+            file: path.display().to_string(),
+            system_name: name.clone(),
+            components: vec![ComponentDecl {
+                name,
+                source: path.display().to_string(),
+                path: path.to_path_buf(),
+                connectors: Vec::new(),
+                line: 0,
+            }],
+            ..Default::default()
+        }
+    } else {
+        ssp::open(path)?
+    };
+    let mut cache: HashMap<PathBuf, Arc<Fmu>> = HashMap::new();
+    let mut fmus = Vec::new();
+    let mut models: Vec<ModelInfo> = Vec::new();
+    for c in &scenario.components {
+        if !c.path.is_file() {
+            let at = if c.line > 0 { format!("{}:{}", scenario.file, c.line) } else { scenario.file.clone() };
+            return Err(Error::scenario(at, format!("component {}: FMU file {} not found", c.name, c.source)));
+        }
+        if load {
+            let key = c.path.canonicalize().unwrap_or_else(|_| c.path.clone());
+            let fmu = match cache.get(&key) {
+                Some(f) => Arc::clone(f),
+                None => {
+                    let f = Fmu::open(&c.path).map_err(|e| name_fmu(e, c))?;
+                    cache.insert(key, Arc::clone(&f));
+                    f
+                }
+            };
+            models.push(fmu.model.clone());
+            fmus.push(fmu);
+        } else {
+            let m = crate::fmu::read_model_description(&c.path).map_err(|e| name_fmu(e, c))?;
+            models.push(m);
+        }
+    }
+    let system = System::resolve(&scenario, models)?;
+    Ok((Loaded { scenario, system, single_fmu }, fmus))
+}
+
+/// Errors about an FMU file also say which component uses it.
+fn name_fmu(e: Error, c: &ComponentDecl) -> Error {
+    match e {
+        Error::Fmu { file, message } => Error::Fmu { file: format!("{file} (component {})", c.name), message },
+        e => e,
+    }
+}
+
+/// Glob match with `*` (any run) and `?` (one character).
+pub fn glob(pattern: &str, text: &str) -> bool {
+    let (p, t): (Vec<char>, Vec<char>) = (pattern.chars().collect(), text.chars().collect());
+    let (mut pi, mut ti, mut star, mut mark) = (0, 0, None, 0);
+    while ti < t.len() {
+        if pi < p.len() && (p[pi] == '?' || p[pi] == t[ti]) {
+            pi += 1;
+            ti += 1;
+        } else if pi < p.len() && p[pi] == '*' {
+            star = Some(pi);
+            mark = ti;
+            pi += 1;
+        } else if let Some(s) = star {
+            pi = s + 1;
+            mark += 1;
+            ti = mark;
+        } else {
+            return false;
+        }
+    }
+    while pi < p.len() && p[pi] == '*' {
+        pi += 1;
+    }
+    pi == p.len()
+}
+
+/// The recorded variables: the patterns' matches in component and variable order, or by default
+/// every connected output (every output for a lone FMU).
+pub fn select_recorded(sys: &System, patterns: &[String], single_fmu: bool) -> Result<Vec<VarRef>, Error> {
+    let mut out = Vec::new();
+    if patterns.is_empty() {
+        if single_fmu || sys.connections.is_empty() {
+            for (ci, c) in sys.components.iter().enumerate() {
+                for (vi, v) in c.model.variables.iter().enumerate() {
+                    if v.causality == Causality::Output {
+                        out.push(VarRef { comp: ci, var: vi });
+                    }
+                }
+            }
+        } else {
+            for c in &sys.connections {
+                if !out.contains(&c.from) {
+                    out.push(c.from);
+                }
+            }
+        }
+        return Ok(out);
+    }
+    for p in patterns {
+        let mut matched = false;
+        for (ci, c) in sys.components.iter().enumerate() {
+            for (vi, v) in c.model.variables.iter().enumerate() {
+                let r = VarRef { comp: ci, var: vi };
+                if glob(p, &format!("{}.{}", c.name, v.name)) {
+                    matched = true;
+                    if !out.contains(&r) {
+                        out.push(r);
+                    }
+                }
+            }
+        }
+        if !matched {
+            return Err(Error::Usage(format!("--record {p}: no variable matches (names are component.variable)")));
+        }
+    }
+    Ok(out)
+}
+
+/// Applies `--parameter-set` files and `--param` options, in that order, over the scenario's.
+pub fn apply_cli_parameters(sys: &mut System, opts: &RunOptions) -> Result<(), Error> {
+    for f in &opts.parameter_sets {
+        let shown = f.display().to_string();
+        for (name, value, line) in ssp::read_ssv(f, &shown)? {
+            let r = sys.lookup(&name).ok_or_else(|| {
+                Error::scenario(format!("{shown}:{line}"), format!("parameter {name}: no such component.variable"))
+            })?;
+            let (c, v) = (sys.components[r.comp].name.clone(), sys.var(r).name.clone());
+            sys.assign(&c, &v, &value, &format!("{shown}:{line}"))?;
+        }
+    }
+    for p in &opts.params {
+        let (name, text) = p
+            .split_once('=')
+            .ok_or_else(|| Error::Usage(format!("--param {p}: expected component.variable=value")))?;
+        let r = sys
+            .lookup(name.trim())
+            .ok_or_else(|| Error::Usage(format!("--param {p}: no variable {} in the system", name.trim())))?;
+        let ty = sys.var(r).ty;
+        let value = Value::parse_as(ty, text)
+            .ok_or_else(|| Error::Usage(format!("--param {p}: \"{text}\" is not a valid {}", ty.name())))?;
+        let (c, v) = (sys.components[r.comp].name.clone(), sys.var(r).name.clone());
+        sys.assign(&c, &v, &value, "--param").map_err(|e| Error::Usage(format!("--param {p}: {e}")))?;
+    }
+    Ok(())
+}
+
+/// Wraps a slave to add the time spent in its calls to a shared counter.
+struct Timed {
+    inner: Box<dyn Slave>,
+    spent: Rc<Cell<Duration>>,
+}
+
+macro_rules! timed {
+    ($self:ident, $call:expr) => {{
+        let t0 = Instant::now();
+        let r = $call;
+        $self.spent.set($self.spent.get() + t0.elapsed());
+        r
+    }};
+}
+
+impl Slave for Timed {
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
+        timed!(self, self.inner.setup_experiment(start, stop))
+    }
+    fn enter_initialization_mode(&mut self) -> Status {
+        timed!(self, self.inner.enter_initialization_mode())
+    }
+    fn exit_initialization_mode(&mut self) -> Status {
+        timed!(self, self.inner.exit_initialization_mode())
+    }
+    fn set_real(&mut self, vr: &[u32], v: &[f64]) -> Status {
+        timed!(self, self.inner.set_real(vr, v))
+    }
+    fn get_real(&mut self, vr: &[u32], v: &mut [f64]) -> Status {
+        timed!(self, self.inner.get_real(vr, v))
+    }
+    fn set_integer(&mut self, vr: &[u32], v: &[i32]) -> Status {
+        timed!(self, self.inner.set_integer(vr, v))
+    }
+    fn get_integer(&mut self, vr: &[u32], v: &mut [i32]) -> Status {
+        timed!(self, self.inner.get_integer(vr, v))
+    }
+    fn set_boolean(&mut self, vr: &[u32], v: &[bool]) -> Status {
+        timed!(self, self.inner.set_boolean(vr, v))
+    }
+    fn get_boolean(&mut self, vr: &[u32], v: &mut [bool]) -> Status {
+        timed!(self, self.inner.get_boolean(vr, v))
+    }
+    fn set_string(&mut self, vr: &[u32], v: &[String]) -> Status {
+        timed!(self, self.inner.set_string(vr, v))
+    }
+    fn get_string(&mut self, vr: &[u32], v: &mut [String]) -> Status {
+        timed!(self, self.inner.get_string(vr, v))
+    }
+    fn do_step(&mut self, t: f64, h: f64) -> Status {
+        timed!(self, self.inner.do_step(t, h))
+    }
+    fn terminate(&mut self) -> Status {
+        timed!(self, self.inner.terminate())
+    }
+    fn last_message(&self) -> Option<String> {
+        self.inner.last_message()
+    }
+}
+
+/// Where the time of a run went (`--timing`).
+#[derive(Clone, Debug)]
+pub struct Timing {
+    pub steps: u64,
+    pub fmus: usize,
+    pub exchanged: usize,
+    pub recorded: usize,
+    /// Initialization plus all steps, observers included.
+    pub total: Duration,
+    /// Inside FMU calls (fmi2DoStep, get/set, …).
+    pub in_fmus: Duration,
+}
+
+impl Timing {
+    pub fn master(&self) -> Duration {
+        self.total.saturating_sub(self.in_fmus)
+    }
+    pub fn report(&self) -> String {
+        let steps = self.steps.max(1) as f64;
+        let master_us = self.master().as_secs_f64() * 1e6;
+        let per_step = master_us / steps;
+        format!(
+            "timing: {} steps, {} FMUs, {} exchanged variables, {} recorded\n  total {:.3} ms, in FMU calls {:.3} ms, master {:.3} ms ({:.2} % of the total)\n  master overhead per step {:.3} µs = {:.3} µs per FMU, {:.3} µs per exchanged variable",
+            self.steps,
+            self.fmus,
+            self.exchanged,
+            self.recorded,
+            self.total.as_secs_f64() * 1e3,
+            self.in_fmus.as_secs_f64() * 1e3,
+            master_us / 1e3,
+            100.0 * self.master().as_secs_f64() / self.total.as_secs_f64().max(1e-12),
+            per_step,
+            per_step / self.fmus.max(1) as f64,
+            per_step / self.exchanged.max(1) as f64,
+        )
+    }
+}
+
+#[derive(Clone, Debug)]
+pub struct RunSummary {
+    pub steps: u64,
+    pub end_time: f64,
+    pub warnings: Vec<String>,
+    pub timing: Option<Timing>,
+}
+
+/// The experiment times: CLI options over the scenario's, over a lone FMU's DefaultExperiment.
+pub fn experiment(loaded: &Loaded, opts: &RunOptions) -> Result<(f64, f64, f64), Error> {
+    let md = loaded.single_fmu.then(|| &loaded.system.components[0].model);
+    let start = opts.start.or(loaded.scenario.start_time).or(md.and_then(|m| m.default_start)).unwrap_or(0.0);
+    let stop = opts.stop.or(loaded.scenario.stop_time).or(md.and_then(|m| m.default_stop)).ok_or_else(|| {
+        Error::Usage(format!("{}: no stop time; give --stop-time or a DefaultExperiment stopTime", loaded.scenario.file))
+    })?;
+    let step = opts.step.or(loaded.scenario.step_size).or(md.and_then(|m| m.default_step)).ok_or_else(|| {
+        Error::Usage(format!(
+            "{}: no step size; give --step, or an osp:FixedStepAlgorithm baseStepSize / oms:FixedStepMaster stepSize annotation",
+            loaded.scenario.file
+        ))
+    })?;
+    Ok((start, stop, step))
+}
+
+fn record(master: &mut Master, vars: &[VarRef], buf: &mut Vec<Value>, observers: &mut [&mut dyn Observer]) -> Result<Option<Error>, Error> {
+    buf.clear();
+    let mut bad = None;
+    for &r in vars {
+        let v = master.get(r)?;
+        if let Value::Real(x) = v {
+            if !x.is_finite() && bad.is_none() {
+                bad = Some(Error::NotFinite {
+                    component: master.system.components[r.comp].name.clone(),
+                    variable: master.system.var(r).name.clone(),
+                    value: x,
+                    time: master.time(),
+                });
+            }
+        }
+        buf.push(v);
+    }
+    let t = master.time();
+    for o in observers.iter_mut() {
+        o.row(t, buf)?;
+    }
+    Ok(bad)
+}
+
+struct Progress {
+    on: bool,
+    last: Instant,
+}
+
+impl Progress {
+    fn show(&mut self, done: u64, total: u64, t: f64, force: bool) {
+        if !self.on || (!force && self.last.elapsed() < Duration::from_millis(100)) {
+            return;
+        }
+        self.last = Instant::now();
+        let frac = if total == 0 { 1.0 } else { done as f64 / total as f64 };
+        let w = 30;
+        let filled = (frac * w as f64).round() as usize;
+        eprint!("\r[{}{}] {:5.1} %  t = {t:.4}", "#".repeat(filled), " ".repeat(w - filled.min(w)), frac * 100.0);
+        if force {
+            eprintln!();
+        }
+    }
+}
+
+/// Runs a loaded system with the given slaves (one per component, in order).
+pub fn run_system(
+    mut system: System,
+    slaves: Vec<Box<dyn Slave>>,
+    loaded_single: bool,
+    times: (f64, f64, f64),
+    opts: &RunOptions,
+    observers: &mut [&mut dyn Observer],
+) -> Result<RunSummary, Error> {
+    apply_cli_parameters(&mut system, opts)?;
+    let vars = select_recorded(&system, &opts.record, loaded_single)?;
+    let spent = Rc::new(Cell::new(Duration::ZERO));
+    let slaves: Vec<Box<dyn Slave>> = if opts.timing {
+        slaves.into_iter().map(|s| Box::new(Timed { inner: s, spent: Rc::clone(&spent) }) as Box<dyn Slave>).collect()
+    } else {
+        slaves
+    };
+    let exchanged = system.connections.len();
+    let fmus = system.components.len();
+    let (start, stop, h) = times;
+    let mut master = Master::new(system, slaves, opts.method, start, stop, h)?;
+    let columns: Vec<String> = vars.iter().map(|&r| master.system.var_name(r)).collect();
+    for o in observers.iter_mut() {
+        o.header(&columns)?;
+    }
+    let t0 = Instant::now();
+    let mut progress = Progress { on: opts.progress && std::io::stderr().is_terminal(), last: Instant::now() };
+    let result = (|| -> Result<(), Error> {
+        let mut buf = Vec::with_capacity(vars.len());
+        let bad = master.initialize()?;
+        let bad_rec = record(&mut master, &vars, &mut buf, observers)?;
+        if let Some(e) = bad.or(bad_rec) {
+            return Err(e);
+        }
+        while !master.is_finished() {
+            let bad = master.step()?;
+            let bad_rec = record(&mut master, &vars, &mut buf, observers)?;
+            if let Some(e) = bad.or(bad_rec) {
+                return Err(e);
+            }
+            progress.show(master.steps_done(), master.steps_total(), master.time(), false);
+        }
+        Ok(())
+    })();
+    let total = t0.elapsed();
+    for o in observers.iter_mut() {
+        o.finish()?;
+    }
+    if progress.on {
+        progress.show(master.steps_done(), master.steps_total(), master.time(), true);
+    }
+    result?;
+    master.terminate();
+    let timing = opts.timing.then(|| Timing {
+        steps: master.steps_done(),
+        fmus,
+        exchanged,
+        recorded: vars.len(),
+        total,
+        in_fmus: spent.get(),
+    });
+    Ok(RunSummary { steps: master.steps_done(), end_time: master.time(), warnings: master.warnings.clone(), timing })
+}
+
+/// Loads and runs `path` (`.ssp`, `.ssd` or `.fmu`).
+pub fn run(path: &Path, opts: &RunOptions, observers: &mut [&mut dyn Observer]) -> Result<RunSummary, Error> {
+    let (loaded, fmus) = load(path, true)?;
+    for w in &loaded.scenario.warnings {
+        if !crate::fmu::QUIET.load(std::sync::atomic::Ordering::Relaxed) {
+            eprintln!("warning: {w}");
+        }
+    }
+    let times = experiment(&loaded, opts)?;
+    let mut slaves: Vec<Box<dyn Slave>> = Vec::with_capacity(fmus.len());
+    for (c, fmu) in loaded.system.components.iter().zip(&fmus) {
+        slaves.push(Box::new(fmu.instantiate(&c.name, false)?));
+    }
+    let single = loaded.single_fmu;
+    // Slaves are dropped (instances freed) inside run_system, before `fmus` and `loaded` (the
+    // unpacked scenario) go.
+    let summary = run_system(loaded.system.clone(), slaves, single, times, opts, observers);
+    drop(fmus);
+    drop(loaded);
+    summary
+}
+
+#[cfg(test)]
+mod tests {
+    use super::glob;
+
+    #[test]
+    fn glob_patterns() {
+        assert!(glob("exo.*", "exo.q_r_hip"));
+        assert!(glob("*.tau_int_?_hip", "human.tau_int_r_hip"));
+        assert!(!glob("*.tau_int_?_hip", "human.tau_int_r_knee"));
+        assert!(glob("*", ""));
+        assert!(glob("a*b*c", "axxbyyc"));
+        assert!(!glob("a*b*c", "axxbyy"));
+    }
+}

@@ -1,0 +1,375 @@
+//! FMU handling: unpack the archive into a temporary directory (removed on drop), read and check
+//! the model description, load `binaries/linux64/<modelIdentifier>.so`, resolve every fmi2
+//! symbol, and create instances. All unsafe code of the master is in this module.
+
+pub mod ffi;
+
+use crate::error::Error;
+use crate::modeldesc::ModelInfo;
+use crate::slave::{Slave, Status};
+use ffi::*;
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::path::Path;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
+
+/// Suppresses the forwarding of FMU log messages to stderr (`--quiet`).
+pub static QUIET: AtomicBool = AtomicBool::new(false);
+
+/// Reads `modelDescription.xml` of an FMU file without loading its binary (for `inspect`).
+pub fn read_model_description(path: &Path) -> Result<ModelInfo, Error> {
+    let shown = path.display().to_string();
+    let f = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
+    let mut z = zip::ZipArchive::new(f).map_err(|e| Error::Archive {
+        file: shown.clone(),
+        message: format!("not a zip archive ({e}); an FMU is a zip file"),
+    })?;
+    let mut entry = z.by_name("modelDescription.xml").map_err(|_| Error::Fmu {
+        file: shown.clone(),
+        message: "no modelDescription.xml at the root of the archive".into(),
+    })?;
+    let mut text = String::new();
+    std::io::Read::read_to_string(&mut entry, &mut text).map_err(|e| Error::Fmu {
+        file: shown.clone(),
+        message: format!("cannot read modelDescription.xml: {e}"),
+    })?;
+    ModelInfo::parse(&text, &format!("{shown}/modelDescription.xml"))
+}
+
+/// The typed entry points the master calls (the rest are only checked to exist).
+struct Functions {
+    instantiate: fmi2InstantiateTYPE,
+    free_instance: fmi2FreeInstanceTYPE,
+    setup_experiment: fmi2SetupExperimentTYPE,
+    enter_initialization_mode: fmi2ComponentCallTYPE,
+    exit_initialization_mode: fmi2ComponentCallTYPE,
+    terminate: fmi2ComponentCallTYPE,
+    get_real: fmi2GetRealTYPE,
+    get_integer: fmi2GetIntegerTYPE,
+    get_boolean: fmi2GetBooleanTYPE,
+    get_string: fmi2GetStringTYPE,
+    set_real: fmi2SetRealTYPE,
+    set_integer: fmi2SetIntegerTYPE,
+    set_boolean: fmi2SetBooleanTYPE,
+    set_string: fmi2SetStringTYPE,
+    do_step: fmi2DoStepTYPE,
+}
+
+/// An unpacked, loaded FMU. Shared (`Arc`) by its instances; the library is unloaded and the
+/// directory removed only after the last instance is freed.
+pub struct Fmu {
+    pub file: String,
+    pub model: ModelInfo,
+    fns: Functions,
+    // Field order is drop order: the library is closed before its directory is removed.
+    _lib: libloading::Library,
+    dir: tempfile::TempDir,
+}
+
+impl std::fmt::Debug for Fmu {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Fmu({})", self.file)
+    }
+}
+
+fn file_uri(p: &Path) -> String {
+    let mut s = String::from("file://");
+    for b in p.to_string_lossy().bytes() {
+        match b {
+            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'/' | b'-' | b'_' | b'.' | b'~' => s.push(b as char),
+            _ => s.push_str(&format!("%{b:02X}")),
+        }
+    }
+    s
+}
+
+impl Fmu {
+    /// Unpacks, checks and loads an FMU.
+    pub fn open(path: &Path) -> Result<Arc<Fmu>, Error> {
+        let file = path.display().to_string();
+        if !path.is_file() {
+            return Err(Error::Fmu { file, message: "file not found".into() });
+        }
+        let dir = crate::ssp::unzip(path).map_err(|e| match e {
+            Error::Archive { file, message } => Error::Fmu { file, message },
+            e => e,
+        })?;
+        let md_path = dir.path().join("modelDescription.xml");
+        let text = std::fs::read_to_string(&md_path).map_err(|_| Error::Fmu {
+            file: file.clone(),
+            message: "no modelDescription.xml at the root of the archive".into(),
+        })?;
+        let model = ModelInfo::parse(&text, &format!("{file}/modelDescription.xml"))?;
+        let id = model.check_cosimulation(&file)?.to_string();
+        let so = dir.path().join("binaries").join("linux64").join(format!("{id}.so"));
+        if !so.is_file() {
+            return Err(Error::Fmu {
+                file,
+                message: format!("no binary for this platform: binaries/linux64/{id}.so is missing"),
+            });
+        }
+        // SAFETY: loading a shared library runs its initialisers. An FMU's binary is code the user
+        // chose to run; nothing else in this process depends on it. The path is a file we just
+        // extracted into our own temporary directory.
+        let lib = unsafe { libloading::Library::new(&so) }.map_err(|e| Error::Fmu {
+            file: file.clone(),
+            message: format!("cannot load binaries/linux64/{id}.so: {e}"),
+        })?;
+        for name in ALL_SYMBOLS {
+            // SAFETY: only the symbol's presence is checked; the pointer is not used.
+            let found = unsafe { lib.get::<unsafe extern "C" fn()>(name.as_bytes()) };
+            if found.is_err() {
+                return Err(Error::Fmu {
+                    file,
+                    message: format!("binaries/linux64/{id}.so does not export the function {name}"),
+                });
+            }
+        }
+        macro_rules! sym {
+            ($name:literal, $ty:ty) => {{
+                // SAFETY: the symbol exists (checked above) and FMI 2.0 fixes its C signature,
+                // which `$ty` transcribes. The pointer is copied out; it stays valid while
+                // `lib` is loaded, and `lib` lives in the same `Fmu` as the copies.
+                let s = unsafe { lib.get::<$ty>($name.as_bytes()) }.map_err(|e| Error::Fmu {
+                    file: file.clone(),
+                    message: format!("{}: {e}", $name),
+                })?;
+                *s
+            }};
+        }
+        let fns = Functions {
+            instantiate: sym!("fmi2Instantiate", fmi2InstantiateTYPE),
+            free_instance: sym!("fmi2FreeInstance", fmi2FreeInstanceTYPE),
+            setup_experiment: sym!("fmi2SetupExperiment", fmi2SetupExperimentTYPE),
+            enter_initialization_mode: sym!("fmi2EnterInitializationMode", fmi2ComponentCallTYPE),
+            exit_initialization_mode: sym!("fmi2ExitInitializationMode", fmi2ComponentCallTYPE),
+            terminate: sym!("fmi2Terminate", fmi2ComponentCallTYPE),
+            get_real: sym!("fmi2GetReal", fmi2GetRealTYPE),
+            get_integer: sym!("fmi2GetInteger", fmi2GetIntegerTYPE),
+            get_boolean: sym!("fmi2GetBoolean", fmi2GetBooleanTYPE),
+            get_string: sym!("fmi2GetString", fmi2GetStringTYPE),
+            set_real: sym!("fmi2SetReal", fmi2SetRealTYPE),
+            set_integer: sym!("fmi2SetInteger", fmi2SetIntegerTYPE),
+            set_boolean: sym!("fmi2SetBoolean", fmi2SetBooleanTYPE),
+            set_string: sym!("fmi2SetString", fmi2SetStringTYPE),
+            do_step: sym!("fmi2DoStep", fmi2DoStepTYPE),
+        };
+        Ok(Arc::new(Fmu { file, model, fns, _lib: lib, dir }))
+    }
+
+    pub fn unpacked_dir(&self) -> &Path {
+        self.dir.path()
+    }
+
+    /// Creates an instance named `name` (fmi2Instantiate for Co-Simulation).
+    pub fn instantiate(self: &Arc<Self>, name: &str, logging_on: bool) -> Result<FmuSlave, Error> {
+        let bad = |m: String| Error::Fmu { file: self.file.clone(), message: format!("instance {name}: {m}") };
+        let c_name = CString::new(name).map_err(|_| bad("name contains NUL".into()))?;
+        let c_guid = CString::new(self.model.guid.as_str()).map_err(|_| bad("GUID contains NUL".into()))?;
+        let c_res = CString::new(file_uri(&self.dir.path().join("resources"))).map_err(|_| bad("path contains NUL".into()))?;
+        let env = Box::new(LogEnv {
+            sink: log_sink,
+            instance: name.to_string(),
+            last: Mutex::new(None),
+        });
+        let env_ptr = &*env as *const LogEnv as *mut c_void;
+        let callbacks = Box::new(fmi2CallbackFunctions {
+            logger: Some(cosim_master_logger),
+            allocate_memory: Some(cosim_master_calloc),
+            free_memory: Some(cosim_master_free),
+            step_finished: None,
+            component_environment: env_ptr,
+        });
+        // SAFETY: all strings are NUL-terminated and outlive the call; `callbacks` and the
+        // environment it points to are boxed and kept in the returned slave, so they outlive
+        // the instance (freed in `FmuSlave::drop` before the boxes).
+        let c = unsafe {
+            (self.fns.instantiate)(
+                c_name.as_ptr(),
+                FMI2_COSIMULATION,
+                c_guid.as_ptr(),
+                c_res.as_ptr(),
+                &*callbacks,
+                FMI2_FALSE,
+                if logging_on { FMI2_TRUE } else { FMI2_FALSE },
+            )
+        };
+        if c.is_null() {
+            let last = env.last.lock().ok().and_then(|m| m.clone());
+            return Err(bad(format!(
+                "fmi2Instantiate failed{}",
+                last.map(|m| format!(": {m}")).unwrap_or_default()
+            )));
+        }
+        Ok(FmuSlave { component: c, _callbacks: callbacks, env, fmu: Arc::clone(self), strings: Vec::new() })
+    }
+}
+
+/// The component environment: the C shim calls `sink` (first field) with the formatted message.
+#[repr(C)]
+struct LogEnv {
+    sink: unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char),
+    instance: String,
+    last: Mutex<Option<String>>,
+}
+
+fn cstr(p: *const c_char) -> String {
+    if p.is_null() {
+        return String::new();
+    }
+    // SAFETY: non-null pointers handed to the logger are NUL-terminated C strings (FMI 2.0),
+    // valid for the duration of the call; the text is copied out at once.
+    unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+}
+
+unsafe extern "C" fn log_sink(env: *mut c_void, instance: *const c_char, status: c_int, category: *const c_char, message: *const c_char) {
+    // No panic may cross back into C.
+    let _ = std::panic::catch_unwind(|| {
+        if env.is_null() {
+            return;
+        }
+        // SAFETY: `env` is the `LogEnv` we passed as componentEnvironment; it lives in the
+        // `FmuSlave` until after fmi2FreeInstance, and is only read here (Mutex for `last`).
+        let env = unsafe { &*(env as *const LogEnv) };
+        let status = Status::from_raw(status);
+        let inst = cstr(instance);
+        let inst = if inst.is_empty() { env.instance.clone() } else { inst };
+        let (cat, msg) = (cstr(category), cstr(message));
+        if status >= Status::Warning {
+            if let Ok(mut last) = env.last.lock() {
+                *last = Some(msg.clone());
+            }
+        }
+        if !QUIET.load(Ordering::Relaxed) {
+            eprintln!("[{inst}] {}{}: {msg}", status.name(), if cat.is_empty() { String::new() } else { format!(" ({cat})") });
+        }
+    });
+}
+
+/// One instance of a loaded FMU.
+pub struct FmuSlave {
+    component: fmi2Component,
+    // Dropped after the instance is freed (see Drop).
+    _callbacks: Box<fmi2CallbackFunctions>,
+    env: Box<LogEnv>,
+    fmu: Arc<Fmu>,
+    /// Scratch space for fmi2SetString's C strings.
+    strings: Vec<CString>,
+}
+
+impl FmuSlave {
+    pub fn fmu(&self) -> &Arc<Fmu> {
+        &self.fmu
+    }
+}
+
+impl Drop for FmuSlave {
+    fn drop(&mut self) {
+        // SAFETY: `component` came from fmi2Instantiate of this library (kept alive by `fmu`),
+        // is non-null and is freed exactly once, here.
+        unsafe { (self.fmu.fns.free_instance)(self.component) };
+    }
+}
+
+macro_rules! checked_len {
+    ($vr:expr, $values:expr) => {
+        if $vr.len() != $values.len() {
+            return Status::Error;
+        }
+    };
+}
+
+impl Slave for FmuSlave {
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
+        // SAFETY: valid instance (see Drop); plain values.
+        Status::from_raw(unsafe {
+            (self.fmu.fns.setup_experiment)(
+                self.component,
+                FMI2_FALSE,
+                0.0,
+                start,
+                if stop.is_some() { FMI2_TRUE } else { FMI2_FALSE },
+                stop.unwrap_or(0.0),
+            )
+        })
+    }
+    fn enter_initialization_mode(&mut self) -> Status {
+        // SAFETY: valid instance.
+        Status::from_raw(unsafe { (self.fmu.fns.enter_initialization_mode)(self.component) })
+    }
+    fn exit_initialization_mode(&mut self) -> Status {
+        // SAFETY: valid instance.
+        Status::from_raw(unsafe { (self.fmu.fns.exit_initialization_mode)(self.component) })
+    }
+    fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Status {
+        checked_len!(vr, values);
+        // SAFETY: both arrays have `vr.len()` elements and outlive the call.
+        Status::from_raw(unsafe { (self.fmu.fns.set_real)(self.component, vr.as_ptr(), vr.len(), values.as_ptr()) })
+    }
+    fn get_real(&mut self, vr: &[u32], values: &mut [f64]) -> Status {
+        checked_len!(vr, values);
+        // SAFETY: the output array has room for `vr.len()` values.
+        Status::from_raw(unsafe { (self.fmu.fns.get_real)(self.component, vr.as_ptr(), vr.len(), values.as_mut_ptr()) })
+    }
+    fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Status {
+        checked_len!(vr, values);
+        // SAFETY: as set_real; i32 is C int on linux64.
+        Status::from_raw(unsafe { (self.fmu.fns.set_integer)(self.component, vr.as_ptr(), vr.len(), values.as_ptr()) })
+    }
+    fn get_integer(&mut self, vr: &[u32], values: &mut [i32]) -> Status {
+        checked_len!(vr, values);
+        // SAFETY: as get_real.
+        Status::from_raw(unsafe { (self.fmu.fns.get_integer)(self.component, vr.as_ptr(), vr.len(), values.as_mut_ptr()) })
+    }
+    fn set_boolean(&mut self, vr: &[u32], values: &[bool]) -> Status {
+        checked_len!(vr, values);
+        let v: Vec<fmi2Boolean> = values.iter().map(|&b| b as fmi2Boolean).collect();
+        // SAFETY: as set_real.
+        Status::from_raw(unsafe { (self.fmu.fns.set_boolean)(self.component, vr.as_ptr(), vr.len(), v.as_ptr()) })
+    }
+    fn get_boolean(&mut self, vr: &[u32], values: &mut [bool]) -> Status {
+        checked_len!(vr, values);
+        let mut v = vec![0 as fmi2Boolean; vr.len()];
+        // SAFETY: as get_real.
+        let s = Status::from_raw(unsafe { (self.fmu.fns.get_boolean)(self.component, vr.as_ptr(), vr.len(), v.as_mut_ptr()) });
+        for (o, i) in values.iter_mut().zip(&v) {
+            *o = *i != 0;
+        }
+        s
+    }
+    fn set_string(&mut self, vr: &[u32], values: &[String]) -> Status {
+        checked_len!(vr, values);
+        self.strings.clear();
+        for s in values {
+            match CString::new(s.as_str()) {
+                Ok(c) => self.strings.push(c),
+                Err(_) => return Status::Error,
+            }
+        }
+        let ptrs: Vec<fmi2String> = self.strings.iter().map(|c| c.as_ptr()).collect();
+        // SAFETY: `ptrs` points into `self.strings`, alive during the call; the FMU copies them.
+        Status::from_raw(unsafe { (self.fmu.fns.set_string)(self.component, vr.as_ptr(), vr.len(), ptrs.as_ptr()) })
+    }
+    fn get_string(&mut self, vr: &[u32], values: &mut [String]) -> Status {
+        checked_len!(vr, values);
+        let mut ptrs: Vec<fmi2String> = vec![std::ptr::null(); vr.len()];
+        // SAFETY: room for `vr.len()` pointers; the FMU's strings are copied out below before
+        // any further call (FMI 2.0 keeps them valid until then).
+        let s = Status::from_raw(unsafe { (self.fmu.fns.get_string)(self.component, vr.as_ptr(), vr.len(), ptrs.as_mut_ptr()) });
+        for (o, p) in values.iter_mut().zip(&ptrs) {
+            *o = cstr(*p);
+        }
+        s
+    }
+    fn do_step(&mut self, t: f64, h: f64) -> Status {
+        // SAFETY: valid instance; plain values.
+        Status::from_raw(unsafe { (self.fmu.fns.do_step)(self.component, t, h, FMI2_TRUE) })
+    }
+    fn terminate(&mut self) -> Status {
+        // SAFETY: valid instance.
+        Status::from_raw(unsafe { (self.fmu.fns.terminate)(self.component) })
+    }
+    fn last_message(&self) -> Option<String> {
+        self.env.last.lock().ok().and_then(|m| m.clone())
+    }
+}

@@ -1,0 +1,365 @@
+//! What the master needs from an FMU's `modelDescription.xml`, as plain data.
+//!
+//! [`ModelInfo::parse`] reads the document; [`ModelInfo::check_cosimulation`] applies the
+//! master's requirements (FMI 2.0, Co-Simulation, a GUID).
+
+use crate::error::Error;
+use std::fmt;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+    /// Exchanged as an Integer.
+    Enumeration,
+}
+
+impl VarType {
+    pub fn name(self) -> &'static str {
+        match self {
+            VarType::Real => "Real",
+            VarType::Integer => "Integer",
+            VarType::Boolean => "Boolean",
+            VarType::String => "String",
+            VarType::Enumeration => "Enumeration",
+        }
+    }
+    /// The FMI get/set family used for this type.
+    pub fn base(self) -> VarType {
+        match self {
+            VarType::Enumeration => VarType::Integer,
+            t => t,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+impl Causality {
+    pub fn parse(s: &str) -> Option<Self> {
+        Some(match s {
+            "parameter" => Causality::Parameter,
+            "calculatedParameter" => Causality::CalculatedParameter,
+            "input" => Causality::Input,
+            "output" => Causality::Output,
+            "local" => Causality::Local,
+            "independent" => Causality::Independent,
+            _ => return None,
+        })
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+            Causality::Independent => "independent",
+        }
+    }
+}
+
+/// A scalar value.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+impl Value {
+    pub fn var_type(&self) -> VarType {
+        match self {
+            Value::Real(_) => VarType::Real,
+            Value::Integer(_) => VarType::Integer,
+            Value::Boolean(_) => VarType::Boolean,
+            Value::String(_) => VarType::String,
+        }
+    }
+
+    /// Parses `text` as a value of type `ty` (Booleans as true/false/1/0).
+    pub fn parse_as(ty: VarType, text: &str) -> Option<Value> {
+        let t = text.trim();
+        Some(match ty.base() {
+            VarType::Real => Value::Real(t.parse().ok()?),
+            VarType::Integer => Value::Integer(t.parse().ok()?),
+            VarType::Boolean => Value::Boolean(match t {
+                "true" | "1" => true,
+                "false" | "0" => false,
+                _ => return None,
+            }),
+            VarType::String | VarType::Enumeration => Value::String(text.to_string()),
+        })
+    }
+
+    /// Converts to type `ty` where that is lossless (Integer → Real, Real with an integral value →
+    /// Integer): parameter files often write `1` for a Real or `1.0` for an Integer.
+    pub fn coerce(&self, ty: VarType) -> Option<Value> {
+        match (self, ty.base()) {
+            (Value::Real(x), VarType::Real) => Some(Value::Real(*x)),
+            (Value::Integer(i), VarType::Real) => Some(Value::Real(*i as f64)),
+            (Value::Integer(i), VarType::Integer) => Some(Value::Integer(*i)),
+            (Value::Real(x), VarType::Integer)
+                if x.fract() == 0.0 && *x >= i32::MIN as f64 && *x <= i32::MAX as f64 =>
+            {
+                Some(Value::Integer(*x as i32))
+            }
+            (Value::Boolean(b), VarType::Boolean) => Some(Value::Boolean(*b)),
+            (Value::String(s), VarType::String) => Some(Value::String(s.clone())),
+            _ => None,
+        }
+    }
+}
+
+impl fmt::Display for Value {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Value::Real(x) => write!(f, "{x:?}"),
+            Value::Integer(i) => write!(f, "{i}"),
+            Value::Boolean(b) => write!(f, "{b}"),
+            Value::String(s) => write!(f, "{s:?}"),
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variable {
+    pub name: String,
+    pub value_reference: u32,
+    pub causality: Causality,
+    pub variability: String,
+    pub initial: Option<String>,
+    pub ty: VarType,
+    pub start: Option<Value>,
+    pub unit: Option<String>,
+    pub description: Option<String>,
+}
+
+/// One `<Unknown>` of the ModelStructure, with 0-based variable indices.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Unknown {
+    pub index: usize,
+    /// `None`: the attribute is absent, so the unknown depends on all knowns.
+    pub dependencies: Option<Vec<usize>>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelInfo {
+    pub fmi_version: String,
+    pub model_name: String,
+    pub guid: String,
+    /// From `<CoSimulation modelIdentifier=…>`; `None` when the FMU is not for Co-Simulation.
+    pub model_identifier: Option<String>,
+    pub can_get_and_set_fmu_state: bool,
+    pub default_start: Option<f64>,
+    pub default_stop: Option<f64>,
+    pub default_step: Option<f64>,
+    pub variables: Vec<Variable>,
+    pub outputs: Vec<Unknown>,
+    pub initial_unknowns: Vec<Unknown>,
+}
+
+impl ModelInfo {
+    pub fn variable(&self, name: &str) -> Option<(usize, &Variable)> {
+        self.variables.iter().enumerate().find(|(_, v)| v.name == name)
+    }
+
+    /// Variable indices that output/unknown `index` depends on directly, from the Outputs list.
+    /// `None` means "all inputs" (FMI 2.0: absent dependencies).
+    pub fn output_dependencies(&self, index: usize) -> Option<Option<&[usize]>> {
+        self.outputs
+            .iter()
+            .find(|u| u.index == index)
+            .map(|u| u.dependencies.as_deref())
+    }
+
+    /// Dependencies of an initial unknown; `None` if it is not listed.
+    pub fn initial_dependencies(&self, index: usize) -> Option<Option<&[usize]>> {
+        self.initial_unknowns
+            .iter()
+            .find(|u| u.index == index)
+            .map(|u| u.dependencies.as_deref())
+    }
+
+    /// The master's requirements on an FMU: FMI 2.0, Co-Simulation, a GUID.
+    pub fn check_cosimulation(&self, file: &str) -> Result<&str, Error> {
+        if self.fmi_version != "2.0" {
+            return Err(Error::Fmu {
+                file: file.into(),
+                message: format!(
+                    "fmiVersion is \"{}\"; cosim-master supports FMI 2.0 only",
+                    self.fmi_version
+                ),
+            });
+        }
+        if self.guid.trim().is_empty() {
+            return Err(Error::Fmu { file: file.into(), message: "modelDescription.xml has no guid".into() });
+        }
+        match &self.model_identifier {
+            Some(id) if !id.is_empty() => Ok(id),
+            _ => Err(Error::Fmu {
+                file: file.into(),
+                message: "not a Co-Simulation FMU (modelDescription.xml has no <CoSimulation> element)".into(),
+            }),
+        }
+    }
+
+    /// Parses `modelDescription.xml` with the shared `model-description` crate. `file` names
+    /// the document in errors.
+    pub fn parse(text: &str, file: &str) -> Result<ModelInfo, Error> {
+        use model_description as md;
+        let d = md::ModelDescription::parse(text).map_err(|e| match e {
+            md::Error::Xml { line, message, .. } => Error::Xml { file: file.to_string(), line, message: format!("malformed XML: {message}") },
+            other => Error::Fmu { file: file.to_string(), message: other.to_string() },
+        })?;
+        let mut variables = Vec::with_capacity(d.model_variables.variables.len());
+        for v in &d.model_variables.variables {
+            let ty = match v.var_type() {
+                Some(md::VarType::Real) => VarType::Real,
+                Some(md::VarType::Integer) => VarType::Integer,
+                Some(md::VarType::Boolean) => VarType::Boolean,
+                Some(md::VarType::String) => VarType::String,
+                Some(md::VarType::Enumeration) => VarType::Enumeration,
+                None => {
+                    return Err(Error::Fmu { file: file.to_string(), message: format!("variable {} has no type element", v.name) })
+                }
+            };
+            let start = if let Some(r) = &v.real {
+                r.start.map(Value::Real)
+            } else if let Some(i) = v.integer.as_ref().or(v.enumeration.as_ref()) {
+                i.start.map(Value::Integer)
+            } else if let Some(b) = &v.boolean {
+                b.start.map(Value::Boolean)
+            } else {
+                v.string.as_ref().and_then(|s| s.start.clone()).map(Value::String)
+            };
+            let causality = match v.causality {
+                md::Causality::Parameter => Causality::Parameter,
+                md::Causality::CalculatedParameter => Causality::CalculatedParameter,
+                md::Causality::Input => Causality::Input,
+                md::Causality::Output => Causality::Output,
+                md::Causality::Local => Causality::Local,
+                md::Causality::Independent => Causality::Independent,
+            };
+            let variability = match v.variability {
+                md::Variability::Constant => "constant",
+                md::Variability::Fixed => "fixed",
+                md::Variability::Tunable => "tunable",
+                md::Variability::Discrete => "discrete",
+                md::Variability::Continuous => "continuous",
+            };
+            let initial = v.initial.map(|i| {
+                match i {
+                    md::Initial::Exact => "exact",
+                    md::Initial::Approx => "approx",
+                    md::Initial::Calculated => "calculated",
+                }
+                .to_string()
+            });
+            variables.push(Variable {
+                name: v.name.clone(),
+                value_reference: v.value_reference,
+                causality,
+                variability: variability.to_string(),
+                initial,
+                ty,
+                start,
+                unit: v.unit().map(str::to_string),
+                description: v.description.clone(),
+            });
+        }
+        // The crate checked that every index is within 1..=n.
+        let unknowns = |list: &Option<md::Unknowns>| -> Vec<Unknown> {
+            list.iter()
+                .flat_map(|l| &l.unknowns)
+                .map(|u| Unknown {
+                    index: u.index as usize - 1,
+                    dependencies: u.dependencies.as_ref().map(|d| d.iter().map(|&j| j as usize - 1).collect()),
+                })
+                .collect()
+        };
+        let de = d.default_experiment.as_ref();
+        Ok(ModelInfo {
+            fmi_version: d.fmi_version.clone(),
+            model_name: d.model_name.clone(),
+            guid: d.guid.clone(),
+            model_identifier: d.co_simulation.as_ref().map(|c| c.model_identifier.clone()),
+            can_get_and_set_fmu_state: d.co_simulation.as_ref().and_then(|c| c.can_get_and_set_fmu_state).unwrap_or(false),
+            default_start: de.and_then(|e| e.start_time),
+            default_stop: de.and_then(|e| e.stop_time),
+            default_step: de.and_then(|e| e.step_size),
+            outputs: unknowns(&d.model_structure.outputs),
+            initial_unknowns: unknowns(&d.model_structure.initial_unknowns),
+            variables,
+        })
+    }
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+
+    pub const SAMPLE: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="gain" guid="{abc}">
+  <CoSimulation modelIdentifier="gain" canGetAndSetFMUstate="true"/>
+  <DefaultExperiment startTime="0" stopTime="2" stepSize="0.1"/>
+  <ModelVariables>
+    <ScalarVariable name="k" valueReference="0" causality="parameter" variability="fixed"><Real start="2"/></ScalarVariable>
+    <ScalarVariable name="u" valueReference="1" causality="input"><Real start="0" unit="rad"/></ScalarVariable>
+    <ScalarVariable name="y" valueReference="2" causality="output"><Real/></ScalarVariable>
+    <ScalarVariable name="n" valueReference="3" causality="output" variability="discrete"><Integer/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs><Unknown index="3" dependencies="2"/><Unknown index="4" dependencies=""/></Outputs>
+  </ModelStructure>
+</fmiModelDescription>
+"#;
+
+    #[test]
+    fn parses_variables_and_structure() {
+        let m = ModelInfo::parse(SAMPLE, "gain.fmu").unwrap();
+        assert_eq!(m.check_cosimulation("gain.fmu").unwrap(), "gain");
+        assert_eq!(m.variables.len(), 4);
+        let (i, u) = m.variable("u").unwrap();
+        assert_eq!(i, 1);
+        assert_eq!(u.unit.as_deref(), Some("rad"));
+        assert_eq!(m.variables[0].start, Some(Value::Real(2.0)));
+        assert_eq!(m.output_dependencies(2), Some(Some(&[1usize][..])));
+        assert_eq!(m.output_dependencies(3), Some(Some(&[][..])));
+        assert_eq!(m.default_step, Some(0.1));
+    }
+
+    #[test]
+    fn rejects_wrong_version_and_model_exchange() {
+        let v1 = SAMPLE.replace("fmiVersion=\"2.0\"", "fmiVersion=\"1.0\"");
+        let m = ModelInfo::parse(&v1, "old.fmu").unwrap();
+        let e = m.check_cosimulation("old.fmu").unwrap_err().to_string();
+        assert!(e.contains("fmiVersion is \"1.0\""), "{e}");
+        let me = SAMPLE.replace("<CoSimulation modelIdentifier=\"gain\" canGetAndSetFMUstate=\"true\"/>", "");
+        let e = ModelInfo::parse(&me, "me.fmu").unwrap().check_cosimulation("me.fmu").unwrap_err().to_string();
+        assert!(e.contains("not a Co-Simulation FMU"), "{e}");
+    }
+
+    #[test]
+    fn bad_index_names_line() {
+        let bad = SAMPLE.replace("<Unknown index=\"3\"", "<Unknown index=\"9\"");
+        let e = ModelInfo::parse(&bad, "gain.fmu/modelDescription.xml").unwrap_err().to_string();
+        assert!(e.contains("gain.fmu/modelDescription.xml") && e.contains("index 9"), "{e}");
+        let broken = SAMPLE.replace("</ModelVariables>", "</ModelVariable>");
+        match ModelInfo::parse(&broken, "gain.fmu/modelDescription.xml") {
+            Err(Error::Xml { line, .. }) => assert_eq!(line, 10),
+            other => panic!("{other:?}"),
+        }
+    }
+}

@@ -1,0 +1,187 @@
+//! The safe interface the algorithm drives. [`crate::fmu::FmuSlave`] implements it over a
+//! loaded FMU; [`MockSlave`] implements it in plain Rust for the algorithm's tests.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+/// fmi2Status.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Status {
+    Ok,
+    Warning,
+    Discard,
+    Error,
+    Fatal,
+    Pending,
+}
+
+impl Status {
+    pub fn from_raw(s: i32) -> Status {
+        match s {
+            0 => Status::Ok,
+            1 => Status::Warning,
+            2 => Status::Discard,
+            3 => Status::Error,
+            4 => Status::Fatal,
+            5 => Status::Pending,
+            // An out-of-range status is a broken FMU: treat it as fatal.
+            _ => Status::Fatal,
+        }
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            Status::Ok => "OK",
+            Status::Warning => "Warning",
+            Status::Discard => "Discard",
+            Status::Error => "Error",
+            Status::Fatal => "Fatal",
+            Status::Pending => "Pending",
+        }
+    }
+}
+
+/// One FMU instance in Co-Simulation, as the algorithm sees it.
+pub trait Slave {
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status;
+    fn enter_initialization_mode(&mut self) -> Status;
+    fn exit_initialization_mode(&mut self) -> Status;
+    fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Status;
+    fn get_real(&mut self, vr: &[u32], values: &mut [f64]) -> Status;
+    fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Status;
+    fn get_integer(&mut self, vr: &[u32], values: &mut [i32]) -> Status;
+    fn set_boolean(&mut self, vr: &[u32], values: &[bool]) -> Status;
+    fn get_boolean(&mut self, vr: &[u32], values: &mut [bool]) -> Status;
+    fn set_string(&mut self, vr: &[u32], values: &[String]) -> Status;
+    fn get_string(&mut self, vr: &[u32], values: &mut [String]) -> Status;
+    fn do_step(&mut self, t: f64, h: f64) -> Status;
+    fn terminate(&mut self) -> Status;
+    /// The last Warning/Error/Fatal message the FMU logged, for error reports.
+    fn last_message(&self) -> Option<String> {
+        None
+    }
+}
+
+/// The variables of a mock: values by value reference.
+#[derive(Clone, Debug, Default)]
+pub struct MockState {
+    pub real: Vec<f64>,
+    pub integer: Vec<i32>,
+    pub boolean: Vec<bool>,
+    pub string: Vec<String>,
+}
+
+type StepFn = Box<dyn FnMut(&mut MockState, f64, f64) -> Status>;
+type EvalFn = Box<dyn FnMut(&mut MockState)>;
+
+/// A slave written in Rust: `step` advances the state, `eval` recomputes direct-feedthrough
+/// outputs from the inputs (called before every get, as an FMU evaluates lazily). Every call is
+/// appended to `calls` (`"name.doStep(t)"`, `"name.set(vr)"`, …) so tests can check the order.
+pub struct MockSlave {
+    pub name: String,
+    pub state: MockState,
+    step: StepFn,
+    eval: EvalFn,
+    pub calls: Rc<RefCell<Vec<String>>>,
+    pub message: Option<String>,
+}
+
+impl MockSlave {
+    pub fn new(
+        name: &str,
+        state: MockState,
+        step: impl FnMut(&mut MockState, f64, f64) -> Status + 'static,
+        eval: impl FnMut(&mut MockState) + 'static,
+        calls: Rc<RefCell<Vec<String>>>,
+    ) -> Self {
+        MockSlave {
+            name: name.to_string(),
+            state,
+            step: Box::new(step),
+            eval: Box::new(eval),
+            calls,
+            message: None,
+        }
+    }
+
+    fn log(&self, s: String) {
+        self.calls.borrow_mut().push(format!("{}.{s}", self.name));
+    }
+}
+
+fn set<T: Clone>(store: &mut [T], vr: &[u32], values: &[T]) -> Status {
+    for (r, v) in vr.iter().zip(values) {
+        match store.get_mut(*r as usize) {
+            Some(slot) => *slot = v.clone(),
+            None => return Status::Error,
+        }
+    }
+    Status::Ok
+}
+
+fn get<T: Clone>(store: &[T], vr: &[u32], values: &mut [T]) -> Status {
+    for (r, v) in vr.iter().zip(values.iter_mut()) {
+        match store.get(*r as usize) {
+            Some(x) => *v = x.clone(),
+            None => return Status::Error,
+        }
+    }
+    Status::Ok
+}
+
+impl Slave for MockSlave {
+    fn setup_experiment(&mut self, start: f64, _stop: Option<f64>) -> Status {
+        self.log(format!("setup({start})"));
+        Status::Ok
+    }
+    fn enter_initialization_mode(&mut self) -> Status {
+        self.log("enterInit".into());
+        Status::Ok
+    }
+    fn exit_initialization_mode(&mut self) -> Status {
+        self.log("exitInit".into());
+        Status::Ok
+    }
+    fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Status {
+        self.log(format!("setReal({vr:?})"));
+        set(&mut self.state.real, vr, values)
+    }
+    fn get_real(&mut self, vr: &[u32], values: &mut [f64]) -> Status {
+        (self.eval)(&mut self.state);
+        get(&self.state.real, vr, values)
+    }
+    fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Status {
+        self.log(format!("setInteger({vr:?})"));
+        set(&mut self.state.integer, vr, values)
+    }
+    fn get_integer(&mut self, vr: &[u32], values: &mut [i32]) -> Status {
+        (self.eval)(&mut self.state);
+        get(&self.state.integer, vr, values)
+    }
+    fn set_boolean(&mut self, vr: &[u32], values: &[bool]) -> Status {
+        self.log(format!("setBoolean({vr:?})"));
+        set(&mut self.state.boolean, vr, values)
+    }
+    fn get_boolean(&mut self, vr: &[u32], values: &mut [bool]) -> Status {
+        (self.eval)(&mut self.state);
+        get(&self.state.boolean, vr, values)
+    }
+    fn set_string(&mut self, vr: &[u32], values: &[String]) -> Status {
+        self.log(format!("setString({vr:?})"));
+        set(&mut self.state.string, vr, values)
+    }
+    fn get_string(&mut self, vr: &[u32], values: &mut [String]) -> Status {
+        (self.eval)(&mut self.state);
+        get(&self.state.string, vr, values)
+    }
+    fn do_step(&mut self, t: f64, h: f64) -> Status {
+        self.log(format!("doStep({t})"));
+        (self.step)(&mut self.state, t, h)
+    }
+    fn terminate(&mut self) -> Status {
+        self.log("terminate".into());
+        Status::Ok
+    }
+    fn last_message(&self) -> Option<String> {
+        self.message.clone()
+    }
+}

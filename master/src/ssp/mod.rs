@@ -1,0 +1,599 @@
+//! SSP 1.0: `.ssp` archives, `SystemStructure.ssd` and `.ssv` parameter sets, read into plain
+//! data ([`Scenario`]). Nothing here knows the FMUs or the algorithm; [`crate::system`] checks
+//! the scenario against the model descriptions.
+//!
+//! Parameter precedence (later overrides earlier): bindings of a component, then bindings of
+//! the systems around it from the innermost to the root, each list in document order; the CLI's
+//! `--parameter-set` and `--param` come after all of them.
+
+pub mod writer;
+
+use crate::error::Error;
+use crate::modeldesc::{Value, VarType};
+use crate::xml::{self, Element};
+use std::collections::HashMap;
+use std::fs::File;
+use std::path::{Path, PathBuf};
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinearTransformation {
+    pub factor: f64,
+    pub offset: f64,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConnectorDecl {
+    pub name: String,
+    pub kind: String,
+    pub ty: Option<VarType>,
+    pub unit: Option<String>,
+    pub line: usize,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct ComponentDecl {
+    /// Flattened name: `sub.comp` for a component of nested system `sub`.
+    pub name: String,
+    /// As written in the SSD (`resources/exo.fmu`).
+    pub source: String,
+    /// Resolved against the scenario's base directory.
+    pub path: PathBuf,
+    pub connectors: Vec<ConnectorDecl>,
+    pub line: usize,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConnectionDecl {
+    pub start_element: String,
+    pub start_connector: String,
+    pub end_element: String,
+    pub end_connector: String,
+    pub transform: Option<LinearTransformation>,
+    pub line: usize,
+}
+
+/// One parameter value for `component.variable`, with where it came from (for messages).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParameterAssignment {
+    pub component: String,
+    pub variable: String,
+    pub value: Value,
+    pub origin: String,
+}
+
+#[derive(Debug, Default)]
+pub struct Scenario {
+    pub name: String,
+    /// The SSD as named in messages (`scenario.ssp/SystemStructure.ssd`).
+    pub file: String,
+    pub system_name: String,
+    pub components: Vec<ComponentDecl>,
+    pub connections: Vec<ConnectionDecl>,
+    /// In precedence order: a later entry for the same variable wins.
+    pub parameters: Vec<ParameterAssignment>,
+    pub start_time: Option<f64>,
+    pub stop_time: Option<f64>,
+    pub step_size: Option<f64>,
+    /// Which annotation gave `step_size`.
+    pub step_source: Option<String>,
+    /// Warnings found while reading (e.g. two annotations disagree).
+    pub warnings: Vec<String>,
+    /// Keeps an unpacked archive alive for as long as the scenario is used.
+    pub unpacked: Option<tempfile::TempDir>,
+}
+
+fn num_attr(el: &Element, name: &str, file: &str) -> Result<Option<f64>, Error> {
+    match el.attr(name) {
+        None => Ok(None),
+        Some(s) => s.trim().parse::<f64>().map(Some).map_err(|_| Error::Xml {
+            file: file.into(),
+            line: el.line,
+            message: format!("attribute {name}=\"{s}\" of <{}> is not a number", el.name),
+        }),
+    }
+}
+
+fn req_attr<'a>(el: &'a Element, name: &str, file: &str) -> Result<&'a str, Error> {
+    el.attr(name).ok_or_else(|| Error::Xml {
+        file: file.into(),
+        line: el.line,
+        message: format!("<{}> lacks the attribute {name}", el.name),
+    })
+}
+
+fn type_of(el: &Element) -> Option<(VarType, Option<String>)> {
+    el.children.iter().find_map(|c| {
+        let ty = match c.local_name() {
+            "Real" => VarType::Real,
+            "Integer" => VarType::Integer,
+            "Boolean" => VarType::Boolean,
+            "String" => VarType::String,
+            "Enumeration" => VarType::Enumeration,
+            _ => return None,
+        };
+        Some((ty, c.attr("unit").map(str::to_string)))
+    })
+}
+
+/// Reads the parameters of one `<ssv:ParameterSet>` as (name, value, line).
+pub fn parameter_set(set: &Element, file: &str) -> Result<Vec<(String, Value, usize)>, Error> {
+    if set.local_name() != "ParameterSet" {
+        return Err(Error::Xml {
+            file: file.into(),
+            line: set.line,
+            message: format!("expected <ssv:ParameterSet>, found <{}>", set.name),
+        });
+    }
+    let mut out = Vec::new();
+    let Some(params) = set.child("Parameters") else { return Ok(out) };
+    for p in params.children_named("Parameter") {
+        let name = req_attr(p, "name", file)?.to_string();
+        let Some(v) = p.children.first() else {
+            return Err(Error::Xml { file: file.into(), line: p.line, message: format!("parameter {name} has no value element") });
+        };
+        let bad = |what: &str| Error::Xml {
+            file: file.into(),
+            line: v.line,
+            message: format!("parameter {name}: {what}"),
+        };
+        let text = v.attr("value").ok_or_else(|| bad("no value attribute"))?;
+        let value = match v.local_name() {
+            "Real" => Value::parse_as(VarType::Real, text),
+            "Integer" | "Enumeration" => Value::parse_as(VarType::Integer, text),
+            "Boolean" => Value::parse_as(VarType::Boolean, text),
+            "String" => Some(Value::String(text.to_string())),
+            other => return Err(bad(&format!("unsupported value type <{other}>"))),
+        }
+        .ok_or_else(|| bad(&format!("\"{text}\" is not a valid {}", v.local_name())))?;
+        out.push((name, value, p.line));
+    }
+    Ok(out)
+}
+
+/// Reads a `.ssv` file.
+pub fn read_ssv(path: &Path, display: &str) -> Result<Vec<(String, Value, usize)>, Error> {
+    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    let root = xml::parse(&text, display)?;
+    parameter_set(&root, display)
+}
+
+struct Reader<'a> {
+    file: &'a str,
+    base: &'a Path,
+    scenario: Scenario,
+    /// System-level parameter assignments, applied after the components' own.
+    system_params: Vec<(usize, ParameterAssignment)>,
+    /// Raw connections with flattened endpoints; `None` element = the system's own connector.
+    raw: Vec<(Endpoint, Endpoint, Option<LinearTransformation>, usize)>,
+    systems: Vec<String>,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+enum Endpoint {
+    Component(String, String),
+    /// A connector of (nested or root) system `path`.
+    System(String, String),
+}
+
+fn join(prefix: &str, name: &str) -> String {
+    if prefix.is_empty() {
+        name.to_string()
+    } else {
+        format!("{prefix}.{name}")
+    }
+}
+
+impl Reader<'_> {
+    fn bindings(&mut self, owner: &Element, scope: &str, depth: usize, component: Option<&str>) -> Result<(), Error> {
+        let Some(pbs) = owner.child("ParameterBindings") else { return Ok(()) };
+        for pb in pbs.children_named("ParameterBinding") {
+            let prefix = pb.attr("prefix").unwrap_or("");
+            let (values, origin_file) = if let Some(src) = pb.attr("source") {
+                if src.contains("://") && !src.starts_with("file://") {
+                    return Err(Error::Xml {
+                        file: self.file.into(),
+                        line: pb.line,
+                        message: format!("parameter source \"{src}\" is not a file in the scenario"),
+                    });
+                }
+                let rel = src.trim_start_matches("file://");
+                let path = self.base.join(rel);
+                if !path.is_file() {
+                    return Err(Error::Xml {
+                        file: self.file.into(),
+                        line: pb.line,
+                        message: format!("parameter file \"{src}\" does not exist"),
+                    });
+                }
+                if !src.ends_with(".ssv") {
+                    return Err(Error::Xml {
+                        file: self.file.into(),
+                        line: pb.line,
+                        message: format!("parameter source \"{src}\" is not an .ssv file"),
+                    });
+                }
+                (read_ssv(&path, src)?, src.to_string())
+            } else if let Some(pv) = pb.child("ParameterValues") {
+                let set = pv.child("ParameterSet").ok_or_else(|| Error::Xml {
+                    file: self.file.into(),
+                    line: pv.line,
+                    message: "<ssd:ParameterValues> has no <ssv:ParameterSet>".into(),
+                })?;
+                (parameter_set(set, self.file)?, self.file.to_string())
+            } else {
+                return Err(Error::Xml {
+                    file: self.file.into(),
+                    line: pb.line,
+                    message: "<ssd:ParameterBinding> has neither a source nor inline <ssd:ParameterValues>".into(),
+                });
+            };
+            if pb.child("ParameterMapping").is_some() {
+                return Err(Error::Xml {
+                    file: self.file.into(),
+                    line: pb.line,
+                    message: "parameter mappings (.ssm) are not supported".into(),
+                });
+            }
+            for (name, value, line) in values {
+                let full = format!("{prefix}{name}");
+                let origin = format!("{origin_file}:{line}");
+                match component {
+                    Some(c) => self.scenario.parameters.push(ParameterAssignment {
+                        component: c.to_string(),
+                        variable: full,
+                        value,
+                        origin,
+                    }),
+                    None => {
+                        let qualified = join(scope, &full);
+                        self.system_params.push((depth, ParameterAssignment {
+                            component: String::new(),
+                            variable: qualified,
+                            value,
+                            origin,
+                        }));
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn system(&mut self, sys: &Element, scope: &str, depth: usize) -> Result<(), Error> {
+        self.systems.push(scope.to_string());
+        if let Some(elements) = sys.child("Elements") {
+            for el in &elements.children {
+                match el.local_name() {
+                    "Component" => {
+                        let name = req_attr(el, "name", self.file)?;
+                        let full = join(scope, name);
+                        if self.scenario.components.iter().any(|c| c.name == full) {
+                            return Err(Error::Xml {
+                                file: self.file.into(),
+                                line: el.line,
+                                message: format!("two components are named \"{full}\""),
+                            });
+                        }
+                        if let Some(t) = el.attr("type") {
+                            if t != "application/x-fmu-sharedlibrary" {
+                                return Err(Error::Xml {
+                                    file: self.file.into(),
+                                    line: el.line,
+                                    message: format!("component {full}: type \"{t}\" is not supported (only FMUs)"),
+                                });
+                            }
+                        }
+                        let source = req_attr(el, "source", self.file)?.to_string();
+                        let mut connectors = Vec::new();
+                        if let Some(cs) = el.child("Connectors") {
+                            for c in cs.children_named("Connector") {
+                                let (ty, unit) = type_of(c).map(|(t, u)| (Some(t), u)).unwrap_or((None, None));
+                                connectors.push(ConnectorDecl {
+                                    name: req_attr(c, "name", self.file)?.to_string(),
+                                    kind: req_attr(c, "kind", self.file)?.to_string(),
+                                    ty,
+                                    unit,
+                                    line: c.line,
+                                });
+                            }
+                        }
+                        let path = self.base.join(source.trim_start_matches("file://"));
+                        self.scenario.components.push(ComponentDecl {
+                            name: full.clone(),
+                            source,
+                            path,
+                            connectors,
+                            line: el.line,
+                        });
+                        self.bindings(el, scope, depth, Some(&full))?;
+                    }
+                    "System" => {
+                        let name = req_attr(el, "name", self.file)?;
+                        self.system(el, &join(scope, name), depth + 1)?;
+                    }
+                    "SignalDictionaryReference" => {}
+                    other => {
+                        return Err(Error::Xml {
+                            file: self.file.into(),
+                            line: el.line,
+                            message: format!("element <{other}> is not supported in <ssd:Elements>"),
+                        })
+                    }
+                }
+            }
+        }
+        if let Some(conns) = sys.child("Connections") {
+            for c in conns.children_named("Connection") {
+                let endpoint = |elem: Option<&str>, conn: &str| -> Endpoint {
+                    match elem {
+                        None | Some("") => Endpoint::System(scope.to_string(), conn.to_string()),
+                        Some(e) => {
+                            let full = join(scope, e);
+                            if self.systems.contains(&full) || self.is_nested_system(sys, e) {
+                                Endpoint::System(full, conn.to_string())
+                            } else {
+                                Endpoint::Component(full, conn.to_string())
+                            }
+                        }
+                    }
+                };
+                let start = endpoint(c.attr("startElement"), req_attr(c, "startConnector", self.file)?);
+                let end = endpoint(c.attr("endElement"), req_attr(c, "endConnector", self.file)?);
+                let mut transform = None;
+                for t in &c.children {
+                    match t.local_name() {
+                        "LinearTransformation" => {
+                            transform = Some(LinearTransformation {
+                                factor: num_attr(t, "factor", self.file)?.unwrap_or(1.0),
+                                offset: num_attr(t, "offset", self.file)?.unwrap_or(0.0),
+                            })
+                        }
+                        "BooleanMappingTransformation" | "IntegerMappingTransformation" | "EnumerationMappingTransformation" => {
+                            return Err(Error::Xml {
+                                file: self.file.into(),
+                                line: t.line,
+                                message: format!("<{}> is not supported; only ssc:LinearTransformation", t.name),
+                            })
+                        }
+                        _ => {}
+                    }
+                }
+                self.raw.push((start, end, transform, c.line));
+            }
+        }
+        self.bindings(sys, scope, depth, None)?;
+        Ok(())
+    }
+
+    fn is_nested_system(&self, sys: &Element, name: &str) -> bool {
+        sys.child("Elements")
+            .map(|e| e.children_named("System").any(|s| s.attr("name") == Some(name)))
+            .unwrap_or(false)
+    }
+
+    /// Resolves connections through system connectors into component-to-component ones.
+    fn flatten_connections(&mut self) -> Result<(), Error> {
+        let mut driver: HashMap<Endpoint, usize> = HashMap::new();
+        for (i, (_, end, _, line)) in self.raw.iter().enumerate() {
+            if let Endpoint::System(..) = end {
+                if driver.insert(end.clone(), i).is_some() {
+                    return Err(Error::Xml {
+                        file: self.file.into(),
+                        line: *line,
+                        message: format!("system connector {} is driven by two connections", show(end)),
+                    });
+                }
+            }
+        }
+        for (start, end, transform, line) in &self.raw {
+            let Endpoint::Component(end_el, end_conn) = end else { continue };
+            let mut start = start.clone();
+            let mut t = *transform;
+            let mut hops = 0;
+            while let Endpoint::System(..) = start {
+                let Some(&j) = driver.get(&start) else {
+                    return Err(Error::Xml {
+                        file: self.file.into(),
+                        line: *line,
+                        message: format!(
+                            "{}.{end_conn} is connected to the system connector {}, which nothing drives",
+                            end_el,
+                            show(&start)
+                        ),
+                    });
+                };
+                let (s2, _, t2, _) = &self.raw[j];
+                // Upstream transform first, then ours: y = f2·(f1·x + o1) + o2.
+                t = compose(*t2, t);
+                start = s2.clone();
+                hops += 1;
+                if hops > self.raw.len() {
+                    return Err(Error::Xml {
+                        file: self.file.into(),
+                        line: *line,
+                        message: "connections between system connectors form a cycle".into(),
+                    });
+                }
+            }
+            let Endpoint::Component(se, sc) = start else { unreachable!() };
+            self.scenario.connections.push(ConnectionDecl {
+                start_element: se,
+                start_connector: sc,
+                end_element: end_el.clone(),
+                end_connector: end_conn.clone(),
+                transform: t,
+                line: *line,
+            });
+        }
+        Ok(())
+    }
+}
+
+fn show(e: &Endpoint) -> String {
+    match e {
+        Endpoint::Component(c, n) => format!("{c}.{n}"),
+        Endpoint::System(s, n) if s.is_empty() => n.clone(),
+        Endpoint::System(s, n) => format!("{s}.{n}"),
+    }
+}
+
+fn compose(first: Option<LinearTransformation>, then: Option<LinearTransformation>) -> Option<LinearTransformation> {
+    match (first, then) {
+        (None, t) | (t, None) => t,
+        (Some(a), Some(b)) => Some(LinearTransformation { factor: b.factor * a.factor, offset: b.factor * a.offset + b.offset }),
+    }
+}
+
+/// Parses the text of a `SystemStructure.ssd`. `base` resolves `source` attributes.
+pub fn parse_ssd(text: &str, file: &str, base: &Path) -> Result<Scenario, Error> {
+    let root = xml::parse(text, file)?;
+    if root.local_name() != "SystemStructureDescription" {
+        return Err(Error::Xml {
+            file: file.into(),
+            line: root.line,
+            message: format!("root element is <{}>, expected <ssd:SystemStructureDescription>", root.name),
+        });
+    }
+    let sys = root.child("System").ok_or_else(|| Error::Xml {
+        file: file.into(),
+        line: root.line,
+        message: "no <ssd:System> in the system structure description".into(),
+    })?;
+    let mut r = Reader {
+        file,
+        base,
+        scenario: Scenario {
+            name: root.attr("name").unwrap_or_default().to_string(),
+            file: file.to_string(),
+            system_name: req_attr(sys, "name", file)?.to_string(),
+            ..Default::default()
+        },
+        system_params: Vec::new(),
+        raw: Vec::new(),
+        systems: Vec::new(),
+    };
+    r.system(sys, "", 0)?;
+    r.flatten_connections()?;
+    // System bindings: innermost systems first, so the root's win.
+    let mut sp = std::mem::take(&mut r.system_params);
+    sp.sort_by_key(|(depth, _)| std::cmp::Reverse(*depth));
+    let mut names: Vec<&str> = r.scenario.components.iter().map(|c| c.name.as_str()).collect();
+    names.sort_by_key(|n| std::cmp::Reverse(n.len()));
+    for (_, mut p) in sp {
+        let comp = names
+            .iter()
+            .find(|n| p.variable.len() > n.len() + 1 && p.variable.starts_with(*n) && p.variable.as_bytes()[n.len()] == b'.')
+            .ok_or_else(|| Error::scenario(&p.origin, format!("parameter {}: no component of that name (system-level parameters are named component.variable)", p.variable)))?;
+        p.variable = p.variable[comp.len() + 1..].to_string();
+        p.component = comp.to_string();
+        r.scenario.parameters.push(p);
+    }
+    // Experiment and step size.
+    if let Some(de) = root.child("DefaultExperiment") {
+        r.scenario.start_time = num_attr(de, "startTime", file)?;
+        r.scenario.stop_time = num_attr(de, "stopTime", file)?;
+        if let Some(ann) = de.child("Annotations") {
+            for a in ann.children_named("Annotation") {
+                if a.attr("type") == Some("com.opensimulationplatform") {
+                    let mut found = Vec::new();
+                    a.descendants_named("FixedStepAlgorithm", &mut found);
+                    if let Some(f) = found.first() {
+                        let h = num_attr(f, "baseStepSize", file)?.ok_or_else(|| Error::Xml {
+                            file: file.into(),
+                            line: f.line,
+                            message: "<osp:FixedStepAlgorithm> lacks baseStepSize".into(),
+                        })?;
+                        r.scenario.step_size = Some(h);
+                        r.scenario.step_source = Some(format!("osp:FixedStepAlgorithm baseStepSize ({file}:{})", f.line));
+                    }
+                }
+            }
+        }
+    }
+    if let Some(ann) = sys.child("Annotations") {
+        for a in ann.children_named("Annotation") {
+            if a.attr("type") == Some("org.openmodelica") {
+                let mut found = Vec::new();
+                a.descendants_named("FixedStepMaster", &mut found);
+                if let Some(f) = found.first() {
+                    if let Some(h) = num_attr(f, "stepSize", file)? {
+                        match r.scenario.step_size {
+                            None => {
+                                r.scenario.step_size = Some(h);
+                                r.scenario.step_source = Some(format!("oms:FixedStepMaster stepSize ({file}:{})", f.line));
+                            }
+                            Some(h0) if h0 != h => r.scenario.warnings.push(format!(
+                                "{file}:{}: oms:FixedStepMaster stepSize {h} differs from osp:FixedStepAlgorithm baseStepSize {h0}; using {h0}",
+                                f.line
+                            )),
+                            Some(_) => {}
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Ok(r.scenario)
+}
+
+/// Opens a `.ssp` archive (unpacked to a temporary directory that lives with the scenario) or an
+/// unpacked `.ssd` file.
+pub fn open(path: &Path) -> Result<Scenario, Error> {
+    let shown = path.display().to_string();
+    let is_ssd = path.extension().and_then(|e| e.to_str()).map(|e| e.eq_ignore_ascii_case("ssd")) == Some(true);
+    if is_ssd {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        let base = path.parent().map(Path::to_path_buf).unwrap_or_else(|| PathBuf::from("."));
+        let base = if base.as_os_str().is_empty() { PathBuf::from(".") } else { base };
+        return parse_ssd(&text, &shown, &base);
+    }
+    let dir = unzip(path)?;
+    let ssd = dir.path().join("SystemStructure.ssd");
+    if !ssd.is_file() {
+        return Err(Error::Archive {
+            file: shown,
+            message: "no SystemStructure.ssd at the root of the archive".into(),
+        });
+    }
+    let text = std::fs::read_to_string(&ssd).map_err(|e| Error::io(&ssd, e))?;
+    let mut s = parse_ssd(&text, &format!("{shown}/SystemStructure.ssd"), dir.path())?;
+    s.unpacked = Some(dir);
+    Ok(s)
+}
+
+/// Unpacks a zip archive into a new temporary directory (removed when the handle drops).
+pub fn unzip(path: &Path) -> Result<tempfile::TempDir, Error> {
+    let shown = path.display().to_string();
+    let f = File::open(path).map_err(|e| Error::io(path, e))?;
+    let mut archive = zip::ZipArchive::new(f).map_err(|e| Error::Archive {
+        file: shown.clone(),
+        message: format!("not a zip archive ({e})"),
+    })?;
+    let dir = tempfile::Builder::new().prefix("cosim-master-").tempdir().map_err(|e| Error::io(std::env::temp_dir(), e))?;
+    for i in 0..archive.len() {
+        let mut entry = archive.by_index(i).map_err(|e| Error::Archive { file: shown.clone(), message: format!("entry {i}: {e}") })?;
+        let Some(rel) = entry.enclosed_name() else {
+            return Err(Error::Archive {
+                file: shown,
+                message: format!("entry \"{}\" points outside the archive", entry.name()),
+            });
+        };
+        let out = dir.path().join(rel);
+        if entry.is_dir() {
+            std::fs::create_dir_all(&out).map_err(|e| Error::io(&out, e))?;
+            continue;
+        }
+        if let Some(p) = out.parent() {
+            std::fs::create_dir_all(p).map_err(|e| Error::io(p, e))?;
+        }
+        let mut w = File::create(&out).map_err(|e| Error::io(&out, e))?;
+        std::io::copy(&mut entry, &mut w).map_err(|e| Error::Archive {
+            file: shown.clone(),
+            message: format!("cannot extract \"{}\": {e}", entry.name()),
+        })?;
+    }
+    Ok(dir)
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,171 @@
+//! Writes SSP 1.0 files that cosim-master, libcosim (OSP) and OMSimulator all read: the step
+//! size is written both as OSP's `osp:FixedStepAlgorithm baseStepSize` (in the
+//! DefaultExperiment) and as OMSimulator's `oms:FixedStepMaster stepSize` (on the root
+//! system); parameters are inline component-level bindings. Archives are deterministic (fixed
+//! entry order and timestamps).
+
+use super::{ConnectionDecl, ConnectorDecl, ParameterAssignment, Scenario};
+use crate::error::Error;
+use crate::modeldesc::{Value, VarType};
+use std::fmt::Write as _;
+use std::io::Write as _;
+use std::path::Path;
+
+fn esc(s: &str) -> String {
+    let mut o = String::with_capacity(s.len());
+    for ch in s.chars() {
+        match ch {
+            '&' => o.push_str("&amp;"),
+            '<' => o.push_str("&lt;"),
+            '>' => o.push_str("&gt;"),
+            '"' => o.push_str("&quot;"),
+            '\'' => o.push_str("&apos;"),
+            c => o.push(c),
+        }
+    }
+    o
+}
+
+/// Shortest round-trip decimal of a float, as the SSP readers of other tools parse it.
+fn num(x: f64) -> String {
+    format!("{x:?}")
+}
+
+fn type_element(ty: VarType, unit: Option<&str>) -> String {
+    match unit {
+        Some(u) if ty == VarType::Real => format!("<ssc:Real unit=\"{}\"/>", esc(u)),
+        _ => format!("<ssc:{}/>", ty.name()),
+    }
+}
+
+fn value_element(v: &Value) -> String {
+    match v {
+        Value::Real(x) => format!("<ssv:Real value=\"{}\"/>", num(*x)),
+        Value::Integer(i) => format!("<ssv:Integer value=\"{i}\"/>"),
+        Value::Boolean(b) => format!("<ssv:Boolean value=\"{b}\"/>"),
+        Value::String(s) => format!("<ssv:String value=\"{}\"/>", esc(s)),
+    }
+}
+
+/// Renders `SystemStructure.ssd` for a flat scenario. Connector types must be known
+/// (`ConnectorDecl::ty`); `step_size` and `stop_time` are required so other tools can run it.
+pub fn ssd_xml(s: &Scenario) -> Result<String, Error> {
+    let bad = |m: String| Error::scenario(&s.name, m);
+    let step = s.step_size.ok_or_else(|| bad("a step size is required to write an SSP".into()))?;
+    let stop = s.stop_time.ok_or_else(|| bad("a stop time is required to write an SSP".into()))?;
+    let start = s.start_time.unwrap_or(0.0);
+    let mut o = String::new();
+    o.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let _ = writeln!(
+        o,
+        "<ssd:SystemStructureDescription xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" \
+xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" \
+xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" \
+xmlns:osp=\"http://opensimulationplatform.com/SSP/OSPAnnotations\" \
+xmlns:oms=\"https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd\" \
+version=\"1.0\" name=\"{}\">",
+        esc(&s.name)
+    );
+    let _ = writeln!(o, "  <ssd:System name=\"{}\">", esc(if s.system_name.is_empty() { "root" } else { &s.system_name }));
+    o.push_str("    <ssd:Elements>\n");
+    for c in &s.components {
+        if c.name.contains('.') {
+            return Err(bad(format!("component name \"{}\" contains '.'; the writer handles flat systems only", c.name)));
+        }
+        let _ = writeln!(
+            o,
+            "      <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" source=\"{}\">",
+            esc(&c.name),
+            esc(&c.source)
+        );
+        o.push_str("        <ssd:Connectors>\n");
+        for ConnectorDecl { name, kind, ty, unit, .. } in &c.connectors {
+            let ty = ty.ok_or_else(|| bad(format!("connector {}.{name} has no type", c.name)))?;
+            let _ = writeln!(
+                o,
+                "          <ssd:Connector name=\"{}\" kind=\"{}\">{}</ssd:Connector>",
+                esc(name),
+                esc(kind),
+                type_element(ty, unit.as_deref())
+            );
+        }
+        o.push_str("        </ssd:Connectors>\n");
+        let params: Vec<&ParameterAssignment> = s.parameters.iter().filter(|p| p.component == c.name).collect();
+        if !params.is_empty() {
+            o.push_str("        <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            <ssd:ParameterValues>\n");
+            let _ = writeln!(o, "              <ssv:ParameterSet version=\"1.0\" name=\"{}\">", esc(&c.name));
+            o.push_str("                <ssv:Parameters>\n");
+            for p in params {
+                let _ = writeln!(
+                    o,
+                    "                  <ssv:Parameter name=\"{}\">{}</ssv:Parameter>",
+                    esc(&p.variable),
+                    value_element(&p.value)
+                );
+            }
+            o.push_str("                </ssv:Parameters>\n              </ssv:ParameterSet>\n");
+            o.push_str("            </ssd:ParameterValues>\n          </ssd:ParameterBinding>\n        </ssd:ParameterBindings>\n");
+        }
+        o.push_str("      </ssd:Component>\n");
+    }
+    o.push_str("    </ssd:Elements>\n    <ssd:Connections>\n");
+    for ConnectionDecl { start_element, start_connector, end_element, end_connector, transform, .. } in &s.connections {
+        let open = format!(
+            "      <ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"",
+            esc(start_element),
+            esc(start_connector),
+            esc(end_element),
+            esc(end_connector)
+        );
+        match transform {
+            None => {
+                let _ = writeln!(o, "{open}/>");
+            }
+            Some(t) => {
+                let _ = writeln!(
+                    o,
+                    "{open}>\n        <ssc:LinearTransformation factor=\"{}\" offset=\"{}\"/>\n      </ssd:Connection>",
+                    num(t.factor),
+                    num(t.offset)
+                );
+            }
+        }
+    }
+    o.push_str("    </ssd:Connections>\n");
+    let _ = writeln!(
+        o,
+        "    <ssd:Annotations>\n      <ssc:Annotation type=\"org.openmodelica\">\n        <oms:Annotations>\n          <oms:SimulationInformation>\n            <oms:FixedStepMaster description=\"oms-ma\" stepSize=\"{}\"/>\n          </oms:SimulationInformation>\n        </oms:Annotations>\n      </ssc:Annotation>\n    </ssd:Annotations>",
+        num(step)
+    );
+    o.push_str("  </ssd:System>\n");
+    let _ = writeln!(
+        o,
+        "  <ssd:DefaultExperiment startTime=\"{}\" stopTime=\"{}\">\n    <ssd:Annotations>\n      <ssc:Annotation type=\"com.opensimulationplatform\">\n        <osp:Algorithm>\n          <osp:FixedStepAlgorithm baseStepSize=\"{}\"/>\n        </osp:Algorithm>\n      </ssc:Annotation>\n    </ssd:Annotations>\n  </ssd:DefaultExperiment>",
+        num(start),
+        num(stop),
+        num(step)
+    );
+    o.push_str("</ssd:SystemStructureDescription>\n");
+    Ok(o)
+}
+
+/// Writes an `.ssp` archive: `SystemStructure.ssd` first, then `files` as (path in the archive,
+/// file on disk), e.g. `("resources/exo.fmu", "target/fmu/exo.fmu")`.
+pub fn write_ssp(out: &Path, s: &Scenario, files: &[(String, &Path)]) -> Result<(), Error> {
+    let ssd = ssd_xml(s)?;
+    let f = std::fs::File::create(out).map_err(|e| Error::io(out, e))?;
+    let mut z = zip::ZipWriter::new(f);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .last_modified_time(zip::DateTime::default());
+    let zerr = |e: zip::result::ZipError| Error::io(out, std::io::Error::other(e));
+    z.start_file("SystemStructure.ssd", opts).map_err(zerr)?;
+    z.write_all(ssd.as_bytes()).map_err(|e| Error::io(out, e))?;
+    for (name, path) in files {
+        let data = std::fs::read(path).map_err(|e| Error::io(*path, e))?;
+        z.start_file(name.as_str(), opts).map_err(zerr)?;
+        z.write_all(&data).map_err(|e| Error::io(out, e))?;
+    }
+    z.finish().map_err(zerr)?;
+    Ok(())
+}

@@ -1,0 +1,212 @@
+//! A scenario checked against its FMUs' model descriptions: every connection and parameter
+//! resolved to variable indices, with types and causalities validated.
+
+use crate::error::Error;
+use crate::modeldesc::{Causality, ModelInfo, Value, VarType};
+use crate::ssp::{LinearTransformation, Scenario};
+use std::path::PathBuf;
+
+/// A variable of the system: component index and index into its model's variables.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct VarRef {
+    pub comp: usize,
+    pub var: usize,
+}
+
+#[derive(Clone, Debug)]
+pub struct Component {
+    pub name: String,
+    pub path: PathBuf,
+    pub model: ModelInfo,
+}
+
+#[derive(Clone, Debug)]
+pub struct Connection {
+    pub from: VarRef,
+    pub to: VarRef,
+    pub transform: Option<LinearTransformation>,
+    /// Base type (Enumeration exchanged as Integer).
+    pub ty: VarType,
+}
+
+#[derive(Clone, Debug)]
+pub struct Parameter {
+    pub var: VarRef,
+    pub value: Value,
+    pub origin: String,
+}
+
+#[derive(Clone, Debug, Default)]
+pub struct System {
+    pub components: Vec<Component>,
+    pub connections: Vec<Connection>,
+    /// Final values (precedence applied), in first-binding order.
+    pub parameters: Vec<Parameter>,
+}
+
+impl System {
+    pub fn var(&self, r: VarRef) -> &crate::modeldesc::Variable {
+        &self.components[r.comp].model.variables[r.var]
+    }
+
+    pub fn var_name(&self, r: VarRef) -> String {
+        format!("{}.{}", self.components[r.comp].name, self.var(r).name)
+    }
+
+    pub fn component_index(&self, name: &str) -> Option<usize> {
+        self.components.iter().position(|c| c.name == name)
+    }
+
+    /// Looks up `component.variable` (the component name is the longest matching prefix, so
+    /// variable names may contain dots).
+    pub fn lookup(&self, qualified: &str) -> Option<VarRef> {
+        let mut best: Option<VarRef> = None;
+        let mut best_len = 0;
+        for (ci, c) in self.components.iter().enumerate() {
+            if qualified.len() > c.name.len() + 1
+                && qualified.starts_with(&c.name)
+                && qualified.as_bytes()[c.name.len()] == b'.'
+                && c.name.len() >= best_len
+            {
+                if let Some((vi, _)) = c.model.variable(&qualified[c.name.len() + 1..]) {
+                    best = Some(VarRef { comp: ci, var: vi });
+                    best_len = c.name.len();
+                }
+            }
+        }
+        best
+    }
+
+    /// Checks a parameter assignment and adds it, replacing an earlier value for the same
+    /// variable (later bindings win).
+    pub fn assign(&mut self, component: &str, variable: &str, value: &Value, origin: &str) -> Result<(), Error> {
+        let ci = self.component_index(component).ok_or_else(|| {
+            Error::scenario(origin, format!("parameter {component}.{variable}: no component named \"{component}\""))
+        })?;
+        let (vi, v) = self.components[ci].model.variable(variable).ok_or_else(|| {
+            Error::scenario(origin, format!("parameter {component}.{variable}: {component} has no variable \"{variable}\""))
+        })?;
+        if !matches!(v.causality, Causality::Parameter | Causality::Input) || v.variability == "constant" {
+            return Err(Error::scenario(
+                origin,
+                format!(
+                    "parameter {component}.{variable}: a {} {} variable cannot be set",
+                    v.variability,
+                    v.causality.name()
+                ),
+            ));
+        }
+        let value = value.coerce(v.ty).ok_or_else(|| {
+            Error::scenario(
+                origin,
+                format!(
+                    "parameter {component}.{variable}: value {value} ({}) does not fit the variable's type {}",
+                    value.var_type().name(),
+                    v.ty.name()
+                ),
+            )
+        })?;
+        let var = VarRef { comp: ci, var: vi };
+        match self.parameters.iter_mut().find(|p| p.var == var) {
+            Some(p) => {
+                p.value = value;
+                p.origin = origin.to_string();
+            }
+            None => self.parameters.push(Parameter { var, value, origin: origin.to_string() }),
+        }
+        Ok(())
+    }
+
+    /// Resolves a scenario. `models[i]` is the model description of `scenario.components[i]`.
+    pub fn resolve(scenario: &Scenario, models: Vec<ModelInfo>) -> Result<System, Error> {
+        let file = &scenario.file;
+        let mut sys = System {
+            components: scenario
+                .components
+                .iter()
+                .zip(models)
+                .map(|(c, m)| Component { name: c.name.clone(), path: c.path.clone(), model: m })
+                .collect(),
+            ..Default::default()
+        };
+        // Declared connectors must exist in the FMU with the declared type.
+        for (ci, decl) in scenario.components.iter().enumerate() {
+            for con in &decl.connectors {
+                let at = format!("{file}:{}", con.line);
+                let (_, v) = sys.components[ci].model.variable(&con.name).ok_or_else(|| {
+                    Error::scenario(&at, format!("component {}: connector {} is not a variable of {}", decl.name, con.name, decl.source))
+                })?;
+                if let Some(ty) = con.ty {
+                    if ty.base() != v.ty.base() {
+                        return Err(Error::scenario(
+                            &at,
+                            format!(
+                                "component {}: connector {} is declared {} but the FMU's variable is {}",
+                                decl.name,
+                                con.name,
+                                ty.name(),
+                                v.ty.name()
+                            ),
+                        ));
+                    }
+                }
+            }
+        }
+        let endpoint = |sys: &System, elem: &str, conn: &str, at: &str| -> Result<VarRef, Error> {
+            let ci = sys
+                .component_index(elem)
+                .ok_or_else(|| Error::scenario(at, format!("connection refers to an unknown component \"{elem}\"")))?;
+            let (vi, _) = sys.components[ci].model.variable(conn).ok_or_else(|| {
+                Error::scenario(at, format!("connection refers to an unknown connector \"{conn}\" of component {elem}"))
+            })?;
+            Ok(VarRef { comp: ci, var: vi })
+        };
+        for c in &scenario.connections {
+            let at = format!("{file}:{}", c.line);
+            let from = endpoint(&sys, &c.start_element, &c.start_connector, &at)?;
+            let to = endpoint(&sys, &c.end_element, &c.end_connector, &at)?;
+            let (fv, tv) = (sys.var(from), sys.var(to));
+            if !matches!(fv.causality, Causality::Output | Causality::CalculatedParameter | Causality::Parameter) {
+                return Err(Error::scenario(
+                    &at,
+                    format!("connection source {} is a {} variable; expected an output or (calculated) parameter", sys.var_name(from), fv.causality.name()),
+                ));
+            }
+            if !matches!(tv.causality, Causality::Input | Causality::Parameter) {
+                return Err(Error::scenario(
+                    &at,
+                    format!("connection target {} is a {} variable; expected an input or parameter", sys.var_name(to), tv.causality.name()),
+                ));
+            }
+            if fv.ty.base() != tv.ty.base() {
+                return Err(Error::scenario(
+                    &at,
+                    format!(
+                        "mismatched types: {} is {} but {} is {}",
+                        sys.var_name(from),
+                        fv.ty.name(),
+                        sys.var_name(to),
+                        tv.ty.name()
+                    ),
+                ));
+            }
+            if c.transform.is_some() && fv.ty != VarType::Real {
+                return Err(Error::scenario(
+                    &at,
+                    format!("ssc:LinearTransformation on {} → {}: only Real connections can be transformed", sys.var_name(from), sys.var_name(to)),
+                ));
+            }
+            if let Some(prev) = sys.connections.iter().find(|k| k.to == to) {
+                return Err(Error::scenario(
+                    &at,
+                    format!("{} is driven twice (by {} and {})", sys.var_name(to), sys.var_name(prev.from), sys.var_name(from)),
+                ));
+            }
+            sys.connections.push(Connection { from, to, transform: c.transform, ty: fv.ty.base() });
+        }
+        for p in &scenario.parameters {
+            sys.assign(&p.component, &p.variable, &p.value, &p.origin)?;
+        }
+        Ok(sys)
+    }
+}
