@@ -86,11 +86,8 @@ impl Side {
         };
         let mut hi = 0.0_f64; // g(hi) <= 0
         let mut lo = -(big_z + 1.5 * a + 1.0) / a - 1.0; // g(lo) > 0
-        let mut y = if big_z < 0.5 {
-            (-big_z).ln_1p()
-        } else {
-            ((1.0 - big_z) / a - 1.5).min(-0.7)
-        };
+        let mut y =
+            if big_z < 0.5 { (-big_z).ln_1p() } else { ((1.0 - big_z) / a - 1.5).min(-0.7) };
         if !(y > lo && y < hi) {
             y = 0.5 * (lo + hi);
         }
@@ -119,11 +116,7 @@ impl Side {
         let (s, e) = self.solve(z);
         let w = self.w();
         let a = self.a();
-        let mut x = if s <= 0.5 {
-            self.th + w * s
-        } else {
-            self.max - w * e
-        };
+        let mut x = if s <= 0.5 { self.th + w * s } else { self.max - w * e };
         if x >= self.max {
             x = next_below(self.max);
         }
@@ -148,16 +141,8 @@ pub struct Barrier {
 impl Barrier {
     pub fn new(min: f64, th_lo: f64, k_lo: f64, th_hi: f64, max: f64, k_hi: f64) -> Self {
         Barrier {
-            upper: Side {
-                th: th_hi,
-                max,
-                k: k_hi,
-            },
-            lower_mirrored: Side {
-                th: -th_lo,
-                max: -min,
-                k: k_lo,
-            },
+            upper: Side { th: th_hi, max, k: k_hi },
+            lower_mirrored: Side { th: -th_lo, max: -min, k: k_lo },
         }
     }
 
@@ -184,17 +169,9 @@ impl Barrier {
             self.upper.map_branch(z, zd, zdd)
         } else if -z > self.lower_mirrored.th {
             let m = self.lower_mirrored.map_branch(-z, -zd, -zdd);
-            Mapped {
-                x: -m.x,
-                xd: -m.xd,
-                xdd: -m.xdd,
-            }
+            Mapped { x: -m.x, xd: -m.xd, xdd: -m.xdd }
         } else {
-            Mapped {
-                x: z,
-                xd: zd,
-                xdd: zdd,
-            }
+            Mapped { x: z, xd: zd, xdd: zdd }
         }
     }
 }
@@ -212,14 +189,7 @@ mod tests {
         let b = rho_barrier();
         for &x in &[0.9, 0.95, 1.0, 1.05, 1.1] {
             assert_eq!(b.to_z(x), x);
-            assert_eq!(
-                b.from_z(x, 0.3, -0.2),
-                Mapped {
-                    x,
-                    xd: 0.3,
-                    xdd: -0.2
-                }
-            );
+            assert_eq!(b.from_z(x, 0.3, -0.2), Mapped { x, xd: 0.3, xdd: -0.2 });
         }
     }
 
@@ -230,11 +200,7 @@ mod tests {
         for i in -4000..=4000 {
             let z = 1.0 + (i as f64) * 0.05 * (1.0 + (i as f64).abs() * 0.01);
             let m = b.from_z(z, 0.0, 0.0);
-            assert!(
-                m.x > 0.8 && m.x < 1.2,
-                "z = {z}: x = {} outside (0.8, 1.2)",
-                m.x
-            );
+            assert!(m.x > 0.8 && m.x < 1.2, "z = {z}: x = {} outside (0.8, 1.2)", m.x);
             assert!(m.x >= prev, "h^-1 must be monotone: z = {z}");
             prev = m.x;
             // Away from the bounds (where h is well conditioned), h(x) gives z back.
@@ -255,11 +221,7 @@ mod tests {
 
     #[test]
     fn barrier_is_c2_at_threshold_and_diverges_at_bound() {
-        let s = Side {
-            th: 1.1,
-            max: 1.2,
-            k: 1.6,
-        };
+        let s = Side { th: 1.1, max: 1.2, k: 1.6 };
         let eps = 1e-5;
         // B, B', B'' vanish at the threshold: B(th + eps) = O(eps^3).
         assert!(s.b(1.1 + eps).abs() < 1.6 * (eps / 0.1).powi(3));
@@ -271,28 +233,17 @@ mod tests {
         // x(t) = h^-1(z(t)) with z(t) = z0 + v t + a t^2 / 2: compare x', x'' with central
         // differences of x.
         let b = rho_barrier();
-        for &(z0, v, acc) in &[
-            (1.13, 0.4, -0.3),
-            (1.5, -0.7, 2.0),
-            (0.85, -0.2, 0.1),
-            (0.5, 0.3, 0.2),
-        ] {
+        for &(z0, v, acc) in
+            &[(1.13, 0.4, -0.3), (1.5, -0.7, 2.0), (0.85, -0.2, 0.1), (0.5, 0.3, 0.2)]
+        {
             let zt = |t: f64| z0 + v * t + 0.5 * acc * t * t;
             let x = |t: f64| b.from_z(zt(t), 0.0, 0.0).x;
             let m = b.from_z(z0, v, acc);
             let h = 1e-4;
             let xd_fd = (x(h) - x(-h)) / (2.0 * h);
             let xdd_fd = (x(h) - 2.0 * x(0.0) + x(-h)) / (h * h);
-            assert!(
-                (m.xd - xd_fd).abs() < 1e-7,
-                "z0 {z0}: x' {} vs {xd_fd}",
-                m.xd
-            );
-            assert!(
-                (m.xdd - xdd_fd).abs() < 1e-4,
-                "z0 {z0}: x'' {} vs {xdd_fd}",
-                m.xdd
-            );
+            assert!((m.xd - xd_fd).abs() < 1e-7, "z0 {z0}: x' {} vs {xd_fd}", m.xd);
+            assert!((m.xdd - xdd_fd).abs() < 1e-4, "z0 {z0}: x'' {} vs {xdd_fd}", m.xdd);
         }
     }
 }

@@ -14,11 +14,7 @@ pub const HARMONICS: usize = 6;
 pub const LEG_JOINTS: [&str; 3] = ["hip", "knee", "ankle"];
 
 /// Nominal offsets xi0 (rad): hip, knee, ankle.
-pub const XI0: [f64; 3] = [
-    0.12205436525046745,
-    0.4325100419367148,
-    -0.008587019919812103,
-];
+pub const XI0: [f64; 3] = [0.12205436525046745, 0.4325100419367148, -0.008587019919812103];
 
 /// Cosine coefficients c_l (rad), l = 1..S: hip, knee, ankle.
 pub const C: [[f64; 6]; 3] = [

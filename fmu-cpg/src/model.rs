@@ -50,6 +50,7 @@ pub struct Params {
     pub a_xi: [f64; NJ],
     pub tau_dz: [f64; NJ],
     pub phi0: [f64; NJ],
+    pub dphi: [f64; NJ],
     pub eta: [[f64; NJ]; NJ],
     pub rho_barrier: Barrier,
     pub xi_barrier: [Barrier; NJ],
@@ -67,10 +68,7 @@ impl Params {
             if x.is_finite() {
                 Ok(x)
             } else {
-                Err(ModelError::error(format!(
-                    "parameter {} = {x} is not finite",
-                    name(vr)
-                )))
+                Err(ModelError::error(format!("parameter {} = {x} is not finite", name(vr))))
             }
         };
         let positive = |vr| -> ModelResult<f64> {
@@ -78,10 +76,7 @@ impl Params {
             if x > 0.0 {
                 Ok(x)
             } else {
-                Err(ModelError::error(format!(
-                    "parameter {} = {x} must be > 0",
-                    name(vr)
-                )))
+                Err(ModelError::error(format!("parameter {} = {x} must be > 0", name(vr))))
             }
         };
         let arr =
@@ -103,10 +98,7 @@ impl Params {
             if x >= 0.0 {
                 Ok(x)
             } else {
-                Err(ModelError::error(format!(
-                    "parameter {} = {x} must be >= 0",
-                    name(vr)
-                )))
+                Err(ModelError::error(format!("parameter {} = {x} must be >= 0", name(vr))))
             }
         })?;
         let mut eta = [[0.0; NJ]; NJ];
@@ -158,14 +150,7 @@ impl Params {
         let (k_xi_lo, k_xi_hi) = (positive(v.k_xi_lo)?, positive(v.k_xi_hi)?);
         let a_xi = arr(&v.a_xi, &real)?;
         let xi_barrier = a_xi.map(|a| {
-            Barrier::new(
-                a - xi_dev_max,
-                a - xi_th,
-                k_xi_lo,
-                a + xi_th,
-                a + xi_dev_max,
-                k_xi_hi,
-            )
+            Barrier::new(a - xi_dev_max, a - xi_th, k_xi_lo, a + xi_th, a + xi_dev_max, k_xi_hi)
         });
 
         Ok(Params {
@@ -181,6 +166,7 @@ impl Params {
             a_xi,
             tau_dz,
             phi0: arr(&v.phi0, &real)?,
+            dphi: arr(&v.dphi, &real)?,
             eta,
             rho_barrier,
             xi_barrier,
@@ -224,9 +210,7 @@ fn law(g: f64, target: f64, x: f64, xd: f64) -> f64 {
 
 impl Cpg {
     fn params(&self) -> ModelResult<&Params> {
-        self.params
-            .as_ref()
-            .ok_or_else(|| ModelError::error("the CPG is not initialized"))
+        self.params.as_ref().ok_or_else(|| ModelError::error("the CPG is not initialized"))
     }
 
     /// Phase rates phi_j' = omega + sum_k eta_jk sin(phi_j - phi_k - dphi_jk).
@@ -236,7 +220,7 @@ impl Cpg {
             for k in 0..NJ {
                 let eta = p.eta[j][k];
                 if eta != 0.0 {
-                    let arg = x[ix(j, PHI)] - x[ix(k, PHI)] - (p.phi0[j] - p.phi0[k]);
+                    let arg = x[ix(j, PHI)] - x[ix(k, PHI)] - (p.dphi[j] - p.dphi[k]);
                     *rj += eta * arg.sin();
                 }
             }
@@ -251,7 +235,7 @@ impl Cpg {
             for k in 0..NJ {
                 let eta = p.eta[j][k];
                 if eta != 0.0 {
-                    let arg = x[ix(j, PHI)] - x[ix(k, PHI)] - (p.phi0[j] - p.phi0[k]);
+                    let arg = x[ix(j, PHI)] - x[ix(k, PHI)] - (p.dphi[j] - p.dphi[k]);
                     *aj += eta * arg.cos() * (rates[j] - rates[k]);
                 }
             }
@@ -277,19 +261,11 @@ impl Cpg {
                 let e = x[ix(j, EE)];
                 let t = x[ix(j, TT)];
                 dx[ix(j, ZR)] = x[ix(j, ZRD)];
-                dx[ix(j, ZRD)] = law(
-                    p.gamma_rho,
-                    p.a_rho[j] + p.lambda[j] * e,
-                    x[ix(j, ZR)],
-                    x[ix(j, ZRD)],
-                );
+                dx[ix(j, ZRD)] =
+                    law(p.gamma_rho, p.a_rho[j] + p.lambda[j] * e, x[ix(j, ZR)], x[ix(j, ZRD)]);
                 dx[ix(j, ZX)] = x[ix(j, ZXD)];
-                dx[ix(j, ZXD)] = law(
-                    p.gamma_xi,
-                    p.a_xi[j] + p.beta[j] * t,
-                    x[ix(j, ZX)],
-                    x[ix(j, ZXD)],
-                );
+                dx[ix(j, ZXD)] =
+                    law(p.gamma_xi, p.a_xi[j] + p.beta[j] * t, x[ix(j, ZX)], x[ix(j, ZXD)]);
             }
             dx[ix(j, EE)] = u.tau_h[j] * u.qd[j];
             dx[ix(j, TT)] = u.tau_h[j];
@@ -329,10 +305,7 @@ impl Cpg {
 
     fn state(&self) -> ModelResult<X> {
         <X>::try_from(self.x.as_slice()).map_err(|_| {
-            ModelError::error(format!(
-                "CPG state has {} entries, expected {NX}",
-                self.x.len()
-            ))
+            ModelError::error(format!("CPG state has {} entries, expected {NX}", self.x.len()))
         })
     }
 
@@ -347,43 +320,21 @@ impl Cpg {
         let _ = omega_dd;
         let rates = Self::phase_rates(p, x, omega);
         let accels = Self::phase_accels(p, x, omega_d, &rates);
-        let mut out = [JointRef {
-            q: 0.0,
-            qd: 0.0,
-            qdd: 0.0,
-            rho: 0.0,
-            xi: 0.0,
-        }; NJ];
+        let mut out = [JointRef { q: 0.0, qd: 0.0, qdd: 0.0, rho: 0.0, xi: 0.0 }; NJ];
         let mut phis = [0.0; NJ];
         for j in 0..NJ {
             let (r, xi) = if p.adaptation {
                 let zr = x[ix(j, ZR)];
                 let zrd = x[ix(j, ZRD)];
-                let zrdd = law(
-                    p.gamma_rho,
-                    p.a_rho[j] + p.lambda[j] * x[ix(j, EE)],
-                    zr,
-                    zrd,
-                );
+                let zrdd = law(p.gamma_rho, p.a_rho[j] + p.lambda[j] * x[ix(j, EE)], zr, zrd);
                 let zx = x[ix(j, ZX)];
                 let zxd = x[ix(j, ZXD)];
                 let zxdd = law(p.gamma_xi, p.a_xi[j] + p.beta[j] * x[ix(j, TT)], zx, zxd);
-                (
-                    p.rho_barrier.from_z(zr, zrd, zrdd),
-                    p.xi_barrier[j].from_z(zx, zxd, zxdd),
-                )
+                (p.rho_barrier.from_z(zr, zrd, zrdd), p.xi_barrier[j].from_z(zx, zxd, zxdd))
             } else {
                 (
-                    Mapped {
-                        x: p.a_rho[j],
-                        xd: 0.0,
-                        xdd: 0.0,
-                    },
-                    Mapped {
-                        x: p.a_xi[j],
-                        xd: 0.0,
-                        xdd: 0.0,
-                    },
+                    Mapped { x: p.a_rho[j], xd: 0.0, xdd: 0.0 },
+                    Mapped { x: p.a_xi[j], xd: 0.0, xdd: 0.0 },
                 )
             };
             let phi = x[ix(j, PHI)];
@@ -437,10 +388,7 @@ impl Model for Cpg {
     }
 
     fn new(_env: &Env) -> ModelResult<Self> {
-        Ok(Cpg {
-            params: None,
-            x: vec![0.0; NX],
-        })
+        Ok(Cpg { params: None, x: vec![0.0; NX] })
     }
 
     fn initialize(&mut self, values: &mut Values, _env: &Env, _log: &mut dyn Log) -> ModelResult {
@@ -461,10 +409,7 @@ impl Model for Cpg {
         let v = variables::vars();
         let spec = variables::spec();
         let p = self.params()?.clone();
-        let mut held = Held {
-            qd: [0.0; NJ],
-            tau_h: [0.0; NJ],
-        };
+        let mut held = Held { qd: [0.0; NJ], tau_h: [0.0; NJ] };
         for j in 0..NJ {
             held.qd[j] = values.real(v.qd[j]);
             held.tau_h[j] = dead_zone(-values.real(v.tau_int[j]), p.tau_dz[j]);

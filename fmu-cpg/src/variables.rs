@@ -64,6 +64,7 @@ pub struct Vars {
     pub a_xi: [Vr; NJ],
     pub tau_dz: [Vr; NJ],
     pub phi0: [Vr; NJ],
+    pub dphi: [Vr; NJ],
     /// eta[j][k], j != k; the diagonal is `None`.
     pub eta: [[Option<Vr>; NJ]; NJ],
     pub rho_th_hi: Vr,
@@ -105,8 +106,9 @@ pub fn documentation() -> Vec<String> {
            sensitivities the gait yields to the human: a sustained push towards flexion raises xi, \
            pushing along the motion raises omega and rho, and the exoskeleton's resisting torque, hence \
            |tau_int|, falls. The phases follow phi_j' = omega + sum_k eta_j_k sin(phi_j - phi_k - dphi_jk) \
-           with dphi_jk = phi0_j - phi0_k (the initial phase differences are the desired ones); \
-           eta_j_k < 0 pulls the phases together, the default eta = 0 leaves them uncoupled."),
+           with dphi_jk = dphi_j - dphi_k (desired phase offsets, default 0 for the right joints and pi \
+           for the left ones); eta_j_k < 0 pulls the phase differences to dphi_jk (with eta > 0 that \
+           equilibrium is unstable), the default eta = 0 leaves the phases uncoupled."),
         p("Barriers. B_rho and B_xi are logarithmic barriers added to the target. For the upper side with \
            threshold x_th, bound x_max, gain k, w = x_max - x_th and s = (x - x_th)/w: B(x) = 0 for \
            x <= x_th and B(x) = k (ln((x_max - x)/w) + s + s^2/2) for x_th < x < x_max. That is the log \
@@ -184,13 +186,9 @@ fn build() -> (ModelSpec, Vars) {
         .vr()
     });
     let qd = each(&mut b, &mut |b, _, j| {
-        b.input(
-            &format!("qd_{j}"),
-            r(0.0),
-            &format!("Measured joint velocity at {j}, in eq. 4"),
-        )
-        .unit("rad/s")
-        .vr()
+        b.input(&format!("qd_{j}"), r(0.0), &format!("Measured joint velocity at {j}, in eq. 4"))
+            .unit("rad/s")
+            .vr()
     });
     let tau_int = each(&mut b, &mut |b, _, j| {
         b.input(
@@ -204,22 +202,14 @@ fn build() -> (ModelSpec, Vars) {
 
     // Outputs.
     let q_ref = each(&mut b, &mut |b, _, j| {
-        b.output(
-            &format!("q_ref_{j}"),
-            r(0.0),
-            &format!("Reference joint angle at {j} (eq. 9)"),
-        )
-        .unit("rad")
-        .vr()
+        b.output(&format!("q_ref_{j}"), r(0.0), &format!("Reference joint angle at {j} (eq. 9)"))
+            .unit("rad")
+            .vr()
     });
     let qd_ref = each(&mut b, &mut |b, _, j| {
-        b.output(
-            &format!("qd_ref_{j}"),
-            r(0.0),
-            &format!("Exact time derivative of q_ref_{j}"),
-        )
-        .unit("rad/s")
-        .vr()
+        b.output(&format!("qd_ref_{j}"), r(0.0), &format!("Exact time derivative of q_ref_{j}"))
+            .unit("rad/s")
+            .vr()
     });
     let qdd_ref = each(&mut b, &mut |b, _, j| {
         b.output(
@@ -231,30 +221,18 @@ fn build() -> (ModelSpec, Vars) {
         .vr()
     });
     let omega = b
-        .output(
-            "omega",
-            r(OMEGA0_DEFAULT),
-            "Shared locomotion frequency (eq. 6)",
-        )
+        .output("omega", r(OMEGA0_DEFAULT), "Shared locomotion frequency (eq. 6)")
         .unit("rad/s")
         .vr();
     let phi = each(&mut b, &mut |b, _, j| {
-        b.output(
-            &format!("phi_{j}"),
-            r(0.0),
-            &format!("Phase of {j}, unwrapped; 0 at heel strike"),
-        )
-        .unit("rad")
-        .vr()
+        b.output(&format!("phi_{j}"), r(0.0), &format!("Phase of {j}, unwrapped; 0 at heel strike"))
+            .unit("rad")
+            .vr()
     });
     let rho = each(&mut b, &mut |b, _, j| {
-        b.output(
-            &format!("rho_{j}"),
-            r(1.0),
-            &format!("Amplitude scale of {j} (eq. 7)"),
-        )
-        .unit("1")
-        .vr()
+        b.output(&format!("rho_{j}"), r(1.0), &format!("Amplitude scale of {j} (eq. 7)"))
+            .unit("1")
+            .vr()
     });
     let xi = each(&mut b, &mut |b, _, j| {
         b.output(
@@ -295,11 +273,7 @@ fn build() -> (ModelSpec, Vars) {
         )
         .vr();
     let omega0 = b
-        .parameter(
-            "Omega0",
-            r(OMEGA0_DEFAULT),
-            "Nominal locomotion frequency (0.2 Hz stride)",
-        )
+        .parameter("Omega0", r(OMEGA0_DEFAULT), "Nominal locomotion frequency (0.2 Hz stride)")
         .unit("rad/s")
         .vr();
     let gamma_omega = b
@@ -312,11 +286,7 @@ fn build() -> (ModelSpec, Vars) {
         .min(0.0)
         .vr();
     let gamma_rho = b
-        .parameter(
-            "gamma_rho",
-            r(22.0),
-            "Convergence gain of the amplitude laws",
-        )
+        .parameter("gamma_rho", r(22.0), "Convergence gain of the amplitude laws")
         .unit("1/s")
         .min(0.0)
         .vr();
@@ -353,13 +323,9 @@ fn build() -> (ModelSpec, Vars) {
         .vr()
     });
     let a_rho = each(&mut b, &mut |b, _, j| {
-        b.parameter(
-            &format!("A_rho_{j}"),
-            r(1.0),
-            &format!("Nominal amplitude scale of {j}"),
-        )
-        .unit("1")
-        .vr()
+        b.parameter(&format!("A_rho_{j}"), r(1.0), &format!("Nominal amplitude scale of {j}"))
+            .unit("1")
+            .vr()
     });
     let a_xi = each(&mut b, &mut |b, k, j| {
         b.parameter(
@@ -389,6 +355,15 @@ fn build() -> (ModelSpec, Vars) {
         .unit("rad")
         .vr()
     });
+    let dphi = each(&mut b, &mut |b, k, j| {
+        b.parameter(
+            &format!("dphi_{j}"),
+            r(phi0_default(k)),
+            &format!("Desired phase of {j} relative to the others: dphi_jk = dphi_j - dphi_k in the coupling"),
+        )
+        .unit("rad")
+        .vr()
+    });
     let mut eta = [[None; NJ]; NJ];
     for (jj, jn) in JOINTS.iter().enumerate() {
         for (kk, kn) in JOINTS.iter().enumerate() {
@@ -398,7 +373,7 @@ fn build() -> (ModelSpec, Vars) {
                         &format!("eta_{jn}_{kn}"),
                         r(0.0),
                         &format!(
-                            "Phase coupling of {jn} to {kn}: phi_{jn}' += eta sin(phi_{jn} - phi_{kn} - (phi0_{jn} - phi0_{kn})); negative attracts"
+                            "Phase coupling of {jn} to {kn}: phi_{jn}' += eta sin(phi_{jn} - phi_{kn} - (dphi_{jn} - dphi_{kn})); negative attracts"
                         ),
                     )
                     .unit("rad/s")
@@ -408,39 +383,21 @@ fn build() -> (ModelSpec, Vars) {
         }
     }
     let rho_th_hi = b
-        .parameter(
-            "rho_th_hi",
-            r(1.1),
-            "Amplitude above which the upper rho barrier acts",
-        )
+        .parameter("rho_th_hi", r(1.1), "Amplitude above which the upper rho barrier acts")
         .unit("1")
         .vr();
-    let rho_max = b
-        .parameter("rho_max", r(1.2), "Upper bound of rho, never reached")
-        .unit("1")
-        .vr();
-    let k_rho_hi = b
-        .parameter("k_rho_hi", r(1.6), "Gain of the upper rho barrier")
-        .unit("1")
-        .min(0.0)
-        .vr();
+    let rho_max =
+        b.parameter("rho_max", r(1.2), "Upper bound of rho, never reached").unit("1").vr();
+    let k_rho_hi =
+        b.parameter("k_rho_hi", r(1.6), "Gain of the upper rho barrier").unit("1").min(0.0).vr();
     let rho_th_lo = b
-        .parameter(
-            "rho_th_lo",
-            r(0.9),
-            "Amplitude below which the lower rho barrier acts",
-        )
+        .parameter("rho_th_lo", r(0.9), "Amplitude below which the lower rho barrier acts")
         .unit("1")
         .vr();
-    let rho_min = b
-        .parameter("rho_min", r(0.8), "Lower bound of rho, never reached")
-        .unit("1")
-        .vr();
-    let k_rho_lo = b
-        .parameter("k_rho_lo", r(1.6), "Gain of the lower rho barrier")
-        .unit("1")
-        .min(0.0)
-        .vr();
+    let rho_min =
+        b.parameter("rho_min", r(0.8), "Lower bound of rho, never reached").unit("1").vr();
+    let k_rho_lo =
+        b.parameter("k_rho_lo", r(1.6), "Gain of the lower rho barrier").unit("1").min(0.0).vr();
     let xi_th = b
         .parameter(
             "xi_th",
@@ -459,16 +416,10 @@ fn build() -> (ModelSpec, Vars) {
         .unit("rad")
         .min(0.0)
         .vr();
-    let k_xi_hi = b
-        .parameter("k_xi_hi", r(5.0), "Gain of the upper xi barrier")
-        .unit("rad")
-        .min(0.0)
-        .vr();
-    let k_xi_lo = b
-        .parameter("k_xi_lo", r(5.0), "Gain of the lower xi barrier")
-        .unit("rad")
-        .min(0.0)
-        .vr();
+    let k_xi_hi =
+        b.parameter("k_xi_hi", r(5.0), "Gain of the upper xi barrier").unit("rad").min(0.0).vr();
+    let k_xi_lo =
+        b.parameter("k_xi_lo", r(5.0), "Gain of the lower xi barrier").unit("rad").min(0.0).vr();
     let mut c = [[0; S]; NJ];
     let mut d = [[0; S]; NJ];
     for (jj, jn) in JOINTS.iter().enumerate() {
@@ -477,10 +428,7 @@ fn build() -> (ModelSpec, Vars) {
                 .parameter(
                     &format!("c_{jn}_{}", l + 1),
                     r(fourier::C[jj % 3][l]),
-                    &format!(
-                        "Fourier cosine coefficient of harmonic {} at {jn} (eq. 9)",
-                        l + 1
-                    ),
+                    &format!("Fourier cosine coefficient of harmonic {} at {jn} (eq. 9)", l + 1),
                 )
                 .unit("rad")
                 .vr();
@@ -490,20 +438,14 @@ fn build() -> (ModelSpec, Vars) {
                 .parameter(
                     &format!("d_{jn}_{}", l + 1),
                     r(fourier::D[jj % 3][l]),
-                    &format!(
-                        "Fourier sine coefficient of harmonic {} at {jn} (eq. 9)",
-                        l + 1
-                    ),
+                    &format!("Fourier sine coefficient of harmonic {} at {jn} (eq. 9)", l + 1),
                 )
                 .unit("rad")
                 .vr();
         }
     }
-    let dt_internal = b
-        .parameter("dt_internal", r(1e-3), "Fixed internal RK4 step")
-        .unit("s")
-        .min(0.0)
-        .vr();
+    let dt_internal =
+        b.parameter("dt_internal", r(1e-3), "Fixed internal RK4 step").unit("s").min(0.0).vr();
 
     let vars = Vars {
         q,
@@ -530,6 +472,7 @@ fn build() -> (ModelSpec, Vars) {
         a_xi,
         tau_dz,
         phi0,
+        dphi,
         eta,
         rho_th_hi,
         rho_max,
