@@ -22,10 +22,7 @@ pub enum Function {
 impl Function {
     /// The identity y = x (a pin joint's rotation).
     pub fn identity() -> Self {
-        Function::Linear {
-            slope: 1.0,
-            intercept: 0.0,
-        }
+        Function::Linear { slope: 1.0, intercept: 0.0 }
     }
 
     /// Whether the function ignores its argument.
@@ -86,11 +83,7 @@ impl SimmSpline {
     pub fn new(x: Vec<f64>, y: Vec<f64>) -> Result<Self, String> {
         let n = x.len();
         if n != y.len() {
-            return Err(format!(
-                "SimmSpline has {} x values but {} y values",
-                n,
-                y.len()
-            ));
+            return Err(format!("SimmSpline has {} x values but {} y values", n, y.len()));
         }
         if n < 2 {
             return Err(format!("SimmSpline needs at least 2 knots, has {n}"));

@@ -22,19 +22,11 @@ pub struct TransformAxis {
 impl TransformAxis {
     /// An axis that never moves (angle or distance 0).
     pub fn fixed(axis: Vector3<f64>) -> Self {
-        TransformAxis {
-            axis,
-            function: Function::Constant(0.0),
-            coord: None,
-        }
+        TransformAxis { axis, function: Function::Constant(0.0), coord: None }
     }
     /// Angle or distance equal to the coordinate itself.
     pub fn identity(axis: Vector3<f64>, coord: usize) -> Self {
-        TransformAxis {
-            axis,
-            function: Function::identity(),
-            coord: Some(coord),
-        }
+        TransformAxis { axis, function: Function::identity(), coord: Some(coord) }
     }
 }
 
@@ -48,6 +40,10 @@ pub struct Joint {
     pub translations: [TransformAxis; 3],
     /// The distinct coordinates this joint reads, in first-use order (rotations, then translations).
     coords: Vec<usize>,
+    /// When set, the angular-acceleration bias follows Simbody's `FunctionBased` mobilizer
+    /// (OpenSim's CustomJoint) instead of the exact derivative: for each rotation axis, the
+    /// index of its coordinate among the joint's mobilities (see [`Joint::simbody_compatible`]).
+    simbody: Option<[Option<usize>; 3]>,
 }
 
 /// Kinematics of M relative to F at (q, q̇, q̈).
@@ -98,11 +94,7 @@ impl Joint {
         let mut rotations = rotations;
         let mut translations = translations;
         let mut coords = Vec::new();
-        for (k, ax) in rotations
-            .iter_mut()
-            .chain(translations.iter_mut())
-            .enumerate()
-        {
+        for (k, ax) in rotations.iter_mut().chain(translations.iter_mut()).enumerate() {
             let n = ax.axis.norm();
             if !(n.is_finite() && n > 0.0) {
                 return Err(MultibodyError::Invalid(format!(
@@ -123,11 +115,7 @@ impl Joint {
                 )));
             }
         }
-        Ok(Joint {
-            rotations,
-            translations,
-            coords,
-        })
+        Ok(Joint { simbody: None, rotations, translations, coords })
     }
 
     /// A revolute (pin) joint about `axis` (in F), angle = coordinate `coord`.
@@ -173,6 +161,29 @@ impl Joint {
         Joint::custom(rotations_fixed(), translations_fixed()).expect("unit axes")
     }
 
+    /// Makes the joint reproduce OpenSim's CustomJoint accelerations exactly. Simbody's
+    /// `FunctionBased` mobilizer differentiates the rotation-axis matrix W = [a1, R1·a2, R1·R2·a3]
+    /// using, for the second column, the angular velocity of the joint's first mobility only, and
+    /// for the third, of every mobility except the third — exact when rotation k is driven by
+    /// mobility k, as in hips, but not when one coordinate drives several rotations (Rajagopal's
+    /// walker knee), where OpenSim's results carry that approximation. `mobilities` lists the
+    /// joint's coordinates (tree indices) in OpenSim's order (the joint's `<coordinates>`).
+    pub fn simbody_compatible(mut self, mobilities: &[usize]) -> Result<Self, MultibodyError> {
+        let mut map = [None; 3];
+        for (k, ax) in self.rotations.iter().enumerate() {
+            if let Some(c) = ax.coord {
+                map[k] = Some(mobilities.iter().position(|m| *m == c).ok_or_else(|| {
+                    MultibodyError::Invalid(format!(
+                        "rotation {} reads coordinate {c}, which is not among the joint's mobilities",
+                        k + 1
+                    ))
+                })?);
+            }
+        }
+        self.simbody = Some(map);
+        Ok(self)
+    }
+
     /// The tree coordinates this joint reads.
     pub fn coords(&self) -> &[usize] {
         &self.coords
@@ -212,7 +223,7 @@ impl Joint {
         let w1 = u1 * th[0][1];
         let w = w1 + w2 + w3;
         // M-frame components of u1 and u2 turn with M relative to frames 1 and 2.
-        let dw =
+        let mut dw =
             u1 * th[0][2] + u2 * th[1][2] + u3 * th[2][2] - (w2 + w3).cross(&w1) - w3.cross(&w2);
         let mut pos = Vector3::zeros();
         let mut v = Vector3::zeros();
@@ -223,16 +234,25 @@ impl Joint {
             v += ax.axis * t[1];
             a += ax.axis * t[2];
         }
-        JointKin {
-            rot,
-            pos,
-            w,
-            dw,
-            v,
-            a,
-            u: [u1, u2, u3],
-            d1,
+        if let Some(mob) = &self.simbody {
+            // Simbody's stand-ins for the angular velocities of frames 1 and 2 (see
+            // `simbody_compatible`), minus the exact ones, times the rates they multiply.
+            let u = [u1, u2, u3];
+            let mut v1 = Vector3::zeros();
+            let mut v2 = Vector3::zeros();
+            for k in 0..3 {
+                match mob[k] {
+                    Some(0) => {
+                        v1 += u[k] * th[k][1];
+                        v2 += u[k] * th[k][1];
+                    }
+                    Some(2) | None => {}
+                    Some(_) => v2 += u[k] * th[k][1],
+                }
+            }
+            dw += (v1 - w1).cross(&w2) + (v2 - w1 - w2).cross(&w3);
         }
+        JointKin { rot, pos, w, dw, v, a, u: [u1, u2, u3], d1 }
     }
 
     /// Adds to `tau` the generalized forces of this joint's coordinates for the force `f` and
@@ -275,11 +295,7 @@ fn translations_fixed() -> [TransformAxis; 3] {
 /// Two unit vectors completing `a` to a right-handed orthonormal triad (for unused axes).
 fn other_two(a: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
     let a = a.normalize();
-    let trial = if a.x.abs() < 0.9 {
-        Vector3::x()
-    } else {
-        Vector3::y()
-    };
+    let trial = if a.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
     let b = a.cross(&trial).normalize();
     let c = a.cross(&b);
     (b, c)

@@ -58,17 +58,9 @@ pub use tree::{Body, Coordinate, MassProps, Parent, Pose, Tree, TreeBuilder, Wor
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum MultibodyError {
     #[error("{what} has {got} entries, the tree has {expected} coordinates")]
-    Length {
-        what: &'static str,
-        expected: usize,
-        got: usize,
-    },
+    Length { what: &'static str, expected: usize, got: usize },
     #[error("{what}[{index}] = {value} is not a finite number")]
-    NonFinite {
-        what: &'static str,
-        index: usize,
-        value: f64,
-    },
+    NonFinite { what: &'static str, index: usize, value: f64 },
     #[error("the mass matrix is singular (a coordinate moves no mass)")]
     Singular,
     #[error("{0}")]

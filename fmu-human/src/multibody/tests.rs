@@ -96,10 +96,7 @@ fn spline_tree() -> Tree {
             TransformAxis::identity(Vector3::z(), c[0]),
             TransformAxis {
                 axis: Vector3::new(1.0, 0.2, 0.0),
-                function: Function::Linear {
-                    slope: -1.0,
-                    intercept: 0.1,
-                },
+                function: Function::Linear { slope: -1.0, intercept: 0.1 },
                 coord: Some(c[1]),
             },
             TransformAxis::identity(Vector3::new(0.1, 1.0, 0.3), c[2]),
@@ -111,11 +108,7 @@ fn spline_tree() -> Tree {
                 coord: Some(c[0]),
             },
             TransformAxis::fixed(Vector3::y()),
-            TransformAxis {
-                axis: Vector3::z(),
-                function: Function::Constant(0.08),
-                coord: None,
-            },
+            TransformAxis { axis: Vector3::z(), function: Function::Constant(0.08), coord: None },
         ],
     )
     .unwrap();
@@ -163,15 +156,8 @@ fn spline_tree() -> Tree {
         ],
     )
     .unwrap();
-    let shank = b
-        .add_body(
-            "shank",
-            Parent::Body(thigh),
-            Pose::identity(),
-            knee,
-            inertia(3.5),
-        )
-        .unwrap();
+    let shank =
+        b.add_body("shank", Parent::Body(thigh), Pose::identity(), knee, inertia(3.5)).unwrap();
     b.add_body(
         "foot",
         Parent::Body(shank),
@@ -197,11 +183,8 @@ fn energies(tree: &Tree, q: &[f64], qd: &[f64]) -> (f64, f64) {
     let eps = 1e-5;
     let qp: Vec<f64> = q.iter().zip(qd).map(|(a, b)| a + eps * b).collect();
     let qm: Vec<f64> = q.iter().zip(qd).map(|(a, b)| a - eps * b).collect();
-    let (p0, pp, pm) = (
-        tree.body_poses(q).unwrap(),
-        tree.body_poses(&qp).unwrap(),
-        tree.body_poses(&qm).unwrap(),
-    );
+    let (p0, pp, pm) =
+        (tree.body_poses(q).unwrap(), tree.body_poses(&qp).unwrap(), tree.body_poses(&qm).unwrap());
     let (mut t, mut v) = (0.0, 0.0);
     for (i, body) in tree.bodies().iter().enumerate() {
         let m = &body.mass;
@@ -235,9 +218,7 @@ fn inverse_dynamics_satisfies_lagranges_equations_on_spline_joints() {
     let h = 1e-4;
     for j in 0..n {
         let at = |s: f64| {
-            let qs: Vec<f64> = (0..n)
-                .map(|k| q[k] + qd[k] * s + 0.5 * qdd[k] * s * s)
-                .collect();
+            let qs: Vec<f64> = (0..n).map(|k| q[k] + qd[k] * s + 0.5 * qdd[k] * s * s).collect();
             let qds: Vec<f64> = (0..n).map(|k| qd[k] + qdd[k] * s).collect();
             dt_dqd(&qs, &qds, j)
         };
@@ -265,10 +246,7 @@ fn mass_matrix_and_bias_decompose_inverse_dynamics_and_invert_it() {
     let qdd = [2.0, -3.0, 1.0, -6.0, 3.0, 0.5, -1.0];
     let m = tree.mass_matrix(&q).unwrap();
     assert!((&m - m.transpose()).amax() < 1e-12);
-    assert!(
-        m.clone().cholesky().is_some(),
-        "mass matrix must be positive definite"
-    );
+    assert!(m.clone().cholesky().is_some(), "mass matrix must be positive definite");
     let lhs = tree.inverse_dynamics(&q, &qd, &qdd).unwrap();
     let rhs = &m * nalgebra::DVector::from_column_slice(&qdd) + tree.bias(&q, &qd).unwrap();
     assert!((&lhs - &rhs).amax() < 1e-10 * (1.0 + lhs.amax()));
@@ -287,10 +265,8 @@ fn repeated_calls_are_bit_identical_and_reuse_the_workspace() {
     let mut ws = Workspace::default();
     let mut a = [0.0; 7];
     let mut b = [0.0; 7];
-    tree.inverse_dynamics_into(&mut ws, &q, &qd, &qdd, &mut a)
-        .unwrap();
-    tree.inverse_dynamics_into(&mut ws, &q, &qd, &qdd, &mut b)
-        .unwrap();
+    tree.inverse_dynamics_into(&mut ws, &q, &qd, &qdd, &mut a).unwrap();
+    tree.inverse_dynamics_into(&mut ws, &q, &qd, &qdd, &mut b).unwrap();
     assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits));
     let c = tree.inverse_dynamics(&q, &qd, &qdd).unwrap();
     assert_eq!(c.as_slice(), &a);
@@ -299,31 +275,14 @@ fn repeated_calls_are_bit_identical_and_reuse_the_workspace() {
 #[test]
 fn bad_inputs_are_errors_naming_the_argument() {
     let tree = double_pendulum(1.0, 0.1, 0.01, 0.3, 1.0, 0.1, 0.01);
-    let e = tree
-        .inverse_dynamics(&[0.0], &[0.0, 0.0], &[0.0, 0.0])
-        .unwrap_err();
-    assert_eq!(
-        e,
-        MultibodyError::Length {
-            what: "q",
-            expected: 2,
-            got: 1
-        }
-    );
-    let e = tree
-        .inverse_dynamics(&[0.0, 0.0], &[0.0, f64::NAN], &[0.0, 0.0])
-        .unwrap_err();
+    let e = tree.inverse_dynamics(&[0.0], &[0.0, 0.0], &[0.0, 0.0]).unwrap_err();
+    assert_eq!(e, MultibodyError::Length { what: "q", expected: 2, got: 1 });
+    let e = tree.inverse_dynamics(&[0.0, 0.0], &[0.0, f64::NAN], &[0.0, 0.0]).unwrap_err();
     assert!(e.to_string().contains("qd[1]"), "{e}");
     let mut b = TreeBuilder::new(Vector3::zeros());
     let c = b.add_coordinate("c", 0.0);
     assert!(b
-        .add_body(
-            "x",
-            Parent::Body(0),
-            Pose::identity(),
-            Joint::weld(),
-            link(1.0, 0.1, 0.1)
-        )
+        .add_body("x", Parent::Body(0), Pose::identity(), Joint::weld(), link(1.0, 0.1, 0.1))
         .is_err());
     assert!(Joint::revolute(Vector3::zeros(), c).is_err());
     assert!(b

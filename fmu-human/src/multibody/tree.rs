@@ -15,16 +15,10 @@ pub struct Pose {
 
 impl Pose {
     pub fn identity() -> Self {
-        Pose {
-            rot: Matrix3::identity(),
-            pos: Vector3::zeros(),
-        }
+        Pose { rot: Matrix3::identity(), pos: Vector3::zeros() }
     }
     pub fn translation(pos: Vector3<f64>) -> Self {
-        Pose {
-            rot: Matrix3::identity(),
-            pos,
-        }
+        Pose { rot: Matrix3::identity(), pos }
     }
     /// Orientation from body-fixed X-Y-Z angles (OpenSim's frame `orientation`), R = Rx·Ry·Rz.
     pub fn from_xyz_body_fixed(angles: Vector3<f64>, pos: Vector3<f64>) -> Self {
@@ -35,17 +29,11 @@ impl Pose {
     }
     /// self ∘ other: `other` is expressed in `self`'s frame.
     pub fn compose(&self, other: &Pose) -> Pose {
-        Pose {
-            rot: self.rot * other.rot,
-            pos: self.pos + self.rot * other.pos,
-        }
+        Pose { rot: self.rot * other.rot, pos: self.pos + self.rot * other.pos }
     }
     pub fn inverse(&self) -> Pose {
         let rt = self.rot.transpose();
-        Pose {
-            rot: rt,
-            pos: -(rt * self.pos),
-        }
+        Pose { rot: rt, pos: -(rt * self.pos) }
     }
     /// A point given in this frame, expressed in the parent frame.
     pub fn apply(&self, p: &Vector3<f64>) -> Vector3<f64> {
@@ -113,19 +101,12 @@ pub struct TreeBuilder {
 impl TreeBuilder {
     /// An empty tree with the gravity vector (m/s², ground frame), e.g. (0, −9.80665, 0).
     pub fn new(gravity: Vector3<f64>) -> Self {
-        TreeBuilder {
-            gravity,
-            coords: Vec::new(),
-            bodies: Vec::new(),
-        }
+        TreeBuilder { gravity, coords: Vec::new(), bodies: Vec::new() }
     }
 
     /// Adds a generalized coordinate and returns its index.
     pub fn add_coordinate(&mut self, name: &str, default_value: f64) -> usize {
-        self.coords.push(Coordinate {
-            name: name.to_string(),
-            default_value,
-        });
+        self.coords.push(Coordinate { name: name.to_string(), default_value });
         self.coords.len() - 1
     }
 
@@ -156,32 +137,18 @@ impl TreeBuilder {
         let finite = mass.mass.is_finite()
             && mass.com.iter().all(|v| v.is_finite())
             && mass.inertia.iter().all(|v| v.is_finite())
-            && parent_frame
-                .rot
-                .iter()
-                .chain(parent_frame.pos.iter())
-                .all(|v| v.is_finite());
+            && parent_frame.rot.iter().chain(parent_frame.pos.iter()).all(|v| v.is_finite());
         if !finite || mass.mass < 0.0 {
             return Err(MultibodyError::Invalid(format!(
                 "body {name}: mass properties or frame are not finite, or the mass is negative"
             )));
         }
-        self.bodies.push(Body {
-            name: name.to_string(),
-            parent,
-            parent_frame,
-            joint,
-            mass,
-        });
+        self.bodies.push(Body { name: name.to_string(), parent, parent_frame, joint, mass });
         Ok(self.bodies.len() - 1)
     }
 
     pub fn build(self) -> Tree {
-        Tree {
-            gravity: self.gravity,
-            coords: self.coords,
-            bodies: self.bodies,
-        }
+        Tree { gravity: self.gravity, coords: self.coords, bodies: self.bodies }
     }
 }
 
@@ -211,14 +178,8 @@ impl Workspace {
         if self.kin.len() != nb {
             self.kin = vec![JointKin::default(); nb];
             self.rot = vec![Matrix3::zeros(); nb];
-            for v in [
-                &mut self.r,
-                &mut self.w,
-                &mut self.dw,
-                &mut self.a,
-                &mut self.f,
-                &mut self.n,
-            ] {
+            for v in [&mut self.r, &mut self.w, &mut self.dw, &mut self.a, &mut self.f, &mut self.n]
+            {
                 *v = vec![Vector3::zeros(); nb];
             }
         }
@@ -227,18 +188,10 @@ impl Workspace {
 
 fn check(what: &'static str, x: &[f64], n: usize) -> Result<(), MultibodyError> {
     if x.len() != n {
-        return Err(MultibodyError::Length {
-            what,
-            expected: n,
-            got: x.len(),
-        });
+        return Err(MultibodyError::Length { what, expected: n, got: x.len() });
     }
     if let Some(i) = x.iter().position(|v| !v.is_finite()) {
-        return Err(MultibodyError::NonFinite {
-            what,
-            index: i,
-            value: x[i],
-        });
+        return Err(MultibodyError::NonFinite { what, index: i, value: x[i] });
     }
     Ok(())
 }
@@ -295,11 +248,7 @@ impl Tree {
         check("qd", qd, n)?;
         check("qdd", qdd, n)?;
         if tau.len() != n {
-            return Err(MultibodyError::Length {
-                what: "tau",
-                expected: n,
-                got: tau.len(),
-            });
+            return Err(MultibodyError::Length { what: "tau", expected: n, got: tau.len() });
         }
         self.rnea(ws, q, qd, qdd, self.gravity, tau);
         Ok(())
@@ -413,10 +362,7 @@ impl Tree {
         let mut out: Vec<Pose> = Vec::with_capacity(self.bodies.len());
         for b in &self.bodies {
             let k = b.joint.kin(q, &zero, &zero);
-            let local = b.parent_frame.compose(&Pose {
-                rot: k.rot,
-                pos: k.pos,
-            });
+            let local = b.parent_frame.compose(&Pose { rot: k.rot, pos: k.pos });
             let pose = match b.parent {
                 Parent::Ground => local,
                 Parent::Body(p) => out[p].compose(&local),

@@ -1,0 +1,614 @@
+//! Reads the multibody part of OpenSim 4.x `.osim` models into a [`Tree`].
+//!
+//! Read: `gravity`, `Ground`, the `BodySet` (mass, mass_center, inertia as xx yy zz xy xz yz),
+//! the `JointSet` (PinJoint, SliderJoint, WeldJoint, UniversalJoint, GimbalJoint, PlanarJoint,
+//! CustomJoint with its SpatialTransform), each joint's `PhysicalOffsetFrame`s (translation, and
+//! orientation as body-fixed X-Y-Z angles), the transform functions Constant, LinearFunction,
+//! SimmSpline, PolynomialFunction and MultiplierFunction, and enforced
+//! `CoordinateCouplerConstraint`s with one independent coordinate (returned as [`Coupler`]s).
+//! Everything else — forces and muscles, geometry, wrap objects, markers, other constraints,
+//! controllers — is ignored, which is what inverse dynamics of the skeleton needs.
+//!
+//! Each body's frame in the tree is its joint's child frame; mass properties and the frames of
+//! child joints are re-expressed in it, so the tree reproduces OpenSim's kinematics exactly.
+
+pub mod xml;
+
+use std::collections::HashMap;
+use std::path::Path;
+
+use nalgebra::{Matrix3, Vector3};
+use serde::{Deserialize, Serialize};
+
+use crate::multibody::{
+    Function, Joint, MassProps, Parent, Pose, SimmSpline, TransformAxis, Tree, TreeBuilder,
+};
+use xml::Element;
+
+/// An error reading a model, with the file and, where known, the line.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{file}{}: {message}", line.map(|l| format!(":{l}")).unwrap_or_default())]
+pub struct OsimError {
+    pub file: String,
+    pub line: Option<usize>,
+    pub message: String,
+}
+
+/// A coordinate that follows another: q_dep = scale·f(q_ind) (OpenSim's
+/// CoordinateCouplerConstraint), with its speed and acceleration by the chain rule.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Coupler {
+    pub name: String,
+    pub dependent: usize,
+    pub independent: usize,
+    pub function: Function,
+    pub scale: f64,
+}
+
+impl Coupler {
+    /// [value, d/dq_ind, d²/dq_ind²] of the dependent coordinate.
+    pub fn eval(&self, x: f64) -> [f64; 3] {
+        let [f, d1, d2] = self.function.eval(x);
+        [self.scale * f, self.scale * d1, self.scale * d2]
+    }
+}
+
+/// The multibody content of a model file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct OsimModel {
+    pub name: String,
+    pub tree: Tree,
+    pub couplers: Vec<Coupler>,
+    /// Each joint's name and the index of its child body in the tree.
+    pub joints: Vec<(String, usize)>,
+}
+
+impl OsimModel {
+    /// The joint named `name`.
+    pub fn joint(&self, name: &str) -> Option<&crate::multibody::Joint> {
+        self.joints.iter().find(|(n, _)| n == name).map(|(_, b)| &self.tree.bodies()[*b].joint)
+    }
+
+    /// Sets every coupled coordinate from its independent one (value, speed, acceleration).
+    pub fn apply_couplers(&self, q: &mut [f64], qd: &mut [f64], qdd: &mut [f64]) {
+        for c in &self.couplers {
+            let x = q[c.independent];
+            let xd = qd[c.independent];
+            let [f, f1, f2] = c.eval(x);
+            q[c.dependent] = f;
+            qd[c.dependent] = f1 * xd;
+            qdd[c.dependent] = f2 * xd * xd + f1 * qdd[c.independent];
+        }
+    }
+}
+
+/// Reads a model file.
+pub fn load(path: &Path) -> Result<OsimModel, OsimError> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|e| OsimError {
+        file: file.clone(),
+        line: None,
+        message: format!("cannot read the model file: {e}"),
+    })?;
+    parse(&text, &file)
+}
+
+/// Reads a model from its text; `file` names it in errors.
+pub fn parse(text: &str, file: &str) -> Result<OsimModel, OsimError> {
+    let root = xml::parse(text).map_err(|(line, message)| OsimError {
+        file: file.to_string(),
+        line: Some(line),
+        message,
+    })?;
+    Parser { file }.model(&root)
+}
+
+struct Parser<'a> {
+    file: &'a str,
+}
+
+/// A resolved frame: the body it is fixed to (None = ground) and its pose in that body's own
+/// (OpenSim) frame.
+#[derive(Clone, Copy)]
+struct Frame {
+    body: Option<usize>,
+    pose: Pose,
+}
+
+/// A joint as read, before the tree is ordered.
+struct RawJoint<'e> {
+    el: &'e Element,
+    parent: Frame,
+    child_body: usize,
+    child_pose: Pose,
+}
+
+const FUNCTION_TAGS: &[&str] = &[
+    "Constant",
+    "LinearFunction",
+    "SimmSpline",
+    "PolynomialFunction",
+    "MultiplierFunction",
+    "GCVSpline",
+    "NaturalCubicSpline",
+    "PiecewiseLinearFunction",
+    "PiecewiseConstantFunction",
+    "StepFunction",
+    "Sine",
+    "ExpressionBasedFunction",
+];
+
+impl<'a> Parser<'a> {
+    fn err(&self, el: Option<&Element>, message: impl Into<String>) -> OsimError {
+        OsimError { file: self.file.to_string(), line: el.map(|e| e.line), message: message.into() }
+    }
+
+    fn req<'e>(&self, el: &'e Element, tag: &str) -> Result<&'e Element, OsimError> {
+        el.child(tag).ok_or_else(|| self.err(Some(el), format!("{} has no <{tag}>", el.label())))
+    }
+
+    fn numbers(&self, el: &Element) -> Result<Vec<f64>, OsimError> {
+        el.text
+            .split_whitespace()
+            .map(|t| {
+                t.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| {
+                    self.err(
+                        Some(el),
+                        format!("<{}> has {t:?}, which is not a finite number", el.tag),
+                    )
+                })
+            })
+            .collect()
+    }
+
+    fn fixed<const N: usize>(&self, el: &Element) -> Result<[f64; N], OsimError> {
+        let v = self.numbers(el)?;
+        v.as_slice().try_into().map_err(|_| {
+            self.err(Some(el), format!("<{}> needs {N} numbers, has {}", el.tag, v.len()))
+        })
+    }
+
+    fn vec3(&self, parent: &Element, tag: &str) -> Result<Vector3<f64>, OsimError> {
+        let [x, y, z] = self.fixed::<3>(self.req(parent, tag)?)?;
+        Ok(Vector3::new(x, y, z))
+    }
+
+    fn vec3_or_zero(&self, parent: &Element, tag: &str) -> Result<Vector3<f64>, OsimError> {
+        match parent.child(tag) {
+            Some(_) => self.vec3(parent, tag),
+            None => Ok(Vector3::zeros()),
+        }
+    }
+
+    fn scalar(&self, parent: &Element, tag: &str) -> Result<f64, OsimError> {
+        Ok(self.fixed::<1>(self.req(parent, tag)?)?[0])
+    }
+
+    fn model(&self, root: &Element) -> Result<OsimModel, OsimError> {
+        let model = if root.tag == "OpenSimDocument" { root.child("Model") } else { None }
+            .or(if root.tag == "Model" { Some(root) } else { None })
+            .ok_or_else(|| {
+                self.err(
+                    Some(root),
+                    format!("expected <OpenSimDocument> with a <Model>, found {}", root.label()),
+                )
+            })?;
+        let name = model.name.clone().unwrap_or_default();
+        let gravity = match model.child("gravity") {
+            Some(_) => self.vec3(model, "gravity")?,
+            None => Vector3::new(0.0, -9.80665, 0.0),
+        };
+        let bodies_el = model.set_objects("BodySet");
+        let mut body_index: HashMap<&str, usize> = HashMap::new();
+        let mut masses = Vec::new();
+        for b in bodies_el {
+            if b.tag != "Body" {
+                return Err(self.err(Some(b), format!("unsupported body type {}", b.label())));
+            }
+            let bname =
+                b.name.as_deref().ok_or_else(|| self.err(Some(b), "a <Body> has no name"))?;
+            if b.child("Joint").is_some() && model.child("JointSet").is_none() {
+                return Err(self.err(
+                    Some(b),
+                    "this is an OpenSim 3.x model (joints inside bodies); open and save it with OpenSim 4",
+                ));
+            }
+            let mass = self.scalar(b, "mass")?;
+            if mass < 0.0 {
+                return Err(
+                    self.err(b.child("mass"), format!("body {bname} has negative mass {mass}"))
+                );
+            }
+            let com = self.vec3_or_zero(b, "mass_center")?;
+            let inertia = match b.child("inertia") {
+                Some(el) => {
+                    let [xx, yy, zz, xy, xz, yz] = self.fixed::<6>(el)?;
+                    Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
+                }
+                None => Matrix3::zeros(),
+            };
+            body_index.insert(bname, masses.len());
+            masses.push((bname.to_string(), MassProps { mass, com, inertia }, b));
+        }
+        let ground_name =
+            model.child("Ground").and_then(|g| g.name.clone()).unwrap_or_else(|| "ground".into());
+
+        // Joints: resolve frames and coordinates.
+        let mut raw: Vec<RawJoint> = Vec::new();
+        for j in model.set_objects("JointSet") {
+            raw.push(self.raw_joint(j, &body_index, &ground_name, &masses)?);
+        }
+        // Order bodies from the ground outwards; every body needs exactly one joint.
+        let mut joint_of_body: Vec<Option<usize>> = vec![None; masses.len()];
+        for (k, r) in raw.iter().enumerate() {
+            if let Some(prev) = joint_of_body[r.child_body] {
+                return Err(self.err(
+                    Some(r.el),
+                    format!(
+                        "body {} is the child of two joints ({} and this one); closed loops are not supported",
+                        masses[r.child_body].0,
+                        raw[prev].el.label()
+                    ),
+                ));
+            }
+            joint_of_body[r.child_body] = Some(k);
+        }
+        if let Some(b) = joint_of_body.iter().position(Option::is_none) {
+            return Err(self.err(Some(masses[b].2), format!("body {} has no joint", masses[b].0)));
+        }
+        let mut order: Vec<usize> = Vec::new(); // raw joint indices, parents first
+        let mut placed = vec![false; masses.len()];
+        loop {
+            let before = order.len();
+            for (k, r) in raw.iter().enumerate() {
+                if !placed[r.child_body] && r.parent.body.is_none_or(|p| placed[p]) {
+                    placed[r.child_body] = true;
+                    order.push(k);
+                }
+            }
+            if order.len() == raw.len() {
+                break;
+            }
+            if order.len() == before {
+                let stuck = raw.iter().find(|r| !placed[r.child_body]).expect("unplaced joint");
+                return Err(self.err(
+                    Some(stuck.el),
+                    format!("{} is part of a loop not connected to the ground", stuck.el.label()),
+                ));
+            }
+        }
+
+        let mut tb = TreeBuilder::new(gravity);
+        let mut coord_index: HashMap<String, usize> = HashMap::new();
+        let mut tree_index: Vec<usize> = vec![usize::MAX; masses.len()];
+        // Pose of each body's tree frame (its joint's child frame) in its OpenSim frame.
+        let mut child_pose: Vec<Pose> = vec![Pose::identity(); masses.len()];
+        let mut joints = Vec::new();
+        for &k in &order {
+            let r = &raw[k];
+            let joint = self.joint(r.el, &mut tb, &mut coord_index)?;
+            let (parent, parent_frame) = match r.parent.body {
+                None => (Parent::Ground, r.parent.pose),
+                Some(p) => {
+                    (Parent::Body(tree_index[p]), child_pose[p].inverse().compose(&r.parent.pose))
+                }
+            };
+            let (bname, props, _) = &masses[r.child_body];
+            let idx = tb
+                .add_body(bname, parent, parent_frame, joint, props.in_frame(&r.child_pose))
+                .map_err(|e| self.err(Some(r.el), e.to_string()))?;
+            tree_index[r.child_body] = idx;
+            joints.push((r.el.name.clone().unwrap_or_default(), idx));
+            child_pose[r.child_body] = r.child_pose;
+        }
+        let tree = tb.build();
+
+        let mut couplers = Vec::new();
+        for c in model.set_objects("ConstraintSet") {
+            if c.tag != "CoordinateCouplerConstraint" {
+                continue; // inverse dynamics ignores constraints
+            }
+            match (c.child("isEnforced"), c.child("isDisabled")) {
+                (Some(e), _) if e.text == "false" => continue,
+                (None, Some(d)) if d.text == "true" => continue,
+                _ => {}
+            }
+            let cname = c.name.clone().unwrap_or_default();
+            let ind_el = self.req(c, "independent_coordinate_names")?;
+            let ind: Vec<&str> = ind_el.text.split_whitespace().collect();
+            if ind.len() != 1 {
+                return Err(self.err(
+                    Some(ind_el),
+                    format!(
+                        "{}: only one independent coordinate is supported, found {}",
+                        c.label(),
+                        ind.len()
+                    ),
+                ));
+            }
+            let dep_el = self.req(c, "dependent_coordinate_name")?;
+            let lookup = |n: &str, el: &Element| {
+                tree.coordinate_index(n).ok_or_else(|| {
+                    self.err(Some(el), format!("{}: unknown coordinate {n:?}", c.label()))
+                })
+            };
+            let independent = lookup(ind[0], ind_el)?;
+            let dependent = lookup(dep_el.text.trim(), dep_el)?;
+            let fel = self.req(c, "coupled_coordinates_function")?;
+            let function = self.function_in(fel)?;
+            let scale = match c.child("scale_factor") {
+                Some(_) => self.scalar(c, "scale_factor")?,
+                None => 1.0,
+            };
+            if couplers.iter().any(|k: &Coupler| k.dependent == dependent) {
+                return Err(self.err(
+                    Some(c),
+                    format!("{}: coordinate {} is coupled twice", c.label(), dep_el.text),
+                ));
+            }
+            couplers.push(Coupler { name: cname, dependent, independent, function, scale });
+        }
+        for k in &couplers {
+            if couplers.iter().any(|o| o.dependent == k.independent) {
+                return Err(self.err(
+                    None,
+                    format!("coupler {}: its independent coordinate is itself coupled (chains are not supported)", k.name),
+                ));
+            }
+        }
+        Ok(OsimModel { name, tree, couplers, joints })
+    }
+
+    /// Finds a frame by socket path: the joint's own offset frames, a body, or the ground.
+    fn resolve_frame(
+        &self,
+        path: &str,
+        at: &Element,
+        local: &[Element],
+        bodies: &HashMap<&str, usize>,
+        ground: &str,
+        depth: usize,
+    ) -> Result<Frame, OsimError> {
+        let last = path.trim().trim_end_matches('/').rsplit('/').next().unwrap_or("");
+        if depth > 16 {
+            return Err(
+                self.err(Some(at), format!("frame {path:?}: offset frames nest too deeply"))
+            );
+        }
+        if let Some(f) = local.iter().find(|f| f.name.as_deref() == Some(last)) {
+            if f.tag != "PhysicalOffsetFrame" {
+                return Err(self.err(Some(f), format!("unsupported frame type {}", f.label())));
+            }
+            let socket = self.req(f, "socket_parent")?;
+            let parent =
+                self.resolve_frame(&socket.text, socket, local, bodies, ground, depth + 1)?;
+            let pose = Pose::from_xyz_body_fixed(
+                self.vec3_or_zero(f, "orientation")?,
+                self.vec3_or_zero(f, "translation")?,
+            );
+            return Ok(Frame { body: parent.body, pose: parent.pose.compose(&pose) });
+        }
+        if let Some(&b) = bodies.get(last) {
+            return Ok(Frame { body: Some(b), pose: Pose::identity() });
+        }
+        if last == ground || last == "ground" {
+            return Ok(Frame { body: None, pose: Pose::identity() });
+        }
+        Err(self.err(
+            Some(at),
+            format!("frame {path:?} is not a body, the ground, or an offset frame of this joint"),
+        ))
+    }
+
+    fn raw_joint<'e>(
+        &self,
+        j: &'e Element,
+        bodies: &HashMap<&str, usize>,
+        ground: &str,
+        masses: &[(String, MassProps, &Element)],
+    ) -> Result<RawJoint<'e>, OsimError> {
+        const KNOWN: &[&str] = &[
+            "PinJoint",
+            "SliderJoint",
+            "WeldJoint",
+            "UniversalJoint",
+            "GimbalJoint",
+            "PlanarJoint",
+            "CustomJoint",
+        ];
+        if !KNOWN.contains(&j.tag.as_str()) {
+            return Err(self.err(
+                Some(j),
+                format!("unsupported joint type {} (supported: {})", j.label(), KNOWN.join(", ")),
+            ));
+        }
+        let local: &[Element] = j.child("frames").map_or(&[], |f| &f.children);
+        let pf = self.req(j, "socket_parent_frame")?;
+        let cf = self.req(j, "socket_child_frame")?;
+        let parent = self.resolve_frame(&pf.text, pf, local, bodies, ground, 0)?;
+        let child = self.resolve_frame(&cf.text, cf, local, bodies, ground, 0)?;
+        let Some(child_body) = child.body else {
+            return Err(self.err(Some(cf), format!("{}: the child frame is the ground", j.label())));
+        };
+        if parent.body == Some(child_body) {
+            return Err(self.err(
+                Some(j),
+                format!(
+                    "{}: parent and child are the same body {}",
+                    j.label(),
+                    masses[child_body].0
+                ),
+            ));
+        }
+        Ok(RawJoint { el: j, parent, child_body, child_pose: child.pose })
+    }
+
+    /// Adds the joint's coordinates to the tree and builds its transform.
+    fn joint(
+        &self,
+        j: &Element,
+        tb: &mut TreeBuilder,
+        coords: &mut HashMap<String, usize>,
+    ) -> Result<Joint, OsimError> {
+        let mut own: Vec<(String, usize)> = Vec::new();
+        if let Some(list) = j.child("coordinates") {
+            for c in list.children_tagged("Coordinate") {
+                let cname = c
+                    .name
+                    .clone()
+                    .ok_or_else(|| self.err(Some(c), "a <Coordinate> has no name"))?;
+                if coords.contains_key(&cname) {
+                    return Err(self.err(Some(c), format!("coordinate {cname} is defined twice")));
+                }
+                let default = match c.child("default_value") {
+                    Some(_) => self.scalar(c, "default_value")?,
+                    None => 0.0,
+                };
+                let idx = tb.add_coordinate(&cname, default);
+                coords.insert(cname.clone(), idx);
+                own.push((cname, idx));
+            }
+        }
+        let need = |n: usize| -> Result<(), OsimError> {
+            if own.len() != n {
+                return Err(self.err(
+                    Some(j),
+                    format!("{} needs {n} coordinates, has {}", j.label(), own.len()),
+                ));
+            }
+            Ok(())
+        };
+        let wrap = |r: Result<Joint, crate::multibody::MultibodyError>| {
+            r.map_err(|e| self.err(Some(j), format!("{}: {e}", j.label())))
+        };
+        let id = |axis: Vector3<f64>, c: usize| TransformAxis::identity(axis, c);
+        let fixed = TransformAxis::fixed;
+        let (x, y, z) = (Vector3::x(), Vector3::y(), Vector3::z());
+        match j.tag.as_str() {
+            "WeldJoint" => {
+                need(0)?;
+                Ok(Joint::weld())
+            }
+            "PinJoint" => {
+                need(1)?;
+                wrap(Joint::revolute(z, own[0].1))
+            }
+            "SliderJoint" => {
+                need(1)?;
+                wrap(Joint::prismatic(x, own[0].1))
+            }
+            "UniversalJoint" => {
+                need(2)?;
+                wrap(Joint::universal(own[0].1, own[1].1))
+            }
+            "GimbalJoint" => {
+                need(3)?;
+                wrap(Joint::custom(
+                    [id(x, own[0].1), id(y, own[1].1), id(z, own[2].1)],
+                    [fixed(x), fixed(y), fixed(z)],
+                ))
+            }
+            "PlanarJoint" => {
+                need(3)?;
+                wrap(Joint::custom(
+                    [id(z, own[0].1), fixed(x), fixed(y)],
+                    [id(x, own[1].1), id(y, own[2].1), fixed(z)],
+                ))
+            }
+            _ => {
+                let st = self.req(j, "SpatialTransform")?;
+                let names = [
+                    "rotation1",
+                    "rotation2",
+                    "rotation3",
+                    "translation1",
+                    "translation2",
+                    "translation3",
+                ];
+                let mut axes: Vec<TransformAxis> = Vec::with_capacity(6);
+                for n in names {
+                    let ta = st
+                        .children_tagged("TransformAxis")
+                        .find(|t| t.name.as_deref() == Some(n))
+                        .ok_or_else(|| {
+                            self.err(Some(st), format!("{}: no TransformAxis {n}", j.label()))
+                        })?;
+                    let axis = self.vec3(ta, "axis")?;
+                    let cnames: Vec<&str> = ta
+                        .child("coordinates")
+                        .map_or(Vec::new(), |c| c.text.split_whitespace().collect());
+                    let function = self.function_in(ta)?;
+                    let coord = match cnames.as_slice() {
+                        [] => {
+                            if !function.is_constant() {
+                                return Err(self.err(Some(ta), format!("{}: TransformAxis {n} has a non-constant function but no coordinate", j.label())));
+                            }
+                            None
+                        }
+                        [c] => Some(*own.iter().find(|(o, _)| o == c).map(|(_, i)| i).ok_or_else(|| {
+                            self.err(Some(ta), format!("{}: TransformAxis {n} uses coordinate {c:?}, which is not a coordinate of this joint", j.label()))
+                        })?),
+                        more => {
+                            return Err(self.err(Some(ta), format!("{}: TransformAxis {n} has {} coordinates; only functions of one coordinate are supported", j.label(), more.len())))
+                        }
+                    };
+                    axes.push(TransformAxis { axis, function, coord });
+                }
+                let mut it = axes.into_iter();
+                let mut next = || it.next().expect("six axes");
+                let mobilities: Vec<usize> = own.iter().map(|(_, i)| *i).collect();
+                wrap(
+                    Joint::custom([next(), next(), next()], [next(), next(), next()])
+                        .and_then(|jt| jt.simbody_compatible(&mobilities)),
+                )
+            }
+        }
+    }
+
+    /// The function held by `el`: a child function element, possibly inside `<function>`.
+    fn function_in(&self, el: &Element) -> Result<Function, OsimError> {
+        if let Some(f) = el.children.iter().find(|c| FUNCTION_TAGS.contains(&c.tag.as_str())) {
+            return self.function(f);
+        }
+        if let Some(wrapper) = el.child("function") {
+            if let Some(f) = wrapper.children.first() {
+                return self.function(f);
+            }
+        }
+        Err(self.err(Some(el), format!("{} has no function", el.label())))
+    }
+
+    fn function(&self, f: &Element) -> Result<Function, OsimError> {
+        match f.tag.as_str() {
+            "Constant" => Ok(Function::Constant(self.scalar(f, "value")?)),
+            "LinearFunction" => {
+                let [slope, intercept] = self.fixed::<2>(self.req(f, "coefficients")?)?;
+                Ok(Function::Linear { slope, intercept })
+            }
+            "PolynomialFunction" => {
+                let c = self.numbers(self.req(f, "coefficients")?)?;
+                if c.is_empty() {
+                    return Err(self.err(Some(f), "PolynomialFunction has no coefficients"));
+                }
+                Ok(Function::Polynomial(c))
+            }
+            "SimmSpline" => {
+                let x = self.numbers(self.req(f, "x")?)?;
+                let y = self.numbers(self.req(f, "y")?)?;
+                SimmSpline::new(x, y).map(Function::SimmSpline).map_err(|e| self.err(Some(f), format!("{}: {e}", f.label())))
+            }
+            "MultiplierFunction" => {
+                let scale = self.scalar(f, "scale")?;
+                let inner = self.function_in(f)?;
+                Ok(Function::Multiplier { scale, function: Box::new(inner) })
+            }
+            _ => Err(self.err(
+                Some(f),
+                format!(
+                    "unsupported function type {} (supported: Constant, LinearFunction, SimmSpline, PolynomialFunction, MultiplierFunction)",
+                    f.label()
+                ),
+            )),
+        }
+    }
+}
