@@ -1,0 +1,290 @@
+//! The exo FMU's model: joint controllers and actuators around the rapier world.
+
+use fmi2_export::{Env, Log, Model, ModelError, ModelResult, ModelSpec, Values};
+use rapier3d_f64::na::{SMatrix, SVector};
+use serde::{Deserialize, Serialize};
+
+use crate::params::{Params, JOINTS};
+use crate::spec::{spec, vrs};
+use crate::world::{ExoWorld, AXIS_SIGN, JOINT_CHILD, NDOF};
+
+type Mat = SMatrix<f64, NDOF, NDOF>;
+type Vec7 = SVector<f64, NDOF>;
+
+/// Ancestor joints of each link (index into LINKS), root first.
+const ANCESTORS: [&[usize]; 7] = [&[], &[0], &[0, 1], &[0, 1, 2], &[3], &[3, 4], &[3, 4, 5]];
+
+/// Inputs held over one communication step.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Inputs {
+    pub q_ref: [f64; 6],
+    pub qd_ref: [f64; 6],
+    pub tau_cmd: [f64; 6],
+    pub tau_int: [f64; 6],
+}
+
+/// Joint-space dynamics terms of the planar tree, in the model's 7-coordinate layout
+/// (0 = pelvis slider, 1..=6 joints), computed from the current body poses.
+pub struct Terms {
+    pub mass: Mat,
+    /// Generalized gravity force of all masses (own and attached).
+    pub gravity: Vec7,
+    /// Generalized gravity force of the exoskeleton's own links only.
+    pub gravity_own: Vec7,
+}
+
+pub fn terms(w: &ExoWorld) -> Terms {
+    let mut mass = Mat::zeros();
+    let mut gravity = Vec7::zeros();
+    let mut gravity_own = Vec7::zeros();
+    let g = w.gravity;
+    let joint_pos: [[f64; 2]; 6] = std::array::from_fn(|j| w.link_points(JOINT_CHILD[j]).0);
+    for (l, anc) in ANCESTORS.iter().enumerate() {
+        let s = &w.segments[l];
+        let (_, c) = w.link_points(l);
+        // Columns of the linear (x, y) and angular Jacobians of this link's centre of mass.
+        let mut jx = [0.0; NDOF];
+        let mut jy = [0.0; NDOF];
+        let mut jw = [0.0; NDOF];
+        jy[0] = 1.0;
+        for &j in anc.iter() {
+            let r = [c[0] - joint_pos[j][0], c[1] - joint_pos[j][1]];
+            let sg = AXIS_SIGN[j];
+            jx[1 + j] = -sg * r[1];
+            jy[1 + j] = sg * r[0];
+            jw[1 + j] = sg;
+        }
+        for a in 0..NDOF {
+            for b in 0..NDOF {
+                mass[(a, b)] += s.mass * (jx[a] * jx[b] + jy[a] * jy[b]) + s.inertia * jw[a] * jw[b];
+            }
+            gravity[a] -= s.mass * g * jy[a];
+        }
+        // Own links: their centre of mass differs from the combined one when mass is attached.
+        let o = &w.own[l];
+        let co = w.link_point(l, o.com);
+        gravity_own[0] -= o.mass * g;
+        for &j in anc.iter() {
+            gravity_own[1 + j] -= o.mass * g * AXIS_SIGN[j] * (co[0] - joint_pos[j][0]);
+        }
+    }
+    Terms { mass, gravity, gravity_own }
+}
+
+/// Everything that evolves after initialization.
+#[derive(Serialize, Deserialize)]
+pub struct Running {
+    pub params: Params,
+    pub world: ExoWorld,
+    /// Actuator torque (after saturation and rate limit, before the disturbance) of the last
+    /// internal step: the start of the rate limit.
+    pub tau_act: [f64; 6],
+    /// Delivered torque of the last internal step.
+    pub tau_motor: [f64; 6],
+    pub qdd: [f64; 6],
+}
+
+impl Running {
+    pub fn new(params: Params) -> ModelResult<Running> {
+        let world = ExoWorld::build(&params).map_err(ModelError::error)?;
+        Ok(Running { params, world, tau_act: [0.0; 6], tau_motor: [0.0; 6], qdd: [0.0; 6] })
+    }
+
+    fn disturbance(&self, t: f64) -> [f64; 6] {
+        let p = &self.params;
+        let mut d = [0.0; 6];
+        if p.disturbance_joint > 0 && t >= p.disturbance_start && t < p.disturbance_stop {
+            d[(p.disturbance_joint - 1) as usize] = p.disturbance_torque;
+        }
+        d
+    }
+
+    /// The actuator torque for the next internal step, before saturation.
+    fn command(&self, u: &Inputs, q: &[f64; 6], v: &[f64; 6], other: &[f64; 6], dt: f64) -> [f64; 6] {
+        let p = &self.params;
+        if p.control_mode == 0 {
+            return u.tau_cmd;
+        }
+        let needs_terms = p.gravity_compensation || p.pd_implicit;
+        let t = if needs_terms { Some(terms(&self.world)) } else { None };
+        // Torque terms known at the start of the step.
+        let mut tau0 = [0.0; 6];
+        for j in 0..6 {
+            tau0[j] = p.kp[j] * (u.q_ref[j] - q[j]) + p.kd[j] * u.qd_ref[j] + u.tau_cmd[j];
+            if p.gravity_compensation {
+                if let Some(t) = &t {
+                    tau0[j] -= t.gravity_own[1 + j];
+                }
+            }
+        }
+        if !p.pd_implicit {
+            return std::array::from_fn(|j| tau0[j] - p.kd[j] * v[j]);
+        }
+        let Some(t) = t else { return tau0 };
+        // τ = τ0 − D v⁺ with v⁺ from (M + dt D) v⁺ = M v + dt (f + τ0): the PD evaluated at
+        // the end of the step, q⁺ = q + dt v⁺.
+        let mut a = t.mass;
+        let mut vel = Vec7::zeros();
+        let mut f = t.gravity;
+        let (_, vy) = self.world.pelvis_y();
+        if self.world.slider_dof.is_some() {
+            vel[0] = vy;
+            f[0] += p.bws_fraction * p.total_mass() * p.gravity;
+        } else {
+            for k in 0..NDOF {
+                a[(0, k)] = 0.0;
+                a[(k, 0)] = 0.0;
+            }
+            a[(0, 0)] = 1.0;
+            f[0] = 0.0;
+        }
+        let mut d = [0.0; 6];
+        for j in 0..6 {
+            vel[1 + j] = v[j];
+            f[1 + j] += other[j] + tau0[j];
+            d[j] = p.kd[j] + dt * p.kp[j];
+        }
+        let mut rhs = a * vel + f * dt;
+        if self.world.slider_dof.is_none() {
+            rhs[0] = 0.0;
+        }
+        for j in 0..6 {
+            a[(1 + j, 1 + j)] += dt * d[j];
+        }
+        let vplus = match a.cholesky() {
+            Some(ch) => ch.solve(&rhs),
+            None => return std::array::from_fn(|j| tau0[j] - p.kd[j] * v[j]),
+        };
+        std::array::from_fn(|j| tau0[j] - d[j] * vplus[1 + j])
+    }
+
+    /// One internal step at time `t`.
+    pub fn internal_step(&mut self, u: &Inputs, t: f64, dt: f64) -> ModelResult {
+        let q = self.world.q();
+        let v = self.world.qd();
+        let dist = self.disturbance(t);
+        // Torques on the joints besides the actuator's own: the human's reaction and the
+        // disturbance.
+        let other: [f64; 6] = std::array::from_fn(|j| dist[j] - u.tau_int[j]);
+        let raw = self.command(u, &q, &v, &other, dt);
+        let p = &self.params;
+        let mut total = [0.0; 6];
+        for j in 0..6 {
+            let mut tau = raw[j].clamp(-p.tau_max, p.tau_max);
+            if p.tau_rate_max > 0.0 {
+                let step = p.tau_rate_max * dt;
+                tau = tau.clamp(self.tau_act[j] - step, self.tau_act[j] + step);
+            }
+            self.tau_act[j] = tau;
+            self.tau_motor[j] = tau + dist[j];
+            total[j] = self.tau_motor[j] - u.tau_int[j];
+        }
+        let pelvis_force = p.bws_fraction * p.total_mass() * p.gravity;
+        self.world.apply(&total, pelvis_force);
+        self.world.step(dt);
+        let v1 = self.world.qd();
+        for j in 0..6 {
+            self.qdd[j] = (v1[j] - v[j]) / dt;
+        }
+        if !self.world.world.quarantine().is_empty() {
+            return Err(ModelError::error(format!(
+                "the exoskeleton physics diverged at t = {t} s (rapier disabled non-finite bodies)"
+            )));
+        }
+        let q1 = self.world.q();
+        for j in 0..6 {
+            if !(q1[j].is_finite() && v1[j].is_finite()) {
+                return Err(ModelError::error(format!(
+                    "the exoskeleton physics diverged at t = {t} s: q_{} = {}, qd_{} = {}",
+                    JOINTS[j], q1[j], JOINTS[j], v1[j]
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// Writes every output.
+    pub fn write_outputs(&self, values: &mut Values) {
+        let r = vrs();
+        let q = self.world.q();
+        let v = self.world.qd();
+        for j in 0..6 {
+            values.set_real(r.q[j], q[j]);
+            values.set_real(r.qd[j], v[j]);
+            values.set_real(r.qdd[j], self.qdd[j]);
+            values.set_real(r.tau_motor[j], self.tau_motor[j]);
+        }
+        let c = self.world.contacts();
+        values.set_real(r.grf[0], c.normal_force[0] + c.normal_force[1]);
+        values.set_real(r.grf[1], c.normal_force[2] + c.normal_force[3]);
+        for k in 0..4 {
+            values.set_boolean(r.switches[k], c.normal_force[k] > self.params.switch_threshold);
+        }
+        values.set_real(r.pelvis_y, self.world.pelvis_y().0);
+        values.set_real(r.penetration, c.penetration);
+    }
+}
+
+pub fn read_inputs(values: &Values) -> Inputs {
+    let r = vrs();
+    let mut u = Inputs::default();
+    for j in 0..6 {
+        u.q_ref[j] = values.real(r.q_ref[j]);
+        u.qd_ref[j] = values.real(r.qd_ref[j]);
+        u.tau_cmd[j] = values.real(r.tau_cmd[j]);
+        u.tau_int[j] = values.real(r.tau_int[j]);
+    }
+    u
+}
+
+/// The exo FMU.
+#[derive(Serialize, Deserialize)]
+pub struct ExoModel {
+    pub running: Option<Running>,
+}
+
+impl Model for ExoModel {
+    fn spec() -> &'static ModelSpec {
+        spec()
+    }
+
+    fn new(_env: &Env) -> ModelResult<Self> {
+        Ok(ExoModel { running: None })
+    }
+
+    fn initialize(&mut self, values: &mut Values, _env: &Env, _log: &mut dyn Log) -> ModelResult {
+        let params = Params::from_values(values)?;
+        values.set_real(vrs().pelvis_height, params.pelvis_height());
+        let running = Running::new(params)?;
+        running.write_outputs(values);
+        self.running = Some(running);
+        Ok(())
+    }
+
+    fn do_step(&mut self, values: &mut Values, t: f64, h: f64, _log: &mut dyn Log) -> ModelResult {
+        let Some(run) = self.running.as_mut() else {
+            return Err(ModelError::error("doStep before initialization"));
+        };
+        let u = read_inputs(values);
+        for (j, x) in u.q_ref.iter().chain(&u.qd_ref).chain(&u.tau_cmd).chain(&u.tau_int).enumerate() {
+            if !x.is_finite() {
+                let names = ["q_ref", "qd_ref", "tau_cmd", "tau_int"];
+                return Err(ModelError::error(format!(
+                    "input {}_{} = {x} is not finite",
+                    names[j / 6],
+                    JOINTS[j % 6]
+                )));
+            }
+        }
+        let dt0 = run.params.dt_internal;
+        // Equal internal steps no longer than dt_internal; the small tolerance keeps
+        // h = k·dt_internal from rounding up to k + 1 steps.
+        let n = ((h / dt0) * (1.0 - 1e-9)).ceil().max(1.0) as u64;
+        let dt = h / n as f64;
+        for i in 0..n {
+            run.internal_step(&u, t + i as f64 * dt, dt)?;
+        }
+        run.write_outputs(values);
+        Ok(())
+    }
+}

@@ -1,0 +1,279 @@
+//! The parameters of the exoskeleton model: one struct, read once from the variable table at
+//! initialization and checked there, so bad values fail with the variable's name.
+
+use fmi2_export::{ModelResult, Values};
+use serde::{Deserialize, Serialize};
+
+use crate::spec::spec;
+
+/// Joint order of the Exo-H3 (its joints 1–6) and of every FMU of exo-cosim.
+pub const JOINTS: [&str; 6] = ["r_hip", "r_knee", "r_ankle", "l_hip", "l_knee", "l_ankle"];
+
+/// Links that can carry attached mass properties (a strapped human segment).
+pub const LINKS: [&str; 7] = ["pelvis", "thigh_r", "shank_r", "foot_r", "thigh_l", "shank_l", "foot_l"];
+
+/// Mass properties of one planar segment in its own frame: origin at the proximal joint, x
+/// anterior, y along the segment (the segment extends towards −y), z lateral.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Segment {
+    pub mass: f64,
+    pub com: [f64; 2],
+    /// Sagittal moment of inertia about the centre of mass.
+    pub inertia: f64,
+}
+
+impl Segment {
+    /// Two rigidly joined segments, combined about their common centre of mass.
+    pub fn combine(&self, other: &Segment) -> Segment {
+        let m = self.mass + other.mass;
+        if m <= 0.0 {
+            return Segment { mass: 0.0, com: [0.0; 2], inertia: 0.0 };
+        }
+        let c = [
+            (self.mass * self.com[0] + other.mass * other.com[0]) / m,
+            (self.mass * self.com[1] + other.mass * other.com[1]) / m,
+        ];
+        let d2 = |s: &Segment| (s.com[0] - c[0]).powi(2) + (s.com[1] - c[1]).powi(2);
+        let i = self.inertia + self.mass * d2(self) + other.inertia + other.mass * d2(other);
+        Segment { mass: m, com: c, inertia: i }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Params {
+    /// 0 torque, 1 position.
+    pub control_mode: i32,
+    /// 0 pelvis fixed to the world, 1 vertical slider with body-weight support.
+    pub pelvis_mode: i32,
+    pub dt_internal: f64,
+    pub gravity: f64,
+    pub pelvis_clearance: f64,
+    pub bws_fraction: f64,
+    pub belt_speed: f64,
+    pub ground_enabled: bool,
+    pub friction: f64,
+    pub contact_radius: f64,
+    pub contact_frequency: f64,
+    pub switch_threshold: f64,
+    pub solver_iterations: i32,
+    pub tau_max: f64,
+    pub tau_rate_max: f64,
+    pub gravity_compensation: bool,
+    pub pd_implicit: bool,
+    pub kp: [f64; 6],
+    pub kd: [f64; 6],
+    pub q0: [f64; 6],
+    pub qd0: [f64; 6],
+    /// Lower and upper limits of hip, knee, ankle (both sides).
+    pub q_min: [f64; 3],
+    pub q_max: [f64; 3],
+    pub disturbance_joint: i32,
+    pub disturbance_torque: f64,
+    pub disturbance_start: f64,
+    pub disturbance_stop: f64,
+    pub hip_width: f64,
+    pub thigh_length: f64,
+    pub shank_length: f64,
+    pub ankle_height: f64,
+    pub heel_offset: f64,
+    pub toe_offset: f64,
+    /// The exoskeleton's own segments: pelvis/back frame, thigh, shank, foot (same both sides).
+    pub pelvis: Segment,
+    pub thigh: Segment,
+    pub shank: Segment,
+    pub foot: Segment,
+    /// Attached mass properties per link, in [`LINKS`] order.
+    pub attached: [Segment; 7],
+}
+
+impl Params {
+    /// The height of the hip axis above the ground.
+    pub fn pelvis_height(&self) -> f64 {
+        self.thigh_length + self.shank_length + self.ankle_height + self.pelvis_clearance
+    }
+
+    /// The exo's own segment of a link (index into [`LINKS`]).
+    pub fn own(&self, link: usize) -> Segment {
+        match link {
+            0 => self.pelvis,
+            1 | 4 => self.thigh,
+            2 | 5 => self.shank,
+            _ => self.foot,
+        }
+    }
+
+    /// Own plus attached mass properties of a link.
+    pub fn total(&self, link: usize) -> Segment {
+        self.own(link).combine(&self.attached[link])
+    }
+
+    pub fn total_mass(&self) -> f64 {
+        (0..LINKS.len()).map(|l| self.total(l).mass).sum()
+    }
+
+    pub fn from_values(v: &Values) -> ModelResult<Params> {
+        let s = spec();
+        let r = |n: &str| v.real(s.vr(n));
+        let i = |n: &str| v.integer(s.vr(n));
+        let b = |n: &str| v.boolean(s.vr(n));
+        let per_joint = |prefix: &str| -> [f64; 6] {
+            std::array::from_fn(|j| r(&format!("{prefix}_{}", JOINTS[j])))
+        };
+        let seg = |n: &str| Segment {
+            mass: r(&format!("mass_{n}")),
+            com: [r(&format!("com_x_{n}")), r(&format!("com_y_{n}"))],
+            inertia: r(&format!("inertia_{n}")),
+        };
+        let attached: [Segment; 7] = std::array::from_fn(|l| Segment {
+            mass: r(&format!("add_mass_{}", LINKS[l])),
+            com: [r(&format!("add_com_x_{}", LINKS[l])), r(&format!("add_com_y_{}", LINKS[l]))],
+            inertia: r(&format!("add_inertia_{}", LINKS[l])),
+        });
+        let p = Params {
+            control_mode: i("control_mode"),
+            pelvis_mode: i("pelvis_mode"),
+            dt_internal: r("dt_internal"),
+            gravity: r("gravity"),
+            pelvis_clearance: r("pelvis_clearance"),
+            bws_fraction: r("bws_fraction"),
+            belt_speed: r("belt_speed"),
+            ground_enabled: b("ground_enabled"),
+            friction: r("friction"),
+            contact_radius: r("contact_radius"),
+            contact_frequency: r("contact_frequency"),
+            switch_threshold: r("switch_threshold"),
+            solver_iterations: i("solver_iterations"),
+            tau_max: r("tau_max"),
+            tau_rate_max: r("tau_rate_max"),
+            gravity_compensation: b("gravity_compensation"),
+            pd_implicit: b("pd_implicit"),
+            kp: per_joint("kp"),
+            kd: per_joint("kd"),
+            q0: per_joint("q0"),
+            qd0: per_joint("qd0"),
+            q_min: [r("hip_min"), r("knee_min"), r("ankle_min")],
+            q_max: [r("hip_max"), r("knee_max"), r("ankle_max")],
+            disturbance_joint: i("disturbance_joint"),
+            disturbance_torque: r("disturbance_torque"),
+            disturbance_start: r("disturbance_start"),
+            disturbance_stop: r("disturbance_stop"),
+            hip_width: r("hip_width"),
+            thigh_length: r("thigh_length"),
+            shank_length: r("shank_length"),
+            ankle_height: r("ankle_height"),
+            heel_offset: r("heel_offset"),
+            toe_offset: r("toe_offset"),
+            pelvis: seg("pelvis"),
+            thigh: seg("thigh"),
+            shank: seg("shank"),
+            foot: seg("foot"),
+            attached,
+        };
+        p.check()?;
+        Ok(p)
+    }
+
+    fn check(&self) -> ModelResult {
+        let err = |m: String| -> ModelResult { Err(m.into()) };
+        if !matches!(self.control_mode, 0 | 1) {
+            return err(format!("control_mode = {}: must be 0 (torque) or 1 (position)", self.control_mode));
+        }
+        if !matches!(self.pelvis_mode, 0 | 1) {
+            return err(format!(
+                "pelvis_mode = {}: must be 0 (fixed) or 1 (vertical slider)",
+                self.pelvis_mode
+            ));
+        }
+        if !(self.dt_internal > 0.0 && self.dt_internal <= 0.01) {
+            return err(format!("dt_internal = {} s: must be in (0, 0.01]", self.dt_internal));
+        }
+        if !(0.0..=1.0).contains(&self.bws_fraction) {
+            return err(format!("bws_fraction = {}: must be in [0, 1]", self.bws_fraction));
+        }
+        if !(0..=6).contains(&self.disturbance_joint) {
+            return err(format!(
+                "disturbance_joint = {}: must be 0 (none) or 1..6 (r_hip r_knee r_ankle l_hip l_knee l_ankle)",
+                self.disturbance_joint
+            ));
+        }
+        if !(1..=50).contains(&self.solver_iterations) {
+            return err(format!("solver_iterations = {}: must be in 1..=50", self.solver_iterations));
+        }
+        let positive = [
+            ("tau_max", self.tau_max),
+            ("thigh_length", self.thigh_length),
+            ("shank_length", self.shank_length),
+            ("contact_radius", self.contact_radius),
+            ("contact_frequency", self.contact_frequency),
+            ("hip_width", self.hip_width),
+        ];
+        for (n, x) in positive {
+            if !(x > 0.0) {
+                return err(format!("{n} = {x}: must be > 0"));
+            }
+        }
+        let non_negative = [
+            ("gravity", self.gravity),
+            ("friction", self.friction),
+            ("tau_rate_max", self.tau_rate_max),
+            ("switch_threshold", self.switch_threshold),
+            ("ankle_height", self.ankle_height),
+            ("heel_offset", self.heel_offset),
+            ("toe_offset", self.toe_offset),
+        ];
+        for (n, x) in non_negative {
+            if !(x >= 0.0) {
+                return err(format!("{n} = {x}: must be >= 0"));
+            }
+        }
+        if self.contact_radius > self.ankle_height {
+            return err(format!(
+                "contact_radius = {} m is larger than ankle_height = {} m: the contact spheres would reach above the ankle axis",
+                self.contact_radius, self.ankle_height
+            ));
+        }
+        for j in 0..6 {
+            if !(self.kp[j] >= 0.0) {
+                return err(format!("kp_{} = {}: must be >= 0", JOINTS[j], self.kp[j]));
+            }
+            if !(self.kd[j] >= 0.0) {
+                return err(format!("kd_{} = {}: must be >= 0", JOINTS[j], self.kd[j]));
+            }
+        }
+        let names = ["hip", "knee", "ankle"];
+        for k in 0..3 {
+            if !(self.q_min[k] < self.q_max[k]) {
+                return err(format!(
+                    "{0}_min = {1} rad is not below {0}_max = {2} rad",
+                    names[k], self.q_min[k], self.q_max[k]
+                ));
+            }
+        }
+        for j in 0..6 {
+            let k = j % 3;
+            if self.q0[j] < self.q_min[k] || self.q0[j] > self.q_max[k] {
+                return err(format!(
+                    "q0_{} = {} rad is outside the joint limits [{}, {}] ({}_min, {}_max)",
+                    JOINTS[j], self.q0[j], self.q_min[k], self.q_max[k], names[k], names[k]
+                ));
+            }
+        }
+        for (n, s) in [("pelvis", self.pelvis), ("thigh", self.thigh), ("shank", self.shank), ("foot", self.foot)] {
+            if !(s.mass > 0.0) {
+                return err(format!("mass_{n} = {}: must be > 0", s.mass));
+            }
+            if !(s.inertia > 0.0) {
+                return err(format!("inertia_{n} = {}: must be > 0", s.inertia));
+            }
+        }
+        for (l, s) in self.attached.iter().enumerate() {
+            if !(s.mass >= 0.0) {
+                return err(format!("add_mass_{} = {}: must be >= 0", LINKS[l], s.mass));
+            }
+            if !(s.inertia >= 0.0) {
+                return err(format!("add_inertia_{} = {}: must be >= 0", LINKS[l], s.inertia));
+            }
+        }
+        Ok(())
+    }
+}

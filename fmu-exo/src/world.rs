@@ -1,0 +1,351 @@
+//! The rapier world of the exoskeleton: building it from [`Params`], applying joint torques,
+//! stepping, and reading joint coordinates, body poses and foot contacts.
+
+use rapier3d_f64::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::params::{Params, Segment};
+
+/// Parent and child link (index into [`crate::params::LINKS`]) of each joint.
+pub const JOINT_PARENT: [usize; 6] = [0, 1, 2, 0, 4, 5];
+pub const JOINT_CHILD: [usize; 6] = [1, 2, 3, 4, 5, 6];
+/// Each joint's rotation axis is `AXIS_SIGN[j]` times the world lateral axis +z: with x
+/// anterior and y up, a positive rotation about +z swings a limb forward (hip flexion) or
+/// lifts the toes (dorsiflexion); knee flexion swings the shank backwards, about −z.
+pub const AXIS_SIGN: [f64; 6] = [1.0, -1.0, 1.0, 1.0, -1.0, 1.0];
+
+/// Generalized coordinates of the model's own bookkeeping: index 0 is the pelvis slider
+/// (unused with a fixed pelvis), 1..=6 the joints in [`crate::params::JOINTS`] order.
+pub const NDOF: usize = 7;
+
+/// Contact forces and switches at the end of a step.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ContactState {
+    /// Vertical force on heel_r, toe_r, heel_l, toe_l.
+    pub normal_force: [f64; 4],
+    /// Deepest penetration (>= 0).
+    pub penetration: f64,
+}
+
+#[derive(Serialize, Deserialize)]
+pub struct ExoWorld {
+    pub world: PhysicsWorld,
+    /// Rigid bodies of the links in [`crate::params::LINKS`] order.
+    pub links: [RigidBodyHandle; 7],
+    /// The joint handles (a multibody joint handle is its child body's handle).
+    pub joints: [MultibodyJointHandle; 6],
+    /// The pelvis slider joint in pelvis mode 1.
+    pub slider: Option<MultibodyJointHandle>,
+    pub ground: Option<ColliderHandle>,
+    /// Heel and toe spheres: heel_r, toe_r, heel_l, toe_l.
+    pub spheres: [ColliderHandle; 4],
+    /// Multibody dof index of each joint and of the slider.
+    pub dof: [usize; 6],
+    pub slider_dof: Option<usize>,
+    /// Mass properties of each link (own plus attached) used for the model's own dynamics terms.
+    pub segments: [Segment; 7],
+    /// Own mass properties of each link (for gravity compensation).
+    pub own: [Segment; 7],
+    pub gravity: f64,
+}
+
+fn mass_props(s: &Segment) -> MassProperties {
+    MassProperties::new(
+        Vector::new(s.com[0], s.com[1], 0.0),
+        s.mass,
+        Vector::new(s.inertia, s.inertia, s.inertia),
+    )
+}
+
+impl ExoWorld {
+    pub fn build(p: &Params) -> Result<ExoWorld, String> {
+        let mut w = PhysicsWorld::default();
+        w.gravity = Vector::new(0.0, -p.gravity, 0.0);
+        let ip = &mut w.integration_parameters;
+        ip.dt = p.dt_internal;
+        ip.num_solver_iterations = p.solver_iterations as usize;
+        ip.static_contact_softness = SpringCoefficients::new(p.contact_frequency, 1.0);
+        ip.contact_softness = SpringCoefficients::new(p.contact_frequency, 1.0);
+        // 1 mm allowed penetration instead of rapier's 5 mm default.
+        ip.normalized_allowed_linear_error = 0.001;
+        // Contact clustering keeps part of its warm-start state outside the snapshot; the feet
+        // make one contact per sphere, so it gains nothing here.
+        ip.contact_clustering = false;
+
+        let h = p.pelvis_height();
+        let segments: [Segment; 7] = std::array::from_fn(|l| p.total(l));
+        let own: [Segment; 7] = std::array::from_fn(|l| p.own(l));
+
+        let body = |fixed: bool, at: Vector, s: &Segment| {
+            let b = if fixed { RigidBodyBuilder::fixed() } else { RigidBodyBuilder::dynamic() };
+            b.translation(at).additional_mass_properties(mass_props(s)).can_sleep(false).build()
+        };
+        let slider_mode = p.pelvis_mode == 1;
+        let anchor = if slider_mode {
+            Some(w.bodies.insert(RigidBodyBuilder::fixed().can_sleep(false).build()))
+        } else {
+            None
+        };
+        let pelvis = w.bodies.insert(body(!slider_mode, Vector::new(0.0, h, 0.0), &segments[0]));
+        let mut links = [pelvis; 7];
+        let half = 0.5 * p.hip_width;
+        for (side, z) in [(0usize, half), (1usize, -half)] {
+            let base = 1 + 3 * side;
+            links[base] = w.bodies.insert(body(false, Vector::new(0.0, h, z), &segments[base]));
+            links[base + 1] = w.bodies.insert(body(
+                false,
+                Vector::new(0.0, h - p.thigh_length, z),
+                &segments[base + 1],
+            ));
+            links[base + 2] = w.bodies.insert(body(
+                false,
+                Vector::new(0.0, h - p.thigh_length - p.shank_length, z),
+                &segments[base + 2],
+            ));
+        }
+
+        // Joints, root first so that every parent is already in the multibody.
+        let mut slider = None;
+        if let Some(a) = anchor {
+            let joint = PrismaticJointBuilder::new(Vector::Y).contacts_enabled(false).build();
+            slider = Some(
+                w.multibody_joints
+                    .insert(a, pelvis, joint, true)
+                    .ok_or("the pelvis slider could not be added to the multibody")?,
+            );
+        }
+        let mut joints = [MultibodyJointHandle::invalid(); 6];
+        for j in 0..6 {
+            let side_z = if j < 3 { half } else { -half };
+            let (anchor1, k) = match j % 3 {
+                0 => (Vector::new(0.0, 0.0, side_z), 0),
+                1 => (Vector::new(0.0, -p.thigh_length, 0.0), 1),
+                _ => (Vector::new(0.0, -p.shank_length, 0.0), 2),
+            };
+            let joint = RevoluteJointBuilder::new(Vector::Z * AXIS_SIGN[j])
+                .local_anchor1(anchor1)
+                .local_anchor2(Vector::ZERO)
+                .limits([p.q_min[k], p.q_max[k]])
+                .contacts_enabled(false)
+                .build();
+            joints[j] = w
+                .multibody_joints
+                .insert(links[JOINT_PARENT[j]], links[JOINT_CHILD[j]], joint, true)
+                .ok_or_else(|| format!("joint {j} could not be added to the multibody"))?;
+        }
+
+        // Ground and feet.
+        let ground_group = InteractionGroups::new(Group::GROUP_1, Group::GROUP_2, InteractionTestMode::And);
+        let foot_group = InteractionGroups::new(Group::GROUP_2, Group::GROUP_1, InteractionTestMode::And);
+        let mut ground = None;
+        if p.ground_enabled {
+            let gb = w.bodies.insert(
+                RigidBodyBuilder::kinematic_velocity_based()
+                    .linvel(Vector::new(-p.belt_speed, 0.0, 0.0))
+                    .can_sleep(false)
+                    .build(),
+            );
+            let gc = ColliderBuilder::new(SharedShape::halfspace(Vector::Y))
+                .friction(p.friction)
+                .collision_groups(ground_group)
+                .density(0.0)
+                .build();
+            ground = Some(w.colliders.insert_with_parent(gc, gb, &mut w.bodies));
+        }
+        let rad = p.contact_radius;
+        let sole = -p.ankle_height + rad;
+        let mut spheres = [ColliderHandle::invalid(); 4];
+        for side in 0..2 {
+            let foot = links[3 + 3 * side];
+            for (k, x) in [(0usize, -p.heel_offset), (1usize, p.toe_offset)] {
+                let c = ColliderBuilder::ball(rad)
+                    .translation(Vector::new(x, sole, 0.0))
+                    .friction(p.friction)
+                    .collision_groups(foot_group)
+                    .density(0.0)
+                    .build();
+                spheres[2 * side + k] = w.colliders.insert_with_parent(c, foot, &mut w.bodies);
+            }
+        }
+
+        let mut ew = ExoWorld {
+            world: w,
+            links,
+            joints,
+            slider,
+            ground,
+            spheres,
+            dof: [0; 6],
+            slider_dof: None,
+            segments,
+            own,
+            gravity: p.gravity,
+        };
+        ew.setup_multibody(p)?;
+        Ok(ew)
+    }
+
+    /// Removes rapier's default joint damping and self-contacts, finds the dof layout and
+    /// puts the model at its initial state.
+    fn setup_multibody(&mut self, p: &Params) -> Result<(), String> {
+        let w = &mut self.world;
+        let (mb, _) = w
+            .multibody_joints
+            .get_mut(self.joints[0])
+            .ok_or("the exoskeleton multibody is missing")?;
+        mb.set_self_contacts_enabled(false);
+        // Forward kinematics first: it fixes the root type and so the dof count.
+        mb.forward_kinematics(&w.bodies, true);
+        let ndofs = mb.ndofs();
+        let expected = if self.slider.is_some() { 7 } else { 6 };
+        if ndofs != expected {
+            return Err(format!("the exoskeleton multibody has {ndofs} dofs, expected {expected}"));
+        }
+        mb.damping_mut().fill(0.0);
+        let mut disp = vec![0.0; ndofs];
+        for j in 0..6 {
+            let id = w
+                .multibody_joints
+                .rigid_body_link(self.links[JOINT_CHILD[j]])
+                .ok_or("a leg link is not part of the multibody")?
+                .id;
+            let (mb, _) = w.multibody_joints.get_mut(self.joints[0]).ok_or("multibody missing")?;
+            let dof = mb.link(id).ok_or("multibody link missing")?.assembly_id();
+            self.dof[j] = dof;
+            disp[dof] = p.q0[j];
+        }
+        if self.slider.is_some() {
+            let id = w
+                .multibody_joints
+                .rigid_body_link(self.links[0])
+                .ok_or("the pelvis is not part of the multibody")?
+                .id;
+            let (mb, _) = w.multibody_joints.get_mut(self.joints[0]).ok_or("multibody missing")?;
+            let dof = mb.link(id).ok_or("multibody link missing")?.assembly_id();
+            self.slider_dof = Some(dof);
+            disp[dof] = p.pelvis_height();
+        }
+        let (mb, _) = w.multibody_joints.get_mut(self.joints[0]).ok_or("multibody missing")?;
+        mb.apply_displacements(&disp);
+        {
+            let mut v = mb.generalized_velocity_mut();
+            for j in 0..6 {
+                v[self.dof[j]] = p.qd0[j];
+            }
+        }
+        mb.forward_kinematics(&w.bodies, false);
+        mb.update_rigid_bodies(&mut w.bodies, true);
+        Ok(())
+    }
+
+    pub fn multibody(&self) -> &Multibody {
+        // The handle is created in `build` and never removed.
+        &self.world.multibody_joints.get(self.joints[0]).expect("exo multibody").0
+    }
+
+    /// Joint angles, rad.
+    pub fn q(&self) -> [f64; 6] {
+        let mb = self.multibody();
+        std::array::from_fn(|j| {
+            let l = self.world.multibody_joints.rigid_body_link(self.links[JOINT_CHILD[j]]);
+            l.and_then(|l| mb.link(l.id)).map_or(f64::NAN, |l| l.joint().coords()[3])
+        })
+    }
+
+    /// Joint velocities, rad/s.
+    pub fn qd(&self) -> [f64; 6] {
+        let v = self.multibody().generalized_velocity();
+        std::array::from_fn(|j| v[self.dof[j]])
+    }
+
+    /// Pelvis (hip axis) height and vertical velocity.
+    pub fn pelvis_y(&self) -> (f64, f64) {
+        let y = self.world.bodies[self.links[0]].translation().y;
+        let vy = match self.slider_dof {
+            Some(d) => self.multibody().generalized_velocity()[d],
+            None => 0.0,
+        };
+        (y, vy)
+    }
+
+    /// World position of a link's frame origin (its proximal joint) and of its centre of mass,
+    /// in the sagittal (x, y) plane.
+    pub fn link_points(&self, link: usize) -> ([f64; 2], [f64; 2]) {
+        let rb = &self.world.bodies[self.links[link]];
+        let o = rb.translation();
+        // The centre of mass of this link's own segments, from its pose.
+        let s = &self.segments[link];
+        let c = rb.position() * Vector::new(s.com[0], s.com[1], 0.0);
+        ([o.x, o.y], [c.x, c.y])
+    }
+
+    /// World position of a point given in a link's frame.
+    pub fn link_point(&self, link: usize, local: [f64; 2]) -> [f64; 2] {
+        let rb = &self.world.bodies[self.links[link]];
+        let c = rb.position() * Vector::new(local[0], local[1], 0.0);
+        [c.x, c.y]
+    }
+
+    /// Applies generalized forces for the next step: joint torques (about each joint's
+    /// positive axis) and a vertical force on the pelvis. Clears everything applied before.
+    pub fn apply(&mut self, tau: &[f64; 6], pelvis_force: f64) {
+        let bodies = &mut self.world.bodies;
+        for h in self.links {
+            if let Some(rb) = bodies.get_mut(h) {
+                rb.reset_forces(false);
+                rb.reset_torques(false);
+            }
+        }
+        for j in 0..6 {
+            let t = Vector::Z * (AXIS_SIGN[j] * tau[j]);
+            // A torque pair on child and parent is exactly the generalized force τ on this
+            // joint's coordinate, and nothing on any other.
+            bodies[self.links[JOINT_CHILD[j]]].add_torque(t, false);
+            bodies[self.links[JOINT_PARENT[j]]].add_torque(-t, false);
+        }
+        if self.slider.is_some() {
+            bodies[self.links[0]].add_force(Vector::Y * pelvis_force, false);
+        }
+    }
+
+    pub fn step(&mut self, dt: f64) {
+        self.world.integration_parameters.dt = dt;
+        self.world.step();
+    }
+
+    /// Contact forces of the last step.
+    pub fn contacts(&self) -> ContactState {
+        let mut out = ContactState::default();
+        let Some(g) = self.ground else { return out };
+        let dt = self.world.integration_parameters.dt;
+        for (k, c) in self.spheres.iter().enumerate() {
+            if let Some(pair) = self.world.narrow_phase.contact_pair(g, *c) {
+                out.normal_force[k] = pair.total_impulse().y.abs() / dt;
+                if let Some((_, contact)) = pair.find_deepest_contact() {
+                    out.penetration = out.penetration.max(-contact.dist);
+                }
+            }
+        }
+        out
+    }
+
+    /// Total mechanical energy (kinetic plus gravitational potential, zero at y = 0) of the
+    /// moving links.
+    pub fn energy(&self) -> f64 {
+        let mut e = 0.0;
+        for (l, h) in self.links.iter().enumerate() {
+            if l == 0 && self.slider.is_none() {
+                continue;
+            }
+            let rb = &self.world.bodies[*h];
+            let s = &self.segments[l];
+            let v = rb.linvel();
+            let w = rb.angvel();
+            let (_, c) = self.link_points(l);
+            // linvel is the velocity of the centre of mass.
+            e += 0.5 * s.mass * v.length_squared() + 0.5 * s.inertia * w.length_squared();
+            e += s.mass * self.gravity * c[1];
+        }
+        e
+    }
+}
