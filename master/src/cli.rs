@@ -46,7 +46,7 @@ pub enum Command {
         stop_time: Option<f64>,
         /// Communication step in s [default: the osp:FixedStepAlgorithm or oms:FixedStepMaster
         /// annotation; for a lone FMU its DefaultExperiment stepSize].
-        #[arg(long, value_name = "SECONDS")]
+        #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
         step: Option<f64>,
         /// Co-simulation algorithm.
         #[arg(long, value_enum, default_value = "jacobi")]
@@ -105,7 +105,19 @@ where
 
 fn execute(cli: Cli) -> Result<(), Error> {
     match cli.command {
-        Command::Run { file, start_time, stop_time, step, algorithm, params, parameter_sets, output, record, quiet, timing } => {
+        Command::Run {
+            file,
+            start_time,
+            stop_time,
+            step,
+            algorithm,
+            params,
+            parameter_sets,
+            output,
+            record,
+            quiet,
+            timing,
+        } => {
             crate::fmu::QUIET.store(quiet, std::sync::atomic::Ordering::Relaxed);
             let opts = RunOptions {
                 start: start_time,
@@ -124,7 +136,7 @@ fn execute(cli: Cli) -> Result<(), Error> {
             let mut csv = CsvObserver::create(&output)?;
             let mut observers: [&mut dyn Observer; 1] = [&mut csv];
             let summary = execution::run(&file, &opts, &mut observers).map_err(|e| {
-                if !quiet {
+                if !quiet && e.exit_code() == exit_code::SIMULATION_FAILED {
                     eprintln!("results up to the failure are in {}", output.display());
                 }
                 e
@@ -138,7 +150,11 @@ fn execute(cli: Cli) -> Result<(), Error> {
                     summary.steps,
                     summary.end_time,
                     output.display(),
-                    if summary.warnings.is_empty() { String::new() } else { format!(" ({} warnings)", summary.warnings.len()) }
+                    if summary.warnings.is_empty() {
+                        String::new()
+                    } else {
+                        format!(" ({} warnings)", summary.warnings.len())
+                    }
                 );
             }
             Ok(())
@@ -186,7 +202,11 @@ pub fn inspect(file: &std::path::Path) -> Result<String, Error> {
             m.fmi_version,
             m.guid
         );
-        let _ = writeln!(o, "    {:<28} {:<20} {:<12} {:<8} {:<8} start", "variable", "causality", "variability", "type", "unit");
+        let _ = writeln!(
+            o,
+            "    {:<28} {:<20} {:<12} {:<8} {:<8} start",
+            "variable", "causality", "variability", "type", "unit"
+        );
         for v in &m.variables {
             let _ = writeln!(
                 o,
@@ -202,7 +222,8 @@ pub fn inspect(file: &std::path::Path) -> Result<String, Error> {
     }
     let _ = writeln!(o, "\nconnections ({}):", sys.connections.len());
     for c in &sys.connections {
-        let t = c.transform.map(|t| format!("  (× {} + {})", t.factor, t.offset)).unwrap_or_default();
+        let t =
+            c.transform.map(|t| format!("  (× {} + {})", t.factor, t.offset)).unwrap_or_default();
         let _ = writeln!(o, "  {} -> {}{t}", sys.var_name(c.from), sys.var_name(c.to));
     }
     let _ = writeln!(o, "\nparameter bindings ({}):", sys.parameters.len());

@@ -64,7 +64,10 @@ fn is_fmu(path: &Path) -> bool {
 /// binaries loaded (returned per component); without, only the descriptions are read.
 pub fn load(path: &Path, load: bool) -> Result<(Loaded, Vec<Arc<Fmu>>), Error> {
     if !path.exists() {
-        return Err(Error::io(path, std::io::Error::new(std::io::ErrorKind::NotFound, "no such file")));
+        return Err(Error::io(
+            path,
+            std::io::Error::new(std::io::ErrorKind::NotFound, "no such file"),
+        ));
     }
     let single_fmu = is_fmu(path);
     let scenario = if single_fmu {
@@ -90,8 +93,15 @@ pub fn load(path: &Path, load: bool) -> Result<(Loaded, Vec<Arc<Fmu>>), Error> {
     let mut models: Vec<ModelInfo> = Vec::new();
     for c in &scenario.components {
         if !c.path.is_file() {
-            let at = if c.line > 0 { format!("{}:{}", scenario.file, c.line) } else { scenario.file.clone() };
-            return Err(Error::scenario(at, format!("component {}: FMU file {} not found", c.name, c.source)));
+            let at = if c.line > 0 {
+                format!("{}:{}", scenario.file, c.line)
+            } else {
+                scenario.file.clone()
+            };
+            return Err(Error::scenario(
+                at,
+                format!("component {}: FMU file {} not found", c.name, c.source),
+            ));
         }
         if load {
             let key = c.path.canonicalize().unwrap_or_else(|_| c.path.clone());
@@ -117,7 +127,9 @@ pub fn load(path: &Path, load: bool) -> Result<(Loaded, Vec<Arc<Fmu>>), Error> {
 /// Errors about an FMU file also say which component uses it.
 fn name_fmu(e: Error, c: &ComponentDecl) -> Error {
     match e {
-        Error::Fmu { file, message } => Error::Fmu { file: format!("{file} (component {})", c.name), message },
+        Error::Fmu { file, message } => {
+            Error::Fmu { file: format!("{file} (component {})", c.name), message }
+        }
         e => e,
     }
 }
@@ -150,7 +162,11 @@ pub fn glob(pattern: &str, text: &str) -> bool {
 
 /// The recorded variables: the patterns' matches in component and variable order, or by default
 /// every connected output (every output for a lone FMU).
-pub fn select_recorded(sys: &System, patterns: &[String], single_fmu: bool) -> Result<Vec<VarRef>, Error> {
+pub fn select_recorded(
+    sys: &System,
+    patterns: &[String],
+    single_fmu: bool,
+) -> Result<Vec<VarRef>, Error> {
     let mut out = Vec::new();
     if patterns.is_empty() {
         if single_fmu || sys.connections.is_empty() {
@@ -184,7 +200,9 @@ pub fn select_recorded(sys: &System, patterns: &[String], single_fmu: bool) -> R
             }
         }
         if !matched {
-            return Err(Error::Usage(format!("--record {p}: no variable matches (names are component.variable)")));
+            return Err(Error::Usage(format!(
+                "--record {p}: no variable matches (names are component.variable)"
+            )));
         }
     }
     Ok(out)
@@ -196,24 +214,29 @@ pub fn apply_cli_parameters(sys: &mut System, opts: &RunOptions) -> Result<(), E
         let shown = f.display().to_string();
         for (name, value, line) in ssp::read_ssv(f, &shown)? {
             let r = sys.lookup(&name).ok_or_else(|| {
-                Error::scenario(format!("{shown}:{line}"), format!("parameter {name}: no such component.variable"))
+                Error::scenario(
+                    format!("{shown}:{line}"),
+                    format!("parameter {name}: no such component.variable"),
+                )
             })?;
             let (c, v) = (sys.components[r.comp].name.clone(), sys.var(r).name.clone());
             sys.assign(&c, &v, &value, &format!("{shown}:{line}"))?;
         }
     }
     for p in &opts.params {
-        let (name, text) = p
-            .split_once('=')
-            .ok_or_else(|| Error::Usage(format!("--param {p}: expected component.variable=value")))?;
-        let r = sys
-            .lookup(name.trim())
-            .ok_or_else(|| Error::Usage(format!("--param {p}: no variable {} in the system", name.trim())))?;
+        let (name, text) = p.split_once('=').ok_or_else(|| {
+            Error::Usage(format!("--param {p}: expected component.variable=value"))
+        })?;
+        let r = sys.lookup(name.trim()).ok_or_else(|| {
+            Error::Usage(format!("--param {p}: no variable {} in the system", name.trim()))
+        })?;
         let ty = sys.var(r).ty;
-        let value = Value::parse_as(ty, text)
-            .ok_or_else(|| Error::Usage(format!("--param {p}: \"{text}\" is not a valid {}", ty.name())))?;
+        let value = Value::parse_as(ty, text).ok_or_else(|| {
+            Error::Usage(format!("--param {p}: \"{text}\" is not a valid {}", ty.name()))
+        })?;
         let (c, v) = (sys.components[r.comp].name.clone(), sys.var(r).name.clone());
-        sys.assign(&c, &v, &value, "--param").map_err(|e| Error::Usage(format!("--param {p}: {e}")))?;
+        sys.assign(&c, &v, &value, "--param")
+            .map_err(|e| Error::Usage(format!("--param {p}: {e}")))?;
     }
     Ok(())
 }
@@ -327,10 +350,20 @@ pub struct RunSummary {
 /// The experiment times: CLI options over the scenario's, over a lone FMU's DefaultExperiment.
 pub fn experiment(loaded: &Loaded, opts: &RunOptions) -> Result<(f64, f64, f64), Error> {
     let md = loaded.single_fmu.then(|| &loaded.system.components[0].model);
-    let start = opts.start.or(loaded.scenario.start_time).or(md.and_then(|m| m.default_start)).unwrap_or(0.0);
-    let stop = opts.stop.or(loaded.scenario.stop_time).or(md.and_then(|m| m.default_stop)).ok_or_else(|| {
-        Error::Usage(format!("{}: no stop time; give --stop-time or a DefaultExperiment stopTime", loaded.scenario.file))
-    })?;
+    let start = opts
+        .start
+        .or(loaded.scenario.start_time)
+        .or(md.and_then(|m| m.default_start))
+        .unwrap_or(0.0);
+    let stop =
+        opts.stop.or(loaded.scenario.stop_time).or(md.and_then(|m| m.default_stop)).ok_or_else(
+            || {
+                Error::Usage(format!(
+                    "{}: no stop time; give --stop-time or a DefaultExperiment stopTime",
+                    loaded.scenario.file
+                ))
+            },
+        )?;
     let step = opts.step.or(loaded.scenario.step_size).or(md.and_then(|m| m.default_step)).ok_or_else(|| {
         Error::Usage(format!(
             "{}: no step size; give --step, or an osp:FixedStepAlgorithm baseStepSize / oms:FixedStepMaster stepSize annotation",
@@ -340,7 +373,12 @@ pub fn experiment(loaded: &Loaded, opts: &RunOptions) -> Result<(f64, f64, f64),
     Ok((start, stop, step))
 }
 
-fn record(master: &mut Master, vars: &[VarRef], buf: &mut Vec<Value>, observers: &mut [&mut dyn Observer]) -> Result<Option<Error>, Error> {
+fn record(
+    master: &mut Master,
+    vars: &[VarRef],
+    buf: &mut Vec<Value>,
+    observers: &mut [&mut dyn Observer],
+) -> Result<Option<Error>, Error> {
     buf.clear();
     let mut bad = None;
     for &r in vars {
@@ -378,7 +416,12 @@ impl Progress {
         let frac = if total == 0 { 1.0 } else { done as f64 / total as f64 };
         let w = 30;
         let filled = (frac * w as f64).round() as usize;
-        eprint!("\r[{}{}] {:5.1} %  t = {t:.4}", "#".repeat(filled), " ".repeat(w - filled.min(w)), frac * 100.0);
+        eprint!(
+            "\r[{}{}] {:5.1} %  t = {t:.4}",
+            "#".repeat(filled),
+            " ".repeat(w - filled.min(w)),
+            frac * 100.0
+        );
         if force {
             eprintln!();
         }
@@ -398,7 +441,10 @@ pub fn run_system(
     let vars = select_recorded(&system, &opts.record, loaded_single)?;
     let spent = Rc::new(Cell::new(Duration::ZERO));
     let slaves: Vec<Box<dyn Slave>> = if opts.timing {
-        slaves.into_iter().map(|s| Box::new(Timed { inner: s, spent: Rc::clone(&spent) }) as Box<dyn Slave>).collect()
+        slaves
+            .into_iter()
+            .map(|s| Box::new(Timed { inner: s, spent: Rc::clone(&spent) }) as Box<dyn Slave>)
+            .collect()
     } else {
         slaves
     };
@@ -411,7 +457,8 @@ pub fn run_system(
         o.header(&columns)?;
     }
     let t0 = Instant::now();
-    let mut progress = Progress { on: opts.progress && std::io::stderr().is_terminal(), last: Instant::now() };
+    let mut progress =
+        Progress { on: opts.progress && std::io::stderr().is_terminal(), last: Instant::now() };
     let result = (|| -> Result<(), Error> {
         let mut buf = Vec::with_capacity(vars.len());
         let bad = master.initialize()?;
@@ -446,11 +493,20 @@ pub fn run_system(
         total,
         in_fmus: spent.get(),
     });
-    Ok(RunSummary { steps: master.steps_done(), end_time: master.time(), warnings: master.warnings.clone(), timing })
+    Ok(RunSummary {
+        steps: master.steps_done(),
+        end_time: master.time(),
+        warnings: master.warnings.clone(),
+        timing,
+    })
 }
 
 /// Loads and runs `path` (`.ssp`, `.ssd` or `.fmu`).
-pub fn run(path: &Path, opts: &RunOptions, observers: &mut [&mut dyn Observer]) -> Result<RunSummary, Error> {
+pub fn run(
+    path: &Path,
+    opts: &RunOptions,
+    observers: &mut [&mut dyn Observer],
+) -> Result<RunSummary, Error> {
     let (loaded, fmus) = load(path, true)?;
     for w in &loaded.scenario.warnings {
         if !crate::fmu::QUIET.load(std::sync::atomic::Ordering::Relaxed) {

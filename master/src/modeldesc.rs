@@ -178,18 +178,12 @@ impl ModelInfo {
     /// Variable indices that output/unknown `index` depends on directly, from the Outputs list.
     /// `None` means "all inputs" (FMI 2.0: absent dependencies).
     pub fn output_dependencies(&self, index: usize) -> Option<Option<&[usize]>> {
-        self.outputs
-            .iter()
-            .find(|u| u.index == index)
-            .map(|u| u.dependencies.as_deref())
+        self.outputs.iter().find(|u| u.index == index).map(|u| u.dependencies.as_deref())
     }
 
     /// Dependencies of an initial unknown; `None` if it is not listed.
     pub fn initial_dependencies(&self, index: usize) -> Option<Option<&[usize]>> {
-        self.initial_unknowns
-            .iter()
-            .find(|u| u.index == index)
-            .map(|u| u.dependencies.as_deref())
+        self.initial_unknowns.iter().find(|u| u.index == index).map(|u| u.dependencies.as_deref())
     }
 
     /// The master's requirements on an FMU: FMI 2.0, Co-Simulation, a GUID.
@@ -204,13 +198,18 @@ impl ModelInfo {
             });
         }
         if self.guid.trim().is_empty() {
-            return Err(Error::Fmu { file: file.into(), message: "modelDescription.xml has no guid".into() });
+            return Err(Error::Fmu {
+                file: file.into(),
+                message: "modelDescription.xml has no guid".into(),
+            });
         }
         match &self.model_identifier {
             Some(id) if !id.is_empty() => Ok(id),
             _ => Err(Error::Fmu {
                 file: file.into(),
-                message: "not a Co-Simulation FMU (modelDescription.xml has no <CoSimulation> element)".into(),
+                message:
+                    "not a Co-Simulation FMU (modelDescription.xml has no <CoSimulation> element)"
+                        .into(),
             }),
         }
     }
@@ -220,7 +219,11 @@ impl ModelInfo {
     pub fn parse(text: &str, file: &str) -> Result<ModelInfo, Error> {
         use model_description as md;
         let d = md::ModelDescription::parse(text).map_err(|e| match e {
-            md::Error::Xml { line, message, .. } => Error::Xml { file: file.to_string(), line, message: format!("malformed XML: {message}") },
+            md::Error::Xml { line, message, .. } => Error::Xml {
+                file: file.to_string(),
+                line,
+                message: format!("malformed XML: {message}"),
+            },
             other => Error::Fmu { file: file.to_string(), message: other.to_string() },
         })?;
         let mut variables = Vec::with_capacity(d.model_variables.variables.len());
@@ -232,7 +235,10 @@ impl ModelInfo {
                 Some(md::VarType::String) => VarType::String,
                 Some(md::VarType::Enumeration) => VarType::Enumeration,
                 None => {
-                    return Err(Error::Fmu { file: file.to_string(), message: format!("variable {} has no type element", v.name) })
+                    return Err(Error::Fmu {
+                        file: file.to_string(),
+                        message: format!("variable {} has no type element", v.name),
+                    })
                 }
             };
             let start = if let Some(r) = &v.real {
@@ -285,7 +291,10 @@ impl ModelInfo {
                 .flat_map(|l| &l.unknowns)
                 .map(|u| Unknown {
                     index: u.index as usize - 1,
-                    dependencies: u.dependencies.as_ref().map(|d| d.iter().map(|&j| j as usize - 1).collect()),
+                    dependencies: u
+                        .dependencies
+                        .as_ref()
+                        .map(|d| d.iter().map(|&j| j as usize - 1).collect()),
                 })
                 .collect()
         };
@@ -295,7 +304,11 @@ impl ModelInfo {
             model_name: d.model_name.clone(),
             guid: d.guid.clone(),
             model_identifier: d.co_simulation.as_ref().map(|c| c.model_identifier.clone()),
-            can_get_and_set_fmu_state: d.co_simulation.as_ref().and_then(|c| c.can_get_and_set_fmu_state).unwrap_or(false),
+            can_get_and_set_fmu_state: d
+                .co_simulation
+                .as_ref()
+                .and_then(|c| c.can_get_and_set_fmu_state)
+                .unwrap_or(false),
             default_start: de.and_then(|e| e.start_time),
             default_stop: de.and_then(|e| e.stop_time),
             default_step: de.and_then(|e| e.step_size),
@@ -346,8 +359,13 @@ pub(crate) mod tests {
         let m = ModelInfo::parse(&v1, "old.fmu").unwrap();
         let e = m.check_cosimulation("old.fmu").unwrap_err().to_string();
         assert!(e.contains("fmiVersion is \"1.0\""), "{e}");
-        let me = SAMPLE.replace("<CoSimulation modelIdentifier=\"gain\" canGetAndSetFMUstate=\"true\"/>", "");
-        let e = ModelInfo::parse(&me, "me.fmu").unwrap().check_cosimulation("me.fmu").unwrap_err().to_string();
+        let me = SAMPLE
+            .replace("<CoSimulation modelIdentifier=\"gain\" canGetAndSetFMUstate=\"true\"/>", "");
+        let e = ModelInfo::parse(&me, "me.fmu")
+            .unwrap()
+            .check_cosimulation("me.fmu")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("not a Co-Simulation FMU"), "{e}");
     }
 

@@ -35,20 +35,20 @@ pub fn format_value(v: &Value) -> String {
 }
 
 /// Writes `time,comp.var,…` rows; flushed at least every 100 ms and at the end, so a crashed or
-/// failed run leaves its results on disk.
+/// failed run leaves its results on disk. The file is created when the run starts (at the
+/// header), so a scenario that fails to load leaves no empty results file behind.
 pub struct CsvObserver {
     path: PathBuf,
-    out: std::io::BufWriter<std::fs::File>,
+    out: Option<std::io::BufWriter<std::fs::File>>,
     last_flush: Instant,
     line: String,
 }
 
 impl CsvObserver {
     pub fn create(path: &Path) -> Result<Self, Error> {
-        let f = std::fs::File::create(path).map_err(|e| Error::io(path, e))?;
         Ok(CsvObserver {
             path: path.to_path_buf(),
-            out: std::io::BufWriter::new(f),
+            out: None,
             last_flush: Instant::now(),
             line: String::new(),
         })
@@ -56,10 +56,13 @@ impl CsvObserver {
 
     fn write_line(&mut self) -> Result<(), Error> {
         self.line.push('\n');
-        self.out.write_all(self.line.as_bytes()).map_err(|e| Error::io(&self.path, e))?;
+        let Some(out) = self.out.as_mut() else {
+            return Err(Error::io(&self.path, std::io::Error::other("row before header")));
+        };
+        out.write_all(self.line.as_bytes()).map_err(|e| Error::io(&self.path, e))?;
         self.line.clear();
         if self.last_flush.elapsed() >= Duration::from_millis(100) {
-            self.out.flush().map_err(|e| Error::io(&self.path, e))?;
+            out.flush().map_err(|e| Error::io(&self.path, e))?;
             self.last_flush = Instant::now();
         }
         Ok(())
@@ -68,13 +71,16 @@ impl CsvObserver {
 
 impl Observer for CsvObserver {
     fn header(&mut self, columns: &[String]) -> Result<(), Error> {
+        let f = std::fs::File::create(&self.path).map_err(|e| Error::io(&self.path, e))?;
+        self.out = Some(std::io::BufWriter::new(f));
+        self.line.clear();
         self.line.push_str("time");
         for c in columns {
             self.line.push(',');
             self.line.push_str(&csv_field(c));
         }
         self.write_line()?;
-        self.out.flush().map_err(|e| Error::io(&self.path, e))
+        self.finish()
     }
 
     fn row(&mut self, time: f64, values: &[Value]) -> Result<(), Error> {
@@ -88,7 +94,10 @@ impl Observer for CsvObserver {
     }
 
     fn finish(&mut self) -> Result<(), Error> {
-        self.out.flush().map_err(|e| Error::io(&self.path, e))
+        match self.out.as_mut() {
+            Some(out) => out.flush().map_err(|e| Error::io(&self.path, e)),
+            None => Ok(()),
+        }
     }
 }
 

@@ -79,14 +79,30 @@ impl System {
 
     /// Checks a parameter assignment and adds it, replacing an earlier value for the same
     /// variable (later bindings win).
-    pub fn assign(&mut self, component: &str, variable: &str, value: &Value, origin: &str) -> Result<(), Error> {
+    pub fn assign(
+        &mut self,
+        component: &str,
+        variable: &str,
+        value: &Value,
+        origin: &str,
+    ) -> Result<(), Error> {
         let ci = self.component_index(component).ok_or_else(|| {
-            Error::scenario(origin, format!("parameter {component}.{variable}: no component named \"{component}\""))
+            Error::scenario(
+                origin,
+                format!("parameter {component}.{variable}: no component named \"{component}\""),
+            )
         })?;
         let (vi, v) = self.components[ci].model.variable(variable).ok_or_else(|| {
-            Error::scenario(origin, format!("parameter {component}.{variable}: {component} has no variable \"{variable}\""))
+            Error::scenario(
+                origin,
+                format!(
+                    "parameter {component}.{variable}: {component} has no variable \"{variable}\""
+                ),
+            )
         })?;
-        if !matches!(v.causality, Causality::Parameter | Causality::Input) || v.variability == "constant" {
+        if !matches!(v.causality, Causality::Parameter | Causality::Input)
+            || v.variability == "constant"
+        {
             return Err(Error::scenario(
                 origin,
                 format!(
@@ -134,7 +150,13 @@ impl System {
             for con in &decl.connectors {
                 let at = format!("{file}:{}", con.line);
                 let (_, v) = sys.components[ci].model.variable(&con.name).ok_or_else(|| {
-                    Error::scenario(&at, format!("component {}: connector {} is not a variable of {}", decl.name, con.name, decl.source))
+                    Error::scenario(
+                        &at,
+                        format!(
+                            "component {}: connector {} is not a variable of {}",
+                            decl.name, con.name, decl.source
+                        ),
+                    )
                 })?;
                 if let Some(ty) = con.ty {
                     if ty.base() != v.ty.base() {
@@ -153,11 +175,16 @@ impl System {
             }
         }
         let endpoint = |sys: &System, elem: &str, conn: &str, at: &str| -> Result<VarRef, Error> {
-            let ci = sys
-                .component_index(elem)
-                .ok_or_else(|| Error::scenario(at, format!("connection refers to an unknown component \"{elem}\"")))?;
+            let ci = sys.component_index(elem).ok_or_else(|| {
+                Error::scenario(at, format!("connection refers to an unknown component \"{elem}\""))
+            })?;
             let (vi, _) = sys.components[ci].model.variable(conn).ok_or_else(|| {
-                Error::scenario(at, format!("connection refers to an unknown connector \"{conn}\" of component {elem}"))
+                Error::scenario(
+                    at,
+                    format!(
+                        "connection refers to an unknown connector \"{conn}\" of component {elem}"
+                    ),
+                )
             })?;
             Ok(VarRef { comp: ci, var: vi })
         };
@@ -166,7 +193,10 @@ impl System {
             let from = endpoint(&sys, &c.start_element, &c.start_connector, &at)?;
             let to = endpoint(&sys, &c.end_element, &c.end_connector, &at)?;
             let (fv, tv) = (sys.var(from), sys.var(to));
-            if !matches!(fv.causality, Causality::Output | Causality::CalculatedParameter | Causality::Parameter) {
+            if !matches!(
+                fv.causality,
+                Causality::Output | Causality::CalculatedParameter | Causality::Parameter
+            ) {
                 return Err(Error::scenario(
                     &at,
                     format!("connection source {} is a {} variable; expected an output or (calculated) parameter", sys.var_name(from), fv.causality.name()),
@@ -175,7 +205,11 @@ impl System {
             if !matches!(tv.causality, Causality::Input | Causality::Parameter) {
                 return Err(Error::scenario(
                     &at,
-                    format!("connection target {} is a {} variable; expected an input or parameter", sys.var_name(to), tv.causality.name()),
+                    format!(
+                        "connection target {} is a {} variable; expected an input or parameter",
+                        sys.var_name(to),
+                        tv.causality.name()
+                    ),
                 ));
             }
             if fv.ty.base() != tv.ty.base() {
@@ -199,7 +233,12 @@ impl System {
             if let Some(prev) = sys.connections.iter().find(|k| k.to == to) {
                 return Err(Error::scenario(
                     &at,
-                    format!("{} is driven twice (by {} and {})", sys.var_name(to), sys.var_name(prev.from), sys.var_name(from)),
+                    format!(
+                        "{} is driven twice (by {} and {})",
+                        sys.var_name(to),
+                        sys.var_name(prev.from),
+                        sys.var_name(from)
+                    ),
                 ));
             }
             sys.connections.push(Connection { from, to, transform: c.transform, ty: fv.ty.base() });

@@ -39,7 +39,10 @@ impl Element {
         self.children.iter().find(|c| c.local_name() == local_name)
     }
 
-    pub fn children_named<'a>(&'a self, local_name: &'a str) -> impl Iterator<Item = &'a Element> + 'a {
+    pub fn children_named<'a>(
+        &'a self,
+        local_name: &'a str,
+    ) -> impl Iterator<Item = &'a Element> + 'a {
         self.children.iter().filter(move |c| c.local_name() == local_name)
     }
 
@@ -113,11 +116,15 @@ pub fn parse(text: &str, file: &str) -> Result<Element, Error> {
                 match stack.last_mut() {
                     Some(parent) => parent.children.push(el),
                     None if root.is_none() => root = Some(el),
-                    None => return Err(err_at(tag_pos as u64, "more than one root element".into())),
+                    None => {
+                        return Err(err_at(tag_pos as u64, "more than one root element".into()))
+                    }
                 }
             }
             Event::End(_) => {
-                let el = stack.pop().ok_or_else(|| err_at(tag_pos as u64, "unexpected end tag".into()))?;
+                let el = stack
+                    .pop()
+                    .ok_or_else(|| err_at(tag_pos as u64, "unexpected end tag".into()))?;
                 match stack.last_mut() {
                     Some(parent) => parent.children.push(el),
                     None => root = Some(el),
@@ -139,7 +146,11 @@ pub fn parse(text: &str, file: &str) -> Result<Element, Error> {
             message: format!("element <{}> is never closed", open.name),
         });
     }
-    root.ok_or_else(|| Error::Xml { file: file.to_string(), line: 1, message: "no root element".into() })
+    root.ok_or_else(|| Error::Xml {
+        file: file.to_string(),
+        line: 1,
+        message: "no root element".into(),
+    })
 }
 
 #[cfg(test)]

@@ -65,7 +65,10 @@ fn dependencies(sys: &System, r: VarRef, phase: Phase) -> Vec<usize> {
         m.variables
             .iter()
             .enumerate()
-            .filter(|(_, v)| v.causality == Causality::Input || (with_params && v.causality == Causality::Parameter))
+            .filter(|(_, v)| {
+                v.causality == Causality::Input
+                    || (with_params && v.causality == Causality::Parameter)
+            })
             .map(|(i, _)| i)
             .collect()
     };
@@ -85,9 +88,14 @@ fn dependencies(sys: &System, r: VarRef, phase: Phase) -> Vec<usize> {
 
 /// Orders connections so that each is propagated after those feeding the inputs its source
 /// depends on. `use_conn` filters the connections that take part.
-fn order(sys: &System, phase: Phase, use_conn: &dyn Fn(usize) -> bool) -> Result<Vec<usize>, Error> {
+fn order(
+    sys: &System,
+    phase: Phase,
+    use_conn: &dyn Fn(usize) -> bool,
+) -> Result<Vec<usize>, Error> {
     let nodes: Vec<usize> = (0..sys.connections.len()).filter(|&i| use_conn(i)).collect();
-    let deps: Vec<Vec<usize>> = nodes.iter().map(|&j| dependencies(sys, sys.connections[j].from, phase)).collect();
+    let deps: Vec<Vec<usize>> =
+        nodes.iter().map(|&j| dependencies(sys, sys.connections[j].from, phase)).collect();
     // pred[b] = connections that must come before b.
     let mut indeg = vec![0usize; nodes.len()];
     let mut succ: Vec<Vec<usize>> = vec![Vec::new(); nodes.len()];
@@ -144,15 +152,28 @@ fn order(sys: &System, phase: Phase, use_conn: &dyn Fn(usize) -> bool) -> Result
 
 impl Master {
     /// Builds the master; fails on a bad time grid or an algebraic loop.
-    pub fn new(system: System, slaves: Vec<Box<dyn Slave>>, method: Method, start: f64, stop: f64, h: f64) -> Result<Master, Error> {
+    pub fn new(
+        system: System,
+        slaves: Vec<Box<dyn Slave>>,
+        method: Method,
+        start: f64,
+        stop: f64,
+        h: f64,
+    ) -> Result<Master, Error> {
         if !(h.is_finite() && h > 0.0) {
             return Err(Error::Usage(format!("step size must be positive, got {h}")));
         }
         if !(start.is_finite() && stop.is_finite() && stop >= start) {
-            return Err(Error::Usage(format!("stop time {stop} must not be before start time {start}")));
+            return Err(Error::Usage(format!(
+                "stop time {stop} must not be before start time {start}"
+            )));
         }
         if slaves.len() != system.components.len() {
-            return Err(Error::Usage(format!("{} slaves for {} components", slaves.len(), system.components.len())));
+            return Err(Error::Usage(format!(
+                "{} slaves for {} components",
+                slaves.len(),
+                system.components.len()
+            )));
         }
         let x = (stop - start) / h;
         let mut steps_total = x.round();
@@ -165,7 +186,8 @@ impl Master {
                 start + steps_total * h
             ));
         }
-        let to_input = |i: usize| system.var(system.connections[i].to).causality == Causality::Input;
+        let to_input =
+            |i: usize| system.var(system.connections[i].to).causality == Causality::Input;
         let init_order = order(&system, Phase::Initialization, &|_| true)?;
         let step_order = order(&system, Phase::Step, &to_input)?;
         let mut gs_inputs = vec![Vec::new(); system.components.len()];
@@ -218,7 +240,10 @@ impl Master {
             Status::Ok => Ok(()),
             Status::Warning => {
                 let msg = self.slaves[comp].last_message();
-                let text = format!("{name}: {call} returned Warning at t = {t}{}", msg.map(|m| format!(": {m}")).unwrap_or_default());
+                let text = format!(
+                    "{name}: {call} returned Warning at t = {t}{}",
+                    msg.map(|m| format!(": {m}")).unwrap_or_default()
+                );
                 self.warn(text);
                 Ok(())
             }

@@ -30,7 +30,11 @@ fn model(name: &str, vars: &[(&str, Causality)], feed: &[(usize, Vec<usize>)]) -
                 name: n.to_string(),
                 value_reference: i as u32,
                 causality: *c,
-                variability: if *c == Causality::Parameter { "fixed".into() } else { "continuous".into() },
+                variability: if *c == Causality::Parameter {
+                    "fixed".into()
+                } else {
+                    "continuous".into()
+                },
                 initial: None,
                 ty: VarType::Real,
                 start: None,
@@ -44,7 +48,9 @@ fn model(name: &str, vars: &[(&str, Causality)], feed: &[(usize, Vec<usize>)]) -
             .filter(|(_, (_, c))| *c == Causality::Output)
             .map(|(i, _)| Unknown {
                 index: i,
-                dependencies: Some(feed.iter().find(|(o, _)| *o == i).map(|(_, d)| d.clone()).unwrap_or_default()),
+                dependencies: Some(
+                    feed.iter().find(|(o, _)| *o == i).map(|(_, d)| d.clone()).unwrap_or_default(),
+                ),
             })
             .collect(),
         initial_unknowns: Vec::new(),
@@ -56,7 +62,12 @@ fn comp(name: &str, m: ModelInfo) -> Component {
 }
 
 fn conn(from: (usize, usize), to: (usize, usize), t: Option<LinearTransformation>) -> Connection {
-    Connection { from: VarRef { comp: from.0, var: from.1 }, to: VarRef { comp: to.0, var: to.1 }, transform: t, ty: VarType::Real }
+    Connection {
+        from: VarRef { comp: from.0, var: from.1 },
+        to: VarRef { comp: to.0, var: to.1 },
+        transform: t,
+        ty: VarType::Real,
+    }
 }
 
 /// Explicit-Euler integrator: vars u (input, vr 0), y (output, vr 1); y = x, x += h·u.
@@ -130,7 +141,11 @@ fn feedthrough_is_propagated_in_dependency_order() {
     let mut x = 1.0f64;
     for n in 0..=10 {
         assert_eq!(ya[n].to_bits(), x.to_bits(), "a.y at step {n}");
-        assert_eq!(yb[n].to_bits(), (-x).to_bits(), "b.y at step {n} (feedthrough of the same point)");
+        assert_eq!(
+            yb[n].to_bits(),
+            (-x).to_bits(),
+            "b.y at step {n} (feedthrough of the same point)"
+        );
         x += h * (-x);
     }
 }
@@ -174,7 +189,8 @@ fn communication_points_are_start_plus_n_h() {
     for (n, t) in mem.times().iter().enumerate() {
         assert_eq!(t.to_bits(), (start + n as f64 * h).to_bits());
     }
-    let steps: Vec<String> = calls.borrow().iter().filter(|c| c.contains("doStep")).cloned().collect();
+    let steps: Vec<String> =
+        calls.borrow().iter().filter(|c| c.contains("doStep")).cloned().collect();
     assert_eq!(steps.len(), 200);
     assert_eq!(steps[199], format!("a.doStep({})", start + 199.0 * h));
 }
@@ -228,8 +244,14 @@ fn error_status_stops_with_the_fmus_message_and_keeps_results() {
     match r {
         Err(e @ Error::Simulation { .. }) => {
             let text = e.to_string();
-            assert!(text.contains("exo") && text.contains("fmi2DoStep") && text.contains("Error"), "{text}");
-            assert!(text.contains("t = 0.30000000000000004") && text.contains("torque limit exceeded"), "{text}");
+            assert!(
+                text.contains("exo") && text.contains("fmi2DoStep") && text.contains("Error"),
+                "{text}"
+            );
+            assert!(
+                text.contains("t = 0.30000000000000004") && text.contains("torque limit exceeded"),
+                "{text}"
+            );
             assert_eq!(e.exit_code(), crate::error::exit_code::SIMULATION_FAILED);
         }
         other => panic!("{other:?}"),
@@ -262,7 +284,12 @@ fn warning_is_logged_and_the_run_goes_on() {
     let summary = r.unwrap();
     assert_eq!(summary.steps, 5);
     assert_eq!(summary.warnings.len(), 1);
-    assert!(summary.warnings[0].contains("Warning at t = 0.1") && summary.warnings[0].contains("torque limit"), "{:?}", summary.warnings);
+    assert!(
+        summary.warnings[0].contains("Warning at t = 0.1")
+            && summary.warnings[0].contains("torque limit"),
+        "{:?}",
+        summary.warnings
+    );
     assert_eq!(mem.rows.len(), 6);
 }
 
@@ -281,7 +308,12 @@ fn nan_output_stops_after_recording_it() {
         Rc::clone(&calls),
     );
     let (mi, si) = integrator("i", 0.0, &calls);
-    let (r, mem) = run(vec![("h", m, s), ("i", mi, si)], vec![conn((0, 1), (1, 0), None)], Method::Jacobi, (0.0, 1.0, 0.1));
+    let (r, mem) = run(
+        vec![("h", m, s), ("i", mi, si)],
+        vec![conn((0, 1), (1, 0), None)],
+        Method::Jacobi,
+        (0.0, 1.0, 0.1),
+    );
     match r {
         Err(Error::NotFinite { component, variable, time, .. }) => {
             assert_eq!((component.as_str(), variable.as_str()), ("h", "y"));
@@ -298,7 +330,15 @@ fn initialization_propagates_calculated_parameters_before_exit() {
     // a: parameter p (vr 0), calculatedParameter cp = 3·p (vr 1), output y (vr 2).
     // b: parameter q (vr 0) fed by a.cp; output y = q (vr 1).
     let calls = Calls::default();
-    let mut ma = model("a", &[("p", Causality::Parameter), ("cp", Causality::CalculatedParameter), ("y", Causality::Output)], &[]);
+    let mut ma = model(
+        "a",
+        &[
+            ("p", Causality::Parameter),
+            ("cp", Causality::CalculatedParameter),
+            ("y", Causality::Output),
+        ],
+        &[],
+    );
     ma.initial_unknowns = vec![Unknown { index: 1, dependencies: Some(vec![0]) }];
     let sa = MockSlave::new(
         "a",
@@ -323,11 +363,13 @@ fn initialization_propagates_calculated_parameters_before_exit() {
     let opts = RunOptions { record: vec!["b.y".into()], ..Default::default() };
     {
         let mut obs: [&mut dyn crate::observer::Observer; 1] = [&mut mem];
-        run_system(sys, vec![Box::new(sa), Box::new(sb)], false, (0.0, 0.2, 0.1), &opts, &mut obs).unwrap();
+        run_system(sys, vec![Box::new(sa), Box::new(sb)], false, (0.0, 0.2, 0.1), &opts, &mut obs)
+            .unwrap();
     }
     assert_eq!(mem.series("b.y").unwrap(), vec![6.0, 6.0, 6.0]);
     let log = calls.borrow();
-    let pos = |s: &str| log.iter().position(|c| c == s).unwrap_or_else(|| panic!("{s} not in {log:?}"));
+    let pos =
+        |s: &str| log.iter().position(|c| c == s).unwrap_or_else(|| panic!("{s} not in {log:?}"));
     assert!(pos("a.setReal([0])") < pos("b.setReal([0])"));
     assert!(pos("b.setReal([0])") < pos("b.exitInit"), "{log:?}");
     // The parameter connection is not re-applied after initialization.

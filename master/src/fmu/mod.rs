@@ -76,7 +76,9 @@ fn file_uri(p: &Path) -> String {
     let mut s = String::from("file://");
     for b in p.to_string_lossy().bytes() {
         match b {
-            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'/' | b'-' | b'_' | b'.' | b'~' => s.push(b as char),
+            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'/' | b'-' | b'_' | b'.' | b'~' => {
+                s.push(b as char)
+            }
             _ => s.push_str(&format!("%{b:02X}")),
         }
     }
@@ -105,7 +107,9 @@ impl Fmu {
         if !so.is_file() {
             return Err(Error::Fmu {
                 file,
-                message: format!("no binary for this platform: binaries/linux64/{id}.so is missing"),
+                message: format!(
+                    "no binary for this platform: binaries/linux64/{id}.so is missing"
+                ),
             });
         }
         // SAFETY: loading a shared library runs its initialisers. An FMU's binary is code the user
@@ -121,7 +125,9 @@ impl Fmu {
             if found.is_err() {
                 return Err(Error::Fmu {
                     file,
-                    message: format!("binaries/linux64/{id}.so does not export the function {name}"),
+                    message: format!(
+                        "binaries/linux64/{id}.so does not export the function {name}"
+                    ),
                 });
             }
         }
@@ -163,15 +169,17 @@ impl Fmu {
 
     /// Creates an instance named `name` (fmi2Instantiate for Co-Simulation).
     pub fn instantiate(self: &Arc<Self>, name: &str, logging_on: bool) -> Result<FmuSlave, Error> {
-        let bad = |m: String| Error::Fmu { file: self.file.clone(), message: format!("instance {name}: {m}") };
+        let bad = |m: String| Error::Fmu {
+            file: self.file.clone(),
+            message: format!("instance {name}: {m}"),
+        };
         let c_name = CString::new(name).map_err(|_| bad("name contains NUL".into()))?;
-        let c_guid = CString::new(self.model.guid.as_str()).map_err(|_| bad("GUID contains NUL".into()))?;
-        let c_res = CString::new(file_uri(&self.dir.path().join("resources"))).map_err(|_| bad("path contains NUL".into()))?;
-        let env = Box::new(LogEnv {
-            sink: log_sink,
-            instance: name.to_string(),
-            last: Mutex::new(None),
-        });
+        let c_guid =
+            CString::new(self.model.guid.as_str()).map_err(|_| bad("GUID contains NUL".into()))?;
+        let c_res = CString::new(file_uri(&self.dir.path().join("resources")))
+            .map_err(|_| bad("path contains NUL".into()))?;
+        let env =
+            Box::new(LogEnv { sink: log_sink, instance: name.to_string(), last: Mutex::new(None) });
         let env_ptr = &*env as *const LogEnv as *mut c_void;
         let callbacks = Box::new(fmi2CallbackFunctions {
             logger: Some(cosim_master_logger),
@@ -201,7 +209,13 @@ impl Fmu {
                 last.map(|m| format!(": {m}")).unwrap_or_default()
             )));
         }
-        Ok(FmuSlave { component: c, _callbacks: callbacks, env, fmu: Arc::clone(self), strings: Vec::new() })
+        Ok(FmuSlave {
+            component: c,
+            _callbacks: callbacks,
+            env,
+            fmu: Arc::clone(self),
+            strings: Vec::new(),
+        })
     }
 }
 
@@ -222,7 +236,13 @@ fn cstr(p: *const c_char) -> String {
     unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
 }
 
-unsafe extern "C" fn log_sink(env: *mut c_void, instance: *const c_char, status: c_int, category: *const c_char, message: *const c_char) {
+unsafe extern "C" fn log_sink(
+    env: *mut c_void,
+    instance: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
     // No panic may cross back into C.
     let _ = std::panic::catch_unwind(|| {
         if env.is_null() {
@@ -241,7 +261,11 @@ unsafe extern "C" fn log_sink(env: *mut c_void, instance: *const c_char, status:
             }
         }
         if !QUIET.load(Ordering::Relaxed) {
-            eprintln!("[{inst}] {}{}: {msg}", status.name(), if cat.is_empty() { String::new() } else { format!(" ({cat})") });
+            eprintln!(
+                "[{inst}] {}{}: {msg}",
+                status.name(),
+                if cat.is_empty() { String::new() } else { format!(" ({cat})") }
+            );
         }
     });
 }
@@ -304,34 +328,46 @@ impl Slave for FmuSlave {
     fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Status {
         checked_len!(vr, values);
         // SAFETY: both arrays have `vr.len()` elements and outlive the call.
-        Status::from_raw(unsafe { (self.fmu.fns.set_real)(self.component, vr.as_ptr(), vr.len(), values.as_ptr()) })
+        Status::from_raw(unsafe {
+            (self.fmu.fns.set_real)(self.component, vr.as_ptr(), vr.len(), values.as_ptr())
+        })
     }
     fn get_real(&mut self, vr: &[u32], values: &mut [f64]) -> Status {
         checked_len!(vr, values);
         // SAFETY: the output array has room for `vr.len()` values.
-        Status::from_raw(unsafe { (self.fmu.fns.get_real)(self.component, vr.as_ptr(), vr.len(), values.as_mut_ptr()) })
+        Status::from_raw(unsafe {
+            (self.fmu.fns.get_real)(self.component, vr.as_ptr(), vr.len(), values.as_mut_ptr())
+        })
     }
     fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Status {
         checked_len!(vr, values);
         // SAFETY: as set_real; i32 is C int on linux64.
-        Status::from_raw(unsafe { (self.fmu.fns.set_integer)(self.component, vr.as_ptr(), vr.len(), values.as_ptr()) })
+        Status::from_raw(unsafe {
+            (self.fmu.fns.set_integer)(self.component, vr.as_ptr(), vr.len(), values.as_ptr())
+        })
     }
     fn get_integer(&mut self, vr: &[u32], values: &mut [i32]) -> Status {
         checked_len!(vr, values);
         // SAFETY: as get_real.
-        Status::from_raw(unsafe { (self.fmu.fns.get_integer)(self.component, vr.as_ptr(), vr.len(), values.as_mut_ptr()) })
+        Status::from_raw(unsafe {
+            (self.fmu.fns.get_integer)(self.component, vr.as_ptr(), vr.len(), values.as_mut_ptr())
+        })
     }
     fn set_boolean(&mut self, vr: &[u32], values: &[bool]) -> Status {
         checked_len!(vr, values);
         let v: Vec<fmi2Boolean> = values.iter().map(|&b| b as fmi2Boolean).collect();
         // SAFETY: as set_real.
-        Status::from_raw(unsafe { (self.fmu.fns.set_boolean)(self.component, vr.as_ptr(), vr.len(), v.as_ptr()) })
+        Status::from_raw(unsafe {
+            (self.fmu.fns.set_boolean)(self.component, vr.as_ptr(), vr.len(), v.as_ptr())
+        })
     }
     fn get_boolean(&mut self, vr: &[u32], values: &mut [bool]) -> Status {
         checked_len!(vr, values);
         let mut v = vec![0 as fmi2Boolean; vr.len()];
         // SAFETY: as get_real.
-        let s = Status::from_raw(unsafe { (self.fmu.fns.get_boolean)(self.component, vr.as_ptr(), vr.len(), v.as_mut_ptr()) });
+        let s = Status::from_raw(unsafe {
+            (self.fmu.fns.get_boolean)(self.component, vr.as_ptr(), vr.len(), v.as_mut_ptr())
+        });
         for (o, i) in values.iter_mut().zip(&v) {
             *o = *i != 0;
         }
@@ -348,14 +384,18 @@ impl Slave for FmuSlave {
         }
         let ptrs: Vec<fmi2String> = self.strings.iter().map(|c| c.as_ptr()).collect();
         // SAFETY: `ptrs` points into `self.strings`, alive during the call; the FMU copies them.
-        Status::from_raw(unsafe { (self.fmu.fns.set_string)(self.component, vr.as_ptr(), vr.len(), ptrs.as_ptr()) })
+        Status::from_raw(unsafe {
+            (self.fmu.fns.set_string)(self.component, vr.as_ptr(), vr.len(), ptrs.as_ptr())
+        })
     }
     fn get_string(&mut self, vr: &[u32], values: &mut [String]) -> Status {
         checked_len!(vr, values);
         let mut ptrs: Vec<fmi2String> = vec![std::ptr::null(); vr.len()];
         // SAFETY: room for `vr.len()` pointers; the FMU's strings are copied out below before
         // any further call (FMI 2.0 keeps them valid until then).
-        let s = Status::from_raw(unsafe { (self.fmu.fns.get_string)(self.component, vr.as_ptr(), vr.len(), ptrs.as_mut_ptr()) });
+        let s = Status::from_raw(unsafe {
+            (self.fmu.fns.get_string)(self.component, vr.as_ptr(), vr.len(), ptrs.as_mut_ptr())
+        });
         for (o, p) in values.iter_mut().zip(&ptrs) {
             *o = cstr(*p);
         }

@@ -129,7 +129,11 @@ pub fn parameter_set(set: &Element, file: &str) -> Result<Vec<(String, Value, us
     for p in params.children_named("Parameter") {
         let name = req_attr(p, "name", file)?.to_string();
         let Some(v) = p.children.first() else {
-            return Err(Error::Xml { file: file.into(), line: p.line, message: format!("parameter {name} has no value element") });
+            return Err(Error::Xml {
+                file: file.into(),
+                line: p.line,
+                message: format!("parameter {name} has no value element"),
+            });
         };
         let bad = |what: &str| Error::Xml {
             file: file.into(),
@@ -184,7 +188,13 @@ fn join(prefix: &str, name: &str) -> String {
 }
 
 impl Reader<'_> {
-    fn bindings(&mut self, owner: &Element, scope: &str, depth: usize, component: Option<&str>) -> Result<(), Error> {
+    fn bindings(
+        &mut self,
+        owner: &Element,
+        scope: &str,
+        depth: usize,
+        component: Option<&str>,
+    ) -> Result<(), Error> {
         let Some(pbs) = owner.child("ParameterBindings") else { return Ok(()) };
         for pb in pbs.children_named("ParameterBinding") {
             let prefix = pb.attr("prefix").unwrap_or("");
@@ -193,7 +203,9 @@ impl Reader<'_> {
                     return Err(Error::Xml {
                         file: self.file.into(),
                         line: pb.line,
-                        message: format!("parameter source \"{src}\" is not a file in the scenario"),
+                        message: format!(
+                            "parameter source \"{src}\" is not a file in the scenario"
+                        ),
                     });
                 }
                 let rel = src.trim_start_matches("file://");
@@ -246,12 +258,15 @@ impl Reader<'_> {
                     }),
                     None => {
                         let qualified = join(scope, &full);
-                        self.system_params.push((depth, ParameterAssignment {
-                            component: String::new(),
-                            variable: qualified,
-                            value,
-                            origin,
-                        }));
+                        self.system_params.push((
+                            depth,
+                            ParameterAssignment {
+                                component: String::new(),
+                                variable: qualified,
+                                value,
+                                origin,
+                            },
+                        ));
                     }
                 }
             }
@@ -287,7 +302,8 @@ impl Reader<'_> {
                         let mut connectors = Vec::new();
                         if let Some(cs) = el.child("Connectors") {
                             for c in cs.children_named("Connector") {
-                                let (ty, unit) = type_of(c).map(|(t, u)| (Some(t), u)).unwrap_or((None, None));
+                                let (ty, unit) =
+                                    type_of(c).map(|(t, u)| (Some(t), u)).unwrap_or((None, None));
                                 connectors.push(ConnectorDecl {
                                     name: req_attr(c, "name", self.file)?.to_string(),
                                     kind: req_attr(c, "kind", self.file)?.to_string(),
@@ -316,7 +332,9 @@ impl Reader<'_> {
                         return Err(Error::Xml {
                             file: self.file.into(),
                             line: el.line,
-                            message: format!("element <{other}> is not supported in <ssd:Elements>"),
+                            message: format!(
+                                "element <{other}> is not supported in <ssd:Elements>"
+                            ),
                         })
                     }
                 }
@@ -337,7 +355,8 @@ impl Reader<'_> {
                         }
                     }
                 };
-                let start = endpoint(c.attr("startElement"), req_attr(c, "startConnector", self.file)?);
+                let start =
+                    endpoint(c.attr("startElement"), req_attr(c, "startConnector", self.file)?);
                 let end = endpoint(c.attr("endElement"), req_attr(c, "endConnector", self.file)?);
                 let mut transform = None;
                 for t in &c.children {
@@ -348,11 +367,16 @@ impl Reader<'_> {
                                 offset: num_attr(t, "offset", self.file)?.unwrap_or(0.0),
                             })
                         }
-                        "BooleanMappingTransformation" | "IntegerMappingTransformation" | "EnumerationMappingTransformation" => {
+                        "BooleanMappingTransformation"
+                        | "IntegerMappingTransformation"
+                        | "EnumerationMappingTransformation" => {
                             return Err(Error::Xml {
                                 file: self.file.into(),
                                 line: t.line,
-                                message: format!("<{}> is not supported; only ssc:LinearTransformation", t.name),
+                                message: format!(
+                                    "<{}> is not supported; only ssc:LinearTransformation",
+                                    t.name
+                                ),
                             })
                         }
                         _ => {}
@@ -380,7 +404,10 @@ impl Reader<'_> {
                     return Err(Error::Xml {
                         file: self.file.into(),
                         line: *line,
-                        message: format!("system connector {} is driven by two connections", show(end)),
+                        message: format!(
+                            "system connector {} is driven by two connections",
+                            show(end)
+                        ),
                     });
                 }
             }
@@ -437,10 +464,16 @@ fn show(e: &Endpoint) -> String {
     }
 }
 
-fn compose(first: Option<LinearTransformation>, then: Option<LinearTransformation>) -> Option<LinearTransformation> {
+fn compose(
+    first: Option<LinearTransformation>,
+    then: Option<LinearTransformation>,
+) -> Option<LinearTransformation> {
     match (first, then) {
         (None, t) | (t, None) => t,
-        (Some(a), Some(b)) => Some(LinearTransformation { factor: b.factor * a.factor, offset: b.factor * a.offset + b.offset }),
+        (Some(a), Some(b)) => Some(LinearTransformation {
+            factor: b.factor * a.factor,
+            offset: b.factor * a.offset + b.offset,
+        }),
     }
 }
 
@@ -451,7 +484,10 @@ pub fn parse_ssd(text: &str, file: &str, base: &Path) -> Result<Scenario, Error>
         return Err(Error::Xml {
             file: file.into(),
             line: root.line,
-            message: format!("root element is <{}>, expected <ssd:SystemStructureDescription>", root.name),
+            message: format!(
+                "root element is <{}>, expected <ssd:SystemStructureDescription>",
+                root.name
+            ),
         });
     }
     let sys = root.child("System").ok_or_else(|| Error::Xml {
@@ -504,7 +540,10 @@ pub fn parse_ssd(text: &str, file: &str, base: &Path) -> Result<Scenario, Error>
                             message: "<osp:FixedStepAlgorithm> lacks baseStepSize".into(),
                         })?;
                         r.scenario.step_size = Some(h);
-                        r.scenario.step_source = Some(format!("osp:FixedStepAlgorithm baseStepSize ({file}:{})", f.line));
+                        r.scenario.step_source = Some(format!(
+                            "osp:FixedStepAlgorithm baseStepSize ({file}:{})",
+                            f.line
+                        ));
                     }
                 }
             }
@@ -540,7 +579,8 @@ pub fn parse_ssd(text: &str, file: &str, base: &Path) -> Result<Scenario, Error>
 /// unpacked `.ssd` file.
 pub fn open(path: &Path) -> Result<Scenario, Error> {
     let shown = path.display().to_string();
-    let is_ssd = path.extension().and_then(|e| e.to_str()).map(|e| e.eq_ignore_ascii_case("ssd")) == Some(true);
+    let is_ssd = path.extension().and_then(|e| e.to_str()).map(|e| e.eq_ignore_ascii_case("ssd"))
+        == Some(true);
     if is_ssd {
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
         let base = path.parent().map(Path::to_path_buf).unwrap_or_else(|| PathBuf::from("."));
@@ -569,9 +609,15 @@ pub fn unzip(path: &Path) -> Result<tempfile::TempDir, Error> {
         file: shown.clone(),
         message: format!("not a zip archive ({e})"),
     })?;
-    let dir = tempfile::Builder::new().prefix("cosim-master-").tempdir().map_err(|e| Error::io(std::env::temp_dir(), e))?;
+    let dir = tempfile::Builder::new()
+        .prefix("cosim-master-")
+        .tempdir()
+        .map_err(|e| Error::io(std::env::temp_dir(), e))?;
     for i in 0..archive.len() {
-        let mut entry = archive.by_index(i).map_err(|e| Error::Archive { file: shown.clone(), message: format!("entry {i}: {e}") })?;
+        let mut entry = archive.by_index(i).map_err(|e| Error::Archive {
+            file: shown.clone(),
+            message: format!("entry {i}: {e}"),
+        })?;
         let Some(rel) = entry.enclosed_name() else {
             return Err(Error::Archive {
                 file: shown,

@@ -66,11 +66,18 @@ xmlns:oms=\"https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/sc
 version=\"1.0\" name=\"{}\">",
         esc(&s.name)
     );
-    let _ = writeln!(o, "  <ssd:System name=\"{}\">", esc(if s.system_name.is_empty() { "root" } else { &s.system_name }));
+    let _ = writeln!(
+        o,
+        "  <ssd:System name=\"{}\">",
+        esc(if s.system_name.is_empty() { "root" } else { &s.system_name })
+    );
     o.push_str("    <ssd:Elements>\n");
     for c in &s.components {
         if c.name.contains('.') {
-            return Err(bad(format!("component name \"{}\" contains '.'; the writer handles flat systems only", c.name)));
+            return Err(bad(format!(
+                "component name \"{}\" contains '.'; the writer handles flat systems only",
+                c.name
+            )));
         }
         let _ = writeln!(
             o,
@@ -90,10 +97,15 @@ version=\"1.0\" name=\"{}\">",
             );
         }
         o.push_str("        </ssd:Connectors>\n");
-        let params: Vec<&ParameterAssignment> = s.parameters.iter().filter(|p| p.component == c.name).collect();
+        let params: Vec<&ParameterAssignment> =
+            s.parameters.iter().filter(|p| p.component == c.name).collect();
         if !params.is_empty() {
             o.push_str("        <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            <ssd:ParameterValues>\n");
-            let _ = writeln!(o, "              <ssv:ParameterSet version=\"1.0\" name=\"{}\">", esc(&c.name));
+            let _ = writeln!(
+                o,
+                "              <ssv:ParameterSet version=\"1.0\" name=\"{}\">",
+                esc(&c.name)
+            );
             o.push_str("                <ssv:Parameters>\n");
             for p in params {
                 let _ = writeln!(
@@ -109,7 +121,15 @@ version=\"1.0\" name=\"{}\">",
         o.push_str("      </ssd:Component>\n");
     }
     o.push_str("    </ssd:Elements>\n    <ssd:Connections>\n");
-    for ConnectionDecl { start_element, start_connector, end_element, end_connector, transform, .. } in &s.connections {
+    for ConnectionDecl {
+        start_element,
+        start_connector,
+        end_element,
+        end_connector,
+        transform,
+        ..
+    } in &s.connections
+    {
         let open = format!(
             "      <ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"",
             esc(start_element),
@@ -163,7 +183,13 @@ pub fn write_ssp(out: &Path, s: &Scenario, files: &[(String, &Path)]) -> Result<
     z.write_all(ssd.as_bytes()).map_err(|e| Error::io(out, e))?;
     for (name, path) in files {
         let data = std::fs::read(path).map_err(|e| Error::io(*path, e))?;
-        z.start_file(name.as_str(), opts).map_err(zerr)?;
+        // FMUs are zip archives already: store them as they are.
+        let o = if name.ends_with(".fmu") {
+            opts.compression_method(zip::CompressionMethod::Stored)
+        } else {
+            opts
+        };
+        z.start_file(name.as_str(), o).map_err(zerr)?;
         z.write_all(&data).map_err(|e| Error::io(out, e))?;
     }
     z.finish().map_err(zerr)?;

@@ -1,0 +1,140 @@
+//! cosim-master on the fixture FMU: exact results, several instances, determinism, inspect.
+
+mod common;
+use common::*;
+use cosim_master::execution::{run, RunOptions};
+use cosim_master::observer::{MemoryObserver, Observer};
+
+#[test]
+fn single_fmu_from_the_command_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = fixture_fmu(dir.path());
+    let out = dir.path().join("r.csv");
+    let o = cli(&[
+        "run",
+        fmu.to_str().unwrap(),
+        "--param",
+        "fixture.u=0.5",
+        "--stop-time",
+        "1",
+        "--step",
+        "0.25",
+        "--output",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&out).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[0], "time,fixture.x,fixture.y,fixture.n_steps,fixture.positive,fixture.label");
+    assert_eq!(lines.len(), 6);
+    let mut x = 0.0f64;
+    for (n, line) in lines[1..].iter().enumerate() {
+        let cells: Vec<&str> = line.split(',').collect();
+        assert_eq!(cells[0].parse::<f64>().unwrap(), n as f64 * 0.25);
+        assert_eq!(cells[1].parse::<f64>().unwrap().to_bits(), x.to_bits(), "x at row {n}");
+        assert_eq!(cells[2], "1.0", "y = k·u = 2·0.5");
+        assert_eq!(cells[3], n.to_string());
+        assert_eq!(cells[5], format!("fixture:{n}"));
+        x += 0.5 * 0.25;
+    }
+}
+
+/// The loop scenario's values by the same recursion the master implements (Jacobi).
+fn expected_loop(steps: usize, h: f64) -> Vec<[f64; 3]> {
+    let kb = 3.0f64;
+    let mut ax = 1.0f64;
+    let mut cx = 0.0f64;
+    let mut out = Vec::new();
+    // Values at t0 after initialization.
+    let mut by = kb * ax;
+    let mut au = -0.5 * by + 0.25;
+    let mut cu = by;
+    out.push([ax, by, cx]);
+    for _ in 0..steps {
+        ax += au * h;
+        cx += cu * h;
+        by = kb * ax;
+        au = -0.5 * by + 0.25;
+        cu = by;
+        out.push([ax, by, cx]);
+    }
+    out
+}
+
+#[test]
+fn loop_of_instances_matches_the_recursion_bit_for_bit() {
+    let dir = tempfile::tempdir().unwrap();
+    let ssp = write_scenario(dir.path(), &loop_scenario());
+    let mut mem = MemoryObserver::default();
+    let opts =
+        RunOptions { record: vec!["a.x".into(), "b.y".into(), "c.x".into()], ..Default::default() };
+    let summary = {
+        let mut obs: [&mut dyn Observer; 1] = [&mut mem];
+        run(&ssp, &opts, &mut obs).unwrap()
+    };
+    assert_eq!(summary.steps, 10);
+    let want = expected_loop(10, 0.1);
+    assert_eq!(mem.rows.len(), want.len());
+    for (n, w) in want.iter().enumerate() {
+        for (k, name) in ["a.x", "b.y", "c.x"].iter().enumerate() {
+            let got = mem.series(name).unwrap()[n];
+            assert_eq!(got.to_bits(), w[k].to_bits(), "{name} at step {n}: {got} vs {}", w[k]);
+        }
+    }
+}
+
+#[test]
+fn same_inputs_give_identical_files_and_algorithms_differ_where_they_should() {
+    let dir = tempfile::tempdir().unwrap();
+    let ssp = write_scenario(dir.path(), &loop_scenario());
+    let p = |n: &str| dir.path().join(n);
+    for (name, alg) in [("j1.csv", "jacobi"), ("j2.csv", "jacobi"), ("g.csv", "gauss-seidel")] {
+        let o = cli(&[
+            "run",
+            ssp.to_str().unwrap(),
+            "--algorithm",
+            alg,
+            "--output",
+            p(name).to_str().unwrap(),
+            "--quiet",
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+    }
+    let j1 = std::fs::read(p("j1.csv")).unwrap();
+    assert_eq!(j1, std::fs::read(p("j2.csv")).unwrap(), "two runs differ");
+    // Default recording: the connected outputs a.x and b.y.
+    let (header, rows) = read_csv(&p("j1.csv"));
+    assert_eq!(header, vec!["time", "a.x", "b.y"]);
+    assert_eq!(rows.len(), 11);
+    // Gauss–Seidel: b and c step after a and see a.x at t_{n+1}, but b is stateless (y = k·u
+    // is refreshed at every point), so the recorded a.x and b.y agree with Jacobi.
+    let (_, g) = read_csv(&p("g.csv"));
+    for (r, s) in rows.iter().zip(&g) {
+        assert_eq!(r[1].to_bits(), s[1].to_bits());
+    }
+}
+
+#[test]
+fn inspect_lists_components_variables_connections_parameters_experiment() {
+    let dir = tempfile::tempdir().unwrap();
+    let ssp = write_scenario(dir.path(), &loop_scenario());
+    let o = cli(&["inspect", ssp.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    for want in [
+        "scenario loop",
+        "experiment: start 0 s, stop 1 s, step 0.1 s (from osp:FixedStepAlgorithm baseStepSize",
+        "components (3):",
+        "  a: ",
+        "u                            input",
+        "twice_k",
+        "calculatedParameter",
+        "b.y -> a.u  (× -0.5 + 0.25)",
+        "a.x -> b.u",
+        "a.k = 2.0",
+        "b.k = 3.0",
+    ] {
+        assert!(text.contains(want), "missing {want:?} in\n{text}");
+    }
+}
