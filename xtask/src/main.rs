@@ -21,8 +21,11 @@ struct FmuCrate {
     lib: &'static str,
 }
 
-const FMUS: &[FmuCrate] =
-    &[FmuCrate { name: "fixture", dir: "tests/fmu-fixture", lib: "fmu_fixture" }];
+const FMUS: &[FmuCrate] = &[
+    FmuCrate { name: "cpg", dir: "fmu-cpg", lib: "fmu_cpg" },
+    FmuCrate { name: "exo", dir: "fmu-exo", lib: "fmu_exo" },
+    FmuCrate { name: "fixture", dir: "tests/fmu-fixture", lib: "fmu_fixture" },
+];
 
 struct Described {
     xml: String,
@@ -103,10 +106,10 @@ fn collect_dir(
     Ok(())
 }
 
-fn package(root: &Path, profile: &str) -> Result<(), String> {
+fn package(root: &Path, profile: &str, only: &[String]) -> Result<(), String> {
     let out_dir = root.join("target/fmu");
     fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
-    for fmu in FMUS {
+    for fmu in selected(only)? {
         let lib = root.join(format!("target/{profile}/lib{}.so", fmu.lib));
         let d = describe(&lib)?;
         let md = ModelDescription::parse(&d.xml)
@@ -148,8 +151,8 @@ fn package(root: &Path, profile: &str) -> Result<(), String> {
     Ok(())
 }
 
-fn write_descriptions(root: &Path, profile: &str) -> Result<(), String> {
-    for fmu in FMUS {
+fn write_descriptions(root: &Path, profile: &str, only: &[String]) -> Result<(), String> {
+    for fmu in selected(only)? {
         let lib = root.join(format!("target/{profile}/lib{}.so", fmu.lib));
         let d = describe(&lib)?;
         let path = root.join(fmu.dir).join("modelDescription.xml");
@@ -157,6 +160,21 @@ fn write_descriptions(root: &Path, profile: &str) -> Result<(), String> {
         println!("wrote {}", path.strip_prefix(root).unwrap_or(&path).display());
     }
     Ok(())
+}
+
+/// The FMUs named on the command line, or all of them.
+fn selected(only: &[String]) -> Result<Vec<&'static FmuCrate>, String> {
+    if only.is_empty() {
+        return Ok(FMUS.iter().collect());
+    }
+    only.iter()
+        .map(|n| {
+            FMUS.iter().find(|f| f.name == n.as_str()).ok_or_else(|| {
+                let known: Vec<&str> = FMUS.iter().map(|f| f.name).collect();
+                format!("unknown FMU {n:?}; known: {}", known.join(", "))
+            })
+        })
+        .collect()
 }
 
 fn main() -> ExitCode {
@@ -171,16 +189,26 @@ fn main() -> ExitCode {
         .and_then(|i| args.get(i + 1))
         .map(String::as_str)
         .unwrap_or("release");
+    let mut names = Vec::new();
+    let mut it = args.iter().skip(1);
+    while let Some(a) = it.next() {
+        if a == "--profile" {
+            it.next();
+        } else {
+            names.push(a.clone());
+        }
+    }
     let result = match args.first().map(String::as_str) {
-        Some("package") => package(&root, profile),
-        Some("describe") => write_descriptions(&root, profile),
+        Some("package") => package(&root, profile, &names),
+        Some("describe") => write_descriptions(&root, profile, &names),
         Some("list") => {
             for f in FMUS {
                 println!("{} {} {}", f.name, f.dir, f.lib);
             }
             Ok(())
         }
-        _ => Err("usage: xtask package|describe|list [--profile release|debug]".to_string()),
+        _ => Err("usage: xtask package|describe|list [--profile release|debug] [FMU name...]"
+            .to_string()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
