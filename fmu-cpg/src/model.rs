@@ -365,8 +365,25 @@ impl Cpg {
     fn write_outputs(&self, values: &mut Values) -> ModelResult {
         let p = self.params()?;
         let x = self.state()?;
+        Self::write(p, &x, values);
+        Ok(())
+    }
+
+    /// The state at the start: nominal frequency, amplitude and offset, at rest, initial phases.
+    fn initial_state(p: &Params) -> X {
+        let mut x = [0.0; NX];
+        x[OM] = p.omega0;
+        for j in 0..NJ {
+            x[ix(j, PHI)] = p.phi0[j];
+            x[ix(j, ZR)] = p.rho_barrier.to_z(p.a_rho[j]);
+            x[ix(j, ZX)] = p.xi_barrier[j].to_z(p.a_xi[j]);
+        }
+        x
+    }
+
+    fn write(p: &Params, x: &X, values: &mut Values) {
         let v = variables::vars();
-        let (refs, omega, phis) = Self::reference(p, &x);
+        let (refs, omega, phis) = Self::reference(p, x);
         values.set_real(v.omega, omega);
         for j in 0..NJ {
             values.set_real(v.q_ref[j], refs[j].q);
@@ -378,7 +395,6 @@ impl Cpg {
             values.set_real(v.e[j], x[ix(j, EE)]);
             values.set_real(v.t[j], x[ix(j, TT)]);
         }
-        Ok(())
     }
 }
 
@@ -393,16 +409,21 @@ impl Model for Cpg {
 
     fn initialize(&mut self, values: &mut Values, _env: &Env, _log: &mut dyn Log) -> ModelResult {
         let p = Params::read(values, variables::vars(), variables::spec())?;
-        let mut x = [0.0; NX];
-        x[OM] = p.omega0;
-        for j in 0..NJ {
-            x[ix(j, PHI)] = p.phi0[j];
-            x[ix(j, ZR)] = p.rho_barrier.to_z(p.a_rho[j]);
-            x[ix(j, ZX)] = p.xi_barrier[j].to_z(p.a_xi[j]);
-        }
-        self.x = x.to_vec();
+        self.x = Self::initial_state(&p).to_vec();
         self.params = Some(p);
         self.write_outputs(values)
+    }
+
+    /// No output depends directly on an input. Before initialization is complete, a read in
+    /// Initialization Mode gets the initial outputs for the parameters set so far (invalid
+    /// parameters are reported by fmi2ExitInitializationMode, not here).
+    fn evaluate(&mut self, values: &mut Values, _log: &mut dyn Log) -> ModelResult {
+        if self.params.is_none() {
+            if let Ok(p) = Params::read(values, variables::vars(), variables::spec()) {
+                Self::write(&p, &Self::initial_state(&p), values);
+            }
+        }
+        Ok(())
     }
 
     fn do_step(&mut self, values: &mut Values, _t: f64, h: f64, _log: &mut dyn Log) -> ModelResult {

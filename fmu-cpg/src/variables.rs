@@ -93,43 +93,59 @@ pub fn documentation() -> Vec<String> {
            first and second time derivatives qd_ref and qdd_ref for velocity and acceleration \
            feed-forward, and adapts frequency, amplitude and offset to the interaction torque."),
         p("Interaction metrics (eqs. 4, 5). The input tau_int_<j> is the torque the exoskeleton applies \
-           to the human. The CPG works with the human's torque on the exoskeleton, tau_h = -tau_int \
-           (Sharifi's tau_HRI), through a continuous dead zone dz(tau) = sign(tau) max(|tau| - tau_dz_<j>, 0): \
-           E_<j> = integral of dz(tau_h) qd_<j> dt (J; positive when the human pushes along the motion) \
-           and T_<j> = integral of dz(tau_h) dt (N.m.s; positive when the human pushes towards flexion). \
-           Torques inside the dead zone leave E and T unchanged. The input q_<j> is part of the \
-           interface (the exoskeleton's measured angle) but does not enter eqs. 4-9."),
+           to the human (for a passive human: the human's inverse-dynamics torque). The CPG works with \
+           the human's torque on the exoskeleton, tau_h = -tau_int (Sharifi's tau_HRI), through a \
+           continuous dead zone dz(tau) = sign(tau) max(|tau| - tau_dz_<j>, 0): E_<j> = integral of \
+           dz(tau_h) qd_<j> dt (J; positive when the human pushes along the motion) and T_<j> = integral \
+           of dz(tau_h) dt (N.m.s; positive when the human pushes towards flexion). Torques inside the \
+           dead zone leave E and T unchanged; outside it, the threshold is subtracted, so E and T are \
+           continuous in tau. The input q_<j> is part of the interface (the exoskeleton's measured \
+           angle) but does not enter eqs. 4-9."),
         p("Adaptation laws (eqs. 6-8). Each is the critically damped second-order law \
-           x'' = gamma ((gamma/4)(target - x) - x'), a double pole at -gamma/2 (no overshoot): \
-           omega with target Omega0 + sum_k psi_k E_k (one frequency shared by all joints); rho_j with \
-           target A_rho_j + lambda_j E_j; xi_j with target A_xi_j + beta_j T_j. With positive \
-           sensitivities the gait yields to the human: a sustained push towards flexion raises xi, \
-           pushing along the motion raises omega and rho, and the exoskeleton's resisting torque, hence \
-           |tau_int|, falls. The phases follow phi_j' = omega + sum_k eta_j_k sin(phi_j - phi_k - dphi_jk) \
+           x'' = gamma ((gamma/4)(target - x) - x'), a double pole at -gamma/2 (no overshoot; 95 % of a \
+           step in 4.74/(gamma/2) = 0.43 s at gamma = 22): omega with target Omega0 + sum_k psi_k E_k (one \
+           frequency shared by all joints, not bounded, as in the paper); rho_j with target \
+           A_rho_j + lambda_j E_j; xi_j with target A_xi_j + beta_j T_j. Sign convention, checked by \
+           effect in the tests: with positive sensitivities the gait yields to the human. A sustained \
+           tau_int > 0 (the exoskeleton pushing the human towards flexion, i.e. the human resisting \
+           flexion) lowers xi; a human pushing towards flexion (tau_int < 0) raises it, so the reference \
+           moves to where the human is and |tau_int| falls. Positive human power (pushing along the \
+           motion) raises omega and rho. Against a human that holds a posture through an interaction \
+           stiffness K, the offset loop s (s + gamma/2)^2 + (gamma/2)^2 beta K is stable only for \
+           beta K < gamma_xi (K < 11 N.m/rad with the defaults); stiffer coupling makes xi oscillate \
+           within its barriers. The phases follow phi_j' = omega + sum_k eta_j_k sin(phi_j - phi_k - dphi_jk) \
            with dphi_jk = dphi_j - dphi_k (desired phase offsets, default 0 for the right joints and pi \
            for the left ones); eta_j_k < 0 pulls the phase differences to dphi_jk (with eta > 0 that \
            equilibrium is unstable), the default eta = 0 leaves the phases uncoupled."),
-        p("Barriers. B_rho and B_xi are logarithmic barriers added to the target. For the upper side with \
-           threshold x_th, bound x_max, gain k, w = x_max - x_th and s = (x - x_th)/w: B(x) = 0 for \
-           x <= x_th and B(x) = k (ln((x_max - x)/w) + s + s^2/2) for x_th < x < x_max. That is the log \
-           barrier k ln((x_max - x)/w) plus the two Taylor terms that make it twice continuously \
-           differentiable at the threshold, so qd_ref and qdd_ref stay continuous; it tends to -infinity at \
-           the bound. The lower side mirrors it. With the barrier in the target, the law becomes \
-           z'' = gamma ((gamma/4)(target - z) - z') for the barrier coordinate z = x - B(x), which is x \
-           itself between the thresholds and a strictly increasing map of (x_min, x_max) onto all reals. \
-           The model integrates z (a linear, stable law, not stiff) and outputs x as the inverse map of z. \
-           Hence x stays strictly inside (x_min, x_max) for every finite forcing, by construction and not \
-           by step-size luck: the bound cannot be crossed, and in floating point x is clamped at least one \
-           ulp inside. Steady states are those of the target form, x = target + B(x). Defaults: rho \
-           thresholds 0.9 / 1.1, bounds 0.8 / 1.2, gains 1.6 (the upper side from a third-party \
-           transcription of Sharifi's code, unverified; the lower side mirrors it, because rho <= 0 \
-           would invert the gait); xi thresholds A_xi_j -/+ 5 deg, bounds A_xi_j -/+ 8 deg, gains 5 rad."),
+        p("Barriers. B_rho and B_xi are logarithmic barriers. The paper's eqs. 7 and 8 print them outside \
+           the bracket; exo-cosim adds them to the target. For the upper side with threshold x_th, bound \
+           x_max, gain k, w = x_max - x_th and s = (x - x_th)/w: B(x) = 0 for x <= x_th and \
+           B(x) = k (ln((x_max - x)/w) + s + s^2/2) for x_th < x < x_max. That is the log barrier \
+           k ln((x_max - x)/w) plus the two Taylor terms that make it twice continuously differentiable \
+           at the threshold, so qd_ref and qdd_ref stay continuous; it tends to -infinity at the bound. \
+           The lower side mirrors it. A log barrier in the target of a second-order law does not by \
+           itself keep the state inside: its potential is finite at the bound, so enough forcing or \
+           speed carries the state across, and a fixed-step integrator can step across anyway. exo-cosim \
+           therefore realises the law in the barrier coordinate z = x - B(x): \
+           z'' = gamma ((gamma/4)(target - z) - z'). z is x itself between the thresholds, and x -> z is \
+           a strictly increasing map of (x_min, x_max) onto all reals. The model integrates z (a linear, \
+           stable law, not stiff) and outputs x as the inverse map of z, with x' and x'' from the chain \
+           rule. Hence x stays strictly inside (x_min, x_max) for every finite forcing and every step \
+           size, by construction: the bound cannot be crossed, and in floating point x is clamped at \
+           least one ulp inside. Steady states are those of the target form, x = target + B(x); between \
+           the thresholds the law is exactly the paper's. Defaults: rho thresholds 0.9 / 1.1, bounds \
+           0.8 / 1.2, gains 1.6 (the upper side from a third-party transcription of Sharifi's code, \
+           unverified; the lower side mirrors it, because rho <= 0 would invert the gait); xi thresholds \
+           A_xi_j -/+ 5 deg, bounds A_xi_j -/+ 8 deg, gains 5 rad."),
         p("Reference (eq. 9): q_ref_j = xi_j + rho_j sum_{l=1..6} (c_j_l cos(l phi_j) + d_j_l sin(l phi_j)). \
            qd_ref and qdd_ref are its analytic time derivatives including the rho', xi' (states of the \
            second-order laws), rho'', xi'', phi' and phi'' (from omega' and the coupling) terms. The \
            default coefficients are a 6-harmonic least-squares fit (scripts/fit_fourier.py) of D. A. \
-           Winter's normal-cadence angles: RMS error 0.07 deg hip, 0.22 deg knee, 0.33 deg ankle. \
-           phi = 0 is the leg's heel strike and phi grows by 2 pi per stride; the left leg uses the right \
+           Winter's normal-cadence angles (one stride from right heel strike, 2 % steps), fitted on the 50 \
+           periodic samples 0..98 %: RMS error 0.07 deg hip, 0.22 deg knee, 0.33 deg ankle (0.07, 0.25, \
+           0.36 deg including the 100 % sample, where the recorded stride does not close exactly). \
+           phi = 2 pi times the fraction of the stride since the leg's own heel strike, so Winter's percentage \
+           p maps to phi = 2 pi p/100; the left leg uses the right \
            leg's coefficients half a period apart. Default initial phases: right joints 0 (the run starts \
            at right heel strike), left joints pi. A_xi_j defaults to the cycle mean of the data and \
            A_rho_j to 1 (the coefficients carry the amplitude)."),

@@ -379,6 +379,12 @@ fn torques_inside_the_dead_zone_leave_e_and_t_at_zero() {
         }
         assert_eq!(bits(&inside.outputs()), bits(&quiet.outputs()), "t = {}", inside.t);
     }
+    // Adaptation on with no interaction is the nominal gait, bit for bit.
+    let mut off = Sim::with_adaptation(false);
+    for _ in 0..100 {
+        off.step(0.05);
+    }
+    assert_eq!(bits(&off.outputs()), bits(&quiet.outputs()));
     // Just outside: the threshold is subtracted (continuous dead zone), not a gate.
     let mut sim = Sim::with_adaptation(true);
     sim.set("tau_int_l_knee", -1.5);
@@ -596,6 +602,26 @@ fn qd_ref_and_qdd_ref_are_the_time_derivatives_of_q_ref() {
     );
     // A formula without the rho' F or xi' terms would be off by about |rho'| 0.3 + |xi'|.
     assert!(fine.2 > 0.5 && fine.3 > 0.1, "the test must exercise the rho' and xi' terms");
+}
+
+#[test]
+fn outputs_are_available_in_initialization_mode() {
+    let mut inst =
+        Instance::<Cpg>::instantiate("cpg", &spec().guid, Env::default(), None, false).unwrap();
+    inst.setup_experiment(0.0, None);
+    inst.enter_initialization_mode();
+    let phi0 = 0.7;
+    assert_eq!(inst.set(&[spec().vr("phi0_r_hip")], vec![r(phi0)]), Status::Ok);
+    let mut q = [0.0];
+    let status = inst.get(&[spec().vr("q_ref_r_hip")], &mut q, "Real", |v| match v {
+        Value::Real(x) => Some(*x),
+        _ => None,
+    });
+    assert_eq!(status, Status::Ok);
+    let (c, d) = coeffs("r_hip");
+    assert!((q[0] - (start("A_xi_r_hip") + fourier(&c, &d, phi0).0)).abs() < 1e-15);
+    assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+    assert_eq!(inst.values().real(spec().vr("q_ref_r_hip")), q[0]);
 }
 
 #[test]
