@@ -56,7 +56,8 @@ pub fn terms(w: &ExoWorld) -> Terms {
         }
         for a in 0..NDOF {
             for b in 0..NDOF {
-                mass[(a, b)] += s.mass * (jx[a] * jx[b] + jy[a] * jy[b]) + s.inertia * jw[a] * jw[b];
+                mass[(a, b)] +=
+                    s.mass * (jx[a] * jx[b] + jy[a] * jy[b]) + s.inertia * jw[a] * jw[b];
             }
             gravity[a] -= s.mass * g * jy[a];
         }
@@ -100,7 +101,14 @@ impl Running {
     }
 
     /// The actuator torque for the next internal step, before saturation.
-    fn command(&self, u: &Inputs, q: &[f64; 6], v: &[f64; 6], other: &[f64; 6], dt: f64) -> [f64; 6] {
+    fn command(
+        &self,
+        u: &Inputs,
+        q: &[f64; 6],
+        v: &[f64; 6],
+        other: &[f64; 6],
+        dt: f64,
+    ) -> [f64; 6] {
         let p = &self.params;
         if p.control_mode == 0 {
             return u.tau_cmd;
@@ -266,7 +274,9 @@ impl Model for ExoModel {
             return Err(ModelError::error("doStep before initialization"));
         };
         let u = read_inputs(values);
-        for (j, x) in u.q_ref.iter().chain(&u.qd_ref).chain(&u.tau_cmd).chain(&u.tau_int).enumerate() {
+        for (j, x) in
+            u.q_ref.iter().chain(&u.qd_ref).chain(&u.tau_cmd).chain(&u.tau_int).enumerate()
+        {
             if !x.is_finite() {
                 let names = ["q_ref", "qd_ref", "tau_cmd", "tau_int"];
                 return Err(ModelError::error(format!(

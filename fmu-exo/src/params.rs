@@ -10,7 +10,8 @@ use crate::spec::spec;
 pub const JOINTS: [&str; 6] = ["r_hip", "r_knee", "r_ankle", "l_hip", "l_knee", "l_ankle"];
 
 /// Links that can carry attached mass properties (a strapped human segment).
-pub const LINKS: [&str; 7] = ["pelvis", "thigh_r", "shank_r", "foot_r", "thigh_l", "shank_l", "foot_l"];
+pub const LINKS: [&str; 7] =
+    ["pelvis", "thigh_r", "shank_r", "foot_r", "thigh_l", "shank_l", "foot_l"];
 
 /// Mass properties of one planar segment in its own frame: origin at the proximal joint, x
 /// anterior, y along the segment (the segment extends towards −y), z lateral.
@@ -176,7 +177,10 @@ impl Params {
     fn check(&self) -> ModelResult {
         let err = |m: String| -> ModelResult { Err(m.into()) };
         if !matches!(self.control_mode, 0 | 1) {
-            return err(format!("control_mode = {}: must be 0 (torque) or 1 (position)", self.control_mode));
+            return err(format!(
+                "control_mode = {}: must be 0 (torque) or 1 (position)",
+                self.control_mode
+            ));
         }
         if !matches!(self.pelvis_mode, 0 | 1) {
             return err(format!(
@@ -197,7 +201,10 @@ impl Params {
             ));
         }
         if !(1..=50).contains(&self.solver_iterations) {
-            return err(format!("solver_iterations = {}: must be in 1..=50", self.solver_iterations));
+            return err(format!(
+                "solver_iterations = {}: must be in 1..=50",
+                self.solver_iterations
+            ));
         }
         let positive = [
             ("tau_max", self.tau_max),
@@ -258,7 +265,12 @@ impl Params {
                 ));
             }
         }
-        for (n, s) in [("pelvis", self.pelvis), ("thigh", self.thigh), ("shank", self.shank), ("foot", self.foot)] {
+        for (n, s) in [
+            ("pelvis", self.pelvis),
+            ("thigh", self.thigh),
+            ("shank", self.shank),
+            ("foot", self.foot),
+        ] {
             if !(s.mass > 0.0) {
                 return err(format!("mass_{n} = {}: must be > 0", s.mass));
             }

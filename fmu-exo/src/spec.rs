@@ -124,13 +124,21 @@ fn build() -> (ModelSpec, Vrs) {
     let mut tau_int = [0; 6];
     for (j, n) in JOINTS.iter().enumerate() {
         q_ref[j] = b
-            .input(&format!("q_ref_{n}"), r(0.0), &format!("{n}: position reference (control_mode 1)"))
+            .input(
+                &format!("q_ref_{n}"),
+                r(0.0),
+                &format!("{n}: position reference (control_mode 1)"),
+            )
             .unit("rad")
             .vr();
     }
     for (j, n) in JOINTS.iter().enumerate() {
         qd_ref[j] = b
-            .input(&format!("qd_ref_{n}"), r(0.0), &format!("{n}: velocity reference (control_mode 1)"))
+            .input(
+                &format!("qd_ref_{n}"),
+                r(0.0),
+                &format!("{n}: velocity reference (control_mode 1)"),
+            )
             .unit("rad/s")
             .vr();
     }
@@ -174,7 +182,9 @@ fn build() -> (ModelSpec, Vrs) {
             .output(
                 &format!("qdd_{n}"),
                 r(0.0),
-                &format!("{n}: joint acceleration over the last internal step (velocity difference)"),
+                &format!(
+                    "{n}: joint acceleration over the last internal step (velocity difference)"
+                ),
             )
             .unit("rad/s2")
             .vr();
@@ -189,8 +199,10 @@ fn build() -> (ModelSpec, Vrs) {
             .unit("N.m")
             .vr();
     }
-    let grf_r = b.output("grf_r", r(0.0), "right foot: vertical ground reaction force").unit("N").vr();
-    let grf_l = b.output("grf_l", r(0.0), "left foot: vertical ground reaction force").unit("N").vr();
+    let grf_r =
+        b.output("grf_r", r(0.0), "right foot: vertical ground reaction force").unit("N").vr();
+    let grf_l =
+        b.output("grf_l", r(0.0), "left foot: vertical ground reaction force").unit("N").vr();
     let mut switches = [0; 4];
     for (k, (n, d)) in [
         ("heel_r", "right heel switch"),
@@ -205,44 +217,86 @@ fn build() -> (ModelSpec, Vrs) {
             .output(n, Value::Boolean(false), &format!("{d}: normal force above switch_threshold"))
             .vr();
     }
-    let pelvis_y = b
-        .output("pelvis_y", r(0.0), "height of the hip axis above the ground")
-        .unit("m")
-        .vr();
+    let pelvis_y =
+        b.output("pelvis_y", r(0.0), "height of the hip axis above the ground").unit("m").vr();
     let penetration = b
-        .output("penetration", r(0.0), "deepest foot-ground penetration at the end of the step (0 when none)")
+        .output(
+            "penetration",
+            r(0.0),
+            "deepest foot-ground penetration at the end of the step (0 when none)",
+        )
         .unit("m")
         .vr();
 
     // Parameters.
-    b.parameter("control_mode", Value::Integer(1), "0 torque (tau_cmd applied), 1 position (PD on q_ref, qd_ref plus tau_cmd feed-forward)")
-        .range(0.0, 1.0);
-    b.parameter("pelvis_mode", Value::Integer(0), "0 pelvis fixed to the world, 1 vertical slider with body-weight support")
-        .range(0.0, 1.0);
+    b.parameter(
+        "control_mode",
+        Value::Integer(1),
+        "0 torque (tau_cmd applied), 1 position (PD on q_ref, qd_ref plus tau_cmd feed-forward)",
+    )
+    .range(0.0, 1.0);
+    b.parameter(
+        "pelvis_mode",
+        Value::Integer(0),
+        "0 pelvis fixed to the world, 1 vertical slider with body-weight support",
+    )
+    .range(0.0, 1.0);
     b.parameter("dt_internal", r(1e-3), "internal physics and controller step").unit("s").min(0.0);
     b.parameter("gravity", r(9.81), "gravitational acceleration").unit("m/s2").min(0.0);
-    b.parameter("pelvis_clearance", r(0.0), "height of the soles above the ground with straight legs (q = 0) at the pelvis height")
-        .unit("m");
+    b.parameter(
+        "pelvis_clearance",
+        r(0.0),
+        "height of the soles above the ground with straight legs (q = 0) at the pelvis height",
+    )
+    .unit("m");
     b.parameter("bws_fraction", r(0.0), "body-weight support in pelvis_mode 1: upward pelvis force as a fraction of the total weight")
         .range(0.0, 1.0);
-    b.parameter("belt_speed", r(0.0), "treadmill belt speed (the ground surface moves backwards)").unit("m/s");
+    b.parameter("belt_speed", r(0.0), "treadmill belt speed (the ground surface moves backwards)")
+        .unit("m/s");
     b.parameter("ground_enabled", Value::Boolean(true), "foot-ground contact on");
     b.parameter("friction", r(0.8), "foot-ground Coulomb friction coefficient").min(0.0);
-    b.parameter("contact_radius", r(0.02), "radius of the heel and toe contact spheres").unit("m").min(0.0);
-    b.parameter("contact_frequency", r(60.0), "natural frequency of the contact constraint softness (stiffer = less penetration)")
-        .unit("Hz")
+    b.parameter("contact_radius", r(0.02), "radius of the heel and toe contact spheres")
+        .unit("m")
         .min(0.0);
-    b.parameter("switch_threshold", r(5.0), "normal force above which a foot switch reads true").unit("N").min(0.0);
-    b.parameter("solver_iterations", Value::Integer(2), "constraint solver substeps per internal step").range(1.0, 50.0);
+    b.parameter(
+        "contact_frequency",
+        r(60.0),
+        "natural frequency of the contact constraint softness (stiffer = less penetration)",
+    )
+    .unit("Hz")
+    .min(0.0);
+    b.parameter("switch_threshold", r(5.0), "normal force above which a foot switch reads true")
+        .unit("N")
+        .min(0.0);
+    b.parameter(
+        "solver_iterations",
+        Value::Integer(2),
+        "constraint solver substeps per internal step",
+    )
+    .range(1.0, 50.0);
     b.parameter("tau_max", r(40.0), "actuator torque saturation").unit("N.m").min(0.0);
-    b.parameter("tau_rate_max", r(0.0), "actuator torque rate limit (0 = none)").unit("N.m/s").min(0.0);
-    b.parameter("gravity_compensation", Value::Boolean(false), "position mode adds the gravity torque of the exoskeleton's own links");
-    b.parameter("pd_implicit", Value::Boolean(true), "position mode evaluates the PD at the end of the internal step (false: at its start)");
+    b.parameter("tau_rate_max", r(0.0), "actuator torque rate limit (0 = none)")
+        .unit("N.m/s")
+        .min(0.0);
+    b.parameter(
+        "gravity_compensation",
+        Value::Boolean(false),
+        "position mode adds the gravity torque of the exoskeleton's own links",
+    );
+    b.parameter(
+        "pd_implicit",
+        Value::Boolean(true),
+        "position mode evaluates the PD at the end of the internal step (false: at its start)",
+    );
     for n in JOINTS {
-        b.parameter(&format!("kp_{n}"), r(400.0), &format!("{n}: PD stiffness")).unit("N.m/rad").min(0.0);
+        b.parameter(&format!("kp_{n}"), r(400.0), &format!("{n}: PD stiffness"))
+            .unit("N.m/rad")
+            .min(0.0);
     }
     for n in JOINTS {
-        b.parameter(&format!("kd_{n}"), r(40.0), &format!("{n}: PD damping")).unit("N.m.s/rad").min(0.0);
+        b.parameter(&format!("kd_{n}"), r(40.0), &format!("{n}: PD damping"))
+            .unit("N.m.s/rad")
+            .min(0.0);
     }
     for n in JOINTS {
         b.parameter(&format!("q0_{n}"), r(0.0), &format!("{n}: initial angle")).unit("rad");
@@ -251,43 +305,105 @@ fn build() -> (ModelSpec, Vrs) {
         b.parameter(&format!("qd0_{n}"), r(0.0), &format!("{n}: initial velocity")).unit("rad/s");
     }
     for (n, lo, hi) in [("hip", -25.0, 100.0), ("knee", 0.0, 100.0), ("ankle", -25.0, 25.0)] {
-        b.parameter(&format!("{n}_min"), r(lo * DEG), &format!("{n} lower hard limit (both sides)")).unit("rad");
-        b.parameter(&format!("{n}_max"), r(hi * DEG), &format!("{n} upper hard limit (both sides)")).unit("rad");
+        b.parameter(
+            &format!("{n}_min"),
+            r(lo * DEG),
+            &format!("{n} lower hard limit (both sides)"),
+        )
+        .unit("rad");
+        b.parameter(
+            &format!("{n}_max"),
+            r(hi * DEG),
+            &format!("{n} upper hard limit (both sides)"),
+        )
+        .unit("rad");
     }
     b.parameter("disturbance_joint", Value::Integer(0), "joint receiving the disturbance torque: 1..6 = r_hip r_knee r_ankle l_hip l_knee l_ankle, 0 = none")
         .range(0.0, 6.0);
-    b.parameter("disturbance_torque", r(-20.0), "disturbance torque added to that actuator after saturation").unit("N.m");
+    b.parameter(
+        "disturbance_torque",
+        r(-20.0),
+        "disturbance torque added to that actuator after saturation",
+    )
+    .unit("N.m");
     b.parameter("disturbance_start", r(13.0), "disturbance start time (inclusive)").unit("s");
     b.parameter("disturbance_stop", r(13.5), "disturbance stop time (exclusive)").unit("s");
     b.parameter("hip_width", r(0.36), "lateral distance between the hip joints").unit("m").min(0.0);
     b.parameter("thigh_length", r(0.42), "hip to knee axis distance").unit("m").min(0.0);
     b.parameter("shank_length", r(0.43), "knee to ankle axis distance").unit("m").min(0.0);
     b.parameter("ankle_height", r(0.07), "ankle axis height above the sole").unit("m").min(0.0);
-    b.parameter("heel_offset", r(0.05), "heel sphere centre behind the ankle axis").unit("m").min(0.0);
-    b.parameter("toe_offset", r(0.17), "toe sphere centre in front of the ankle axis").unit("m").min(0.0);
+    b.parameter("heel_offset", r(0.05), "heel sphere centre behind the ankle axis")
+        .unit("m")
+        .min(0.0);
+    b.parameter("toe_offset", r(0.17), "toe sphere centre in front of the ankle axis")
+        .unit("m")
+        .min(0.0);
     for (n, m, cx, cy, i, what) in [
-        ("pelvis", 7.591, -0.10, 0.10, 0.10, "pelvis/back frame (origin midway between the hip axes)"),
+        (
+            "pelvis",
+            7.591,
+            -0.10,
+            0.10,
+            0.10,
+            "pelvis/back frame (origin midway between the hip axes)",
+        ),
         ("thigh", 1.715, 0.0, -0.18, 0.025, "thigh (origin at the hip axis)"),
         ("shank", 1.647, 0.0, -0.18, 0.025, "shank (origin at the knee axis)"),
         ("foot", 0.909, 0.05, -0.045, 0.0047, "foot (origin at the ankle axis)"),
     ] {
-        b.parameter(&format!("mass_{n}"), r(m), &format!("{what}: mass (unverified)")).unit("kg").min(0.0);
-        b.parameter(&format!("com_x_{n}"), r(cx), &format!("{what}: centre of mass, anterior")).unit("m");
-        b.parameter(&format!("com_y_{n}"), r(cy), &format!("{what}: centre of mass, along the segment (up)")).unit("m");
-        b.parameter(&format!("inertia_{n}"), r(i), &format!("{what}: sagittal moment of inertia about the centre of mass"))
-            .unit("kg.m2")
+        b.parameter(&format!("mass_{n}"), r(m), &format!("{what}: mass (unverified)"))
+            .unit("kg")
             .min(0.0);
+        b.parameter(&format!("com_x_{n}"), r(cx), &format!("{what}: centre of mass, anterior"))
+            .unit("m");
+        b.parameter(
+            &format!("com_y_{n}"),
+            r(cy),
+            &format!("{what}: centre of mass, along the segment (up)"),
+        )
+        .unit("m");
+        b.parameter(
+            &format!("inertia_{n}"),
+            r(i),
+            &format!("{what}: sagittal moment of inertia about the centre of mass"),
+        )
+        .unit("kg.m2")
+        .min(0.0);
     }
     for n in LINKS {
-        b.parameter(&format!("add_mass_{n}"), r(0.0), &format!("{n}: attached mass (e.g. a strapped human segment)")).unit("kg").min(0.0);
-        b.parameter(&format!("add_com_x_{n}"), r(0.0), &format!("{n}: attached centre of mass, anterior, in the link frame")).unit("m");
-        b.parameter(&format!("add_com_y_{n}"), r(0.0), &format!("{n}: attached centre of mass, along the segment, in the link frame")).unit("m");
-        b.parameter(&format!("add_inertia_{n}"), r(0.0), &format!("{n}: attached sagittal moment of inertia about its own centre of mass"))
-            .unit("kg.m2")
-            .min(0.0);
+        b.parameter(
+            &format!("add_mass_{n}"),
+            r(0.0),
+            &format!("{n}: attached mass (e.g. a strapped human segment)"),
+        )
+        .unit("kg")
+        .min(0.0);
+        b.parameter(
+            &format!("add_com_x_{n}"),
+            r(0.0),
+            &format!("{n}: attached centre of mass, anterior, in the link frame"),
+        )
+        .unit("m");
+        b.parameter(
+            &format!("add_com_y_{n}"),
+            r(0.0),
+            &format!("{n}: attached centre of mass, along the segment, in the link frame"),
+        )
+        .unit("m");
+        b.parameter(
+            &format!("add_inertia_{n}"),
+            r(0.0),
+            &format!("{n}: attached sagittal moment of inertia about its own centre of mass"),
+        )
+        .unit("kg.m2")
+        .min(0.0);
     }
     let pelvis_height = b
-        .calculated_parameter("pelvis_height", r(0.92), "initial height of the hip axis above the ground")
+        .calculated_parameter(
+            "pelvis_height",
+            r(0.92),
+            "initial height of the hip axis above the ground",
+        )
         .unit("m")
         .vr();
 

@@ -135,8 +135,10 @@ impl ExoWorld {
         }
 
         // Ground and feet.
-        let ground_group = InteractionGroups::new(Group::GROUP_1, Group::GROUP_2, InteractionTestMode::And);
-        let foot_group = InteractionGroups::new(Group::GROUP_2, Group::GROUP_1, InteractionTestMode::And);
+        let ground_group =
+            InteractionGroups::new(Group::GROUP_1, Group::GROUP_2, InteractionTestMode::And);
+        let foot_group =
+            InteractionGroups::new(Group::GROUP_2, Group::GROUP_1, InteractionTestMode::And);
         let mut ground = None;
         if p.ground_enabled {
             let gb = w.bodies.insert(

@@ -1,0 +1,214 @@
+//! Helpers shared by the fmu-exo integration tests: an instance driver and an independent
+//! planar rigid-body oracle (forward kinematics from the parameters, Jacobians and gravity
+//! torques by central finite differences), written without the crate's own dynamics code.
+#![allow(dead_code)]
+
+use fmi2_export::{Env, Instance, Model, Status, Value};
+use fmu_exo::ExoModel;
+
+pub const JOINTS: [&str; 6] = ["r_hip", "r_knee", "r_ankle", "l_hip", "l_knee", "l_ankle"];
+
+pub struct Sim {
+    pub inst: Instance<ExoModel>,
+    pub t: f64,
+}
+
+pub fn value_for(name: &str, x: f64) -> Value {
+    match &ExoModel::spec().by_name(name).unwrap_or_else(|| panic!("no variable {name}")).start {
+        Value::Real(_) => Value::Real(x),
+        Value::Integer(_) => Value::Integer(x as i32),
+        Value::Boolean(_) => Value::Boolean(x != 0.0),
+        Value::String(_) => panic!("{name} is a String"),
+    }
+}
+
+impl Sim {
+    /// An initialized instance with these parameters (Integer and Boolean given as f64).
+    pub fn new(params: &[(&str, f64)]) -> Sim {
+        Self::try_new(params).unwrap_or_else(|e| panic!("initialization failed: {e}"))
+    }
+
+    pub fn try_new(params: &[(&str, f64)]) -> Result<Sim, String> {
+        let spec = ExoModel::spec();
+        let msgs = std::sync::Arc::new(std::sync::Mutex::new(Vec::<String>::new()));
+        let m2 = msgs.clone();
+        let logger: fmi2_export::instance::Logger = Box::new(move |_s, _c, m| {
+            m2.lock().unwrap().push(m.to_string());
+        });
+        let mut inst = Instance::<ExoModel>::instantiate(
+            "exo",
+            &spec.guid,
+            Env::default(),
+            Some(logger),
+            false,
+        )?;
+        assert_eq!(inst.setup_experiment(0.0, None), Status::Ok);
+        assert_eq!(inst.enter_initialization_mode(), Status::Ok);
+        for (n, x) in params {
+            assert_eq!(inst.set(&[spec.vr(n)], vec![value_for(n, *x)]), Status::Ok, "set {n}");
+        }
+        if inst.exit_initialization_mode() != Status::Ok {
+            return Err(msgs.lock().unwrap().join("; "));
+        }
+        Ok(Sim { inst, t: 0.0 })
+    }
+
+    pub fn set(&mut self, name: &str, x: f64) {
+        let spec = ExoModel::spec();
+        assert_eq!(
+            self.inst.set(&[spec.vr(name)], vec![value_for(name, x)]),
+            Status::Ok,
+            "set {name}"
+        );
+    }
+
+    pub fn set_joint(&mut self, prefix: &str, x: [f64; 6]) {
+        for j in 0..6 {
+            self.set(&format!("{prefix}_{}", JOINTS[j]), x[j]);
+        }
+    }
+
+    pub fn step(&mut self, h: f64) {
+        let st = self.inst.do_step(self.t, h, true);
+        assert_eq!(st, Status::Ok, "doStep at t = {}", self.t);
+        self.t = self.inst.time();
+    }
+
+    pub fn real(&self, name: &str) -> f64 {
+        self.inst.values().real(ExoModel::spec().vr(name))
+    }
+
+    pub fn boolean(&self, name: &str) -> bool {
+        self.inst.values().boolean(ExoModel::spec().vr(name))
+    }
+
+    pub fn joint(&self, prefix: &str) -> [f64; 6] {
+        std::array::from_fn(|j| self.real(&format!("{prefix}_{}", JOINTS[j])))
+    }
+
+    /// Every output, as bits, for bit-identity checks.
+    pub fn output_bits(&self) -> Vec<u64> {
+        let spec = ExoModel::spec();
+        spec.variables
+            .iter()
+            .filter(|v| v.causality == fmi2_export::Causality::Output)
+            .map(|v| match self.inst.values().get(v.vr).unwrap() {
+                Value::Real(x) => x.to_bits(),
+                Value::Boolean(b) => *b as u64,
+                Value::Integer(i) => *i as u64,
+                Value::String(_) => 0,
+            })
+            .collect()
+    }
+}
+
+/// Planar leg (hip, knee, ankle) with the default or given segment data, for the oracle.
+#[derive(Clone, Copy, Debug)]
+pub struct Leg {
+    pub thigh_length: f64,
+    pub shank_length: f64,
+    /// (mass, com_x, com_y, inertia) of thigh, shank, foot.
+    pub seg: [(f64, f64, f64, f64); 3],
+    pub gravity: f64,
+}
+
+pub const DEFAULT_LEG: Leg = Leg {
+    thigh_length: 0.42,
+    shank_length: 0.43,
+    seg: [(1.715, 0.0, -0.18, 0.025), (1.647, 0.0, -0.18, 0.025), (0.909, 0.05, -0.045, 0.0047)],
+    gravity: 9.81,
+};
+
+fn rot(th: f64, p: [f64; 2]) -> [f64; 2] {
+    let (s, c) = th.sin_cos();
+    [c * p[0] - s * p[1], s * p[0] + c * p[1]]
+}
+
+impl Leg {
+    /// Absolute segment angles (rotation about +z) from the joint angles: knee flexion turns
+    /// the shank backwards, so it enters with a minus sign.
+    pub fn angles(q: [f64; 3]) -> [f64; 3] {
+        let a1 = q[0];
+        let a2 = a1 - q[1];
+        let a3 = a2 + q[2];
+        [a1, a2, a3]
+    }
+
+    /// Centres of mass of thigh, shank, foot relative to the hip axis.
+    pub fn coms(&self, q: [f64; 3]) -> [[f64; 2]; 3] {
+        let a = Self::angles(q);
+        let knee = rot(a[0], [0.0, -self.thigh_length]);
+        let ks = rot(a[1], [0.0, -self.shank_length]);
+        let ankle = [knee[0] + ks[0], knee[1] + ks[1]];
+        let origins = [[0.0, 0.0], knee, ankle];
+        std::array::from_fn(|i| {
+            let c = rot(a[i], [self.seg[i].1, self.seg[i].2]);
+            [origins[i][0] + c[0], origins[i][1] + c[1]]
+        })
+    }
+
+    /// Joint-space mass matrix from Jacobians by central differences.
+    pub fn mass_matrix(&self, q: [f64; 3]) -> [[f64; 3]; 3] {
+        let e = 1e-6;
+        let mut jac = [[[0.0; 3]; 2]; 3]; // [segment][x/y][dof]
+        for k in 0..3 {
+            let mut qp = q;
+            let mut qm = q;
+            qp[k] += e;
+            qm[k] -= e;
+            let (cp, cm) = (self.coms(qp), self.coms(qm));
+            for i in 0..3 {
+                for d in 0..2 {
+                    jac[i][d][k] = (cp[i][d] - cm[i][d]) / (2.0 * e);
+                }
+            }
+        }
+        // Angular Jacobian: d(angle_i)/dq_k.
+        let jw = [[1.0, 0.0, 0.0], [1.0, -1.0, 0.0], [1.0, -1.0, 1.0]];
+        let mut m = [[0.0; 3]; 3];
+        for i in 0..3 {
+            let (mass, _, _, inertia) = self.seg[i];
+            for a in 0..3 {
+                for b in 0..3 {
+                    m[a][b] += mass * (jac[i][0][a] * jac[i][0][b] + jac[i][1][a] * jac[i][1][b])
+                        + inertia * jw[i][a] * jw[i][b];
+                }
+            }
+        }
+        m
+    }
+
+    pub fn potential(&self, q: [f64; 3]) -> f64 {
+        let c = self.coms(q);
+        (0..3).map(|i| self.seg[i].0 * self.gravity * c[i][1]).sum()
+    }
+
+    /// Torque that holds the leg still at q: dV/dq.
+    pub fn holding_torque(&self, q: [f64; 3]) -> [f64; 3] {
+        let e = 1e-6;
+        std::array::from_fn(|k| {
+            let mut qp = q;
+            let mut qm = q;
+            qp[k] += e;
+            qm[k] -= e;
+            (self.potential(qp) - self.potential(qm)) / (2.0 * e)
+        })
+    }
+}
+
+/// Solves a 3×3 system by Cramer's rule.
+pub fn solve3(m: [[f64; 3]; 3], b: [f64; 3]) -> [f64; 3] {
+    let det = |m: [[f64; 3]; 3]| {
+        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+    };
+    let d = det(m);
+    std::array::from_fn(|k| {
+        let mut mk = m;
+        for r in 0..3 {
+            mk[r][k] = b[r];
+        }
+        det(mk) / d
+    })
+}

@@ -1,0 +1,294 @@
+//! The multibody against analytic and independently computed results.
+
+mod common;
+use common::*;
+
+const DEG: f64 = std::f64::consts::PI / 180.0;
+
+/// Wide limits so that free-swing tests never touch them.
+const WIDE: [(&str, f64); 6] = [
+    ("hip_min", -3.0),
+    ("hip_max", 3.0),
+    ("knee_min", -3.0),
+    ("knee_max", 3.0),
+    ("ankle_min", -3.0),
+    ("ankle_max", 3.0),
+];
+
+#[test]
+fn compound_pendulum_period_matches_analytic() {
+    // Thigh alone: shank and foot made negligible, so the right leg is a compound pendulum
+    // about the hip with I = I_c + m d².
+    let theta0 = 0.1;
+    let mut p: Vec<(&str, f64)> = vec![
+        ("control_mode", 0.0),
+        ("ground_enabled", 0.0),
+        ("mass_shank", 1e-6),
+        ("inertia_shank", 1e-9),
+        ("mass_foot", 1e-6),
+        ("inertia_foot", 1e-9),
+        ("q0_r_hip", theta0),
+    ];
+    p.extend_from_slice(&WIDE);
+    let mut sim = Sim::new(&p);
+    let (m, d, ic, g): (f64, f64, f64, f64) = (1.715, 0.18, 0.025, 9.81);
+    let t0 = 2.0 * std::f64::consts::PI * ((ic + m * d * d) / (m * g * d)).sqrt();
+    let t_exact = t0 * (1.0 + theta0 * theta0 / 16.0 + 11.0 * theta0.powi(4) / 3072.0);
+    // Downward zero crossings of the hip angle, interpolated linearly.
+    let h = 1e-3;
+    let mut prev = sim.real("q_r_hip");
+    let mut crossings = Vec::new();
+    while sim.t < 3.0 * t_exact {
+        sim.step(h);
+        let q = sim.real("q_r_hip");
+        if prev > 0.0 && q <= 0.0 {
+            crossings.push(sim.t - h * q / (q - prev));
+        }
+        prev = q;
+    }
+    assert!(crossings.len() >= 2, "no full period in {crossings:?}");
+    let n = crossings.len() - 1;
+    let period = (crossings[n] - crossings[0]) / n as f64;
+    let err = (period - t_exact) / t_exact;
+    println!("pendulum period {period:.6} s, analytic {t_exact:.6} s, relative error {err:.2e}");
+    assert!(err.abs() < 2e-3, "period {period} vs analytic {t_exact} (error {err:.2e})");
+}
+
+#[test]
+fn free_triple_pendulum_conserves_energy() {
+    let mut p: Vec<(&str, f64)> = vec![
+        ("control_mode", 0.0),
+        ("ground_enabled", 0.0),
+        ("q0_r_hip", 0.4),
+        ("q0_r_knee", 0.6),
+        ("q0_r_ankle", -0.2),
+        ("q0_l_hip", -0.3),
+    ];
+    p.extend_from_slice(&WIDE);
+    let mut sim = Sim::new(&p);
+    let energy = |s: &Sim| s.inst.model().running.as_ref().unwrap().world.energy();
+    let e0 = energy(&sim);
+    // Energy swing scale: the potential energy above the hanging rest pose.
+    let rest = Sim::new(&[("control_mode", 0.0), ("ground_enabled", 0.0)]);
+    let scale = e0 - energy(&rest);
+    let mut worst: f64 = 0.0;
+    let mut last = 0.0;
+    while sim.t < 4.0 {
+        sim.step(0.01);
+        last = energy(&sim) - e0;
+        worst = worst.max(last.abs());
+    }
+    println!(
+        "energy: initial swing energy {scale:.4} J, max |drift| {worst:.3e} J ({:.2e} relative), final {last:.3e} J",
+        worst / scale
+    );
+    assert!(scale > 1.0);
+    assert!(worst / scale < 1e-2, "energy drift {worst} J of {scale} J");
+}
+
+#[test]
+fn pure_joint_torque_gives_inverse_mass_matrix_times_torque() {
+    let q = [0.4, 0.7, -0.2, -0.1, 0.3, 0.2];
+    let tau_cmd = [3.0, -2.0, 0.5, 1.0, 2.0, -0.3];
+    let tau_int = [0.0, 1.5, 0.0, -0.5, 0.0, 0.2];
+    let mut p: Vec<(&str, f64)> = vec![
+        ("control_mode", 0.0),
+        ("ground_enabled", 0.0),
+        ("gravity", 0.0),
+        ("dt_internal", 1e-5),
+    ];
+    let names: Vec<String> = JOINTS.iter().map(|j| format!("q0_{j}")).collect();
+    for j in 0..6 {
+        p.push((names[j].as_str(), q[j]));
+    }
+    let mut sim = Sim::new(&p);
+    sim.set_joint("tau_cmd", tau_cmd);
+    sim.set_joint("tau_int", tau_int);
+    sim.step(1e-5);
+    let qdd = sim.joint("qdd");
+    let tau_motor = sim.joint("tau_motor");
+    let leg = Leg { gravity: 0.0, ..DEFAULT_LEG };
+    for side in 0..2 {
+        let o = 3 * side;
+        let qs = [q[o], q[o + 1], q[o + 2]];
+        // The exoskeleton feels its motor torque minus the torque it applies to the human.
+        let tau: [f64; 3] = std::array::from_fn(|k| tau_cmd[o + k] - tau_int[o + k]);
+        let expected = solve3(leg.mass_matrix(qs), tau);
+        for k in 0..3 {
+            assert_eq!(tau_motor[o + k], tau_cmd[o + k]);
+            let err = (qdd[o + k] - expected[k]).abs();
+            println!("{}: qdd {:.6} oracle {:.6}", JOINTS[o + k], qdd[o + k], expected[k]);
+            assert!(
+                err < 1e-4 * expected[k].abs().max(1.0),
+                "{}: qdd {} vs M⁻¹τ {}",
+                JOINTS[o + k],
+                qdd[o + k],
+                expected[k]
+            );
+        }
+    }
+}
+
+#[test]
+fn holding_torque_equals_gravity_moment() {
+    let q_ref = [0.5, 0.6, 0.1, -0.2, 0.3, -0.1];
+    let mut sim = Sim::new(&[("control_mode", 1.0), ("ground_enabled", 0.0)]);
+    sim.set_joint("q_ref", q_ref);
+    for _ in 0..30 {
+        sim.step(0.1);
+    }
+    let q = sim.joint("q");
+    let tau = sim.joint("tau_motor");
+    for side in 0..2 {
+        let o = 3 * side;
+        let g = DEFAULT_LEG.holding_torque([q[o], q[o + 1], q[o + 2]]);
+        for k in 0..3 {
+            println!("{}: tau_motor {:.6} gravity moment {:.6}", JOINTS[o + k], tau[o + k], g[k]);
+            assert!(
+                (tau[o + k] - g[k]).abs() < 1e-3,
+                "{}: {} vs {}",
+                JOINTS[o + k],
+                tau[o + k],
+                g[k]
+            );
+        }
+    }
+}
+
+#[test]
+fn gravity_compensation_removes_the_static_error() {
+    let q_ref = [0.5, 0.6, 0.1, -0.2, 0.3, -0.1];
+    let mut plain = Sim::new(&[("ground_enabled", 0.0)]);
+    let mut comp = Sim::new(&[("ground_enabled", 0.0), ("gravity_compensation", 1.0)]);
+    for s in [&mut plain, &mut comp] {
+        s.set_joint("q_ref", q_ref);
+        for _ in 0..30 {
+            s.step(0.1);
+        }
+    }
+    let (qp, qc) = (plain.joint("q"), comp.joint("q"));
+    for j in 0..6 {
+        let o = j / 3 * 3;
+        let g = DEFAULT_LEG.holding_torque([qp[o], qp[o + 1], qp[o + 2]])[j % 3];
+        assert!(
+            (qc[j] - q_ref[j]).abs() < 1e-6,
+            "{}: compensated error {}",
+            JOINTS[j],
+            qc[j] - q_ref[j]
+        );
+        // Without compensation the static error is the gravity moment over the stiffness.
+        let expected = -g / 400.0;
+        assert!(
+            ((qp[j] - q_ref[j]) - expected).abs() < 1e-3 * expected.abs() + 1e-7,
+            "{}: plain error {} vs -G/Kp {}",
+            JOINTS[j],
+            qp[j] - q_ref[j],
+            expected
+        );
+    }
+}
+
+#[test]
+fn standing_on_the_ground_carries_the_unsupported_weight() {
+    // Slider pelvis, straight legs held in position mode, 30 % body-weight support.
+    let bws = 0.3;
+    let mut sim = Sim::new(&[
+        ("pelvis_mode", 1.0),
+        ("bws_fraction", bws),
+        ("pelvis_clearance", 0.01),
+        ("add_mass_pelvis", 20.0),
+        ("gravity_compensation", 1.0),
+    ]);
+    for _ in 0..15 {
+        sim.step(0.1);
+    }
+    let total = 7.591 + 2.0 * (1.715 + 1.647 + 0.909) + 20.0;
+    let expected = (1.0 - bws) * total * 9.81;
+    let (r, l) = (sim.real("grf_r"), sim.real("grf_l"));
+    let pen = sim.real("penetration");
+    println!("grf_r {r:.3} N, grf_l {l:.3} N, sum {:.3} N, expected {expected:.3} N, penetration {:.2} mm, pelvis_y {:.4} m", r + l, pen * 1e3, sim.real("pelvis_y"));
+    assert!(((r + l) - expected).abs() < 0.01 * expected, "sum {} vs {expected}", r + l);
+    assert!((r - l).abs() < 0.02 * expected, "asymmetric: {r} vs {l}");
+    assert!(
+        sim.boolean("heel_r")
+            && sim.boolean("toe_r")
+            && sim.boolean("heel_l")
+            && sim.boolean("toe_l")
+    );
+    assert!(pen < 2e-3, "penetration {pen} m");
+    // The pelvis rests where the soles touch the ground.
+    let stand = 0.42 + 0.43 + 0.07;
+    assert!((sim.real("pelvis_y") - stand).abs() < 3e-3, "pelvis at {}", sim.real("pelvis_y"));
+}
+
+#[test]
+fn limits_hold_under_impact() {
+    // Full torque into the knee flexion and hip extension limits, sampled every internal step.
+    let mut sim = Sim::new(&[("control_mode", 0.0), ("ground_enabled", 0.0)]);
+    sim.set("tau_cmd_r_knee", 40.0);
+    sim.set("tau_cmd_l_hip", -40.0);
+    sim.set("tau_cmd_l_ankle", 40.0);
+    let (mut knee, mut hip, mut ankle) = (f64::MIN, f64::MAX, f64::MIN);
+    while sim.t < 0.8 {
+        sim.step(1e-3);
+        knee = knee.max(sim.real("q_r_knee"));
+        hip = hip.min(sim.real("q_l_hip"));
+        ankle = ankle.max(sim.real("q_l_ankle"));
+    }
+    println!(
+        "knee max {:.3} deg, hip min {:.3} deg, ankle max {:.3} deg",
+        knee / DEG,
+        hip / DEG,
+        ankle / DEG
+    );
+    for (what, x, lim) in
+        [("knee", knee, 100.0 * DEG), ("hip", -hip, 25.0 * DEG), ("ankle", ankle, 25.0 * DEG)]
+    {
+        assert!(x > lim - 0.5 * DEG, "{what} never reached its limit: {x}");
+        assert!(x < lim + 0.5 * DEG, "{what} overshoots its limit: {} deg", x / DEG);
+    }
+    // Resting on the limit: the final value sits at the limit.
+    assert!((sim.real("q_r_knee") - 100.0 * DEG).abs() < 0.2 * DEG);
+}
+
+#[test]
+fn treadmill_belt_drags_loaded_feet_backwards() {
+    // A standing exoskeleton with held joints: on a still belt the hips stay put; on a moving
+    // belt friction pulls the feet back harder than the hip actuators can resist, so the
+    // hips extend.
+    let hips = |belt: f64| {
+        let mut sim = Sim::new(&[
+            ("pelvis_mode", 1.0),
+            ("pelvis_clearance", 0.005),
+            ("belt_speed", belt),
+            ("gravity_compensation", 1.0),
+        ]);
+        for _ in 0..3 {
+            sim.step(0.1);
+        }
+        (sim.real("q_r_hip"), sim.real("q_l_hip"), sim.real("tau_motor_r_hip"))
+    };
+    let (r0, l0, _) = hips(0.0);
+    let (r1, l1, tau) = hips(0.5);
+    println!("still belt: hips {r0:.4} {l0:.4}; belt 0.5 m/s: hips {r1:.4} {l1:.4}, r_hip torque {tau:.2}");
+    assert!(r0.abs() < 0.01 && l0.abs() < 0.01);
+    assert!(r1 < -0.05 && l1 < -0.05);
+    assert!(tau > 39.0, "the hip actuator resists the drag at its limit: {tau}");
+}
+
+#[test]
+fn bad_parameters_fail_with_their_name() {
+    for (name, x) in [
+        ("q0_r_knee", -0.2),
+        ("dt_internal", 0.0),
+        ("disturbance_joint", 7.0),
+        ("mass_thigh", 0.0),
+        ("control_mode", 2.0),
+        ("bws_fraction", 1.5),
+    ] {
+        match Sim::try_new(&[(name, x)]) {
+            Ok(_) => panic!("{name} = {x} accepted"),
+            Err(e) => assert!(e.contains(name), "message for {name}: {e}"),
+        }
+    }
+}
