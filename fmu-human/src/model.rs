@@ -1,0 +1,224 @@
+//! The human FMU: inverse dynamics of a model's tree at the exoskeleton's joint kinematics.
+
+use std::path::{Path, PathBuf};
+
+use fmi2_export::{Env, Log, Model, ModelError, ModelResult, ModelSpec, Values};
+use serde::{Deserialize, Serialize};
+
+use crate::multibody::Workspace;
+use crate::osim::{self, OsimModel};
+use crate::variables::{self, JOINTS, NJ};
+
+/// Inverse dynamics of one model with the six joints mapped onto its coordinates.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Engine {
+    model: OsimModel,
+    /// Tree coordinate driven by each joint, and its sign.
+    map: [usize; NJ],
+    sign: [f64; NJ],
+    #[serde(skip)]
+    scratch: Scratch,
+}
+
+/// Buffers reused between calls; rebuilt on first use after deserialization.
+#[derive(Clone, Debug, Default)]
+struct Scratch {
+    ws: Workspace,
+    q: Vec<f64>,
+    qd: Vec<f64>,
+    qdd: Vec<f64>,
+    tau: Vec<f64>,
+}
+
+impl Engine {
+    /// Maps joint j onto coordinate `coords[j]` with sign `signs[j]` (±1).
+    pub fn new(model: OsimModel, coords: [&str; NJ], signs: [f64; NJ]) -> Result<Self, String> {
+        let tree = &model.tree;
+        let mut map = [0usize; NJ];
+        for j in 0..NJ {
+            let name = coords[j].trim();
+            let Some(c) = tree.coordinate_index(name) else {
+                let known: Vec<&str> = tree.coordinates().iter().map(|c| c.name.as_str()).collect();
+                return Err(format!(
+                    "coord_{} = {name:?} is not a coordinate of model {:?}; its coordinates are: {}",
+                    JOINTS[j],
+                    model.name,
+                    known.join(" ")
+                ));
+            };
+            if let Some(k) = (0..j).find(|&k| map[k] == c) {
+                return Err(format!(
+                    "coord_{} and coord_{} both map coordinate {name}",
+                    JOINTS[k], JOINTS[j]
+                ));
+            }
+            if let Some(cp) = model.couplers.iter().find(|cp| cp.dependent == c) {
+                return Err(format!(
+                    "coord_{} = {name} follows coordinate {} through constraint {}; map that \
+                     coordinate instead",
+                    JOINTS[j],
+                    tree.coordinates()[cp.independent].name,
+                    cp.name
+                ));
+            }
+            if signs[j] != 1.0 && signs[j] != -1.0 {
+                return Err(format!("sign_{} = {} must be +1 or -1", JOINTS[j], signs[j]));
+            }
+            map[j] = c;
+        }
+        Ok(Engine { model, map, sign: signs, scratch: Scratch::default() })
+    }
+
+    pub fn model(&self) -> &OsimModel {
+        &self.model
+    }
+
+    /// The mapped tree coordinate of each joint.
+    pub fn map(&self) -> [usize; NJ] {
+        self.map
+    }
+
+    /// tau_int for the joint kinematics (q, q̇, q̈), in the joints' conventions.
+    pub fn evaluate(
+        &mut self,
+        q: &[f64; NJ],
+        qd: &[f64; NJ],
+        qdd: &[f64; NJ],
+    ) -> Result<[f64; NJ], String> {
+        for (what, x) in [("q", q), ("qd", qd), ("qdd", qdd)] {
+            if let Some(j) = x.iter().position(|v| !v.is_finite()) {
+                return Err(format!(
+                    "input {what}_{} = {} is not a finite number",
+                    JOINTS[j], x[j]
+                ));
+            }
+        }
+        let tree = &self.model.tree;
+        let n = tree.nq();
+        let s = &mut self.scratch;
+        if s.q.len() != n {
+            s.q = vec![0.0; n];
+            s.qd = vec![0.0; n];
+            s.qdd = vec![0.0; n];
+            s.tau = vec![0.0; n];
+        }
+        for (dst, c) in s.q.iter_mut().zip(tree.coordinates()) {
+            *dst = c.default_value;
+        }
+        s.qd.iter_mut().for_each(|v| *v = 0.0);
+        s.qdd.iter_mut().for_each(|v| *v = 0.0);
+        for j in 0..NJ {
+            let c = self.map[j];
+            s.q[c] = self.sign[j] * q[j];
+            s.qd[c] = self.sign[j] * qd[j];
+            s.qdd[c] = self.sign[j] * qdd[j];
+        }
+        self.model.apply_couplers(&mut s.q, &mut s.qd, &mut s.qdd);
+        tree.inverse_dynamics_into(&mut s.ws, &s.q, &s.qd, &s.qdd, &mut s.tau)
+            .map_err(|e| format!("inverse dynamics: {e}"))?;
+        // Virtual work: a coupled coordinate's force acts on its independent coordinate
+        // through d(dependent)/d(independent).
+        for cp in &self.model.couplers {
+            let d1 = cp.eval(s.q[cp.independent])[1];
+            s.tau[cp.independent] += s.tau[cp.dependent] * d1;
+        }
+        let mut out = [0.0; NJ];
+        for j in 0..NJ {
+            out[j] = self.sign[j] * s.tau[self.map[j]];
+        }
+        Ok(out)
+    }
+}
+
+/// The FMU model: the engine is built in `initialize` from the parameters.
+#[derive(Debug, Default, Serialize, Deserialize)]
+pub struct HumanModel {
+    engine: Option<Engine>,
+}
+
+/// Where `model_file` points: absolute as given, relative against the FMU's resources.
+pub fn resolve_model_path(model_file: &str, resources: Option<&Path>) -> PathBuf {
+    let f = model_file.trim();
+    let f = f.strip_prefix("file://").unwrap_or(f);
+    let p = Path::new(f);
+    match resources {
+        Some(r) if p.is_relative() => r.join(p),
+        _ => p.to_path_buf(),
+    }
+}
+
+impl HumanModel {
+    fn compute(&mut self, values: &mut Values) -> ModelResult {
+        let v = variables::vars();
+        let engine = self
+            .engine
+            .as_mut()
+            .ok_or_else(|| ModelError::error("human: the model is not initialized"))?;
+        let q = v.q.map(|vr| values.real(vr));
+        let qd = v.qd.map(|vr| values.real(vr));
+        let qdd = v.qdd.map(|vr| values.real(vr));
+        let tau = engine.evaluate(&q, &qd, &qdd).map_err(ModelError::error)?;
+        for j in 0..NJ {
+            values.set_real(v.tau_int[j], tau[j]);
+        }
+        Ok(())
+    }
+}
+
+impl Model for HumanModel {
+    fn spec() -> &'static ModelSpec {
+        variables::spec()
+    }
+
+    fn new(_env: &Env) -> ModelResult<Self> {
+        Ok(HumanModel::default())
+    }
+
+    fn initialize(&mut self, values: &mut Values, env: &Env, log: &mut dyn Log) -> ModelResult {
+        let v = variables::vars();
+        let file = values.string(v.model_file).to_string();
+        let model = if file.trim().is_empty() {
+            let (m, h) = (values.real(v.body_mass), values.real(v.body_height));
+            let text = crate::builtin::osim_text(m, h).map_err(ModelError::error)?;
+            osim::parse(&text, "built-in model").map_err(|e| ModelError::error(e.to_string()))?
+        } else {
+            let path = resolve_model_path(&file, env.resources.as_deref());
+            osim::load(&path).map_err(|e| ModelError::error(format!("model_file: {e}")))?
+        };
+        let coords: Vec<String> = v.coord.iter().map(|vr| values.string(*vr).to_string()).collect();
+        let coords: [&str; NJ] = std::array::from_fn(|j| coords[j].as_str());
+        let signs = v.sign.map(|vr| values.real(vr));
+        let engine = Engine::new(model, coords, signs).map_err(ModelError::error)?;
+        log.log(
+            "logEvents",
+            &format!(
+                "model {:?}: {} bodies, {} coordinates, {} coupled; joints -> {}",
+                engine.model.name,
+                engine.model.tree.bodies().len(),
+                engine.model.tree.nq(),
+                engine.model.couplers.len(),
+                (0..NJ)
+                    .map(|j| format!("{}{}", if signs[j] < 0.0 { "-" } else { "" }, coords[j]))
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            ),
+        );
+        self.engine = Some(engine);
+        self.compute(values)
+    }
+
+    fn evaluate(&mut self, values: &mut Values, _log: &mut dyn Log) -> ModelResult {
+        self.compute(values)
+    }
+
+    fn do_step(
+        &mut self,
+        values: &mut Values,
+        _t: f64,
+        _h: f64,
+        _log: &mut dyn Log,
+    ) -> ModelResult {
+        // Inputs are held over the step; the outputs belong to them.
+        self.compute(values)
+    }
+}

@@ -1,0 +1,168 @@
+//! The variable table of the human FMU: the single hand-written description of its interface.
+
+use std::sync::LazyLock;
+
+use fmi2_export::{ModelInfo, ModelSpec, SpecBuilder, Value, Vr};
+
+/// Joint suffixes in the project's order (the Exo-H3's joints 1..6).
+pub const JOINTS: [&str; 6] = ["r_hip", "r_knee", "r_ankle", "l_hip", "l_knee", "l_ankle"];
+pub const NJ: usize = 6;
+
+/// Default coordinate map: Rajagopal's coordinate names (also those of the built-in model).
+pub const DEFAULT_COORDS: [&str; NJ] = crate::builtin::COORDINATES;
+
+/// Value references, grouped for the model.
+#[derive(Debug)]
+pub struct Vars {
+    pub q: [Vr; NJ],
+    pub qd: [Vr; NJ],
+    pub qdd: [Vr; NJ],
+    pub tau_int: [Vr; NJ],
+    pub model_file: Vr,
+    pub body_mass: Vr,
+    pub body_height: Vr,
+    pub coord: [Vr; NJ],
+    pub sign: [Vr; NJ],
+}
+
+pub fn documentation() -> Vec<String> {
+    let p = |s: &str| s.to_string();
+    vec![
+        p("The human side of the exo-cosim platform: inverse dynamics of a musculoskeletal model's \
+           skeleton, as OpenSim's InverseDynamicsSolver computes it, at every evaluation. From the \
+           joint angles, velocities and accelerations q_<j>, qd_<j>, qdd_<j> of the six sagittal joints \
+           r_hip r_knee r_ankle l_hip l_knee l_ankle (rad; hip and knee flexion and ankle dorsiflexion \
+           positive) it returns tau_int_<j> (N.m), the torque the exoskeleton must apply to the passive \
+           human at joint j to move it along (q, qd, qdd): tau = M(q) qdd + C(q, qd) qd + G(q). The \
+           pelvis is held at its default pose, there are no ground reaction forces, and muscles and \
+           other forces are ignored. Outputs depend directly on the inputs (direct feedthrough) and are \
+           recomputed whenever an input changed and after every step."),
+        p("Model. With model_file empty (the default) the FMU uses its built-in 7-segment model \
+           (pelvis, thighs, shanks, feet; pin joints) scaled from body_mass and body_height with de \
+           Leva's (1996) male tables; resources/builtin_75kg_175cm.osim is that model at the default \
+           parameters, for OpenSim. Otherwise model_file names an OpenSim 4.x .osim model (a relative \
+           path is resolved against the FMU's resources folder): bodies, PinJoint, SliderJoint, \
+           WeldJoint, UniversalJoint, GimbalJoint, PlanarJoint and CustomJoint with Constant, \
+           LinearFunction, SimmSpline, PolynomialFunction and MultiplierFunction transforms, offset \
+           frames, gravity, and CoordinateCouplerConstraints (e.g. Rajagopal's patella coordinate \
+           knee_angle_r_beta follows knee_angle_r in value, speed and acceleration). body_mass and \
+           body_height apply to the built-in model only. CustomJoint accelerations follow Simbody's \
+           FunctionBased mobilizer exactly, so results match OpenSim also for knees whose rotations all \
+           follow one coordinate."),
+        p("Coordinate map. Joint j drives the model coordinate coord_<j> (defaults: Rajagopal's \
+           hip_flexion_r knee_angle_r ankle_angle_r hip_flexion_l knee_angle_l ankle_angle_l) with sign \
+           sign_<j> (+1 or -1): q_model = sign_<j> q_<j>, likewise speed and acceleration, and \
+           tau_int_<j> = sign_<j> tau_model. gait2392 and gait10dof18musc use the same names but count \
+           knee flexion negative: set sign_r_knee = sign_l_knee = -1 for them. Coordinates that no \
+           joint maps stay at their default values with zero speed and acceleration."),
+        p("Coupled coordinates. A coordinate beta = s f(q) of a CoordinateCouplerConstraint follows its \
+           independent coordinate q: beta' = s f'(q) q', beta'' = s (f''(q) q'^2 + f'(q) q''). Its \
+           generalized force is folded into the independent coordinate by virtual work: \
+           tau_q,total = tau_q + tau_beta s f'(q). So for Rajagopal, tau_int_r_knee includes the \
+           patella's share. A coupled coordinate cannot itself be mapped to a joint."),
+        p("Errors (fmi2Error with the reason in the log): a missing or unreadable model file, malformed \
+           XML (with the line), an unsupported joint or function type (naming the element and line), an \
+           unknown or doubly mapped coordinate, a sign other than +1 or -1, body mass or height out of \
+           range, and non-finite inputs."),
+    ]
+}
+
+fn build() -> (ModelSpec, Vars) {
+    let info = ModelInfo {
+        model_name: "human".to_string(),
+        model_identifier: "human".to_string(),
+        description:
+            "Inverse dynamics of the lower limbs of an OpenSim musculoskeletal model (or a \
+                      built-in 7-segment model): joint torques from joint kinematics"
+                .to_string(),
+        author: "exo-cosim".to_string(),
+        version: env!("CARGO_PKG_VERSION").to_string(),
+        needs_resources: true,
+        default_start: 0.0,
+        default_stop: 20.0,
+        default_step: 0.1,
+        documentation: documentation(),
+    };
+    let mut b = SpecBuilder::new(info);
+    let r = Value::Real;
+    let q = JOINTS.map(|j| {
+        b.input(&format!("q_{j}"), r(0.0), &format!("Joint angle at {j}")).unit("rad").vr()
+    });
+    let qd = JOINTS.map(|j| {
+        b.input(&format!("qd_{j}"), r(0.0), &format!("Joint angular velocity at {j}"))
+            .unit("rad/s")
+            .vr()
+    });
+    let qdd = JOINTS.map(|j| {
+        b.input(&format!("qdd_{j}"), r(0.0), &format!("Joint angular acceleration at {j}"))
+            .unit("rad/s2")
+            .vr()
+    });
+    let all: Vec<Vr> = q.iter().chain(&qd).chain(&qdd).copied().collect();
+    let tau_int = JOINTS.map(|j| {
+        b.output(
+            &format!("tau_int_{j}"),
+            r(0.0),
+            &format!(
+                "Torque the exoskeleton applies to the human at {j}: the inverse-dynamics \
+                 generalized force of the mapped coordinate"
+            ),
+        )
+        .unit("N.m")
+        .depends_on(&all)
+        .vr()
+    });
+    let model_file = b
+        .parameter(
+            "model_file",
+            Value::String(String::new()),
+            "OpenSim 4.x .osim model; empty = built-in model; relative paths are resolved \
+             against the FMU's resources folder",
+        )
+        .vr();
+    let body_mass = b
+        .parameter("body_mass", r(75.0), "Body mass of the built-in model")
+        .unit("kg")
+        .range(crate::builtin::MASS_RANGE.0, crate::builtin::MASS_RANGE.1)
+        .vr();
+    let body_height = b
+        .parameter("body_height", r(1.75), "Body height of the built-in model")
+        .unit("m")
+        .range(crate::builtin::HEIGHT_RANGE.0, crate::builtin::HEIGHT_RANGE.1)
+        .vr();
+    let mut k = 0;
+    let coord = JOINTS.map(|j| {
+        let v = b
+            .parameter(
+                &format!("coord_{j}"),
+                Value::String(DEFAULT_COORDS[k].to_string()),
+                &format!("Model coordinate driven by joint {j}"),
+            )
+            .vr();
+        k += 1;
+        v
+    });
+    let sign = JOINTS.map(|j| {
+        b.parameter(
+            &format!("sign_{j}"),
+            r(1.0),
+            &format!(
+                "+1 or -1: model coordinate = sign_{j} * q_{j}; tau_int_{j} = sign_{j} * force"
+            ),
+        )
+        .unit("1")
+        .range(-1.0, 1.0)
+        .vr()
+    });
+    (b.build(), Vars { q, qd, qdd, tau_int, model_file, body_mass, body_height, coord, sign })
+}
+
+static TABLE: LazyLock<(ModelSpec, Vars)> = LazyLock::new(build);
+
+pub fn spec() -> &'static ModelSpec {
+    &TABLE.0
+}
+
+pub fn vars() -> &'static Vars {
+    &TABLE.1
+}

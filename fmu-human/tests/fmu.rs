@@ -1,0 +1,353 @@
+//! The human FMU through the export layer's in-process `Instance`: physics of the built-in model,
+//! OpenSim agreement through the FMU interface (coordinate map, signs, coupler folding), bad
+//! input, state save/restore and determinism.
+
+use std::path::PathBuf;
+use std::sync::{Arc, Mutex};
+
+use fmi2_export::{Env, Instance, Status, Value};
+use fmu_human::variables::{spec, JOINTS};
+use fmu_human::HumanModel;
+
+fn data_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/osim")
+}
+
+fn vr(name: &str) -> u32 {
+    spec().vr(name)
+}
+
+struct Fmu {
+    inst: Instance<HumanModel>,
+    log: Arc<Mutex<Vec<String>>>,
+}
+
+fn instantiate(env: Env) -> Fmu {
+    let log = Arc::new(Mutex::new(Vec::new()));
+    let sink = log.clone();
+    let inst = Instance::<HumanModel>::instantiate(
+        "human",
+        &spec().guid,
+        env,
+        Some(Box::new(move |_s, _c, m| sink.lock().unwrap().push(m.to_string()))),
+        true,
+    )
+    .expect("instantiate");
+    Fmu { inst, log }
+}
+
+fn try_init(env: Env, params: &[(&str, Value)]) -> (Fmu, Status) {
+    let mut f = instantiate(env);
+    assert_eq!(f.inst.setup_experiment(0.0, None), Status::Ok);
+    assert_eq!(f.inst.enter_initialization_mode(), Status::Ok);
+    for (name, v) in params {
+        assert_eq!(f.inst.set(&[vr(name)], vec![v.clone()]), Status::Ok, "set {name}");
+    }
+    let s = f.inst.exit_initialization_mode();
+    (f, s)
+}
+
+fn init(params: &[(&str, Value)]) -> Fmu {
+    let (f, s) = try_init(Env::default(), params);
+    assert_eq!(s, Status::Ok, "initialization failed: {:?}", f.log.lock().unwrap());
+    f
+}
+
+fn s(x: &str) -> Value {
+    Value::String(x.to_string())
+}
+
+impl Fmu {
+    fn set_kin(&mut self, q: [f64; 6], qd: [f64; 6], qdd: [f64; 6]) {
+        for (j, name) in JOINTS.iter().enumerate() {
+            let vrs =
+                [vr(&format!("q_{name}")), vr(&format!("qd_{name}")), vr(&format!("qdd_{name}"))];
+            let vals = vec![Value::Real(q[j]), Value::Real(qd[j]), Value::Real(qdd[j])];
+            assert_eq!(self.inst.set(&vrs, vals), Status::Ok);
+        }
+    }
+    fn tau(&mut self) -> [f64; 6] {
+        let vrs: Vec<u32> = JOINTS.iter().map(|j| vr(&format!("tau_int_{j}"))).collect();
+        let mut out = [0.0; 6];
+        let st = self.inst.get(&vrs, &mut out, "Real", |v| match v {
+            Value::Real(x) => Some(*x),
+            _ => None,
+        });
+        assert_eq!(st, Status::Ok, "{:?}", self.log.lock().unwrap());
+        out
+    }
+    fn last_log(&self) -> String {
+        self.log.lock().unwrap().join("\n")
+    }
+}
+
+#[test]
+fn builtin_static_hip_torque_is_the_gravity_moment_of_the_straight_leg() {
+    let (m, h) = (82.0, 1.83);
+    let mut f = init(&[("body_mass", Value::Real(m)), ("body_height", Value::Real(h))]);
+    let th: f64 = 0.6;
+    f.set_kin([th, 0.0, 0.0, 0.0, 0.0, 0.0], [0.0; 6], [0.0; 6]);
+    let tau = f.tau();
+    // de Leva segment data as documented in builtin.rs.
+    let sc = h / 1.741;
+    let (lt, ls, lf) = (0.4222 * sc, 0.4340 * sc, 0.2581 * sc);
+    let (mt, ms, mf) = (0.1416 * m, 0.0433 * m, 0.0137 * m);
+    let (fx, fy) = ((0.4415 - 0.25) * lf, -0.5 * 0.039 * h);
+    let g = 9.80665;
+    // Horizontal COM distances in front of the hip with the leg rotated forward by th.
+    let x_foot = (lt + ls) * th.sin() + fx * th.cos() - fy * th.sin();
+    let moment =
+        g * (mt * 0.4095 * lt * th.sin() + ms * (lt + 0.4459 * ls) * th.sin() + mf * x_foot);
+    assert!((tau[0] - moment).abs() < 1e-9, "hip {} vs {moment}", tau[0]);
+    // The left leg hangs straight: only the foot's forward COM loads its hip and ankle.
+    assert!((tau[3] - g * mf * fx).abs() < 1e-9);
+    assert!((tau[5] - g * mf * fx).abs() < 1e-9);
+}
+
+#[test]
+fn builtin_knee_swing_has_inertial_and_centrifugal_terms() {
+    // Standing leg, knee accelerating from rest: the knee torque grows with the shank-and-foot
+    // inertia about the knee; a knee speed alone adds nothing at the knee but loads the hip.
+    let mut f = init(&[]);
+    f.set_kin([0.0, 0.0, 0.0, 0.0, 0.0, 0.0], [0.0; 6], [0.0, 10.0, 0.0, 0.0, 0.0, 0.0]);
+    let a = f.tau();
+    f.set_kin([0.0; 6], [0.0; 6], [0.0; 6]);
+    let b = f.tau();
+    // Linear in q'' at rest, and positive (flexion) torque for positive flexion acceleration.
+    assert!(a[1] - b[1] > 1.0, "knee inertia torque {}", a[1] - b[1]);
+    f.set_kin([0.0; 6], [0.0, 3.0, 0.0, 0.0, 0.0, 0.0], [0.0; 6]);
+    let c = f.tau();
+    assert!((c[1] - b[1]).abs() < 1e-9, "a pin knee alone has no velocity term of its own");
+    assert!((c[0] - b[0]).abs() > 0.1, "the hip feels the shank's centripetal force");
+}
+
+/// Rows of the OpenSim reference CSV: (t, q, u, udot, tau) by coordinate name.
+fn reference(name: &str) -> Vec<std::collections::HashMap<String, [f64; 4]>> {
+    let text = std::fs::read_to_string(data_dir().join(name)).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    lines
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| {
+            let v: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+            let mut m = std::collections::HashMap::new();
+            for (k, h) in header.iter().enumerate() {
+                if let Some(c) = h.strip_suffix("_q") {
+                    m.insert(c.to_string(), [v[k], v[k + 1], v[k + 2], v[k + 3]]);
+                }
+            }
+            m
+        })
+        .collect()
+}
+
+const COORDS: [&str; 6] = [
+    "hip_flexion_r",
+    "knee_angle_r",
+    "ankle_angle_r",
+    "hip_flexion_l",
+    "knee_angle_l",
+    "ankle_angle_l",
+];
+
+#[test]
+fn rajagopal_through_the_fmu_matches_opensim_with_the_patella_folded_into_the_knee() {
+    // A relative model_file resolves against the resources folder.
+    let env = Env { instance_name: "human".into(), resources: Some(data_dir()) };
+    let (mut f, st) = try_init(env, &[("model_file", s("Rajagopal2015_v4.osim"))]);
+    assert_eq!(st, Status::Ok, "{}", f.last_log());
+    assert!(f.last_log().contains("coupled"), "initialization is logged: {}", f.last_log());
+    let mut worst = 0.0f64;
+    for row in reference("id_reference_raj_removed.csv") {
+        // The reference's other coordinates are at rest at their defaults, as in the FMU.
+        for extra in ["hip_adduction_r", "hip_rotation_r"] {
+            assert!(row[extra][..3].iter().all(|v| *v == 0.0));
+        }
+        let k = |i: usize| COORDS.map(|c| row[c][i]);
+        f.set_kin(k(0), k(1), k(2));
+        let tau = f.tau();
+        for (j, c) in COORDS.iter().enumerate() {
+            let mut want = row[*c][3];
+            if *c == "knee_angle_r" {
+                // patella: knee_angle_r_beta = knee_angle_r (LinearFunction 1 0), so the virtual
+                // work factor is 1.
+                want += row["knee_angle_r_beta"][3];
+            }
+            if *c != "knee_angle_l" {
+                // The CSV lacks knee_angle_l_beta's force, so the left knee is checked below.
+                worst = worst.max((tau[j] - want).abs());
+            }
+        }
+    }
+    assert!(worst <= 1e-6, "max error {worst} N·m");
+}
+
+#[test]
+fn left_knee_fold_equals_knee_plus_patella_force() {
+    // Checks the fold on the left side against the raw tree: τ_knee + τ_beta·f'(q).
+    let model = fmu_human::osim::load(&data_dir().join("Rajagopal2015_v4.osim")).unwrap();
+    let mut engine = fmu_human::Engine::new(model.clone(), COORDS, [1.0; 6]).unwrap();
+    let (q, qd, qdd) = (
+        [0.1, 0.3, -0.1, 0.4, 1.1, 0.2],
+        [1.0, -2.0, 0.5, 2.0, 3.0, -1.0],
+        [3.0, 5.0, -4.0, -6.0, 8.0, 2.0],
+    );
+    let out = engine.evaluate(&q, &qd, &qdd).unwrap();
+    let t = &model.tree;
+    let mut qq = t.default_q();
+    let mut uu = vec![0.0; t.nq()];
+    let mut aa = vec![0.0; t.nq()];
+    for (j, c) in COORDS.iter().enumerate() {
+        let i = t.coordinate_index(c).unwrap();
+        qq[i] = q[j];
+        uu[i] = qd[j];
+        aa[i] = qdd[j];
+    }
+    model.apply_couplers(&mut qq, &mut uu, &mut aa);
+    let raw = t.inverse_dynamics(&qq, &uu, &aa).unwrap();
+    let (kl, bl) = (
+        t.coordinate_index("knee_angle_l").unwrap(),
+        t.coordinate_index("knee_angle_l_beta").unwrap(),
+    );
+    assert!(raw[bl].abs() > 1e-3, "the patella carries a force");
+    assert!((out[4] - (raw[kl] + raw[bl])).abs() < 1e-12);
+}
+
+#[test]
+fn gait2392_with_negative_knee_signs_matches_opensim() {
+    let path = data_dir().join("gait2392_thelen2003muscle.osim");
+    let mut f = init(&[
+        ("model_file", s(path.to_str().unwrap())),
+        ("sign_r_knee", Value::Real(-1.0)),
+        ("sign_l_knee", Value::Real(-1.0)),
+    ]);
+    let signs = [1.0, -1.0, 1.0, 1.0, -1.0, 1.0];
+    let mut worst = 0.0f64;
+    for row in reference("id_reference_g2392_removed.csv") {
+        // The FMU's inputs are in the exoskeleton's convention (knee flexion positive).
+        let k = |i: usize| std::array::from_fn(|j| signs[j] * row[COORDS[j]][i]);
+        f.set_kin(k(0), k(1), k(2));
+        let tau = f.tau();
+        for j in 0..6 {
+            worst = worst.max((tau[j] - signs[j] * row[COORDS[j]][3]).abs());
+        }
+    }
+    assert!(worst <= 1e-6, "max error {worst} N·m");
+}
+
+#[test]
+fn bad_models_and_maps_fail_initialization_with_the_reason() {
+    let dir = std::env::temp_dir().join(format!("fmu-human-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let good = fmu_human::builtin::osim_text(75.0, 1.75).unwrap();
+    let write = |name: &str, text: &str| {
+        let p = dir.join(name);
+        std::fs::write(&p, text).unwrap();
+        p.to_str().unwrap().to_string()
+    };
+    let bad_xml = write("bad.osim", &good.replacen("</mass>", "</mas>", 1));
+    let line = good.lines().position(|l| l.contains("</mass>")).unwrap() + 1;
+    let ball = write(
+        "ball.osim",
+        &good.replace("PinJoint name=\"hip_r\"", "BallJoint name=\"hip_r\"").replacen(
+            "</PinJoint>\n\t\t\t\t<PinJoint name=\"knee_r\"",
+            "</BallJoint>\n\t\t\t\t<PinJoint name=\"knee_r\"",
+            1,
+        ),
+    );
+    let cases: Vec<(Vec<(&str, Value)>, String)> = vec![
+        (vec![("model_file", s("/nonexistent/model.osim"))], "cannot read the model file".into()),
+        (vec![("model_file", s(&bad_xml))], format!("bad.osim:{line}: malformed XML")),
+        (
+            vec![("model_file", s(&ball))],
+            "unsupported joint type <BallJoint name=\"hip_r\">".into(),
+        ),
+        (
+            vec![("coord_r_knee", s("knee_flexion"))],
+            "coord_r_knee = \"knee_flexion\" is not a coordinate".into(),
+        ),
+        (vec![("coord_l_hip", s("hip_flexion_r"))], "coord_r_hip and coord_l_hip both map".into()),
+        (vec![("sign_r_ankle", Value::Real(0.5))], "sign_r_ankle = 0.5 must be +1 or -1".into()),
+        (vec![("body_mass", Value::Real(5.0))], "body_mass = 5 kg is outside".into()),
+    ];
+    for (params, want) in cases {
+        let (f, st) = try_init(Env::default(), &params);
+        assert_eq!(st, Status::Error, "{params:?} should fail");
+        let log = f.last_log();
+        assert!(log.contains(&want), "expected {want:?} in the log, got {log:?}");
+    }
+    // A coupled coordinate cannot be mapped.
+    let (f, st) = try_init(
+        Env { instance_name: "h".into(), resources: Some(data_dir()) },
+        &[("model_file", s("Rajagopal2015_v4.osim")), ("coord_r_knee", s("knee_angle_r_beta"))],
+    );
+    assert_eq!(st, Status::Error);
+    assert!(f.last_log().contains("follows coordinate knee_angle_r"), "{}", f.last_log());
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn non_finite_inputs_are_errors_naming_the_input() {
+    // The layer already refuses non-finite reals at fmi2SetReal; the engine checks on its own.
+    let model =
+        fmu_human::osim::parse(&fmu_human::builtin::osim_text(75.0, 1.75).unwrap(), "b").unwrap();
+    let mut e = fmu_human::Engine::new(model, COORDS, [1.0; 6]).unwrap();
+    let err =
+        e.evaluate(&[0.0; 6], &[0.0, 0.0, f64::INFINITY, 0.0, 0.0, 0.0], &[0.0; 6]).unwrap_err();
+    assert!(err.contains("qd_r_ankle"), "{err}");
+    let mut f = init(&[]);
+    assert_eq!(f.inst.set(&[vr("q_l_knee")], vec![Value::Real(f64::NAN)]), Status::Error);
+}
+
+#[test]
+fn outputs_follow_inputs_before_and_after_steps_and_state_restores_bit_identically() {
+    let mut f = init(&[]);
+    f.set_kin(
+        [0.2, 0.4, -0.1, -0.3, 0.8, 0.1],
+        [1.0, -2.0, 0.5, 0.7, 1.5, -0.2],
+        [2.0, 1.0, -3.0, 0.5, -1.0, 4.0],
+    );
+    let before = f.tau();
+    let saved = f.inst.save_state().unwrap();
+    assert_eq!(f.inst.do_step(0.0, 0.1, true), Status::Ok);
+    assert_eq!(f.tau().map(f64::to_bits), before.map(f64::to_bits), "held inputs, same outputs");
+    f.set_kin([0.0; 6], [0.0; 6], [0.0; 6]);
+    let rest = f.tau();
+    assert_ne!(rest, before);
+    assert_eq!(f.inst.restore_state(&saved.0), Status::Ok);
+    assert_eq!(f.tau().map(f64::to_bits), before.map(f64::to_bits));
+    // A second instance given the same inputs computes the same bits.
+    let mut g = init(&[]);
+    g.set_kin(
+        [0.2, 0.4, -0.1, -0.3, 0.8, 0.1],
+        [1.0, -2.0, 0.5, 0.7, 1.5, -0.2],
+        [2.0, 1.0, -3.0, 0.5, -1.0, 4.0],
+    );
+    assert_eq!(g.tau().map(f64::to_bits), before.map(f64::to_bits));
+}
+
+#[test]
+fn committed_model_description_is_current() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription.xml");
+    let committed = std::fs::read_to_string(path).unwrap_or_default();
+    let generated = fmi2_export::xml::model_description_xml(spec());
+    assert!(
+        committed == generated,
+        "{path} is stale: run `cargo run -p fmu-human --example write_generated_files`"
+    );
+}
+
+#[test]
+fn outputs_declare_direct_feedthrough_from_every_input() {
+    let inputs: Vec<u32> = spec()
+        .variables
+        .iter()
+        .filter(|v| v.causality == fmi2_export::Causality::Input)
+        .map(|v| v.vr)
+        .collect();
+    assert_eq!(inputs.len(), 18);
+    for j in JOINTS {
+        let v = spec().by_name(&format!("tau_int_{j}")).unwrap();
+        assert_eq!(v.depends_on, inputs);
+    }
+}
