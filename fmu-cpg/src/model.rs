@@ -426,10 +426,9 @@ impl Model for Cpg {
         Ok(())
     }
 
-    fn do_step(&mut self, values: &mut Values, _t: f64, h: f64, _log: &mut dyn Log) -> ModelResult {
+    fn do_step(&mut self, values: &mut Values, t: f64, h: f64, _log: &mut dyn Log) -> ModelResult {
         let v = variables::vars();
-        let spec = variables::spec();
-        let p = self.params()?.clone();
+        let p = self.params()?;
         let mut held = Held { qd: [0.0; NJ], tau_h: [0.0; NJ] };
         for j in 0..NJ {
             held.qd[j] = values.real(v.qd[j]);
@@ -444,28 +443,37 @@ impl Model for Cpg {
         }
         let mut x = self.state()?;
         for _ in 0..n {
-            Self::rk4(&p, &mut x, &held, p.dt);
+            Self::rk4(p, &mut x, &held, p.dt);
         }
         if rest > 0.0 {
-            Self::rk4(&p, &mut x, &held, rest);
+            Self::rk4(p, &mut x, &held, rest);
         }
-        if let Some(i) = x.iter().position(|xi| !xi.is_finite()) {
-            let what = match i {
-                OM | OMD => "omega".to_string(),
-                _ => {
-                    let j = (i - 2) / 7;
-                    let k = (i - 2) % 7;
-                    let q = ["phi", "rho", "rho", "xi", "xi", "E", "T"][k];
-                    format!("{q}_{}", variables::JOINTS[j])
+        let mut bad: Vec<String> = Vec::new();
+        for (i, xi) in x.iter().enumerate() {
+            if !xi.is_finite() {
+                let name = match i {
+                    OM | OMD => "omega".to_string(),
+                    _ => {
+                        let q = ["phi", "rho", "rho", "xi", "xi", "E", "T"][(i - 2) % 7];
+                        format!("{q}_{}", variables::JOINTS[(i - 2) / 7])
+                    }
+                };
+                if !bad.contains(&name) {
+                    bad.push(name);
                 }
-            };
-            let _ = spec;
+            }
+        }
+        if !bad.is_empty() {
+            let what = bad.join(", ");
+            // The state is left as it was at t, so the instance stays consistent.
             return Err(ModelError::error(format!(
-                "the CPG state ({what}) is no longer finite after the step to t + {h}; \
-                 inputs qd/tau_int are too large"
+                "the CPG state ({what}) would not be finite at t = {}: the inputs qd/tau_int \
+                 held from t = {t} are too large",
+                t + h
             )));
         }
+        Self::write(p, &x, values);
         self.x = x.to_vec();
-        self.write_outputs(values)
+        Ok(())
     }
 }

@@ -175,7 +175,6 @@ fn step_integral(p: f64, t: f64) -> f64 {
 
 #[test]
 fn constant_energy_drives_omega_critically_damped_to_its_target() {
-    let mut sim = Sim::with_adaptation(true);
     let omega0 = start("Omega0");
     let psi = start("psi_r_hip");
     let gamma = start("gamma_omega");
@@ -183,14 +182,22 @@ fn constant_energy_drives_omega_critically_damped_to_its_target() {
     // 0.1 s of constant interaction power at r_hip (the human pushes along the motion), then
     // none: E_r_hip ramps to a constant.
     let ramp = 0.1;
+    // A second joint takes energy too, with its own sensitivity: the target is Omega0 + sum psi E.
+    let psi2 = 0.2;
+    let mut sim = Sim::new(&[("adaptation", b(true)), ("psi_l_knee", r(psi2))]);
     sim.set("qd_r_hip", 1.0);
     sim.set("tau_int_r_hip", -(start("tau_dz_r_hip") + 9.0));
+    sim.set("qd_l_knee", -1.0);
+    sim.set("tau_int_l_knee", start("tau_dz_l_knee") + 4.0);
     sim.step(ramp);
-    sim.set("qd_r_hip", 0.0);
-    sim.set("tau_int_r_hip", 0.0);
+    for j in ["r_hip", "l_knee"] {
+        sim.set(&format!("qd_{j}"), 0.0);
+        sim.set(&format!("tau_int_{j}"), 0.0);
+    }
     let e = sim.get("E_r_hip");
-    assert!((e - 0.9).abs() < 1e-12, "E after the ramp: {e}");
-    let u = psi * e;
+    let e2 = sim.get("E_l_knee");
+    assert!((e - 0.9).abs() < 1e-12 && (e2 - 0.4).abs() < 1e-12, "E after the ramp: {e}, {e2}");
+    let u = psi * e + psi2 * e2;
     let target = omega0 + u;
     let analytic = |t: f64| omega0 + u / ramp * (step_integral(p, t) - step_integral(p, t - ramp));
     let h = 0.01;
@@ -602,6 +609,30 @@ fn qd_ref_and_qdd_ref_are_the_time_derivatives_of_q_ref() {
     );
     // A formula without the rho' F or xi' terms would be off by about |rho'| 0.3 + |xi'|.
     assert!(fine.2 > 0.5 && fine.3 > 0.1, "the test must exercise the rho' and xi' terms");
+}
+
+#[test]
+fn inputs_too_large_for_a_finite_state_are_an_error_not_a_nan() {
+    let messages = std::sync::Arc::new(std::sync::Mutex::new(Vec::<String>::new()));
+    let sink = messages.clone();
+    let mut inst = Instance::<Cpg>::instantiate(
+        "cpg",
+        &spec().guid,
+        Env::default(),
+        Some(Box::new(move |_, _, m: &str| sink.lock().unwrap().push(m.to_string()))),
+        false,
+    )
+    .unwrap();
+    inst.setup_experiment(0.0, None);
+    inst.enter_initialization_mode();
+    assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+    let before = inst.values().real(spec().vr("q_ref_l_knee")).to_bits();
+    inst.set(&[spec().vr("tau_int_l_knee"), spec().vr("qd_l_knee")], vec![r(-1e300), r(1e300)]);
+    assert_eq!(inst.do_step(0.0, 0.1, true), Status::Error);
+    let log = messages.lock().unwrap().join("\n");
+    assert!(log.contains("E_l_knee") && log.contains("not be finite"), "{log}");
+    let after = inst.values().real(spec().vr("q_ref_l_knee")).to_bits();
+    assert_eq!(before, after, "outputs must keep the last finite values");
 }
 
 #[test]
