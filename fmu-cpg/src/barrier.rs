@@ -220,6 +220,24 @@ mod tests {
     }
 
     #[test]
+    fn inverse_is_robust_over_extreme_gains_and_widths() {
+        for &k in &[1e-9, 1e-3, 0.05, 1.6, 5.0, 1e3, 1e8] {
+            for &(th, max) in &[(1.1, 1.2), (0.0, 1e-6), (-3.0, 40.0), (0.26, 0.2617993877991494)] {
+                let side = Side { th, max, k };
+                let mut prev = f64::NEG_INFINITY;
+                for i in 0..400 {
+                    let z = th + (max - th) * (1e-9 * 1.25f64.powi(i) - 1e-9);
+                    let m = side.map_branch(z.max(th + f64::MIN_POSITIVE), 1.0, 1.0);
+                    assert!(m.x < max && m.x >= th, "k {k}, ({th}, {max}), z {z}: x {}", m.x);
+                    assert!(m.x >= prev, "k {k}: not monotone at z {z}");
+                    assert!(m.xd.is_finite() && m.xdd.is_finite() && m.xd >= 0.0 && m.xd <= 1.0);
+                    prev = m.x;
+                }
+            }
+        }
+    }
+
+    #[test]
     fn barrier_is_c2_at_threshold_and_diverges_at_bound() {
         let s = Side { th: 1.1, max: 1.2, k: 1.6 };
         let eps = 1e-5;

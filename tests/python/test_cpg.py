@@ -117,3 +117,26 @@ def test_documentation_explains_the_model():
         html = z.read("documentation/index.html").decode()
     for phrase in ["barrier coordinate", "tau_h = -tau_int", "critically damped", "Winter"]:
         assert phrase in html, phrase
+
+
+def test_committed_fourier_coefficients_come_from_the_fit_script():
+    """fmu-cpg/src/fourier.rs is what scripts/fit_fourier.py gives for the shared Winter CSV
+    (to 1e-12 rad, so a different LAPACK's last bits do not matter)."""
+    import re
+    sys.path.insert(0, str(ROOT / "scripts"))
+    import fit_fourier
+
+    pct, angles = fit_fourier.read_csv(fit_fourier.CSV)
+    text = (ROOT / "fmu-cpg" / "src" / "fourier.rs").read_text()
+
+    def const(name):
+        body = re.search(rf"pub const {name}: [^=]+= (\[.*?\]);\n", text, re.S).group(1)
+        return [float(x) for x in re.findall(r"-?\d+\.\d+(?:e-?\d+)?", body)]
+
+    xi0, c, d = const("XI0"), const("C"), const("D")
+    for i, joint in enumerate(fit_fourier.JOINTS):
+        fx, fc, fd, rms, rms_all, _ = fit_fourier.fit(pct, angles[joint])
+        assert rms_all < 0.5 and rms < 0.35, (joint, rms, rms_all)
+        assert abs(fx - xi0[i]) < 1e-12, joint
+        assert np.allclose(fc, c[6 * i: 6 * i + 6], rtol=0, atol=1e-12), joint
+        assert np.allclose(fd, d[6 * i: 6 * i + 6], rtol=0, atol=1e-12), joint
