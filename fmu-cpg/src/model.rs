@@ -311,13 +311,8 @@ impl Cpg {
 
     /// The reference of every joint, the shared frequency and the phases, from the state.
     pub fn reference(p: &Params, x: &X) -> ([JointRef; NJ], f64, [f64; NJ]) {
-        let (omega, omega_d, omega_dd) = if p.adaptation {
-            let target = p.omega0 + (0..NJ).map(|k| p.psi[k] * x[ix(k, EE)]).sum::<f64>();
-            (x[OM], x[OMD], law(p.gamma_omega, target, x[OM], x[OMD]))
-        } else {
-            (p.omega0, 0.0, 0.0)
-        };
-        let _ = omega_dd;
+        // q_ref'' needs phi'' and so omega' (a state), not omega''.
+        let (omega, omega_d) = if p.adaptation { (x[OM], x[OMD]) } else { (p.omega0, 0.0) };
         let rates = Self::phase_rates(p, x, omega);
         let accels = Self::phase_accels(p, x, omega_d, &rates);
         let mut out = [JointRef { q: 0.0, qd: 0.0, qdd: 0.0, rho: 0.0, xi: 0.0 }; NJ];
