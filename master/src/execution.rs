@@ -245,6 +245,7 @@ pub fn apply_cli_parameters(sys: &mut System, opts: &RunOptions) -> Result<(), E
 struct Timed {
     inner: Box<dyn Slave>,
     spent: Rc<Cell<Duration>>,
+    calls: Rc<Cell<u64>>,
 }
 
 macro_rules! timed {
@@ -252,8 +253,22 @@ macro_rules! timed {
         let t0 = Instant::now();
         let r = $call;
         $self.spent.set($self.spent.get() + t0.elapsed());
+        $self.calls.set($self.calls.get() + 1);
         r
     }};
+}
+
+/// What timing one call costs: (the whole `Instant::now()` + `elapsed()` pair, the part of it
+/// that lands inside the measured interval). The report takes both out of the figures.
+fn timer_cost() -> (Duration, Duration) {
+    let n = 20_000u32;
+    let mut inside = Duration::ZERO;
+    let t0 = Instant::now();
+    for _ in 0..n {
+        let t = Instant::now();
+        inside += t.elapsed();
+    }
+    (t0.elapsed() / n, std::hint::black_box(inside) / n)
 }
 
 impl Slave for Timed {
@@ -312,26 +327,49 @@ pub struct Timing {
     pub total: Duration,
     /// Inside FMU calls (fmi2DoStep, get/set, …).
     pub in_fmus: Duration,
+    /// FMU calls timed, and what timing one costs (whole, and the part inside the interval).
+    pub calls: u64,
+    pub timer_cost: (Duration, Duration),
 }
 
 impl Timing {
+    fn times(&self, d: Duration) -> Duration {
+        Duration::from_secs_f64(d.as_secs_f64() * self.calls as f64)
+    }
+    /// Time inside the FMUs, without the timer's share.
+    pub fn fmus(&self) -> Duration {
+        self.in_fmus.saturating_sub(self.times(self.timer_cost.1))
+    }
+    /// Time outside FMU calls, without the timer's share.
     pub fn master(&self) -> Duration {
-        self.total.saturating_sub(self.in_fmus)
+        self.total
+            .saturating_sub(self.in_fmus)
+            .saturating_sub(self.times(self.timer_cost.0.saturating_sub(self.timer_cost.1)))
+    }
+    /// Master and FMUs without the timer's share.
+    pub fn untimed_total(&self) -> Duration {
+        self.fmus() + self.master()
+    }
+    /// Master overhead per communication step, in µs.
+    pub fn master_per_step_us(&self) -> f64 {
+        self.master().as_secs_f64() * 1e6 / self.steps.max(1) as f64
     }
     pub fn report(&self) -> String {
         let steps = self.steps.max(1) as f64;
         let master_us = self.master().as_secs_f64() * 1e6;
         let per_step = master_us / steps;
         format!(
-            "timing: {} steps, {} FMUs, {} exchanged variables, {} recorded\n  total {:.3} ms, in FMU calls {:.3} ms, master {:.3} ms ({:.2} % of the total)\n  master overhead per step {:.3} µs = {:.3} µs per FMU, {:.3} µs per exchanged variable",
+            "timing: {} steps, {} FMUs, {} exchanged variables, {} recorded\n  total {:.3} ms (of which timing {} FMU calls took {:.3} ms), in FMU calls {:.3} ms, master {:.3} ms ({:.2} % of FMUs + master)\n  master overhead per step {:.3} µs; divided by FMUs {:.3} µs, by exchanged variables {:.3} µs",
             self.steps,
             self.fmus,
             self.exchanged,
             self.recorded,
             self.total.as_secs_f64() * 1e3,
-            self.in_fmus.as_secs_f64() * 1e3,
+            self.calls,
+            self.times(self.timer_cost.0).as_secs_f64() * 1e3,
+            self.fmus().as_secs_f64() * 1e3,
             master_us / 1e3,
-            100.0 * self.master().as_secs_f64() / self.total.as_secs_f64().max(1e-12),
+            100.0 * self.master().as_secs_f64() / self.untimed_total().as_secs_f64().max(1e-12),
             per_step,
             per_step / self.fmus.max(1) as f64,
             per_step / self.exchanged.max(1) as f64,
@@ -440,10 +478,15 @@ pub fn run_system(
     apply_cli_parameters(&mut system, opts)?;
     let vars = select_recorded(&system, &opts.record, loaded_single)?;
     let spent = Rc::new(Cell::new(Duration::ZERO));
+    let calls = Rc::new(Cell::new(0u64));
+    let timer = if opts.timing { timer_cost() } else { (Duration::ZERO, Duration::ZERO) };
     let slaves: Vec<Box<dyn Slave>> = if opts.timing {
         slaves
             .into_iter()
-            .map(|s| Box::new(Timed { inner: s, spent: Rc::clone(&spent) }) as Box<dyn Slave>)
+            .map(|s| {
+                Box::new(Timed { inner: s, spent: Rc::clone(&spent), calls: Rc::clone(&calls) })
+                    as Box<dyn Slave>
+            })
             .collect()
     } else {
         slaves
@@ -492,6 +535,8 @@ pub fn run_system(
         recorded: vars.len(),
         total,
         in_fmus: spent.get(),
+        calls: calls.get(),
+        timer_cost: timer,
     });
     Ok(RunSummary {
         steps: master.steps_done(),

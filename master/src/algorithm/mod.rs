@@ -288,6 +288,10 @@ impl Master {
                 (st, Value::String(s))
             }
         };
+        if st == Status::Ok {
+            return Ok(value);
+        }
+        // Named only when something is to be reported: no allocation on the hot path.
         let call = format!("get of {}", self.system.var(r).name);
         self.check(r.comp, &call, st, t)?;
         Ok(value)
@@ -304,6 +308,10 @@ impl Master {
             Value::Boolean(x) => slave.set_boolean(&[v], &[*x]),
             Value::String(x) => slave.set_string(&[v], std::slice::from_ref(x)),
         };
+        if st == Status::Ok {
+            return Ok(());
+        }
+        // Named only when something is to be reported: no allocation on the hot path.
         let call = format!("set of {}", self.system.var(r).name);
         self.check(r.comp, &call, st, t)
     }
