@@ -334,7 +334,7 @@ impl<M: Model> Instance<M> {
             return self.reject(&format!("fmi2SetupExperiment: start time {start} is not finite"));
         }
         if let Some(stop) = stop {
-            if !(stop >= start) {
+            if stop.is_nan() || stop < start {
                 return self.reject(&format!(
                     "fmi2SetupExperiment: stop time {stop} is before start time {start}"
                 ));
@@ -520,7 +520,7 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.check(Call::DoStep) {
             return s;
         }
-        if !(h > 0.0) || !h.is_finite() {
+        if h.is_nan() || h <= 0.0 || !h.is_finite() {
             return self.reject(&format!("fmi2DoStep: communication step size {h} must be > 0"));
         }
         // Accept a point that matches the internal clock to within a few ulps of the larger
