@@ -79,6 +79,97 @@ pub enum Command {
         /// The .ssp, .ssd or .fmu file.
         file: PathBuf,
     },
+    /// Assemble an .ssp from FMUs (readable by cosim-master, libcosim and OMSimulator).
+    Pack {
+        /// The .ssp to write.
+        output: PathBuf,
+        /// A component: NAME=FILE.fmu (repeatable; one FMU file may serve several components).
+        #[arg(long = "component", value_name = "NAME=FILE.fmu", required = true)]
+        components: Vec<String>,
+        /// A connection FROM=TO between component.variable names, optionally with a
+        /// LinearTransformation: FROM=TO,FACTOR,OFFSET (repeatable).
+        #[arg(
+            long = "connect",
+            value_name = "FROM=TO[,FACTOR,OFFSET]",
+            allow_hyphen_values = true
+        )]
+        connections: Vec<String>,
+        /// A parameter binding component.variable=value (repeatable).
+        #[arg(long = "param", value_name = "COMPONENT.VARIABLE=VALUE")]
+        params: Vec<String>,
+        /// Name of the system structure [default: the output file's stem].
+        #[arg(long)]
+        name: Option<String>,
+        #[arg(long, value_name = "SECONDS", default_value_t = 0.0, allow_negative_numbers = true)]
+        start_time: f64,
+        #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+        stop_time: f64,
+        /// Communication step, written as osp:FixedStepAlgorithm and oms:FixedStepMaster.
+        #[arg(long, value_name = "SECONDS")]
+        step: f64,
+    },
+}
+
+fn pack_spec(
+    output: &std::path::Path,
+    components: Vec<String>,
+    connections: Vec<String>,
+    params: Vec<String>,
+    name: Option<String>,
+    times: (f64, f64, f64),
+) -> Result<crate::ssp::writer::PackSpec, Error> {
+    let mut spec = crate::ssp::writer::PackSpec {
+        name: name.unwrap_or_else(|| {
+            output.file_stem().and_then(|s| s.to_str()).unwrap_or("system").to_string()
+        }),
+        start: times.0,
+        stop: times.1,
+        step: times.2,
+        ..Default::default()
+    };
+    if !(times.2 > 0.0 && times.1 > times.0) {
+        return Err(Error::Usage(format!(
+            "need step > 0 and stop > start; got start {}, stop {}, step {}",
+            times.0, times.1, times.2
+        )));
+    }
+    for c in components {
+        let (n, f) = c
+            .split_once('=')
+            .ok_or_else(|| Error::Usage(format!("--component {c}: expected NAME=FILE.fmu")))?;
+        spec.components.push((n.to_string(), PathBuf::from(f)));
+    }
+    for c in connections {
+        let (from, rest) = c
+            .split_once('=')
+            .ok_or_else(|| Error::Usage(format!("--connect {c}: expected FROM=TO")))?;
+        let mut parts = rest.split(',');
+        let to = parts.next().unwrap_or_default().to_string();
+        let t = match (parts.next(), parts.next(), parts.next()) {
+            (None, _, _) => None,
+            (Some(f), Some(o), None) => Some((
+                f.trim().parse::<f64>().map_err(|_| {
+                    Error::Usage(format!("--connect {c}: factor \"{f}\" is not a number"))
+                })?,
+                o.trim().parse::<f64>().map_err(|_| {
+                    Error::Usage(format!("--connect {c}: offset \"{o}\" is not a number"))
+                })?,
+            )),
+            _ => {
+                return Err(Error::Usage(format!(
+                    "--connect {c}: expected FROM=TO or FROM=TO,FACTOR,OFFSET"
+                )))
+            }
+        };
+        spec.connections.push((from.to_string(), to, t));
+    }
+    for p in params {
+        let (n, v) = p.split_once('=').ok_or_else(|| {
+            Error::Usage(format!("--param {p}: expected component.variable=value"))
+        })?;
+        spec.parameters.push((n.to_string(), v.to_string()));
+    }
+    Ok(spec)
 }
 
 /// Runs the command line and returns the process exit code.
@@ -161,6 +252,28 @@ fn execute(cli: Cli) -> Result<(), Error> {
         }
         Command::Inspect { file } => {
             print!("{}", inspect(&file)?);
+            Ok(())
+        }
+        Command::Pack {
+            output,
+            components,
+            connections,
+            params,
+            name,
+            start_time,
+            stop_time,
+            step,
+        } => {
+            let spec = pack_spec(
+                &output,
+                components,
+                connections,
+                params,
+                name,
+                (start_time, stop_time, step),
+            )?;
+            crate::ssp::writer::pack(&output, &spec)?;
+            eprintln!("wrote {}", output.display());
             Ok(())
         }
     }

@@ -6,6 +6,15 @@ use crate::modeldesc::{Causality, ModelInfo, Value, VarType};
 use crate::ssp::{LinearTransformation, Scenario};
 use std::path::PathBuf;
 
+/// `file:line`, or just `file` for declarations made without a document (line 0).
+fn at(file: &str, line: usize) -> String {
+    if line == 0 {
+        file.to_string()
+    } else {
+        format!("{file}:{line}")
+    }
+}
+
 /// A variable of the system: component index and index into its model's variables.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct VarRef {
@@ -148,7 +157,7 @@ impl System {
         // Declared connectors must exist in the FMU with the declared type.
         for (ci, decl) in scenario.components.iter().enumerate() {
             for con in &decl.connectors {
-                let at = format!("{file}:{}", con.line);
+                let at = at(file, con.line);
                 let (_, v) = sys.components[ci].model.variable(&con.name).ok_or_else(|| {
                     Error::scenario(
                         &at,
@@ -189,7 +198,7 @@ impl System {
             Ok(VarRef { comp: ci, var: vi })
         };
         for c in &scenario.connections {
-            let at = format!("{file}:{}", c.line);
+            let at = at(file, c.line);
             let from = endpoint(&sys, &c.start_element, &c.start_connector, &at)?;
             let to = endpoint(&sys, &c.end_element, &c.end_connector, &at)?;
             let (fv, tv) = (sys.var(from), sys.var(to));

@@ -138,3 +138,83 @@ fn inspect_lists_components_variables_connections_parameters_experiment() {
         assert!(text.contains(want), "missing {want:?} in\n{text}");
     }
 }
+
+#[test]
+fn pack_writes_a_scenario_that_runs_to_the_same_results() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = fixture_fmu(dir.path());
+    let f = fmu.to_str().unwrap();
+    let ssp = dir.path().join("packed.ssp");
+    let (a, b, c) = (format!("a={f}"), format!("b={f}"), format!("c={f}"));
+    let o = cli(&[
+        "pack",
+        ssp.to_str().unwrap(),
+        "--component",
+        &a,
+        "--component",
+        &b,
+        "--component",
+        &c,
+        "--connect",
+        "a.x=b.u",
+        "--connect",
+        "b.y=a.u,-0.5,0.25",
+        "--connect",
+        "b.y=c.u",
+        "--param",
+        "a.k=2",
+        "--param",
+        "b.k=3",
+        "--param",
+        "a.x0=1",
+        "--stop-time",
+        "1",
+        "--step",
+        "0.1",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = dir.path().join("r.csv");
+    let o = cli(&[
+        "run",
+        ssp.to_str().unwrap(),
+        "--output",
+        out.to_str().unwrap(),
+        "--record",
+        "a.x",
+        "--record",
+        "b.y",
+        "--record",
+        "c.x",
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (_, rows) = read_csv(&out);
+    let want = expected_loop(10, 0.1);
+    assert_eq!(rows.len(), want.len());
+    for (r, w) in rows.iter().zip(&want) {
+        for k in 0..3 {
+            assert_eq!(r[k + 1].to_bits(), w[k].to_bits());
+        }
+    }
+    // Bad names are refused before anything is written.
+    let bad = dir.path().join("bad.ssp");
+    let o = cli(&[
+        "pack",
+        bad.to_str().unwrap(),
+        "--component",
+        &a,
+        "--connect",
+        "a.n_steps=a.u",
+        "--stop-time",
+        "1",
+        "--step",
+        "0.1",
+    ]);
+    assert_eq!(o.status.code(), Some(3));
+    assert!(
+        stderr(&o).contains("mismatched types: a.n_steps is Integer but a.u is Real"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!bad.exists());
+}

@@ -413,6 +413,25 @@ def test_gauss_seidel_differs_from_jacobi_on_the_fixture_system(fixture_system, 
     assert j[0] == g[0] and j[1] != g[1]
 
 
+def test_packed_system_is_schema_valid_and_matches_reference(tmp_path):
+    from fmpy.ssp.ssd import read_ssd
+    fx = str(fmu_path("fixture"))
+    ssp = tmp_path / "packed.ssp"
+    p = subprocess.run([str(master_binary()), "pack", str(ssp),
+                        "--component", f"a={fx}", "--component", f"b={fx}",
+                        "--connect", "a.x=b.u", "--connect", "b.y=a.u,-0.5,0.25",
+                        "--param", "a.x0=1", "--param", "b.k=3", "--param", "a.tag=packed",
+                        "--start-time", "0", "--stop-time", "3", "--step", "0.125"],
+                       capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    # The SSP 1.0 XML schema, as FMPy ships it, accepts what cosim-master writes.
+    ssd = read_ssd(str(ssp), validate=True)
+    assert [e.name for e in ssd.system.elements] == ["a", "b"]
+    assert compare(ssp, "jacobi", tmp_path / "cmp") == 25 * 3
+    checked = compare(ssp, "jacobi", tmp_path / "all", record=["a.label", "*.x"])
+    assert checked == 25 * 4
+
+
 @pytest.mark.parametrize("name", expected_fmus())
 def test_each_project_fmu_alone_matches_fmpy_reference(name, tmp_path):
     assert compare(fmu_path(name), "jacobi", tmp_path) > 0

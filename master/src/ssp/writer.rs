@@ -195,3 +195,134 @@ pub fn write_ssp(out: &Path, s: &Scenario, files: &[(String, &Path)]) -> Result<
     z.finish().map_err(zerr)?;
     Ok(())
 }
+
+/// What `cosim-master pack` assembles: FMU files as components, connections and parameters by
+/// `component.variable` name, and the experiment.
+#[derive(Clone, Debug, Default)]
+pub struct PackSpec {
+    pub name: String,
+    /// (component name, FMU file).
+    pub components: Vec<(String, std::path::PathBuf)>,
+    /// (`from` component.variable, `to` component.variable, LinearTransformation factor/offset).
+    pub connections: Vec<(String, String, Option<(f64, f64)>)>,
+    /// (`component.variable`, value text), parsed by the variable's type.
+    pub parameters: Vec<(String, String)>,
+    pub start: f64,
+    pub stop: f64,
+    pub step: f64,
+}
+
+/// Builds a checked scenario from FMU files and writes it as an `.ssp` with the FMUs in
+/// `resources/`. Every input, output and (calculated) parameter of each FMU is declared as a
+/// connector, as OMSimulator expects; connections and parameters are validated against the
+/// model descriptions before anything is written.
+pub fn pack(out: &Path, spec: &PackSpec) -> Result<(), Error> {
+    use crate::modeldesc::Causality;
+    use crate::system::System;
+    let bad = |m: String| Error::Usage(m);
+    let mut s = Scenario {
+        name: spec.name.clone(),
+        file: out.display().to_string(),
+        system_name: "root".into(),
+        start_time: Some(spec.start),
+        stop_time: Some(spec.stop),
+        step_size: Some(spec.step),
+        ..Default::default()
+    };
+    let mut files: Vec<(String, &Path)> = Vec::new();
+    let mut models = Vec::new();
+    for (name, path) in &spec.components {
+        if name.is_empty() || name.contains(['.', '/', '"']) {
+            return Err(bad(format!(
+                "component name \"{name}\" must be non-empty without '.', '/' or '\"'"
+            )));
+        }
+        if s.components.iter().any(|c| &c.name == name) {
+            return Err(bad(format!("two components are named {name}")));
+        }
+        let file = path
+            .file_name()
+            .and_then(|f| f.to_str())
+            .ok_or_else(|| bad(format!("{}: not a file name", path.display())))?;
+        let source = format!("resources/{file}");
+        match files.iter().find(|(n, _)| *n == source) {
+            Some((_, p)) if *p != path.as_path() => {
+                return Err(bad(format!(
+                    "{} and {} would both be {source}",
+                    p.display(),
+                    path.display()
+                )))
+            }
+            Some(_) => {}
+            None => files.push((source.clone(), path.as_path())),
+        }
+        let md = crate::fmu::read_model_description(path)?;
+        md.check_cosimulation(&path.display().to_string())?;
+        let connectors = md
+            .variables
+            .iter()
+            .filter(|v| {
+                matches!(
+                    v.causality,
+                    Causality::Input
+                        | Causality::Output
+                        | Causality::Parameter
+                        | Causality::CalculatedParameter
+                )
+            })
+            .map(|v| ConnectorDecl {
+                name: v.name.clone(),
+                kind: v.causality.name().to_string(),
+                ty: Some(v.ty),
+                unit: v.unit.clone(),
+                line: 0,
+            })
+            .collect();
+        s.components.push(super::ComponentDecl {
+            name: name.clone(),
+            source,
+            path: path.clone(),
+            connectors,
+            line: 0,
+        });
+        models.push(md);
+    }
+    let mut sys = System::resolve(&s, models)?;
+    for (from, to, t) in &spec.connections {
+        let a = sys
+            .lookup(from)
+            .ok_or_else(|| bad(format!("--connect {from}={to}: no variable {from}")))?;
+        let b = sys
+            .lookup(to)
+            .ok_or_else(|| bad(format!("--connect {from}={to}: no variable {to}")))?;
+        s.connections.push(ConnectionDecl {
+            start_element: sys.components[a.comp].name.clone(),
+            start_connector: sys.var(a).name.clone(),
+            end_element: sys.components[b.comp].name.clone(),
+            end_connector: sys.var(b).name.clone(),
+            transform: t.map(|(factor, offset)| super::LinearTransformation { factor, offset }),
+            line: 0,
+        });
+    }
+    for (name, text) in &spec.parameters {
+        let r = sys
+            .lookup(name)
+            .ok_or_else(|| bad(format!("--param {name}={text}: no variable {name}")))?;
+        let ty = sys.var(r).ty;
+        let value = Value::parse_as(ty, text).ok_or_else(|| {
+            bad(format!("--param {name}={text}: \"{text}\" is not a valid {}", ty.name()))
+        })?;
+        let (c, v) = (sys.components[r.comp].name.clone(), sys.var(r).name.clone());
+        sys.assign(&c, &v, &value, "--param")?;
+        s.parameters.retain(|p| !(p.component == c && p.variable == v));
+        s.parameters.push(ParameterAssignment {
+            component: c,
+            variable: v,
+            value,
+            origin: String::new(),
+        });
+    }
+    // The connections must form a valid system (types, directions, no double drivers).
+    System::resolve(&s, sys.components.iter().map(|c| c.model.clone()).collect())?;
+    write_ssp(out, &s, &files)
+}
