@@ -5,8 +5,8 @@ use std::path::{Path, PathBuf};
 use fmi2_export::{Env, Log, Model, ModelError, ModelResult, ModelSpec, Values};
 use serde::{Deserialize, Serialize};
 
-use crate::multibody::Workspace;
-use crate::osim::{self, OsimModel};
+use crate::multibody::{Tree, Workspace};
+use crate::osim::{self, Coupler, OsimModel};
 use crate::variables::{self, JOINTS, NJ};
 
 /// Inverse dynamics of one model with the six joints mapped onto its coordinates.
@@ -16,6 +16,13 @@ pub struct Engine {
     /// Tree coordinate driven by each joint, and its sign.
     map: [usize; NJ],
     sign: [f64; NJ],
+    /// The model reduced to what the mapped coordinates' forces depend on: bodies fixed to the
+    /// ground dropped, bodies behind frozen joints merged (see `Tree::reduced`), with the
+    /// couplers and the map renumbered and the frozen coordinates' values.
+    small: Tree,
+    small_map: [usize; NJ],
+    small_couplers: Vec<Coupler>,
+    small_q0: Vec<f64>,
     #[serde(skip)]
     scratch: Scratch,
 }
@@ -66,11 +73,56 @@ impl Engine {
             }
             map[j] = c;
         }
-        Ok(Engine { model, map, sign: signs, scratch: Scratch::default() })
+        // Moving: the mapped coordinates and the coordinates coupled to them. Everything else
+        // rests at its default (a coordinate coupled to a resting one at the coupled value).
+        let n = tree.nq();
+        let mut moving = vec![false; n];
+        map.iter().for_each(|c| moving[*c] = true);
+        for cp in &model.couplers {
+            if moving[cp.independent] {
+                moving[cp.dependent] = true;
+            }
+        }
+        let mut q0 = tree.default_q();
+        model.apply_couplers(&mut q0, &mut vec![0.0; n], &mut vec![0.0; n]);
+        let (small, cmap) =
+            tree.reduced(&moving, &q0).map_err(|e| format!("model {:?}: {e}", model.name))?;
+        let small_map = map.map(|c| cmap[c].expect("mapped coordinates move"));
+        let small_couplers = model
+            .couplers
+            .iter()
+            .filter(|cp| moving[cp.dependent])
+            .map(|cp| Coupler {
+                dependent: cmap[cp.dependent].expect("moving"),
+                independent: cmap[cp.independent].expect("moving"),
+                ..cp.clone()
+            })
+            .collect();
+        let mut small_q0 = vec![0.0; small.nq()];
+        for (c, k) in cmap.iter().enumerate() {
+            if let Some(k) = k {
+                small_q0[*k] = q0[c];
+            }
+        }
+        Ok(Engine {
+            model,
+            map,
+            sign: signs,
+            small,
+            small_map,
+            small_couplers,
+            small_q0,
+            scratch: Scratch::default(),
+        })
     }
 
     pub fn model(&self) -> &OsimModel {
         &self.model
+    }
+
+    /// The reduced tree the evaluation runs on.
+    pub fn reduced_tree(&self) -> &Tree {
+        &self.small
     }
 
     /// The mapped tree coordinate of each joint.
@@ -93,7 +145,7 @@ impl Engine {
                 ));
             }
         }
-        let tree = &self.model.tree;
+        let tree = &self.small;
         let n = tree.nq();
         let s = &mut self.scratch;
         if s.q.len() != n {
@@ -102,29 +154,34 @@ impl Engine {
             s.qdd = vec![0.0; n];
             s.tau = vec![0.0; n];
         }
-        for (dst, c) in s.q.iter_mut().zip(tree.coordinates()) {
-            *dst = c.default_value;
-        }
+        s.q.copy_from_slice(&self.small_q0);
         s.qd.iter_mut().for_each(|v| *v = 0.0);
         s.qdd.iter_mut().for_each(|v| *v = 0.0);
         for j in 0..NJ {
-            let c = self.map[j];
+            let c = self.small_map[j];
             s.q[c] = self.sign[j] * q[j];
             s.qd[c] = self.sign[j] * qd[j];
             s.qdd[c] = self.sign[j] * qdd[j];
         }
-        self.model.apply_couplers(&mut s.q, &mut s.qd, &mut s.qdd);
+        for cp in &self.small_couplers {
+            let x = s.q[cp.independent];
+            let xd = s.qd[cp.independent];
+            let [f, f1, f2] = cp.eval(x);
+            s.q[cp.dependent] = f;
+            s.qd[cp.dependent] = f1 * xd;
+            s.qdd[cp.dependent] = f2 * xd * xd + f1 * s.qdd[cp.independent];
+        }
         tree.inverse_dynamics_into(&mut s.ws, &s.q, &s.qd, &s.qdd, &mut s.tau)
             .map_err(|e| format!("inverse dynamics: {e}"))?;
         // Virtual work: a coupled coordinate's force acts on its independent coordinate
         // through d(dependent)/d(independent).
-        for cp in &self.model.couplers {
+        for cp in &self.small_couplers {
             let d1 = cp.eval(s.q[cp.independent])[1];
             s.tau[cp.independent] += s.tau[cp.dependent] * d1;
         }
         let mut out = [0.0; NJ];
         for j in 0..NJ {
-            out[j] = self.sign[j] * s.tau[self.map[j]];
+            out[j] = self.sign[j] * s.tau[self.small_map[j]];
         }
         Ok(out)
     }
@@ -192,11 +249,13 @@ impl Model for HumanModel {
         log.log(
             "logEvents",
             &format!(
-                "model {:?}: {} bodies, {} coordinates, {} coupled; joints -> {}",
+                "model {:?}: {} bodies, {} coordinates, {} coupled ({} moving bodies after \
+                 freezing unmapped coordinates); joints -> {}",
                 engine.model.name,
                 engine.model.tree.bodies().len(),
                 engine.model.tree.nq(),
                 engine.model.couplers.len(),
+                engine.small.bodies().len(),
                 (0..NJ)
                     .map(|j| format!("{}{}", if signs[j] < 0.0 { "-" } else { "" }, coords[j]))
                     .collect::<Vec<_>>()

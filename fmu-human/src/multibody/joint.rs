@@ -44,6 +44,9 @@ pub struct Joint {
     /// (OpenSim's CustomJoint) instead of the exact derivative: for each rotation axis, the
     /// index of its coordinate among the joint's mobilities (see [`Joint::simbody_compatible`]).
     simbody: Option<[Option<usize>; 3]>,
+    /// The rotation matrix of each rotation axis that reads no coordinate (None: it moves);
+    /// derived from the axes by `precompute`.
+    fixed_rot: [Option<Matrix3<f64>>; 3],
 }
 
 /// Kinematics of M relative to F at (q, q̇, q̈).
@@ -115,7 +118,9 @@ impl Joint {
                 )));
             }
         }
-        Ok(Joint { simbody: None, rotations, translations, coords })
+        let mut j = Joint { simbody: None, rotations, translations, coords, fixed_rot: [None; 3] };
+        j.precompute();
+        Ok(j)
     }
 
     /// A revolute (pin) joint about `axis` (in F), angle = coordinate `coord`.
@@ -189,6 +194,53 @@ impl Joint {
         &self.coords
     }
 
+    /// The same joint reading tree coordinate `map[c]` where it read `c`; every coordinate the
+    /// joint reads must map somewhere.
+    pub(crate) fn renumbered(&self, map: &[Option<usize>]) -> Joint {
+        let mut j = self.clone();
+        for ax in j.rotations.iter_mut().chain(j.translations.iter_mut()) {
+            ax.coord = ax.coord.map(|c| map[c].expect("renumbered coordinate"));
+        }
+        j.coords = j.coords.iter().map(|c| map[*c].expect("renumbered coordinate")).collect();
+        j
+    }
+
+    fn precompute(&mut self) {
+        for (k, ax) in self.rotations.iter().enumerate() {
+            self.fixed_rot[k] = match ax.coord {
+                None => Some(axis_angle(&ax.axis, ax.function.eval(0.0)[0])),
+                Some(_) => None,
+            };
+        }
+    }
+
+    /// The same joint with every axis that reads a coordinate not in `moving` replaced by its
+    /// constant value at `q0`; coordinates it no longer reads are dropped from `coords`.
+    pub(crate) fn frozen(&self, moving: &[bool], q0: &[f64]) -> Joint {
+        let mut j = self.clone();
+        for (k, ax) in j.rotations.iter_mut().chain(j.translations.iter_mut()).enumerate() {
+            if let Some(c) = ax.coord.filter(|c| !moving[*c]) {
+                ax.function = Function::Constant(ax.function.eval(q0[c])[0]);
+                ax.coord = None;
+                if k < 3 {
+                    if let Some(m) = j.simbody.as_mut() {
+                        m[k] = None; // a resting axis adds no velocity in Simbody's terms either
+                    }
+                }
+            }
+        }
+        j.coords.retain(|c| moving[*c]);
+        j.precompute();
+        j
+    }
+
+    /// The transform from F to M at coordinates `q`.
+    pub fn transform(&self, q: &[f64]) -> (Matrix3<f64>, Vector3<f64>) {
+        let zero = vec![0.0; q.len()];
+        let k = self.kin(q, &zero, &zero);
+        (k.rot, k.pos)
+    }
+
     pub(crate) fn max_coord(&self) -> Option<usize> {
         self.coords.iter().copied().max()
     }
@@ -209,9 +261,10 @@ impl Joint {
                 }
             };
         }
-        let r1 = axis_angle(&self.rotations[0].axis, th[0][0]);
-        let r2 = axis_angle(&self.rotations[1].axis, th[1][0]);
-        let r3 = axis_angle(&self.rotations[2].axis, th[2][0]);
+        let rk = |k: usize| {
+            self.fixed_rot[k].unwrap_or_else(|| axis_angle(&self.rotations[k].axis, th[k][0]))
+        };
+        let (r1, r2, r3) = (rk(0), rk(1), rk(2));
         let r23 = r2 * r3;
         let rot = r1 * r23;
         // The rotation axes expressed in M.

@@ -295,3 +295,44 @@ fn bad_inputs_are_errors_naming_the_argument() {
         )
         .is_err());
 }
+
+#[test]
+fn reduced_tree_gives_the_same_forces_for_the_moving_coordinates() {
+    let tree = spline_tree();
+    let q0 = [0.3, -0.2, 0.25, 0.7, -0.3, 0.04, 0.5];
+    // Freeze the pelvis slider, the hip adduction and the left hip: the pelvis is then welded to
+    // the ground and drops out; the thigh's joint still reads the frozen adduction.
+    let moving = [true, false, true, true, true, false, false];
+    let (small, map) = tree.reduced(&moving, &q0).unwrap();
+    assert!(small.bodies().len() < tree.bodies().len());
+    let mut q = q0.to_vec();
+    let mut qd = vec![0.0; 7];
+    let mut qdd = vec![0.0; 7];
+    for (c, v) in [(0, 1.2), (2, -0.4), (3, 0.9), (4, 0.3)] {
+        q[c] += 0.1 * v;
+        qd[c] = v;
+        qdd[c] = -3.0 * v;
+    }
+    let full = tree.inverse_dynamics(&q, &qd, &qdd).unwrap();
+    let mut qs = vec![0.0; small.nq()];
+    let mut qds = vec![0.0; small.nq()];
+    let mut qdds = vec![0.0; small.nq()];
+    for c in 0..7 {
+        if let Some(k) = map[c] {
+            qs[k] = q[c];
+            qds[k] = qd[c];
+            qdds[k] = qdd[c];
+        }
+    }
+    let red = small.inverse_dynamics(&qs, &qds, &qdds).unwrap();
+    for c in (0..7).filter(|c| moving[*c]) {
+        let k = map[c].unwrap();
+        assert!(
+            (full[c] - red[k]).abs() < 1e-11 * (1.0 + full[c].abs()),
+            "{c}: {} vs {}",
+            full[c],
+            red[k]
+        );
+    }
+    assert!((0..7).all(|c| map[c].is_some() == moving[c]), "frozen coordinates are dropped");
+}

@@ -64,6 +64,20 @@ impl MassProps {
     }
 }
 
+/// Two bodies' mass properties, both in the same frame, as one rigid body.
+fn combine(a: &MassProps, b: &MassProps) -> MassProps {
+    let m = a.mass + b.mass;
+    if m == 0.0 {
+        return MassProps { mass: 0.0, com: Vector3::zeros(), inertia: a.inertia + b.inertia };
+    }
+    let com = (a.com * a.mass + b.com * b.mass) / m;
+    let shift = |p: &MassProps| {
+        let d = p.com - com;
+        (Matrix3::identity() * d.norm_squared() - d * d.transpose()) * p.mass
+    };
+    MassProps { mass: m, com, inertia: a.inertia + shift(a) + b.inertia + shift(b) }
+}
+
 /// Parent of a body: the ground (inertial frame) or an earlier body.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Parent {
@@ -352,6 +366,90 @@ impl Tree {
         let rhs = DVector::from_column_slice(tau) - self.bias(q, qd)?;
         let chol = m.cholesky().ok_or(MultibodyError::Singular)?;
         Ok(chol.solve(&rhs))
+    }
+
+    /// A smaller tree for the generalized forces of the `moving` coordinates only, with every
+    /// other coordinate frozen at `q0` (at rest). A body whose joint reads no moving coordinate is
+    /// rigidly attached to its parent and is merged into it (mass properties combined); bodies
+    /// rigidly attached to the ground drop out, as they do not affect any generalized force.
+    /// Joint axes driven by frozen coordinates become constants, so only the moving
+    /// coordinates remain; the second result maps each coordinate of this tree to the smaller
+    /// tree's index. Generalized forces of kept coordinates are those of this tree at
+    /// the same state, up to round-off.
+    pub fn reduced(
+        &self,
+        moving: &[bool],
+        q0: &[f64],
+    ) -> Result<(Tree, Vec<Option<usize>>), MultibodyError> {
+        let n = self.nq();
+        if moving.len() != n {
+            return Err(MultibodyError::Length { what: "moving", expected: n, got: moving.len() });
+        }
+        check("q0", q0, n)?;
+        // For every body: where its frame sits in its representative (the nearest ancestor, or
+        // itself, whose joint moves), or None when it is fixed to the ground.
+        let mut rep: Vec<Option<(usize, Pose)>> = Vec::with_capacity(self.bodies.len());
+        let mut new_index: Vec<Option<usize>> = vec![None; self.bodies.len()];
+        let mut coord_map: Vec<Option<usize>> = vec![None; n];
+        let mut b = TreeBuilder::new(self.gravity);
+        let mut masses: Vec<MassProps> = Vec::new();
+        for (i, body) in self.bodies.iter().enumerate() {
+            let moves = body.joint.coords().iter().any(|c| moving[*c]);
+            // The joint's parent frame F in the parent's representative.
+            let parent_rep = match body.parent {
+                Parent::Ground => None,
+                Parent::Body(p) => rep[p],
+            };
+            if moves {
+                let joint = body.joint.frozen(moving, q0);
+                for c in joint.coords() {
+                    if coord_map[*c].is_none() {
+                        coord_map[*c] = Some(b.add_coordinate(&self.coords[*c].name, q0[*c]));
+                    }
+                }
+                let (parent, frame) = match (body.parent, parent_rep) {
+                    (Parent::Ground, _) | (Parent::Body(_), None) => {
+                        // Fixed to the ground: its pose in the ground frame.
+                        let ground_pose = match body.parent {
+                            Parent::Ground => Pose::identity(),
+                            Parent::Body(p) => self.pose_in_ground_frozen(p, q0)?,
+                        };
+                        (Parent::Ground, ground_pose.compose(&body.parent_frame))
+                    }
+                    (Parent::Body(_), Some((r, pose))) => (
+                        Parent::Body(new_index[r].expect("representative")),
+                        pose.compose(&body.parent_frame),
+                    ),
+                };
+                let idx =
+                    b.add_body(&body.name, parent, frame, joint.renumbered(&coord_map), body.mass)?;
+                new_index[i] = Some(idx);
+                masses.push(body.mass);
+                rep.push(Some((i, Pose::identity())));
+            } else {
+                let (rot, pos) = body.joint.transform(q0);
+                let local = body.parent_frame.compose(&Pose { rot, pos });
+                match parent_rep {
+                    None => rep.push(None),
+                    Some((r, pose)) => {
+                        let in_rep = pose.compose(&local);
+                        let k = new_index[r].expect("representative");
+                        masses[k] = combine(&masses[k], &body.mass.in_frame(&in_rep.inverse()));
+                        rep.push(Some((r, in_rep)));
+                    }
+                }
+            }
+        }
+        let mut tree = b.build();
+        for (k, m) in masses.into_iter().enumerate() {
+            tree.bodies[k].mass = m;
+        }
+        Ok((tree, coord_map))
+    }
+
+    /// Pose of body `i` in the ground frame with every joint at `q0`.
+    fn pose_in_ground_frozen(&self, i: usize, q0: &[f64]) -> Result<Pose, MultibodyError> {
+        Ok(self.body_poses(q0)?[i])
     }
 
     /// The pose of every body frame in the ground frame.
