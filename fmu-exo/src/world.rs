@@ -36,6 +36,10 @@ pub struct ExoWorld {
     pub joints: [MultibodyJointHandle; 6],
     /// The pelvis slider joint in pelvis mode 1.
     pub slider: Option<MultibodyJointHandle>,
+    /// The body each joint's reaction torque acts on. With a fixed pelvis each leg hangs from
+    /// its own fixed copy of the pelvis, so each leg is a separate 3-dof multibody (half the
+    /// cost of one 6-dof tree); with the slider both legs share the moving pelvis.
+    pub parents: [RigidBodyHandle; 6],
     pub ground: Option<ColliderHandle>,
     /// Heel and toe spheres: heel_r, toe_r, heel_l, toe_l.
     pub spheres: [ColliderHandle; 4],
@@ -88,6 +92,17 @@ impl ExoWorld {
         };
         let pelvis = w.bodies.insert(body(!slider_mode, Vector::new(0.0, h, 0.0), &segments[0]));
         let mut links = [pelvis; 7];
+        let mut parents = [pelvis; 6];
+        if !slider_mode {
+            // Same pose as the pelvis; fixed bodies carry no dynamics of their own.
+            let left_root = w.bodies.insert(
+                RigidBodyBuilder::fixed()
+                    .translation(Vector::new(0.0, h, 0.0))
+                    .can_sleep(false)
+                    .build(),
+            );
+            parents[3] = left_root;
+        }
         let half = 0.5 * p.hip_width;
         for (side, z) in [(0usize, half), (1usize, -half)] {
             let base = 1 + 3 * side;
@@ -116,6 +131,9 @@ impl ExoWorld {
         }
         let mut joints = [MultibodyJointHandle::invalid(); 6];
         for j in 0..6 {
+            if j % 3 != 0 {
+                parents[j] = links[JOINT_PARENT[j]];
+            }
             let side_z = if j < 3 { half } else { -half };
             let (anchor1, k) = match j % 3 {
                 0 => (Vector::new(0.0, 0.0, side_z), 0),
@@ -130,7 +148,7 @@ impl ExoWorld {
                 .build();
             joints[j] = w
                 .multibody_joints
-                .insert(links[JOINT_PARENT[j]], links[JOINT_CHILD[j]], joint, true)
+                .insert(parents[j], links[JOINT_CHILD[j]], joint, true)
                 .ok_or_else(|| format!("joint {j} could not be added to the multibody"))?;
         }
 
@@ -175,6 +193,7 @@ impl ExoWorld {
             links,
             joints,
             slider,
+            parents,
             ground,
             spheres,
             dof: [0; 6],
@@ -190,81 +209,80 @@ impl ExoWorld {
     /// Removes rapier's default joint damping and self-contacts, finds the dof layout and
     /// puts the model at its initial state.
     fn setup_multibody(&mut self, p: &Params) -> Result<(), String> {
+        // One multibody per leg with a fixed pelvis, one for everything with the slider.
+        let roots: &[usize] = if self.slider.is_some() { &[0] } else { &[0, 3] };
         let w = &mut self.world;
-        let (mb, _) = w
-            .multibody_joints
-            .get_mut(self.joints[0])
-            .ok_or("the exoskeleton multibody is missing")?;
-        mb.set_self_contacts_enabled(false);
-        // Forward kinematics first: it fixes the root type and so the dof count.
-        mb.forward_kinematics(&w.bodies, true);
-        let ndofs = mb.ndofs();
-        let expected = if self.slider.is_some() { 7 } else { 6 };
-        if ndofs != expected {
-            return Err(format!("the exoskeleton multibody has {ndofs} dofs, expected {expected}"));
-        }
-        mb.damping_mut().fill(0.0);
-        let mut disp = vec![0.0; ndofs];
-        for j in 0..6 {
-            let id = w
+        for &r in roots {
+            let (mb, _) = w
                 .multibody_joints
-                .rigid_body_link(self.links[JOINT_CHILD[j]])
-                .ok_or("a leg link is not part of the multibody")?
-                .id;
-            let (mb, _) = w.multibody_joints.get_mut(self.joints[0]).ok_or("multibody missing")?;
-            let dof = mb.link(id).ok_or("multibody link missing")?.assembly_id();
-            self.dof[j] = dof;
-            disp[dof] = p.q0[j];
-        }
-        if self.slider.is_some() {
-            let id = w
-                .multibody_joints
-                .rigid_body_link(self.links[0])
-                .ok_or("the pelvis is not part of the multibody")?
-                .id;
-            let (mb, _) = w.multibody_joints.get_mut(self.joints[0]).ok_or("multibody missing")?;
-            let dof = mb.link(id).ok_or("multibody link missing")?.assembly_id();
-            self.slider_dof = Some(dof);
-            disp[dof] = p.pelvis_height();
-        }
-        let (mb, _) = w.multibody_joints.get_mut(self.joints[0]).ok_or("multibody missing")?;
-        mb.apply_displacements(&disp);
-        {
-            let mut v = mb.generalized_velocity_mut();
-            for j in 0..6 {
-                v[self.dof[j]] = p.qd0[j];
+                .get_mut(self.joints[r])
+                .ok_or("the exoskeleton multibody is missing")?;
+            mb.set_self_contacts_enabled(false);
+            // Forward kinematics first: it fixes the root type and so the dof count.
+            mb.forward_kinematics(&w.bodies, true);
+            let expected = if self.slider.is_some() { 7 } else { 3 };
+            if mb.ndofs() != expected {
+                return Err(format!(
+                    "the exoskeleton multibody has {} dofs, expected {expected}",
+                    mb.ndofs()
+                ));
             }
+            mb.damping_mut().fill(0.0);
         }
-        mb.forward_kinematics(&w.bodies, false);
-        mb.update_rigid_bodies(&mut w.bodies, true);
+        for j in 0..6 {
+            let (mb, id) = w.multibody_joints.get(self.joints[j]).ok_or("multibody missing")?;
+            self.dof[j] = mb.link(id).ok_or("multibody link missing")?.assembly_id();
+        }
+        if let Some(s) = self.slider {
+            let (mb, id) = w.multibody_joints.get(s).ok_or("multibody missing")?;
+            self.slider_dof = Some(mb.link(id).ok_or("multibody link missing")?.assembly_id());
+        }
+        for &r in roots {
+            let (mb, _) = w.multibody_joints.get_mut(self.joints[r]).ok_or("multibody missing")?;
+            let mut disp = vec![0.0; mb.ndofs()];
+            let leg_joints = if roots.len() == 1 { 0..6 } else { r..r + 3 };
+            for j in leg_joints.clone() {
+                disp[self.dof[j]] = p.q0[j];
+            }
+            if let Some(d) = self.slider_dof {
+                disp[d] = p.pelvis_height();
+            }
+            mb.apply_displacements(&disp);
+            {
+                let mut v = mb.generalized_velocity_mut();
+                for j in leg_joints {
+                    v[self.dof[j]] = p.qd0[j];
+                }
+            }
+            mb.forward_kinematics(&w.bodies, false);
+            mb.update_rigid_bodies(&mut w.bodies, true);
+        }
         Ok(())
     }
 
-    pub fn multibody(&self) -> &Multibody {
-        // The handle is created in `build` and never removed.
-        &self.world.multibody_joints.get(self.joints[0]).expect("exo multibody").0
+    fn joint_multibody(&self, j: usize) -> (&Multibody, usize) {
+        // The handles are created in `build` and never removed.
+        self.world.multibody_joints.get(self.joints[j]).expect("exo multibody")
     }
 
     /// Joint angles, rad.
     pub fn q(&self) -> [f64; 6] {
-        let mb = self.multibody();
         std::array::from_fn(|j| {
-            let l = self.world.multibody_joints.rigid_body_link(self.links[JOINT_CHILD[j]]);
-            l.and_then(|l| mb.link(l.id)).map_or(f64::NAN, |l| l.joint().coords()[3])
+            let (mb, id) = self.joint_multibody(j);
+            mb.link(id).map_or(f64::NAN, |l| l.joint().coords()[3])
         })
     }
 
     /// Joint velocities, rad/s.
     pub fn qd(&self) -> [f64; 6] {
-        let v = self.multibody().generalized_velocity();
-        std::array::from_fn(|j| v[self.dof[j]])
+        std::array::from_fn(|j| self.joint_multibody(j).0.generalized_velocity()[self.dof[j]])
     }
 
     /// Pelvis (hip axis) height and vertical velocity.
     pub fn pelvis_y(&self) -> (f64, f64) {
         let y = self.world.bodies[self.links[0]].translation().y;
         let vy = match self.slider_dof {
-            Some(d) => self.multibody().generalized_velocity()[d],
+            Some(d) => self.joint_multibody(0).0.generalized_velocity()[d],
             None => 0.0,
         };
         (y, vy)
@@ -292,8 +310,8 @@ impl ExoWorld {
     /// positive axis) and a vertical force on the pelvis. Clears everything applied before.
     pub fn apply(&mut self, tau: &[f64; 6], pelvis_force: f64) {
         let bodies = &mut self.world.bodies;
-        for h in self.links {
-            if let Some(rb) = bodies.get_mut(h) {
+        for h in self.links.iter().chain(&self.parents) {
+            if let Some(rb) = bodies.get_mut(*h) {
                 rb.reset_forces(false);
                 rb.reset_torques(false);
             }
@@ -303,7 +321,7 @@ impl ExoWorld {
             // A torque pair on child and parent is exactly the generalized force τ on this
             // joint's coordinate, and nothing on any other.
             bodies[self.links[JOINT_CHILD[j]]].add_torque(t, false);
-            bodies[self.links[JOINT_PARENT[j]]].add_torque(-t, false);
+            bodies[self.parents[j]].add_torque(-t, false);
         }
         if self.slider.is_some() {
             bodies[self.links[0]].add_force(Vector::Y * pelvis_force, false);
