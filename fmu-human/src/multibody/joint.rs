@@ -47,6 +47,10 @@ pub struct Joint {
     /// The rotation matrix of each rotation axis that reads no coordinate (None: it moves);
     /// derived from the axes by `precompute`.
     fixed_rot: [Option<Matrix3<f64>>; 3],
+    /// Which fixed rotations are the identity (skipped in products).
+    fixed_identity: [bool; 3],
+    /// The sum of the translation axes that read no coordinate.
+    fixed_pos: Vector3<f64>,
 }
 
 /// Kinematics of M relative to F at (q, q̇, q̈).
@@ -118,7 +122,15 @@ impl Joint {
                 )));
             }
         }
-        let mut j = Joint { simbody: None, rotations, translations, coords, fixed_rot: [None; 3] };
+        let mut j = Joint {
+            simbody: None,
+            rotations,
+            translations,
+            coords,
+            fixed_rot: [None; 3],
+            fixed_identity: [false; 3],
+            fixed_pos: Vector3::zeros(),
+        };
         j.precompute();
         Ok(j)
     }
@@ -207,10 +219,13 @@ impl Joint {
 
     fn precompute(&mut self) {
         for (k, ax) in self.rotations.iter().enumerate() {
-            self.fixed_rot[k] = match ax.coord {
-                None => Some(axis_angle(&ax.axis, ax.function.eval(0.0)[0])),
-                Some(_) => None,
-            };
+            let fixed = ax.coord.is_none().then(|| ax.function.eval(0.0)[0]);
+            self.fixed_rot[k] = fixed.map(|angle| axis_angle(&ax.axis, angle));
+            self.fixed_identity[k] = fixed == Some(0.0);
+        }
+        self.fixed_pos = Vector3::zeros();
+        for ax in self.translations.iter().filter(|ax| ax.coord.is_none()) {
+            self.fixed_pos += ax.axis * ax.function.eval(0.0)[0];
         }
     }
 
@@ -249,28 +264,37 @@ impl Joint {
     #[inline]
     pub(crate) fn kin(&self, q: &[f64], qd: &[f64], qdd: &[f64]) -> JointKin {
         // θ, θ̇, θ̈ of each axis by the chain rule.
+        // Fixed axes keep θ = θ̇ = θ̈ = 0 here: their transforms are precomputed.
         let mut th = [[0.0f64; 3]; 6];
         let mut d1 = [0.0f64; 6];
         for (k, ax) in self.rotations.iter().chain(&self.translations).enumerate() {
-            th[k] = match ax.coord {
-                None => [ax.function.eval(0.0)[0], 0.0, 0.0],
-                Some(c) => {
-                    let [f, f1, f2] = ax.function.eval(q[c]);
-                    d1[k] = f1;
-                    [f, f1 * qd[c], f2 * qd[c] * qd[c] + f1 * qdd[c]]
-                }
-            };
+            if let Some(c) = ax.coord {
+                let [f, f1, f2] = ax.function.eval(q[c]);
+                d1[k] = f1;
+                th[k] = [f, f1 * qd[c], f2 * qd[c] * qd[c] + f1 * qdd[c]];
+            }
         }
         let rk = |k: usize| {
             self.fixed_rot[k].unwrap_or_else(|| axis_angle(&self.rotations[k].axis, th[k][0]))
         };
         let (r1, r2, r3) = (rk(0), rk(1), rk(2));
-        let r23 = r2 * r3;
-        let rot = r1 * r23;
+        let id = self.fixed_identity;
+        let r23 = match (id[1], id[2]) {
+            (true, true) => Matrix3::identity(),
+            (true, false) => r3,
+            (false, true) => r2,
+            (false, false) => r2 * r3,
+        };
+        let rot = if id[0] { r23 } else { r1 * r23 };
         // The rotation axes expressed in M.
         let u3 = self.rotations[2].axis;
-        let u2 = r3.transpose() * self.rotations[1].axis;
-        let u1 = r23.transpose() * self.rotations[0].axis;
+        let u2 =
+            if id[2] { self.rotations[1].axis } else { r3.transpose() * self.rotations[1].axis };
+        let u1 = if id[1] && id[2] {
+            self.rotations[0].axis
+        } else {
+            r23.transpose() * self.rotations[0].axis
+        };
         let w3 = u3 * th[2][1];
         let w2 = u2 * th[1][1];
         let w1 = u1 * th[0][1];
@@ -278,10 +302,10 @@ impl Joint {
         // M-frame components of u1 and u2 turn with M relative to frames 1 and 2.
         let mut dw =
             u1 * th[0][2] + u2 * th[1][2] + u3 * th[2][2] - (w2 + w3).cross(&w1) - w3.cross(&w2);
-        let mut pos = Vector3::zeros();
+        let mut pos = self.fixed_pos;
         let mut v = Vector3::zeros();
         let mut a = Vector3::zeros();
-        for (k, ax) in self.translations.iter().enumerate() {
+        for (k, ax) in self.translations.iter().enumerate().filter(|(_, ax)| ax.coord.is_some()) {
             let t = th[3 + k];
             pos += ax.axis * t[0];
             v += ax.axis * t[1];
