@@ -1,0 +1,575 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="exo" guid="{d4520c10-cd3e-c3d6-cfdf-2ce54347ffe5}" description="Technaid Exo-H3 exoskeleton: 6-DOF sagittal multibody with joint controllers, actuator limits, foot-ground contact and a pelvis constraint" author="exo-cosim" version="0.1.0" generationTool="exo-cosim fmi2-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="exo" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="Hz"/>
+    <Unit name="N"/>
+    <Unit name="N.m"/>
+    <Unit name="N.m.s/rad"/>
+    <Unit name="N.m/rad"/>
+    <Unit name="N.m/s"/>
+    <Unit name="kg"/>
+    <Unit name="kg.m2"/>
+    <Unit name="m"/>
+    <Unit name="m/s"/>
+    <Unit name="m/s2"/>
+    <Unit name="rad"/>
+    <Unit name="rad/s"/>
+    <Unit name="rad/s2"/>
+    <Unit name="s"/>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors: illegal calls, bad arguments, model failures"/>
+    <Category name="logStatusWarning" description="Warnings"/>
+    <Category name="logEvents" description="Model messages"/>
+    <Category name="logCalls" description="Every FMI call (verbose)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="20" stepSize="0.1"/>
+  <ModelVariables>
+    <ScalarVariable name="q_ref_r_hip" valueReference="0" description="r_hip: position reference (control_mode 1)" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_ref_r_knee" valueReference="1" description="r_knee: position reference (control_mode 1)" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_ref_r_ankle" valueReference="2" description="r_ankle: position reference (control_mode 1)" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_ref_l_hip" valueReference="3" description="l_hip: position reference (control_mode 1)" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_ref_l_knee" valueReference="4" description="l_knee: position reference (control_mode 1)" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_ref_l_ankle" valueReference="5" description="l_ankle: position reference (control_mode 1)" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_ref_r_hip" valueReference="6" description="r_hip: velocity reference (control_mode 1)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_ref_r_knee" valueReference="7" description="r_knee: velocity reference (control_mode 1)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_ref_r_ankle" valueReference="8" description="r_ankle: velocity reference (control_mode 1)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_ref_l_hip" valueReference="9" description="l_hip: velocity reference (control_mode 1)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_ref_l_knee" valueReference="10" description="l_knee: velocity reference (control_mode 1)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_ref_l_ankle" valueReference="11" description="l_ankle: velocity reference (control_mode 1)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_cmd_r_hip" valueReference="12" description="r_hip: torque command (control_mode 0) or feed-forward (control_mode 1)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_cmd_r_knee" valueReference="13" description="r_knee: torque command (control_mode 0) or feed-forward (control_mode 1)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_cmd_r_ankle" valueReference="14" description="r_ankle: torque command (control_mode 0) or feed-forward (control_mode 1)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_cmd_l_hip" valueReference="15" description="l_hip: torque command (control_mode 0) or feed-forward (control_mode 1)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_cmd_l_knee" valueReference="16" description="l_knee: torque command (control_mode 0) or feed-forward (control_mode 1)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_cmd_l_ankle" valueReference="17" description="l_ankle: torque command (control_mode 0) or feed-forward (control_mode 1)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_int_r_hip" valueReference="18" description="r_hip: torque the exoskeleton applies to the human; the exoskeleton feels its negative" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_int_r_knee" valueReference="19" description="r_knee: torque the exoskeleton applies to the human; the exoskeleton feels its negative" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_int_r_ankle" valueReference="20" description="r_ankle: torque the exoskeleton applies to the human; the exoskeleton feels its negative" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_int_l_hip" valueReference="21" description="l_hip: torque the exoskeleton applies to the human; the exoskeleton feels its negative" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_int_l_knee" valueReference="22" description="l_knee: torque the exoskeleton applies to the human; the exoskeleton feels its negative" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_int_l_ankle" valueReference="23" description="l_ankle: torque the exoskeleton applies to the human; the exoskeleton feels its negative" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_r_hip" valueReference="24" description="r_hip: joint angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_r_knee" valueReference="25" description="r_knee: joint angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_r_ankle" valueReference="26" description="r_ankle: joint angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_l_hip" valueReference="27" description="l_hip: joint angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_l_knee" valueReference="28" description="l_knee: joint angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_l_ankle" valueReference="29" description="l_ankle: joint angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_r_hip" valueReference="30" description="r_hip: joint velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_r_knee" valueReference="31" description="r_knee: joint velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_r_ankle" valueReference="32" description="r_ankle: joint velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_l_hip" valueReference="33" description="l_hip: joint velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_l_knee" valueReference="34" description="l_knee: joint velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_l_ankle" valueReference="35" description="l_ankle: joint velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_r_hip" valueReference="36" description="r_hip: joint acceleration over the last internal step (velocity difference)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_r_knee" valueReference="37" description="r_knee: joint acceleration over the last internal step (velocity difference)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_r_ankle" valueReference="38" description="r_ankle: joint acceleration over the last internal step (velocity difference)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_l_hip" valueReference="39" description="l_hip: joint acceleration over the last internal step (velocity difference)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_l_knee" valueReference="40" description="l_knee: joint acceleration over the last internal step (velocity difference)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_l_ankle" valueReference="41" description="l_ankle: joint acceleration over the last internal step (velocity difference)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_motor_r_hip" valueReference="42" description="r_hip: actuator torque delivered over the last internal step, after saturation, rate limit and disturbance" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_motor_r_knee" valueReference="43" description="r_knee: actuator torque delivered over the last internal step, after saturation, rate limit and disturbance" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_motor_r_ankle" valueReference="44" description="r_ankle: actuator torque delivered over the last internal step, after saturation, rate limit and disturbance" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_motor_l_hip" valueReference="45" description="l_hip: actuator torque delivered over the last internal step, after saturation, rate limit and disturbance" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_motor_l_knee" valueReference="46" description="l_knee: actuator torque delivered over the last internal step, after saturation, rate limit and disturbance" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_motor_l_ankle" valueReference="47" description="l_ankle: actuator torque delivered over the last internal step, after saturation, rate limit and disturbance" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="grf_r" valueReference="48" description="right foot: vertical ground reaction force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="grf_l" valueReference="49" description="left foot: vertical ground reaction force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="heel_r" valueReference="50" description="right heel switch: normal force above switch_threshold" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="toe_r" valueReference="51" description="right toe switch: normal force above switch_threshold" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="heel_l" valueReference="52" description="left heel switch: normal force above switch_threshold" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="toe_l" valueReference="53" description="left toe switch: normal force above switch_threshold" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="pelvis_y" valueReference="54" description="height of the hip axis above the ground" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="penetration" valueReference="55" description="deepest foot-ground penetration at the end of the step (0 when none)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="control_mode" valueReference="56" description="0 torque (tau_cmd applied), 1 position (PD on q_ref, qd_ref plus tau_cmd feed-forward)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="pelvis_mode" valueReference="57" description="0 pelvis fixed to the world, 1 vertical slider with body-weight support" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dt_internal" valueReference="58" description="internal physics and controller step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="gravity" valueReference="59" description="gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="pelvis_clearance" valueReference="60" description="height of the soles above the ground with straight legs (q = 0) at the pelvis height" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bws_fraction" valueReference="61" description="body-weight support in pelvis_mode 1: upward pelvis force as a fraction of the total weight" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="belt_speed" valueReference="62" description="treadmill belt speed (the ground surface moves backwards)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ground_enabled" valueReference="63" description="foot-ground contact on" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction" valueReference="64" description="foot-ground Coulomb friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact_radius" valueReference="65" description="radius of the heel and toe contact spheres" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact_frequency" valueReference="66" description="natural frequency of the contact constraint softness (stiffer = less penetration)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" min="0" start="60"/>
+    </ScalarVariable>
+    <ScalarVariable name="switch_threshold" valueReference="67" description="normal force above which a foot switch reads true" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0" start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver_iterations" valueReference="68" description="constraint solver substeps per internal step" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="50" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_max" valueReference="69" description="actuator torque saturation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" start="40"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_rate_max" valueReference="70" description="actuator torque rate limit (0 = none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/s" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gravity_compensation" valueReference="71" description="position mode adds the gravity torque of the exoskeleton's own links" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="pd_implicit" valueReference="72" description="position mode evaluates the PD at the end of the internal step (false: at its start)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="kp_r_hip" valueReference="73" description="r_hip: PD stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="0" start="400"/>
+    </ScalarVariable>
+    <ScalarVariable name="kp_r_knee" valueReference="74" description="r_knee: PD stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="0" start="400"/>
+    </ScalarVariable>
+    <ScalarVariable name="kp_r_ankle" valueReference="75" description="r_ankle: PD stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="0" start="400"/>
+    </ScalarVariable>
+    <ScalarVariable name="kp_l_hip" valueReference="76" description="l_hip: PD stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="0" start="400"/>
+    </ScalarVariable>
+    <ScalarVariable name="kp_l_knee" valueReference="77" description="l_knee: PD stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="0" start="400"/>
+    </ScalarVariable>
+    <ScalarVariable name="kp_l_ankle" valueReference="78" description="l_ankle: PD stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="0" start="400"/>
+    </ScalarVariable>
+    <ScalarVariable name="kd_r_hip" valueReference="79" description="r_hip: PD damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" start="40"/>
+    </ScalarVariable>
+    <ScalarVariable name="kd_r_knee" valueReference="80" description="r_knee: PD damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" start="40"/>
+    </ScalarVariable>
+    <ScalarVariable name="kd_r_ankle" valueReference="81" description="r_ankle: PD damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" start="40"/>
+    </ScalarVariable>
+    <ScalarVariable name="kd_l_hip" valueReference="82" description="l_hip: PD damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" start="40"/>
+    </ScalarVariable>
+    <ScalarVariable name="kd_l_knee" valueReference="83" description="l_knee: PD damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" start="40"/>
+    </ScalarVariable>
+    <ScalarVariable name="kd_l_ankle" valueReference="84" description="l_ankle: PD damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" start="40"/>
+    </ScalarVariable>
+    <ScalarVariable name="q0_r_hip" valueReference="85" description="r_hip: initial angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q0_r_knee" valueReference="86" description="r_knee: initial angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q0_r_ankle" valueReference="87" description="r_ankle: initial angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q0_l_hip" valueReference="88" description="l_hip: initial angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q0_l_knee" valueReference="89" description="l_knee: initial angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q0_l_ankle" valueReference="90" description="l_ankle: initial angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd0_r_hip" valueReference="91" description="r_hip: initial velocity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd0_r_knee" valueReference="92" description="r_knee: initial velocity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd0_r_ankle" valueReference="93" description="r_ankle: initial velocity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd0_l_hip" valueReference="94" description="l_hip: initial velocity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd0_l_knee" valueReference="95" description="l_knee: initial velocity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd0_l_ankle" valueReference="96" description="l_ankle: initial velocity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="hip_min" valueReference="97" description="hip lower hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="-0.4363323129985824"/>
+    </ScalarVariable>
+    <ScalarVariable name="hip_max" valueReference="98" description="hip upper hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="1.7453292519943295"/>
+    </ScalarVariable>
+    <ScalarVariable name="knee_min" valueReference="99" description="knee lower hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="knee_max" valueReference="100" description="knee upper hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="1.7453292519943295"/>
+    </ScalarVariable>
+    <ScalarVariable name="ankle_min" valueReference="101" description="ankle lower hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="-0.4363323129985824"/>
+    </ScalarVariable>
+    <ScalarVariable name="ankle_max" valueReference="102" description="ankle upper hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.4363323129985824"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance_joint" valueReference="103" description="joint receiving the disturbance torque: 1..6 = r_hip r_knee r_ankle l_hip l_knee l_ankle, 0 = none" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="6" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance_torque" valueReference="104" description="disturbance torque added to that actuator after saturation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="-20"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance_start" valueReference="105" description="disturbance start time (inclusive)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="13"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance_stop" valueReference="106" description="disturbance stop time (exclusive)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="13.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="hip_width" valueReference="107" description="lateral distance between the hip joints" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.36"/>
+    </ScalarVariable>
+    <ScalarVariable name="thigh_length" valueReference="108" description="hip to knee axis distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.42"/>
+    </ScalarVariable>
+    <ScalarVariable name="shank_length" valueReference="109" description="knee to ankle axis distance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.43"/>
+    </ScalarVariable>
+    <ScalarVariable name="ankle_height" valueReference="110" description="ankle axis height above the sole" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.07"/>
+    </ScalarVariable>
+    <ScalarVariable name="heel_offset" valueReference="111" description="heel sphere centre behind the ankle axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="toe_offset" valueReference="112" description="toe sphere centre in front of the ankle axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.17"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass_pelvis" valueReference="113" description="pelvis/back frame (origin midway between the hip axes): mass (unverified)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="7.591"/>
+    </ScalarVariable>
+    <ScalarVariable name="com_x_pelvis" valueReference="114" description="pelvis/back frame (origin midway between the hip axes): centre of mass, anterior" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="com_y_pelvis" valueReference="115" description="pelvis/back frame (origin midway between the hip axes): centre of mass, along the segment (up)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="inertia_pelvis" valueReference="116" description="pelvis/back frame (origin midway between the hip axes): sagittal moment of inertia about the centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass_thigh" valueReference="117" description="thigh (origin at the hip axis): mass (unverified)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="1.715"/>
+    </ScalarVariable>
+    <ScalarVariable name="com_x_thigh" valueReference="118" description="thigh (origin at the hip axis): centre of mass, anterior" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="com_y_thigh" valueReference="119" description="thigh (origin at the hip axis): centre of mass, along the segment (up)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-0.18"/>
+    </ScalarVariable>
+    <ScalarVariable name="inertia_thigh" valueReference="120" description="thigh (origin at the hip axis): sagittal moment of inertia about the centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0.025"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass_shank" valueReference="121" description="shank (origin at the knee axis): mass (unverified)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="1.647"/>
+    </ScalarVariable>
+    <ScalarVariable name="com_x_shank" valueReference="122" description="shank (origin at the knee axis): centre of mass, anterior" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="com_y_shank" valueReference="123" description="shank (origin at the knee axis): centre of mass, along the segment (up)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-0.18"/>
+    </ScalarVariable>
+    <ScalarVariable name="inertia_shank" valueReference="124" description="shank (origin at the knee axis): sagittal moment of inertia about the centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0.025"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass_foot" valueReference="125" description="foot (origin at the ankle axis): mass (unverified)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="0.909"/>
+    </ScalarVariable>
+    <ScalarVariable name="com_x_foot" valueReference="126" description="foot (origin at the ankle axis): centre of mass, anterior" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="com_y_foot" valueReference="127" description="foot (origin at the ankle axis): centre of mass, along the segment (up)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-0.045"/>
+    </ScalarVariable>
+    <ScalarVariable name="inertia_foot" valueReference="128" description="foot (origin at the ankle axis): sagittal moment of inertia about the centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0.0047"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_mass_pelvis" valueReference="129" description="pelvis: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_com_x_pelvis" valueReference="130" description="pelvis: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_com_y_pelvis" valueReference="131" description="pelvis: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_inertia_pelvis" valueReference="132" description="pelvis: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_mass_thigh_r" valueReference="133" description="thigh_r: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_com_x_thigh_r" valueReference="134" description="thigh_r: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_com_y_thigh_r" valueReference="135" description="thigh_r: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_inertia_thigh_r" valueReference="136" description="thigh_r: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_mass_shank_r" valueReference="137" description="shank_r: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_com_x_shank_r" valueReference="138" description="shank_r: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_com_y_shank_r" valueReference="139" description="shank_r: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_inertia_shank_r" valueReference="140" description="shank_r: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_mass_foot_r" valueReference="141" description="foot_r: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_com_x_foot_r" valueReference="142" description="foot_r: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_com_y_foot_r" valueReference="143" description="foot_r: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_inertia_foot_r" valueReference="144" description="foot_r: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_mass_thigh_l" valueReference="145" description="thigh_l: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_com_x_thigh_l" valueReference="146" description="thigh_l: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_com_y_thigh_l" valueReference="147" description="thigh_l: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_inertia_thigh_l" valueReference="148" description="thigh_l: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_mass_shank_l" valueReference="149" description="shank_l: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_com_x_shank_l" valueReference="150" description="shank_l: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_com_y_shank_l" valueReference="151" description="shank_l: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_inertia_shank_l" valueReference="152" description="shank_l: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_mass_foot_l" valueReference="153" description="foot_l: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_com_x_foot_l" valueReference="154" description="foot_l: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_com_y_foot_l" valueReference="155" description="foot_l: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="add_inertia_foot_l" valueReference="156" description="foot_l: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pelvis_height" valueReference="157" description="initial height of the hip axis above the ground" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="25" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="26" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="27" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="28" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="29" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="30" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="31" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="32" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="33" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="34" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="35" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="36" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="37" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="38" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="39" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="40" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="41" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="42" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="43" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="44" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="45" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="46" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="47" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="48" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="49" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="50" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="51" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="52" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="53" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="54" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="55" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="56" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="158" dependencies="57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
