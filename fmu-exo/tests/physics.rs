@@ -130,6 +130,47 @@ fn pure_joint_torque_gives_inverse_mass_matrix_times_torque() {
 }
 
 #[test]
+fn forward_dynamics_with_gravity_and_velocities_matches_the_lagrangian() {
+    // Gravity, velocity-product terms and joint torques at once, over one 1 µs step.
+    let q = [0.5, 0.8, -0.2, -0.3, 0.4, 0.15];
+    let qd = [1.5, -2.0, 3.0, -1.0, 2.5, -1.5];
+    let tau = [5.0, -3.0, 1.0, -2.0, 4.0, 0.5];
+    let dt = 1e-6;
+    let mut p: Vec<(String, f64)> = vec![
+        ("control_mode".into(), 0.0),
+        ("ground_enabled".into(), 0.0),
+        ("dt_internal".into(), dt),
+    ];
+    for j in 0..6 {
+        p.push((format!("q0_{}", JOINTS[j]), q[j]));
+        p.push((format!("qd0_{}", JOINTS[j]), qd[j]));
+    }
+    let pr: Vec<(&str, f64)> = p.iter().map(|(k, v)| (k.as_str(), *v)).collect();
+    let mut sim = Sim::new(&pr);
+    sim.set_joint("tau_cmd", tau);
+    sim.step(dt);
+    let qdd = sim.joint("qdd");
+    for side in 0..2 {
+        let o = 3 * side;
+        let expected = DEFAULT_LEG.forward_dynamics(
+            [q[o], q[o + 1], q[o + 2]],
+            [qd[o], qd[o + 1], qd[o + 2]],
+            [tau[o], tau[o + 1], tau[o + 2]],
+        );
+        for k in 0..3 {
+            println!("{}: qdd {:.5} oracle {:.5}", JOINTS[o + k], qdd[o + k], expected[k]);
+            assert!(
+                (qdd[o + k] - expected[k]).abs() < 1e-3 * expected[k].abs().max(1.0),
+                "{}: {} vs {}",
+                JOINTS[o + k],
+                qdd[o + k],
+                expected[k]
+            );
+        }
+    }
+}
+
+#[test]
 fn holding_torque_equals_gravity_moment() {
     let q_ref = [0.5, 0.6, 0.1, -0.2, 0.3, -0.1];
     let mut sim = Sim::new(&[("control_mode", 1.0), ("ground_enabled", 0.0)]);

@@ -196,6 +196,35 @@ impl Leg {
     }
 }
 
+impl Leg {
+    /// Velocity-product terms C(q, q̇) q̇ from the Lagrangian, by central differences:
+    /// Ṁ q̇ − ½ ∂(q̇ᵀ M q̇)/∂q.
+    pub fn coriolis(&self, q: [f64; 3], qd: [f64; 3]) -> [f64; 3] {
+        let e = 1e-5;
+        let shift = |s: f64| -> [f64; 3] { std::array::from_fn(|k| q[k] + s * qd[k]) };
+        let (mp, mm) = (self.mass_matrix(shift(e)), self.mass_matrix(shift(-e)));
+        let ke = |m: [[f64; 3]; 3]| -> f64 {
+            (0..3).map(|a| (0..3).map(|b| qd[a] * m[a][b] * qd[b]).sum::<f64>()).sum::<f64>()
+        };
+        std::array::from_fn(|a| {
+            let mdot_qd: f64 = (0..3).map(|b| (mp[a][b] - mm[a][b]) / (2.0 * e) * qd[b]).sum();
+            let mut qp = q;
+            let mut qm = q;
+            qp[a] += e;
+            qm[a] -= e;
+            let grad = (ke(self.mass_matrix(qp)) - ke(self.mass_matrix(qm))) / (2.0 * e);
+            mdot_qd - 0.5 * grad
+        })
+    }
+
+    /// Forward dynamics M⁻¹ (τ − C q̇ − G).
+    pub fn forward_dynamics(&self, q: [f64; 3], qd: [f64; 3], tau: [f64; 3]) -> [f64; 3] {
+        let c = self.coriolis(q, qd);
+        let g = self.holding_torque(q);
+        solve3(self.mass_matrix(q), std::array::from_fn(|k| tau[k] - c[k] - g[k]))
+    }
+}
+
 /// Solves a 3×3 system by Cramer's rule.
 pub fn solve3(m: [[f64; 3]; 3], b: [f64; 3]) -> [f64; 3] {
     let det = |m: [[f64; 3]; 3]| {
