@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use fmi2_export::{Env, Log, Model, ModelError, ModelResult, ModelSpec, Values};
 use serde::{Deserialize, Serialize};
 
-use crate::multibody::{Tree, Workspace};
+use crate::multibody::{MassProps, Parent, Tree, Workspace};
 use crate::osim::{self, Coupler, OsimModel};
 use crate::variables::{self, JOINTS, NJ};
 
@@ -23,8 +23,22 @@ pub struct Engine {
     small_map: [usize; NJ],
     small_couplers: Vec<Coupler>,
     small_q0: Vec<f64>,
+    segments: [SegmentProps; NJ],
     #[serde(skip)]
     scratch: Scratch,
+}
+
+/// Planar mass properties of the human segment each joint moves (the bodies whose joint it
+/// drives, and everything rigidly attached or coupled to them), at q = 0, in the exoskeleton's
+/// link-frame convention: origin at the joint centre, x anterior, y up (the ground frame's axes),
+/// inertia about the centre of mass and the lateral (z) axis. For the planar built-in model this
+/// is exact; for 3-D models it is the sagittal projection at the default pose.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct SegmentProps {
+    pub mass: f64,
+    pub com_x: f64,
+    pub com_y: f64,
+    pub inertia: f64,
 }
 
 /// Buffers reused between calls; rebuilt on first use after deserialization.
@@ -87,8 +101,17 @@ impl Engine {
         model.apply_couplers(&mut q0, &mut vec![0.0; n], &mut vec![0.0; n]);
         let (small, cmap) =
             tree.reduced(&moving, &q0).map_err(|e| format!("model {:?}: {e}", model.name))?;
-        let small_map = map.map(|c| cmap[c].expect("mapped coordinates move"));
-        let small_couplers = model
+        for j in 0..NJ {
+            if cmap[map[j]].is_none() {
+                return Err(format!(
+                    "coord_{} = {}: no joint axis of the model moves with this coordinate",
+                    JOINTS[j],
+                    tree.coordinates()[map[j]].name
+                ));
+            }
+        }
+        let small_map = map.map(|c| cmap[c].expect("checked above"));
+        let small_couplers: Vec<Coupler> = model
             .couplers
             .iter()
             .filter(|cp| moving[cp.dependent])
@@ -104,6 +127,7 @@ impl Engine {
                 small_q0[*k] = q0[c];
             }
         }
+        let segments = segment_props(&small, &small_map, &small_couplers, &small_q0)?;
         Ok(Engine {
             model,
             map,
@@ -112,12 +136,18 @@ impl Engine {
             small_map,
             small_couplers,
             small_q0,
+            segments,
             scratch: Scratch::default(),
         })
     }
 
     pub fn model(&self) -> &OsimModel {
         &self.model
+    }
+
+    /// The human segment moved by each joint (see [`SegmentProps`]).
+    pub fn segments(&self) -> &[SegmentProps; NJ] {
+        &self.segments
     }
 
     /// The reduced tree the evaluation runs on.
@@ -187,10 +217,84 @@ impl Engine {
     }
 }
 
-/// The FMU model: the engine is built in `initialize` from the parameters.
+fn segment_props(
+    tree: &Tree,
+    map: &[usize; NJ],
+    couplers: &[Coupler],
+    q0: &[f64],
+) -> Result<[SegmentProps; NJ], String> {
+    let mut q = q0.to_vec();
+    map.iter().for_each(|c| q[*c] = 0.0);
+    for cp in couplers {
+        q[cp.dependent] = cp.eval(q[cp.independent])[0];
+    }
+    let poses = tree.body_poses(&q).map_err(|e| e.to_string())?;
+    let bodies = tree.bodies();
+    // The joint whose coordinate moves body b directly, else that of its parent.
+    let mut group: Vec<Option<usize>> = Vec::with_capacity(bodies.len());
+    for b in bodies {
+        let own = (0..NJ).find(|j| b.joint.coords().contains(&map[*j]));
+        let g = own.or(match b.parent {
+            Parent::Ground => None,
+            Parent::Body(p) => group[p],
+        });
+        group.push(g);
+    }
+    let mut out = [SegmentProps::default(); NJ];
+    for j in 0..NJ {
+        let primary = bodies
+            .iter()
+            .position(|b| b.joint.coords().contains(&map[j]))
+            .ok_or_else(|| format!("joint {}: no body moves with its coordinate", JOINTS[j]))?;
+        let origin = poses[primary].pos;
+        let mut total: Option<MassProps> = None;
+        for (i, b) in bodies.iter().enumerate().filter(|(i, _)| group[*i] == Some(j)) {
+            let world = b.mass.in_frame(&poses[i].inverse());
+            total = Some(match total {
+                None => world,
+                Some(t) => t.combined(&world),
+            });
+        }
+        let t = total.expect("the primary body is in its group");
+        out[j] = SegmentProps {
+            mass: t.mass,
+            com_x: t.com.x - origin.x,
+            com_y: t.com.y - origin.y,
+            inertia: t.inertia[(2, 2)],
+        };
+    }
+    Ok(out)
+}
+
+/// The parameters an engine is built from.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct Params {
+    model_file: String,
+    body_mass: f64,
+    body_height: f64,
+    coords: [String; NJ],
+    signs: [f64; NJ],
+}
+
+impl Params {
+    fn read(values: &Values) -> Params {
+        let v = variables::vars();
+        Params {
+            model_file: values.string(v.model_file).to_string(),
+            body_mass: values.real(v.body_mass),
+            body_height: values.real(v.body_height),
+            coords: v.coord.map(|vr| values.string(vr).to_string()),
+            signs: v.sign.map(|vr| values.real(vr)),
+        }
+    }
+}
+
+/// The FMU model. The engine is built from the parameters when first needed (an output read
+/// during initialization mode, or fmi2ExitInitializationMode) and rebuilt if they changed.
 #[derive(Debug, Default, Serialize, Deserialize)]
 pub struct HumanModel {
-    engine: Option<Engine>,
+    resources: Option<PathBuf>,
+    engine: Option<(Params, Engine)>,
 }
 
 /// Where `model_file` points: absolute as given, relative against the FMU's resources.
@@ -205,9 +309,58 @@ pub fn resolve_model_path(model_file: &str, resources: Option<&Path>) -> PathBuf
 }
 
 impl HumanModel {
+    /// Builds the engine for the current parameters unless it exists already; writes the
+    /// calculated parameters.
+    fn ensure_engine(&mut self, values: &mut Values, log: &mut dyn Log) -> ModelResult {
+        let params = Params::read(values);
+        if self.engine.as_ref().is_some_and(|(p, _)| *p == params) {
+            return Ok(());
+        }
+        self.engine = None;
+        let model = if params.model_file.trim().is_empty() {
+            let text = crate::builtin::osim_text(params.body_mass, params.body_height)
+                .map_err(ModelError::error)?;
+            osim::parse(&text, "built-in model").map_err(|e| ModelError::error(e.to_string()))?
+        } else {
+            let path = resolve_model_path(&params.model_file, self.resources.as_deref());
+            osim::load(&path).map_err(|e| ModelError::error(format!("model_file: {e}")))?
+        };
+        let coords: [&str; NJ] = std::array::from_fn(|j| params.coords[j].as_str());
+        let engine = Engine::new(model, coords, params.signs).map_err(ModelError::error)?;
+        log.log(
+            "logEvents",
+            &format!(
+                "model {:?}: {} bodies, {} coordinates, {} coupled ({} moving bodies after \
+                 freezing unmapped coordinates); joints -> {}",
+                engine.model.name,
+                engine.model.tree.bodies().len(),
+                engine.model.tree.nq(),
+                engine.model.couplers.len(),
+                engine.small.bodies().len(),
+                (0..NJ)
+                    .map(|j| format!(
+                        "{}{}",
+                        if params.signs[j] < 0.0 { "-" } else { "" },
+                        coords[j]
+                    ))
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            ),
+        );
+        let v = variables::vars();
+        for (j, s) in engine.segments.iter().enumerate() {
+            values.set_real(v.seg_mass[j], s.mass);
+            values.set_real(v.seg_com_x[j], s.com_x);
+            values.set_real(v.seg_com_y[j], s.com_y);
+            values.set_real(v.seg_inertia[j], s.inertia);
+        }
+        self.engine = Some((params, engine));
+        Ok(())
+    }
+
     fn compute(&mut self, values: &mut Values) -> ModelResult {
         let v = variables::vars();
-        let engine = self
+        let (_, engine) = self
             .engine
             .as_mut()
             .ok_or_else(|| ModelError::error("human: the model is not initialized"))?;
@@ -227,46 +380,22 @@ impl Model for HumanModel {
         variables::spec()
     }
 
-    fn new(_env: &Env) -> ModelResult<Self> {
-        Ok(HumanModel::default())
+    fn new(env: &Env) -> ModelResult<Self> {
+        Ok(HumanModel { resources: env.resources.clone(), engine: None })
     }
 
     fn initialize(&mut self, values: &mut Values, env: &Env, log: &mut dyn Log) -> ModelResult {
-        let v = variables::vars();
-        let file = values.string(v.model_file).to_string();
-        let model = if file.trim().is_empty() {
-            let (m, h) = (values.real(v.body_mass), values.real(v.body_height));
-            let text = crate::builtin::osim_text(m, h).map_err(ModelError::error)?;
-            osim::parse(&text, "built-in model").map_err(|e| ModelError::error(e.to_string()))?
-        } else {
-            let path = resolve_model_path(&file, env.resources.as_deref());
-            osim::load(&path).map_err(|e| ModelError::error(format!("model_file: {e}")))?
-        };
-        let coords: Vec<String> = v.coord.iter().map(|vr| values.string(*vr).to_string()).collect();
-        let coords: [&str; NJ] = std::array::from_fn(|j| coords[j].as_str());
-        let signs = v.sign.map(|vr| values.real(vr));
-        let engine = Engine::new(model, coords, signs).map_err(ModelError::error)?;
-        log.log(
-            "logEvents",
-            &format!(
-                "model {:?}: {} bodies, {} coordinates, {} coupled ({} moving bodies after \
-                 freezing unmapped coordinates); joints -> {}",
-                engine.model.name,
-                engine.model.tree.bodies().len(),
-                engine.model.tree.nq(),
-                engine.model.couplers.len(),
-                engine.small.bodies().len(),
-                (0..NJ)
-                    .map(|j| format!("{}{}", if signs[j] < 0.0 { "-" } else { "" }, coords[j]))
-                    .collect::<Vec<_>>()
-                    .join(" ")
-            ),
-        );
-        self.engine = Some(engine);
+        if self.resources != env.resources {
+            self.resources = env.resources.clone();
+            self.engine = None;
+        }
+        self.ensure_engine(values, log)?;
         self.compute(values)
     }
 
-    fn evaluate(&mut self, values: &mut Values, _log: &mut dyn Log) -> ModelResult {
+    fn evaluate(&mut self, values: &mut Values, log: &mut dyn Log) -> ModelResult {
+        // In initialization mode an importer may read outputs before fmi2ExitInitializationMode.
+        self.ensure_engine(values, log)?;
         self.compute(values)
     }
 

@@ -8,6 +8,9 @@ use fmi2_export::{ModelInfo, ModelSpec, SpecBuilder, Value, Vr};
 pub const JOINTS: [&str; 6] = ["r_hip", "r_knee", "r_ankle", "l_hip", "l_knee", "l_ankle"];
 pub const NJ: usize = 6;
 
+/// The exoskeleton link each joint moves (fmu-exo's link names, for its add_* parameters).
+pub const LINKS: [&str; NJ] = ["thigh_r", "shank_r", "foot_r", "thigh_l", "shank_l", "foot_l"];
+
 /// Default coordinate map: Rajagopal's coordinate names (also those of the built-in model).
 pub const DEFAULT_COORDS: [&str; NJ] = crate::builtin::COORDINATES;
 
@@ -23,6 +26,10 @@ pub struct Vars {
     pub body_height: Vr,
     pub coord: [Vr; NJ],
     pub sign: [Vr; NJ],
+    pub seg_mass: [Vr; NJ],
+    pub seg_com_x: [Vr; NJ],
+    pub seg_com_y: [Vr; NJ],
+    pub seg_inertia: [Vr; NJ],
 }
 
 pub fn documentation() -> Vec<String> {
@@ -60,6 +67,15 @@ pub fn documentation() -> Vec<String> {
            generalized force is folded into the independent coordinate by virtual work: \
            tau_q,total = tau_q + tau_beta s f'(q). So for Rajagopal, tau_int_r_knee includes the \
            patella's share. A coupled coordinate cannot itself be mapped to a joint."),
+        p("Segment mass properties. The calculated parameters seg_mass_<link>, seg_com_x_<link>, \
+           seg_com_y_<link>, seg_inertia_<link> (links thigh_r shank_r foot_r thigh_l shank_l foot_l, \
+           moved by r_hip r_knee r_ankle l_hip l_knee l_ankle) give the human segment each joint moves — \
+           the bodies its coordinate drives, with everything rigidly attached or coupled to them — at \
+           q = 0: mass, centre of mass relative to the joint centre along the ground's x (anterior) and y \
+           (up) axes, and the moment of inertia about the lateral axis through the centre of mass. They \
+           connect to fmu-exo's add_mass_<link>, add_com_x_<link>, add_com_y_<link>, add_inertia_<link> \
+           to build the monolithic (rigidly attached) reference. Exact for the planar built-in model; \
+           the sagittal projection at the default pose for 3-D models."),
         p("Errors (fmi2Error with the reason in the log): a missing or unreadable model file, malformed \
            XML (with the line), an unsupported joint or function type (naming the element and line), an \
            unknown or doubly mapped coordinate, a sign other than +1 or -1, body mass or height out of \
@@ -154,7 +170,50 @@ fn build() -> (ModelSpec, Vars) {
         .range(-1.0, 1.0)
         .vr()
     });
-    (b.build(), Vars { q, qd, qdd, tau_int, model_file, body_mass, body_height, coord, sign })
+    let seg = |b: &mut SpecBuilder, what: &str, unit: &str, desc: &str| {
+        LINKS.map(|l| {
+            b.calculated_parameter(&format!("seg_{what}_{l}"), r(0.0), &format!("{l}: {desc}"))
+                .unit(unit)
+                .vr()
+        })
+    };
+    let seg_mass = seg(&mut b, "mass", "kg", "mass of the human segment this link carries");
+    let seg_com_x = seg(
+        &mut b,
+        "com_x",
+        "m",
+        "human segment's centre of mass, anterior of the joint centre, at q = 0",
+    );
+    let seg_com_y = seg(
+        &mut b,
+        "com_y",
+        "m",
+        "human segment's centre of mass, above the joint centre, at q = 0",
+    );
+    let seg_inertia = seg(
+        &mut b,
+        "inertia",
+        "kg.m2",
+        "human segment's sagittal moment of inertia about its centre of mass",
+    );
+    (
+        b.build(),
+        Vars {
+            q,
+            qd,
+            qdd,
+            tau_int,
+            model_file,
+            body_mass,
+            body_height,
+            coord,
+            sign,
+            seg_mass,
+            seg_com_x,
+            seg_com_y,
+            seg_inertia,
+        },
+    )
 }
 
 static TABLE: LazyLock<(ModelSpec, Vars)> = LazyLock::new(build);

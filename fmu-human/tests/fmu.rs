@@ -351,3 +351,104 @@ fn outputs_declare_direct_feedthrough_from_every_input() {
         assert_eq!(v.depends_on, inputs);
     }
 }
+
+fn get_real(f: &mut Fmu, name: &str) -> f64 {
+    let mut out = [0.0];
+    let st = f.inst.get(&[vr(name)], &mut out, "Real", |v| match v {
+        Value::Real(x) => Some(*x),
+        _ => None,
+    });
+    assert_eq!(st, Status::Ok, "get {name}: {}", f.last_log());
+    out[0]
+}
+
+#[test]
+fn segment_parameters_rebuild_the_builtin_leg_as_a_planar_chain() {
+    use fmu_human::multibody::{Joint, MassProps, Parent, Pose, TreeBuilder};
+    use nalgebra::{Matrix3, Vector3};
+    let (m, h) = (70.0, 1.68);
+    // Readable already in initialization mode, before fmi2ExitInitializationMode.
+    let mut f = instantiate(Env::default());
+    assert_eq!(f.inst.setup_experiment(0.0, None), Status::Ok);
+    assert_eq!(f.inst.enter_initialization_mode(), Status::Ok);
+    assert_eq!(
+        f.inst.set(&[vr("body_mass"), vr("body_height")], vec![Value::Real(m), Value::Real(h)]),
+        Status::Ok
+    );
+    let thigh_mass = get_real(&mut f, "seg_mass_thigh_r");
+    assert!((thigh_mass - 0.1416 * m).abs() < 1e-12, "{thigh_mass}");
+    assert_eq!(f.inst.exit_initialization_mode(), Status::Ok);
+    let sc = h / 1.741;
+    let (lt, ls) = (0.4222 * sc, 0.4340 * sc);
+    assert!((get_real(&mut f, "seg_com_y_thigh_r") + 0.4095 * lt).abs() < 1e-12);
+    assert!(get_real(&mut f, "seg_com_x_thigh_r").abs() < 1e-12);
+    let r_thigh = 0.329 * lt;
+    assert!(
+        (get_real(&mut f, "seg_inertia_thigh_l") - 0.1416 * m * r_thigh * r_thigh).abs() < 1e-12
+    );
+
+    // A planar right leg made only of the calculated parameters (what fmu-exo gets as attached
+    // masses) gives the FMU's torques: the parameters carry the whole segment dynamics.
+    let mut b = TreeBuilder::new(Vector3::new(0.0, -9.80665, 0.0));
+    let c: Vec<usize> = ["hip", "knee", "ankle"].iter().map(|n| b.add_coordinate(n, 0.0)).collect();
+    let mut parent = Parent::Ground;
+    let offsets = [0.0, -lt, -ls];
+    for (k, link) in ["thigh_r", "shank_r", "foot_r"].iter().enumerate() {
+        let props = MassProps {
+            mass: get_real(&mut f, &format!("seg_mass_{link}")),
+            com: Vector3::new(
+                get_real(&mut f, &format!("seg_com_x_{link}")),
+                get_real(&mut f, &format!("seg_com_y_{link}")),
+                0.0,
+            ),
+            inertia: Matrix3::from_diagonal(&Vector3::new(
+                0.0,
+                0.0,
+                get_real(&mut f, &format!("seg_inertia_{link}")),
+            )),
+        };
+        // Knee flexion turns the shank backwards: about -z.
+        let axis = if k == 1 { -Vector3::z() } else { Vector3::z() };
+        let id = b
+            .add_body(
+                link,
+                parent,
+                Pose::translation(Vector3::new(0.0, offsets[k], 0.0)),
+                Joint::revolute(axis, c[k]).unwrap(),
+                props,
+            )
+            .unwrap();
+        parent = Parent::Body(id);
+    }
+    let planar = b.build();
+    for (q, qd, qdd) in [
+        ([0.4, 0.9, -0.2], [2.0, -3.0, 1.0], [-5.0, 8.0, 12.0]),
+        ([-0.3, 0.1, 0.3], [0.5, 4.0, -2.0], [3.0, -6.0, 1.0]),
+    ] {
+        f.set_kin(
+            [q[0], q[1], q[2], 0.0, 0.0, 0.0],
+            [qd[0], qd[1], qd[2], 0.0, 0.0, 0.0],
+            [qdd[0], qdd[1], qdd[2], 0.0, 0.0, 0.0],
+        );
+        let tau = f.tau();
+        let want = planar.inverse_dynamics(&q, &qd, &qdd).unwrap();
+        for k in 0..3 {
+            assert!((tau[k] - want[k]).abs() < 1e-9, "joint {k}: {} vs {}", tau[k], want[k]);
+        }
+    }
+}
+
+#[test]
+fn rajagopal_segments_lump_the_patella_with_the_thigh_and_the_foot_bones_together() {
+    let path = data_dir().join("Rajagopal2015_v4.osim");
+    let model = fmu_human::osim::load(&path).unwrap();
+    let mass = |n: &str| model.tree.bodies()[model.tree.body_index(n).unwrap()].mass.mass;
+    let e = fmu_human::Engine::new(model.clone(), COORDS, [1.0; 6]).unwrap();
+    let s = e.segments();
+    assert!((s[0].mass - (mass("femur_r") + mass("patella_r"))).abs() < 1e-12);
+    assert!((s[1].mass - mass("tibia_r")).abs() < 1e-12);
+    assert!((s[2].mass - (mass("talus_r") + mass("calcn_r") + mass("toes_r"))).abs() < 1e-12);
+    // The thigh's centre of mass hangs below the hip, the foot's lies in front of the ankle.
+    assert!(s[0].com_y < -0.1 && s[2].com_x > 0.02, "{s:?}");
+    assert!(s.iter().all(|p| p.inertia > 0.0));
+}

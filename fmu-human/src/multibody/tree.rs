@@ -52,6 +52,11 @@ pub struct MassProps {
 }
 
 impl MassProps {
+    /// This body and `other` (same frame) as one rigid body.
+    pub fn combined(&self, other: &MassProps) -> MassProps {
+        combine(self, other)
+    }
+
     /// Mass properties re-expressed in another frame fixed to the same body, whose pose in the
     /// current body frame is `frame`.
     pub fn in_frame(&self, frame: &Pose) -> MassProps {
@@ -65,7 +70,7 @@ impl MassProps {
 }
 
 /// Two bodies' mass properties, both in the same frame, as one rigid body.
-fn combine(a: &MassProps, b: &MassProps) -> MassProps {
+pub(crate) fn combine(a: &MassProps, b: &MassProps) -> MassProps {
     let m = a.mass + b.mass;
     if m == 0.0 {
         return MassProps { mass: 0.0, com: Vector3::zeros(), inertia: a.inertia + b.inertia };
