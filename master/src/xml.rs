@@ -86,6 +86,9 @@ fn start_element(e: &BytesStart<'_>, text: &str, pos: usize, file: &str) -> Resu
 
 /// Parses a whole document and returns its root element. `file` names the document in errors.
 pub fn parse(text: &str, file: &str) -> Result<Element, Error> {
+    // quick-xml skips a byte-order mark and counts positions after it; do the same so that
+    // positions index `text`.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut reader = Reader::from_str(text);
     reader.config_mut().check_end_names = true;
     let mut stack: Vec<Element> = Vec::new();
@@ -100,9 +103,13 @@ pub fn parse(text: &str, file: &str) -> Result<Element, Error> {
         let ev = reader
             .read_event()
             .map_err(|e| err_at(reader.error_position(), format!("malformed XML: {e}")))?;
-        // Skip leading whitespace so the line is the one of the tag itself.
-        let tag_pos = before + text[before.min(text.len())..].len()
-            - text[before.min(text.len())..].trim_start().len();
+        // Skip leading whitespace so the line is the one of the tag itself. Bytes, not str
+        // slices: `before` may point inside a multi-byte character (a BOM, for one).
+        let bytes = text.as_bytes();
+        let mut tag_pos = before.min(bytes.len());
+        while tag_pos < bytes.len() && bytes[tag_pos].is_ascii_whitespace() {
+            tag_pos += 1;
+        }
         match ev {
             Event::Start(e) => {
                 let el = start_element(&e, text, tag_pos, file)?;
@@ -168,6 +175,14 @@ mod tests {
         assert_eq!(root.children[0].attr("name"), Some("c&d"));
         assert_eq!(root.children[0].line, 3);
         assert_eq!(root.children[1].line, 4);
+    }
+
+    #[test]
+    fn byte_order_mark_and_stray_text() {
+        // Found by the fuzzer: a BOM followed by a space used to slice inside the BOM.
+        assert!(parse("\u{feff} ", "bom.xml").is_err());
+        let root = parse("\u{feff}<a x=\"é\">\n<b/></a>", "bom.xml").unwrap();
+        assert_eq!(root.children[0].line, 2);
     }
 
     #[test]

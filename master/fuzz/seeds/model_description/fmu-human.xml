@@ -1,0 +1,157 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="human" guid="{8f723f13-7e4c-7061-6bca-4da5fbcb63c6}" description="Inverse dynamics of the lower limbs of an OpenSim musculoskeletal model (or a built-in 7-segment model): joint torques from joint kinematics" author="exo-cosim" version="0.1.0" generationTool="exo-cosim fmi2-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="human" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1"/>
+    <Unit name="N.m"/>
+    <Unit name="kg"/>
+    <Unit name="m"/>
+    <Unit name="rad"/>
+    <Unit name="rad/s"/>
+    <Unit name="rad/s2"/>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors: illegal calls, bad arguments, model failures"/>
+    <Category name="logStatusWarning" description="Warnings"/>
+    <Category name="logEvents" description="Model messages"/>
+    <Category name="logCalls" description="Every FMI call (verbose)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="20" stepSize="0.1"/>
+  <ModelVariables>
+    <ScalarVariable name="q_r_hip" valueReference="0" description="Joint angle at r_hip" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_r_knee" valueReference="1" description="Joint angle at r_knee" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_r_ankle" valueReference="2" description="Joint angle at r_ankle" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_l_hip" valueReference="3" description="Joint angle at l_hip" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_l_knee" valueReference="4" description="Joint angle at l_knee" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_l_ankle" valueReference="5" description="Joint angle at l_ankle" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_r_hip" valueReference="6" description="Joint angular velocity at r_hip" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_r_knee" valueReference="7" description="Joint angular velocity at r_knee" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_r_ankle" valueReference="8" description="Joint angular velocity at r_ankle" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_l_hip" valueReference="9" description="Joint angular velocity at l_hip" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_l_knee" valueReference="10" description="Joint angular velocity at l_knee" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_l_ankle" valueReference="11" description="Joint angular velocity at l_ankle" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_r_hip" valueReference="12" description="Joint angular acceleration at r_hip" causality="input" variability="continuous">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_r_knee" valueReference="13" description="Joint angular acceleration at r_knee" causality="input" variability="continuous">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_r_ankle" valueReference="14" description="Joint angular acceleration at r_ankle" causality="input" variability="continuous">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_l_hip" valueReference="15" description="Joint angular acceleration at l_hip" causality="input" variability="continuous">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_l_knee" valueReference="16" description="Joint angular acceleration at l_knee" causality="input" variability="continuous">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_l_ankle" valueReference="17" description="Joint angular acceleration at l_ankle" causality="input" variability="continuous">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_int_r_hip" valueReference="18" description="Torque the exoskeleton applies to the human at r_hip: the inverse-dynamics generalized force of the mapped coordinate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_int_r_knee" valueReference="19" description="Torque the exoskeleton applies to the human at r_knee: the inverse-dynamics generalized force of the mapped coordinate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_int_r_ankle" valueReference="20" description="Torque the exoskeleton applies to the human at r_ankle: the inverse-dynamics generalized force of the mapped coordinate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_int_l_hip" valueReference="21" description="Torque the exoskeleton applies to the human at l_hip: the inverse-dynamics generalized force of the mapped coordinate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_int_l_knee" valueReference="22" description="Torque the exoskeleton applies to the human at l_knee: the inverse-dynamics generalized force of the mapped coordinate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_int_l_ankle" valueReference="23" description="Torque the exoskeleton applies to the human at l_ankle: the inverse-dynamics generalized force of the mapped coordinate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="model_file" valueReference="24" description="OpenSim 4.x .osim model; empty = built-in model; relative paths are resolved against the FMU's resources folder" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="body_mass" valueReference="25" description="Body mass of the built-in model" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="10" max="300" start="75"/>
+    </ScalarVariable>
+    <ScalarVariable name="body_height" valueReference="26" description="Body height of the built-in model" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.5" max="2.5" start="1.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="coord_r_hip" valueReference="27" description="Model coordinate driven by joint r_hip" causality="parameter" variability="fixed" initial="exact">
+      <String start="hip_flexion_r"/>
+    </ScalarVariable>
+    <ScalarVariable name="coord_r_knee" valueReference="28" description="Model coordinate driven by joint r_knee" causality="parameter" variability="fixed" initial="exact">
+      <String start="knee_angle_r"/>
+    </ScalarVariable>
+    <ScalarVariable name="coord_r_ankle" valueReference="29" description="Model coordinate driven by joint r_ankle" causality="parameter" variability="fixed" initial="exact">
+      <String start="ankle_angle_r"/>
+    </ScalarVariable>
+    <ScalarVariable name="coord_l_hip" valueReference="30" description="Model coordinate driven by joint l_hip" causality="parameter" variability="fixed" initial="exact">
+      <String start="hip_flexion_l"/>
+    </ScalarVariable>
+    <ScalarVariable name="coord_l_knee" valueReference="31" description="Model coordinate driven by joint l_knee" causality="parameter" variability="fixed" initial="exact">
+      <String start="knee_angle_l"/>
+    </ScalarVariable>
+    <ScalarVariable name="coord_l_ankle" valueReference="32" description="Model coordinate driven by joint l_ankle" causality="parameter" variability="fixed" initial="exact">
+      <String start="ankle_angle_l"/>
+    </ScalarVariable>
+    <ScalarVariable name="sign_r_hip" valueReference="33" description="+1 or -1: model coordinate = sign_r_hip * q_r_hip; tau_int_r_hip = sign_r_hip * force" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="-1" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="sign_r_knee" valueReference="34" description="+1 or -1: model coordinate = sign_r_knee * q_r_knee; tau_int_r_knee = sign_r_knee * force" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="-1" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="sign_r_ankle" valueReference="35" description="+1 or -1: model coordinate = sign_r_ankle * q_r_ankle; tau_int_r_ankle = sign_r_ankle * force" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="-1" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="sign_l_hip" valueReference="36" description="+1 or -1: model coordinate = sign_l_hip * q_l_hip; tau_int_l_hip = sign_l_hip * force" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="-1" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="sign_l_knee" valueReference="37" description="+1 or -1: model coordinate = sign_l_knee * q_l_knee; tau_int_l_knee = sign_l_knee * force" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="-1" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="sign_l_ankle" valueReference="38" description="+1 or -1: model coordinate = sign_l_ankle * q_l_ankle; tau_int_l_ankle = sign_l_ankle * force" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="-1" max="1" start="1"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
