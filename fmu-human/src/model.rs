@@ -274,6 +274,7 @@ struct Params {
     body_height: f64,
     coords: [String; NJ],
     signs: [f64; NJ],
+    exact: bool,
 }
 
 impl Params {
@@ -285,6 +286,7 @@ impl Params {
             body_height: values.real(v.body_height),
             coords: v.coord.map(|vr| values.string(vr).to_string()),
             signs: v.sign.map(|vr| values.real(vr)),
+            exact: values.boolean(v.exact_kinematics),
         }
     }
 }
@@ -317,13 +319,16 @@ impl HumanModel {
             return Ok(());
         }
         self.engine = None;
+        let kin = if params.exact { osim::Kinematics::Exact } else { osim::Kinematics::OpenSim };
         let model = if params.model_file.trim().is_empty() {
             let text = crate::builtin::osim_text(params.body_mass, params.body_height)
                 .map_err(ModelError::error)?;
-            osim::parse(&text, "built-in model").map_err(|e| ModelError::error(e.to_string()))?
+            osim::parse_with(&text, "built-in model", kin)
+                .map_err(|e| ModelError::error(e.to_string()))?
         } else {
             let path = resolve_model_path(&params.model_file, self.resources.as_deref());
-            osim::load(&path).map_err(|e| ModelError::error(format!("model_file: {e}")))?
+            osim::load_with(&path, kin)
+                .map_err(|e| ModelError::error(format!("model_file: {e}")))?
         };
         let coords: [&str; NJ] = std::array::from_fn(|j| params.coords[j].as_str());
         let engine = Engine::new(model, coords, params.signs).map_err(ModelError::error)?;

@@ -26,6 +26,7 @@ pub struct Vars {
     pub body_height: Vr,
     pub coord: [Vr; NJ],
     pub sign: [Vr; NJ],
+    pub exact_kinematics: Vr,
     pub seg_mass: [Vr; NJ],
     pub seg_com_x: [Vr; NJ],
     pub seg_com_y: [Vr; NJ],
@@ -54,8 +55,11 @@ pub fn documentation() -> Vec<String> {
            frames, gravity, and CoordinateCouplerConstraints (e.g. Rajagopal's patella coordinate \
            knee_angle_r_beta follows knee_angle_r in value, speed and acceleration). body_mass and \
            body_height apply to the built-in model only. CustomJoint accelerations follow Simbody's \
-           FunctionBased mobilizer exactly, so results match OpenSim also for knees whose rotations all \
-           follow one coordinate."),
+           FunctionBased mobilizer, so results match OpenSim also for knees whose rotations all follow \
+           one coordinate: there Simbody approximates the derivative of the rotation-axis matrix, which \
+           changes Rajagopal's hip and knee torques by up to about 0.1 N.m at fast knee motion. Set \
+           exact_kinematics = true for the exact derivatives instead (pin, slider, universal, gimbal and \
+           planar joints, and custom joints with one coordinate per rotation, are exact either way)."),
         p("Coordinate map. Joint j drives the model coordinate coord_<j> (defaults: Rajagopal's \
            hip_flexion_r knee_angle_r ankle_angle_r hip_flexion_l knee_angle_l ankle_angle_l) with sign \
            sign_<j> (+1 or -1): q_model = sign_<j> q_<j>, likewise speed and acceleration, and \
@@ -170,6 +174,14 @@ fn build() -> (ModelSpec, Vars) {
         .range(-1.0, 1.0)
         .vr()
     });
+    let exact_kinematics = b
+        .parameter(
+            "exact_kinematics",
+            Value::Boolean(false),
+            "false: CustomJoint accelerations as OpenSim computes them (matches OpenSim); true: \
+             their exact time derivatives",
+        )
+        .vr();
     let seg = |b: &mut SpecBuilder, what: &str, unit: &str, desc: &str| {
         LINKS.map(|l| {
             b.calculated_parameter(&format!("seg_{what}_{l}"), r(0.0), &format!("{l}: {desc}"))
@@ -208,6 +220,7 @@ fn build() -> (ModelSpec, Vars) {
             body_height,
             coord,
             sign,
+            exact_kinematics,
             seg_mass,
             seg_com_x,
             seg_com_y,

@@ -452,3 +452,25 @@ fn rajagopal_segments_lump_the_patella_with_the_thigh_and_the_foot_bones_togethe
     assert!(s[0].com_y < -0.1 && s[2].com_x > 0.02, "{s:?}");
     assert!(s.iter().all(|p| p.inertia > 0.0));
 }
+
+#[test]
+fn exact_kinematics_parameter_switches_off_the_opensim_approximation() {
+    let env = || Env { instance_name: "human".into(), resources: Some(data_dir()) };
+    let row = reference("id_reference_raj_removed.csv").pop().unwrap(); // t = 0.8, fast knee
+    let k = |i: usize| COORDS.map(|c| row[c][i]);
+    let mut taus = Vec::new();
+    for exact in [false, true] {
+        let (mut f, st) = try_init(
+            env(),
+            &[
+                ("model_file", s("Rajagopal2015_v4.osim")),
+                ("exact_kinematics", Value::Boolean(exact)),
+            ],
+        );
+        assert_eq!(st, Status::Ok, "{}", f.last_log());
+        f.set_kin(k(0), k(1), k(2));
+        taus.push(f.tau());
+    }
+    assert!((taus[0][0] - row["hip_flexion_r"][3]).abs() < 1e-6, "default matches OpenSim");
+    assert!((taus[1][0] - taus[0][0]).abs() > 0.05, "exact differs: {:?}", taus);
+}

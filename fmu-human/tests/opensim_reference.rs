@@ -22,7 +22,12 @@ fn csv(name: &str) -> (Vec<String>, Vec<Vec<String>>) {
 /// in the CSV stay at their defaults with zero speed and acceleration, except coupled ones,
 /// which follow their independent coordinate.
 fn max_error(model_file: &str, reference: &str) -> (f64, String) {
-    let model = osim::load(&data(model_file)).unwrap();
+    max_error_with(model_file, reference, osim::Kinematics::OpenSim)
+}
+
+fn max_error_with(model_file: &str, reference: &str, k: osim::Kinematics) -> (f64, String) {
+    let text = std::fs::read_to_string(data(model_file)).unwrap();
+    let model = osim::parse_with(&text, model_file, k).unwrap();
     let tree = &model.tree;
     let (header, rows) = csv(reference);
     let coords: Vec<&str> = header.iter().filter_map(|h| h.strip_suffix("_q")).collect();
@@ -56,6 +61,27 @@ fn rajagopal_inverse_dynamics_matches_opensim_within_1e_6() {
     let (e, at) = max_error("Rajagopal2015_v4.osim", "id_reference_raj_removed.csv");
     println!("Rajagopal2015_v4: max |error| {e:.3e} N·m ({at})");
     assert!(e <= 1e-6, "max error {e} N·m at {at}");
+}
+
+#[test]
+fn opensim_approximates_the_walker_knee_acceleration_and_only_the_compatible_mode_matches() {
+    // With the exact derivative of the knee's rotation-axis matrix, Rajagopal's hip and knee
+    // torques differ from OpenSim's by about 0.1 N·m when the knee moves fast: OpenSim's values
+    // carry Simbody's approximation, which the default mode reproduces.
+    let (e, at) = max_error_with(
+        "Rajagopal2015_v4.osim",
+        "id_reference_raj_removed.csv",
+        osim::Kinematics::Exact,
+    );
+    println!("Rajagopal2015_v4, exact CustomJoint kinematics: max |difference| {e:.3e} N·m ({at})");
+    assert!(e > 0.05 && e < 0.5, "{e} at {at}");
+    // Hips alone (one coordinate per rotation) are unaffected: gait2392 matches either way.
+    let (e, _) = max_error_with(
+        "gait2392_thelen2003muscle.osim",
+        "id_reference_g2392_removed.csv",
+        osim::Kinematics::Exact,
+    );
+    assert!(e <= 1e-6, "{e}");
 }
 
 #[test]

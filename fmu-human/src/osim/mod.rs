@@ -84,27 +84,48 @@ impl OsimModel {
 
 /// Reads a model file.
 pub fn load(path: &Path) -> Result<OsimModel, OsimError> {
+    load_with(path, Kinematics::OpenSim)
+}
+
+/// [`load`] with a choice of CustomJoint acceleration terms.
+pub fn load_with(path: &Path, kinematics: Kinematics) -> Result<OsimModel, OsimError> {
     let file = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|e| OsimError {
         file: file.clone(),
         line: None,
         message: format!("cannot read the model file: {e}"),
     })?;
-    parse(&text, &file)
+    parse_with(&text, &file, kinematics)
 }
 
 /// Reads a model from its text; `file` names it in errors.
 pub fn parse(text: &str, file: &str) -> Result<OsimModel, OsimError> {
+    parse_with(text, file, Kinematics::OpenSim)
+}
+
+/// How CustomJoint accelerations are computed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kinematics {
+    /// As OpenSim computes them (Simbody's FunctionBased mobilizer; see
+    /// [`crate::multibody::Joint::simbody_compatible`]): results match OpenSim's.
+    OpenSim,
+    /// The exact time derivatives of the joint transform.
+    Exact,
+}
+
+/// [`parse`] with a choice of CustomJoint acceleration terms.
+pub fn parse_with(text: &str, file: &str, kinematics: Kinematics) -> Result<OsimModel, OsimError> {
     let root = xml::parse(text).map_err(|(line, message)| OsimError {
         file: file.to_string(),
         line: Some(line),
         message,
     })?;
-    Parser { file }.model(&root)
+    Parser { file, kinematics }.model(&root)
 }
 
 struct Parser<'a> {
     file: &'a str,
+    kinematics: Kinematics,
 }
 
 /// A resolved frame: the body it is fixed to (None = ground) and its pose in that body's own
@@ -557,10 +578,11 @@ impl<'a> Parser<'a> {
                 let mut it = axes.into_iter();
                 let mut next = || it.next().expect("six axes");
                 let mobilities: Vec<usize> = own.iter().map(|(_, i)| *i).collect();
-                wrap(
-                    Joint::custom([next(), next(), next()], [next(), next(), next()])
-                        .and_then(|jt| jt.simbody_compatible(&mobilities)),
-                )
+                let joint = Joint::custom([next(), next(), next()], [next(), next(), next()]);
+                wrap(match self.kinematics {
+                    Kinematics::OpenSim => joint.and_then(|jt| jt.simbody_compatible(&mobilities)),
+                    Kinematics::Exact => joint,
+                })
             }
         }
     }
