@@ -61,22 +61,14 @@ fn make_logger(name: &str, cb: Fmi2CallbackLogger, env: *mut c_void) -> Option<L
     let env = env as usize;
     Some(Box::new(move |status: Status, category: &str, message: &str| {
         let cat = CString::new(category.replace('\0', " ")).unwrap_or_default();
-        // The message goes through "%s" so that '%' in it is never read as a format directive.
-        let msg = CString::new(message.replace('\0', " ")).unwrap_or_default();
-        let fmt = c"%s";
+        // The message is the format string with every '%' doubled: importers that format it
+        // print it unchanged, importers that print it raw still show the text, and no
+        // directive can ever read a missing variadic argument.
+        let msg = CString::new(message.replace('\0', " ").replace('%', "%%")).unwrap_or_default();
         // SAFETY: `f` is the importer's fmi2CallbackLogger, valid for the instance's lifetime;
-        // every string argument is a NUL-terminated CString alive for the call, and the one
-        // variadic argument matches the "%s" directive.
-        unsafe {
-            f(
-                env as *mut c_void,
-                name.as_ptr(),
-                status as c_int,
-                cat.as_ptr(),
-                fmt.as_ptr(),
-                msg.as_ptr(),
-            )
-        }
+        // every string argument is a NUL-terminated CString alive for the call, and the format
+        // holds no conversion directive, so no variadic argument is read.
+        unsafe { f(env as *mut c_void, name.as_ptr(), status as c_int, cat.as_ptr(), msg.as_ptr()) }
     }))
 }
 
@@ -111,10 +103,13 @@ unsafe fn with<M: Model>(
     match catch_unwind(AssertUnwindSafe(|| f(comp))) {
         Ok(s) => s as Fmi2Status,
         Err(p) => {
+            let msg = format!("model code panicked: {}", panic_text(&*p));
+            // The payload's own Drop may panic too; never let that unwind into C.
+            let _ = catch_unwind(AssertUnwindSafe(move || drop(p)));
             // SAFETY: as above; the closure that borrowed the component has ended.
             let comp = unsafe { &mut *ptr };
-            let msg = format!("model code panicked: {}", panic_text(&*p));
-            comp.inst.poison(&msg) as Fmi2Status
+            catch_unwind(AssertUnwindSafe(|| comp.inst.poison(&msg))).unwrap_or(Status::Error)
+                as Fmi2Status
         }
     }
 }
@@ -687,11 +682,13 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
         let saved = SavedState(data.to_vec());
         // SAFETY: `state` is non-null and writable.
         let slot = unsafe { &mut *state };
-        if !slot.is_null() {
-            // SAFETY: a non-null slot holds a state of this FMU, replaced exactly once.
-            drop(unsafe { Box::from_raw(*slot as *mut SavedState) });
+        if slot.is_null() {
+            *slot = Box::into_raw(Box::new(saved)) as Fmi2FmuState;
+        } else {
+            // SAFETY: a non-null slot holds a state this FMU allocated; like fmi2GetFMUstate,
+            // overwrite it in place so that the importer's pointer stays valid.
+            unsafe { *(*slot as *mut SavedState) = saved };
         }
-        *slot = Box::into_raw(Box::new(saved)) as Fmi2FmuState;
         Status::Ok
     };
     // SAFETY: `c` per contract.

@@ -140,6 +140,7 @@ struct Snapshot<M> {
     state: State,
     values: Values,
     dirty: bool,
+    init_done: bool,
     start_time: f64,
     stop_time: Option<f64>,
     steps_h: Option<f64>,
@@ -158,8 +159,10 @@ pub struct Instance<M: Model> {
     env: Env,
     state: State,
     values: Values,
-    /// An input or parameter changed since the last `evaluate`.
+    /// An input or parameter changed since the last `evaluate` (or `initialize`).
     dirty: bool,
+    /// `initialize` ran in this initialization mode with the current values.
+    init_done: bool,
     start_time: f64,
     stop_time: Option<f64>,
     /// The communication step of the current run of equal steps, and how many were taken.
@@ -178,16 +181,24 @@ pub struct Instance<M: Model> {
 struct LogAdapter<'a> {
     logger: &'a mut Option<Logger>,
     on: bool,
+    categories: &'a [String],
 }
 
 impl Log for LogAdapter<'_> {
     fn log(&mut self, category: &str, message: &str) {
-        if self.on {
+        if wanted(Status::Ok, category, self.on, self.categories) {
             if let Some(l) = self.logger.as_mut() {
                 l(Status::Ok, category, message);
             }
         }
     }
+}
+
+/// Warnings and errors always reach the importer; other messages only when debug logging is
+/// on and the category is selected (an empty selection means all).
+fn wanted(status: Status, category: &str, on: bool, categories: &[String]) -> bool {
+    status >= Status::Warning
+        || (on && (categories.is_empty() || categories.iter().any(|c| c == category)))
 }
 
 impl<M: Model> Instance<M> {
@@ -227,6 +238,7 @@ impl<M: Model> Instance<M> {
             state: State::Instantiated,
             values: Values::from_spec(spec),
             dirty: true,
+            init_done: false,
             start_time: 0.0,
             stop_time: None,
             steps_h: None,
@@ -260,10 +272,7 @@ impl<M: Model> Instance<M> {
     /// Sends a message to the importer's logger, honouring fmi2SetDebugLogging for
     /// non-error categories.
     pub fn log(&mut self, status: Status, category: &str, message: &str) {
-        let wanted = status >= Status::Warning
-            || (self.logging_on
-                && (self.categories.is_empty() || self.categories.iter().any(|c| c == category)));
-        if wanted {
+        if wanted(status, category, self.logging_on, &self.categories) {
             if let Some(l) = self.logger.as_mut() {
                 l(status, category, message);
             }
@@ -359,18 +368,35 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.check(Call::ExitInitializationMode) {
             return s;
         }
-        let mut log = LogAdapter { logger: &mut self.logger, on: self.logging_on };
+        if let Err(s) = self.run_initialize() {
+            return s;
+        }
+        self.state = State::StepComplete;
+        self.time = self.start_time;
+        self.run_start = self.start_time;
+        self.step_count = 0;
+        self.steps_h = None;
+        Status::Ok
+    }
+
+    /// Runs `Model::initialize` unless it already ran on the current values, so that outputs
+    /// and calculated parameters read in initialization mode are the model's, not start values.
+    fn run_initialize(&mut self) -> Result<(), Status> {
+        if self.init_done && !self.dirty {
+            return Ok(());
+        }
+        let mut log = LogAdapter {
+            logger: &mut self.logger,
+            on: self.logging_on,
+            categories: &self.categories,
+        };
         match self.model.initialize(&mut self.values, &self.env, &mut log) {
             Ok(()) => {
                 self.dirty = false;
-                self.state = State::StepComplete;
-                self.time = self.start_time;
-                self.run_start = self.start_time;
-                self.step_count = 0;
-                self.steps_h = None;
-                Status::Ok
+                self.init_done = true;
+                Ok(())
             }
-            Err(e) => self.fail(e, false),
+            Err(e) => Err(self.fail(e, false)),
         }
     }
 
@@ -391,6 +417,7 @@ impl<M: Model> Instance<M> {
                 self.model = m;
                 self.values = Values::from_spec(M::spec());
                 self.dirty = true;
+                self.init_done = false;
                 self.state = State::Instantiated;
                 self.start_time = 0.0;
                 self.stop_time = None;
@@ -405,10 +432,18 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// Brings direct-feedthrough outputs up to date before a read.
+    /// Brings outputs up to date before a read: in initialization mode by (re)running
+    /// `initialize`, afterwards by `evaluate` for direct-feedthrough outputs.
     fn refresh(&mut self) -> Result<(), Status> {
-        if self.dirty && matches!(self.state, State::InitializationMode | State::StepComplete) {
-            let mut log = LogAdapter { logger: &mut self.logger, on: self.logging_on };
+        if self.state == State::InitializationMode {
+            return self.run_initialize();
+        }
+        if self.dirty && self.state == State::StepComplete {
+            let mut log = LogAdapter {
+                logger: &mut self.logger,
+                on: self.logging_on,
+                categories: &self.categories,
+            };
             if let Err(e) = self.model.evaluate(&mut self.values, &mut log) {
                 return Err(self.fail(e, false));
             }
@@ -515,17 +550,18 @@ impl<M: Model> Instance<M> {
     }
 
     /// fmi2DoStep with the communication point checked against the instance's own clock.
-    pub fn do_step(&mut self, t: f64, h: f64, new_step: bool) -> Status {
-        let _ = new_step;
+    pub fn do_step(&mut self, t: f64, h: f64, no_set_state_prior: bool) -> Status {
+        let _ = no_set_state_prior;
         if let Err(s) = self.check(Call::DoStep) {
             return s;
         }
         if h.is_nan() || h <= 0.0 || !h.is_finite() {
             return self.reject(&format!("fmi2DoStep: communication step size {h} must be > 0"));
         }
-        // Accept a point that matches the internal clock to within a few ulps of the larger
-        // of |t| and h; anything else means the importer and the FMU disagree about time.
-        let tol = 16.0 * f64::EPSILON * self.time.abs().max(h).max(1.0);
+        // Masters compute the communication point as start + n·h, as integer ticks, or by
+        // adding h up; all agree with this clock to far better than a millionth of a step.
+        // Anything further off means the importer and the FMU disagree about time.
+        let tol = 1e-6 * h.min(self.steps_h.unwrap_or(h)) + 4.0 * f64::EPSILON * t.abs();
         if (t - self.time).abs() > tol {
             return self.reject(&format!(
                 "fmi2DoStep: communication point {t} does not match the FMU's time {}",
@@ -543,7 +579,18 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.refresh() {
             return s;
         }
-        let mut log = LogAdapter { logger: &mut self.logger, on: self.logging_on };
+        // Within the tolerance the master's clock wins: continue from its point.
+        if t != self.time {
+            self.time = t;
+            self.steps_h = None;
+        }
+        // FMI: after a discarded step the values are those of the last successful time.
+        let before = self.values.clone();
+        let mut log = LogAdapter {
+            logger: &mut self.logger,
+            on: self.logging_on,
+            categories: &self.categories,
+        };
         match self.model.do_step(&mut self.values, self.time, h, &mut log) {
             Ok(()) => {
                 if self.steps_h != Some(h) {
@@ -558,7 +605,10 @@ impl<M: Model> Instance<M> {
                 self.last_status = Status::Ok;
                 Status::Ok
             }
-            Err(e) => self.fail(e, true),
+            Err(e) => {
+                self.values = before;
+                self.fail(e, true)
+            }
         }
     }
 
@@ -582,6 +632,7 @@ impl<M: Model> Instance<M> {
             state: self.state,
             values: self.values.clone(),
             dirty: self.dirty,
+            init_done: self.init_done,
             start_time: self.start_time,
             stop_time: self.stop_time,
             steps_h: self.steps_h,
@@ -611,6 +662,7 @@ impl<M: Model> Instance<M> {
                 self.state = snap.state;
                 self.values = snap.values;
                 self.dirty = snap.dirty;
+                self.init_done = snap.init_done;
                 self.start_time = snap.start_time;
                 self.stop_time = snap.stop_time;
                 self.steps_h = snap.steps_h;

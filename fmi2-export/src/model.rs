@@ -167,19 +167,22 @@ pub trait Model: Sized + Serialize + DeserializeOwned + 'static {
     /// Called by fmi2Instantiate and fmi2Reset. Parameters are still at their start values.
     fn new(env: &Env) -> ModelResult<Self>;
 
-    /// Called by fmi2ExitInitializationMode: parameters and initial inputs are final. Check
-    /// them, build what depends on them, and compute the initial outputs and calculated
-    /// parameters.
+    /// Parameters and inputs as set so far are the ones to use: check them, build what depends
+    /// on them, and compute the initial outputs and calculated parameters. Runs at the first
+    /// read in initialization mode and again at fmi2ExitInitializationMode if a value changed
+    /// since, so it must start from the parameters each time (idempotent).
     fn initialize(&mut self, values: &mut Values, env: &Env, log: &mut dyn Log) -> ModelResult;
 
-    /// Recompute outputs that depend directly on inputs (declared with `depends_on`). Called by
-    /// the layer before a get when an input changed since the last evaluation. Models without
-    /// direct feedthrough keep the default.
+    /// Recompute outputs that depend directly on inputs (declared with `depends_on`). Called
+    /// only after `initialize`, before a read, when an input changed since the last
+    /// evaluation. Models without direct feedthrough keep the default.
     fn evaluate(&mut self, values: &mut Values, log: &mut dyn Log) -> ModelResult {
         let _ = (values, log);
         Ok(())
     }
 
-    /// Advance from `t` to `t + h`, with inputs held over the interval.
+    /// Advance from `t` to `t + h`, with inputs held over the interval. On `Err` the layer
+    /// restores `values`; the model must leave its own state as it was (compute into locals
+    /// and commit at the end), so that a discarded step can be retried or abandoned.
     fn do_step(&mut self, values: &mut Values, t: f64, h: f64, log: &mut dyn Log) -> ModelResult;
 }

@@ -4,8 +4,6 @@
 //! reference), the GUID, `modelDescription.xml` and the HTML documentation are all derived from
 //! it, so they cannot disagree.
 
-use std::fmt::Write as _;
-
 /// Value reference. In exo-cosim a value reference is the variable's index in the table.
 pub type Vr = u32;
 
@@ -77,6 +75,7 @@ impl VarDef {
     /// Whether the FMI 2.0 rules let `modelDescription.xml` carry a start value for this variable.
     pub fn has_start(&self) -> bool {
         !matches!(self.initial, Some(Initial::Calculated))
+            && self.causality != Causality::Independent
     }
 }
 
@@ -256,7 +255,7 @@ impl SpecBuilder {
                 );
             }
         }
-        spec.guid = guid_of(&spec);
+        spec.guid = spec.compute_guid();
         spec
     }
 }
@@ -272,26 +271,17 @@ fn fnv1a(seed: u64, data: &[u8]) -> u64 {
     h
 }
 
-fn guid_of(spec: &ModelSpec) -> String {
-    let mut text = String::new();
-    let i = &spec.info;
-    let _ = write!(text, "{}|{}|{}|", i.model_name, i.model_identifier, i.version);
-    for v in &spec.variables {
-        let _ = write!(
-            text,
-            "{}|{}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?};",
-            v.name,
-            v.vr,
-            v.causality,
-            v.variability,
-            v.initial,
-            v.start,
-            v.unit,
-            v.min,
-            v.max,
-            v.depends_on
-        );
+impl ModelSpec {
+    /// The GUID: a fingerprint of the whole model description (rendered with an empty GUID),
+    /// so that any change an importer could see in the XML changes it.
+    pub fn compute_guid(&self) -> String {
+        let mut blank = self.clone();
+        blank.guid.clear();
+        guid_of_text(&crate::xml::model_description_xml(&blank))
     }
+}
+
+fn guid_of_text(text: &str) -> String {
     let a = fnv1a(0xcbf2_9ce4_8422_2325, text.as_bytes());
     let b = fnv1a(0x8422_2325_cbf2_9ce4, text.as_bytes());
     format!(

@@ -57,16 +57,17 @@ pub fn model_description(spec: &ModelSpec) -> md::ModelDescription {
             Value::Real(x) => {
                 sv.real = Some(md::RealType {
                     unit: v.unit.clone(),
-                    min: v.min,
-                    max: v.max,
+                    // xs:double spells infinity INF; an infinite bound is simply no bound.
+                    min: v.min.filter(|x| x.is_finite()),
+                    max: v.max.filter(|x| x.is_finite()),
                     start: start.then_some(*x),
                     ..Default::default()
                 })
             }
             Value::Integer(x) => {
                 sv.integer = Some(md::IntegerType {
-                    min: v.min.map(|m| m as i32),
-                    max: v.max.map(|m| m as i32),
+                    min: v.min.filter(|m| m.abs() <= f64::from(i32::MAX)).map(|m| m as i32),
+                    max: v.max.filter(|m| m.abs() <= f64::from(i32::MAX)).map(|m| m as i32),
                     start: start.then_some(*x),
                     ..Default::default()
                 })
@@ -81,10 +82,14 @@ pub fn model_description(spec: &ModelSpec) -> md::ModelDescription {
 
     // ModelStructure indices are 1-based positions in ModelVariables (= vr + 1 here).
     let index = |vr: u32| vr + 1;
-    let parameters: Vec<u32> = spec
+    // What an initial unknown may depend on: inputs and exact parameters (FMI 2.0 2.2.8).
+    let knowns: Vec<u32> = spec
         .variables
         .iter()
-        .filter(|v| v.causality == Causality::Parameter)
+        .filter(|v| {
+            v.causality == Causality::Input
+                || (v.causality == Causality::Parameter && v.initial == Some(Initial::Exact))
+        })
         .map(|v| index(v.vr))
         .collect();
     let outputs: Vec<md::Unknown> = spec
@@ -105,12 +110,10 @@ pub fn model_description(spec: &ModelSpec) -> md::ModelDescription {
                 && matches!(v.initial, Some(Initial::Approx | Initial::Calculated))
         })
         .map(|v| {
-            // At initialization an unknown may depend on every parameter and on its inputs.
-            let deps: BTreeSet<u32> =
-                v.depends_on.iter().map(|d| index(*d)).chain(parameters.iter().copied()).collect();
+            // `initialize` sees every parameter and input, so each is a dependency.
             md::Unknown {
                 index: index(v.vr),
-                dependencies: Some(deps.into_iter().collect()),
+                dependencies: Some(knowns.clone()),
                 dependencies_kind: None,
             }
         })

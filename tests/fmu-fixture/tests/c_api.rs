@@ -443,3 +443,40 @@ fn debug_logging_rejects_unknown_categories() {
         assert_eq!(fmi2SetDebugLogging(f.c, 0, 0, null()), OK);
     }
 }
+
+#[test]
+fn outputs_read_in_initialization_mode_are_computed_not_start_values() {
+    let f = instantiate_named("init", &guid()).unwrap();
+    let v = &SPEC.1;
+    // SAFETY: valid instance and arrays.
+    unsafe {
+        fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0);
+        fmi2EnterInitializationMode(f.c);
+        assert_eq!(set_real(&f, v.x0, 5.0), OK);
+        assert_eq!(set_real(&f, v.k, 3.0), OK);
+        assert_eq!(get_real(&f, v.x), (OK, 5.0));
+        assert_eq!(get_real(&f, v.twice_k), (OK, 6.0));
+        // A later change is seen by the next read and by the exit.
+        assert_eq!(set_real(&f, v.k, 4.0), OK);
+        assert_eq!(get_real(&f, v.twice_k), (OK, 8.0));
+        assert_eq!(set_real(&f, v.x0, 1.0), OK);
+        assert_eq!(fmi2ExitInitializationMode(f.c), OK);
+    }
+    assert_eq!(get_real(&f, v.x), (OK, 1.0));
+    assert_eq!(get_real(&f, v.twice_k), (OK, 8.0));
+}
+
+#[test]
+fn a_master_that_adds_up_its_time_is_accepted() {
+    let f = ready();
+    let h = 1e-3;
+    let mut t = 0.0f64;
+    for n in 0..20_000 {
+        assert_eq!(step(&f, t, h), OK, "step {n} at t = {t}");
+        t += h;
+    }
+    let mut last = 0.0;
+    // SAFETY: valid instance and out pointer.
+    assert_eq!(unsafe { fmi2GetRealStatus(f.c, 2, &mut last) }, OK);
+    assert!((last - 20.0).abs() < 1e-9, "{last}");
+}

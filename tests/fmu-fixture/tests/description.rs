@@ -32,12 +32,28 @@ fn generated_xml_parses_and_matches_the_table() {
 }
 
 #[test]
-fn the_guid_follows_the_interface() {
+fn the_guid_fingerprints_the_whole_description() {
     let spec = Fixture::spec();
+    assert_eq!(spec.guid.len(), 38);
+    assert_eq!(spec.compute_guid(), spec.guid, "stable");
     let mut changed = spec.clone();
     changed.variables[0].description.push('!');
-    assert_eq!(spec.guid.len(), 38);
-    assert_ne!(fmi2_export::SpecBuilder::new(changed.info.clone()).build().guid, spec.guid);
+    assert_ne!(changed.compute_guid(), spec.guid, "a description is part of the fingerprint");
+    let mut changed = spec.clone();
+    changed.info.default_stop += 1.0;
+    assert_ne!(changed.compute_guid(), spec.guid, "so is the default experiment");
+}
+
+#[test]
+fn initial_unknowns_depend_on_every_input_and_parameter() {
+    let md = ModelDescription::parse(&model_description_xml(Fixture::spec())).unwrap();
+    let n_steps = md.model_variables.variables.iter().position(|v| v.name == "n_steps").unwrap();
+    let count_in = md.model_variables.variables.iter().position(|v| v.name == "count_in").unwrap();
+    let k = md.model_variables.variables.iter().position(|v| v.name == "k").unwrap();
+    let iu = &md.model_structure.initial_unknowns.as_ref().unwrap().unknowns;
+    let u = iu.iter().find(|u| u.index as usize == n_steps + 1).unwrap();
+    let deps = u.dependencies.as_ref().unwrap();
+    assert!(deps.contains(&(count_in as u32 + 1)) && deps.contains(&(k as u32 + 1)), "{deps:?}");
 }
 
 #[test]
