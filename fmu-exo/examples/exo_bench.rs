@@ -8,6 +8,14 @@
 use fmi2_export::{Env, Instance, Model, Status, Value};
 use fmu_exo::ExoModel;
 
+/// CPU time of this thread in seconds (Linux: /proc/thread-self/schedstat, in ns); wall
+/// clock time is inflated whenever the shared machine is busy.
+fn cpu_time() -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: f64 = s.split_whitespace().next()?.parse().ok()?;
+    Some(ns * 1e-9)
+}
+
 fn main() {
     let mut args = std::env::args().skip(1);
     let reps: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(5);
@@ -17,6 +25,7 @@ fn main() {
     let joints = ["r_hip", "r_knee", "r_ankle", "l_hip", "l_knee", "l_ankle"];
     let (t_end, h) = (20.0, 0.01);
     let mut best = f64::INFINITY;
+    let mut best_cpu = f64::INFINITY;
     let mut internal_steps = 0u64;
     let mut grf_peak: f64 = 0.0;
     for _ in 0..reps {
@@ -43,6 +52,7 @@ fn main() {
         let dt = inst.values().real(vr("dt_internal"));
         let w = 2.0 * std::f64::consts::PI * 0.9;
         let start = std::time::Instant::now();
+        let cpu0 = cpu_time();
         let n = (t_end / h).round() as u64;
         for k in 0..n {
             let t = k as f64 * h;
@@ -61,6 +71,9 @@ fn main() {
             grf_peak = grf_peak.max(inst.values().real(vr("grf_r")));
         }
         let wall = start.elapsed().as_secs_f64();
+        if let (Some(a), Some(b)) = (cpu0, cpu_time()) {
+            best_cpu = best_cpu.min(b - a);
+        }
         internal_steps = (t_end / dt).round() as u64;
         best = best.min(wall);
     }
@@ -69,4 +82,11 @@ fn main() {
         best / internal_steps as f64 * 1e6,
         t_end / best
     );
+    if best_cpu.is_finite() {
+        println!(
+            "CPU time {best_cpu:.3} s: {:.2} us per internal step, {:.0}x faster than real time",
+            best_cpu / internal_steps as f64 * 1e6,
+            t_end / best_cpu
+        );
+    }
 }

@@ -75,6 +75,10 @@ impl ExoWorld {
         // Contact clustering keeps part of its warm-start state outside the snapshot; the feet
         // make one contact per sphere, so it gains nothing here.
         ip.contact_clustering = false;
+        // The feet move at most a few mm per internal step: no CCD needed, and contacts are
+        // predicted 5 mm ahead instead of 2 cm (fewer speculative constraints in swing).
+        ip.max_ccd_substeps = 0;
+        ip.normalized_prediction_distance = 0.005;
 
         let h = p.pelvis_height();
         let segments: [Segment; 7] = std::array::from_fn(|l| p.total(l));
