@@ -343,7 +343,7 @@ pub fn inspect(file: &std::path::Path) -> Result<String, Error> {
     for p in &sys.parameters {
         let _ = writeln!(o, "  {} = {}  ({})", sys.var_name(p.var), p.value, p.origin);
     }
-    for w in &s.warnings {
+    for w in s.warnings.iter().chain(&sys.warnings) {
         let _ = writeln!(o, "warning: {w}");
     }
     Ok(o)

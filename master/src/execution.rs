@@ -553,7 +553,7 @@ pub fn run(
     observers: &mut [&mut dyn Observer],
 ) -> Result<RunSummary, Error> {
     let (loaded, fmus) = load(path, true)?;
-    for w in &loaded.scenario.warnings {
+    for w in loaded.scenario.warnings.iter().chain(&loaded.system.warnings) {
         if !crate::fmu::QUIET.load(std::sync::atomic::Ordering::Relaxed) {
             eprintln!("warning: {w}");
         }

@@ -51,6 +51,8 @@ pub struct System {
     pub connections: Vec<Connection>,
     /// Final values (precedence applied), in first-binding order.
     pub parameters: Vec<Parameter>,
+    /// Suspicious but valid things (differing units on a connection).
+    pub warnings: Vec<String>,
 }
 
 impl System {
@@ -250,7 +252,18 @@ impl System {
                     ),
                 ));
             }
-            sys.connections.push(Connection { from, to, transform: c.transform, ty: fv.ty.base() });
+            let ty = fv.ty.base();
+            if let (Some(fu), Some(tu)) = (fv.unit.clone(), tv.unit.clone()) {
+                if fu != tu && c.transform.is_none() {
+                    let w = format!(
+                        "{at}: {} is in {fu} but {} is in {tu}; cosim-master does not convert units (add an ssc:LinearTransformation)",
+                        sys.var_name(from),
+                        sys.var_name(to)
+                    );
+                    sys.warnings.push(w);
+                }
+            }
+            sys.connections.push(Connection { from, to, transform: c.transform, ty });
         }
         for p in &scenario.parameters {
             sys.assign(&p.component, &p.variable, &p.value, &p.origin)?;

@@ -305,3 +305,29 @@ fn writer_round_trip_and_foreign_annotations() {
     assert_eq!(opened.components.len(), 2);
     assert!(opened.unpacked.as_ref().unwrap().path().join("resources/g1.ssv").is_file());
 }
+
+#[test]
+fn differing_units_without_a_transformation_are_reported() {
+    let d = fixture_dir();
+    let deg = ModelInfo::parse(
+        &crate::modeldesc::tests::SAMPLE.replace("<Real/>", "<Real unit=\"deg\"/>"),
+        "deg.fmu",
+    )
+    .unwrap();
+    let s = parse_ssd(SSD, "demo.ssd", d.path()).unwrap();
+    let sys = System::resolve(&s, vec![deg.clone(), gain_model()]).unwrap();
+    assert!(
+        sys.warnings.is_empty(),
+        "a LinearTransformation is the conversion: {:?}",
+        sys.warnings
+    );
+    let plain = SSD.replace("<ssc:LinearTransformation factor=\"-2.5\" offset=\"0.125\"/>", "");
+    let s = parse_ssd(&plain, "demo.ssd", d.path()).unwrap();
+    let sys = System::resolve(&s, vec![deg, gain_model()]).unwrap();
+    assert_eq!(sys.warnings.len(), 1);
+    assert!(
+        sys.warnings[0].contains("demo.ssd:45: g1.y is in deg but g2.u is in rad"),
+        "{:?}",
+        sys.warnings
+    );
+}
