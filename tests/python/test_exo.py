@@ -168,3 +168,51 @@ def test_documentation_explains_the_model():
     for phrase in ["rapier3d", "unverified", "dorsiflexion", "after saturation", "bit-identically",
                    "bws_fraction", "-tau_int"]:
         assert phrase in html, phrase
+
+
+def test_fmu_state_restore_through_the_c_api_continues_bit_identically():
+    """fmi2GetFMUstate / fmi2SetFMUstate and the serialized form, through FMPy's FMU2Slave:
+    restoring a state taken in contact and stepping again repeats the outputs bit for bit."""
+    from fmpy import extract
+    from fmpy.fmi2 import FMU2Slave
+
+    path = fmu_path("exo")
+    md = read_model_description(str(path))
+    assert md.coSimulation.canGetAndSetFMUstate and md.coSimulation.canSerializeFMUstate
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    outputs = [v.valueReference for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
+    unzipdir = extract(str(path))
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
+                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="exo")
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.setInteger([vr["pelvis_mode"]], [1])
+    fmu.setReal([vr["bws_fraction"], vr["pelvis_clearance"]], [0.3, -0.02])
+    fmu.exitInitializationMode()
+    refs = [vr[f"q_ref_{j}"] for j in JOINTS]
+
+    def run(t0, n):
+        out = []
+        for k in range(n):
+            t = t0 + k * STEP
+            s = np.sin(2 * np.pi * t)
+            fmu.setReal(refs, [0.3 * s, 0.4 + 0.3 * s, 0.1 * s, -0.3 * s, 0.4 - 0.3 * s, -0.1 * s])
+            fmu.doStep(currentCommunicationPoint=t, communicationStepSize=STEP)
+            out.append(fmu.getReal(outputs))
+        return np.array(out)
+
+    run(0.0, 50)
+    assert fmu.getReal([vr["grf_r"]])[0] > 10.0
+    state = fmu.getFMUState()
+    blob = fmu.serializeFMUstate(state)
+    first = run(0.5, 40)
+    fmu.setFMUState(state)
+    again = run(0.5, 40)
+    fmu.setFMUState(fmu.deSerializeFMUstate(blob))
+    third = run(0.5, 40)
+    fmu.freeFMUState(state)
+    fmu.terminate()
+    fmu.freeInstance()
+    assert np.array_equal(first.view(np.uint64), again.view(np.uint64))
+    assert np.array_equal(first.view(np.uint64), third.view(np.uint64))
