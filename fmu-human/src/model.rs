@@ -114,7 +114,8 @@ impl Engine {
         let small_couplers: Vec<Coupler> = model
             .couplers
             .iter()
-            .filter(|cp| moving[cp.dependent])
+            // A coupled coordinate that no joint axis reads moves nothing and carries no force.
+            .filter(|cp| moving[cp.dependent] && cmap[cp.dependent].is_some())
             .map(|cp| Coupler {
                 dependent: cmap[cp.dependent].expect("moving"),
                 independent: cmap[cp.independent].expect("moving"),
