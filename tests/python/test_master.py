@@ -12,6 +12,7 @@ inline and .ssv bindings); and every scenario the build assembled in target/fmu/
 import csv
 import heapq
 import math
+import struct
 import pathlib
 import shutil
 import subprocess
@@ -185,8 +186,7 @@ def order(conns, models, phase):
             indeg[b] -= 1
             if indeg[b] == 0:
                 heapq.heappush(ready, b)
-    assert len(out) == n, "algebraic loop"
-    return out
+    return out if len(out) == n else None
 
 
 class Reference:
@@ -208,11 +208,18 @@ class Reference:
         ci = {n: i for i, n in enumerate(self.names)}
         self.conns = [((ci[a], self.models[ci[a]].index[av]), (ci[b], self.models[ci[b]].index[bv]), t)
                       for (a, av), (b, bv), t in scenario.connections]
-        self.init_order = order(self.conns, self.models, "init")
         to_input = [i for i, c in enumerate(self.conns)
                     if self.models[c[1][0]].vars[c[1][1]]["causality"] == "input"]
         sub = [self.conns[i] for i in to_input]
-        self.step_order = [to_input[k] for k in order(sub, self.models, "step")]
+        step = order(sub, self.models, "step")
+        assert step is not None, "algebraic loop"
+        self.step_order = [to_input[k] for k in step]
+        # Cyclic initialization dependencies: step order over all connections, repeated until a
+        # pass sets the values of the pass before.
+        self.init_order = order(self.conns, self.models, "init")
+        self.init_iterate = self.init_order is None
+        if self.init_iterate:
+            self.init_order = order(self.conns, self.models, "step")
 
     def get(self, c, v):
         var = self.models[c].vars[v]
@@ -228,6 +235,10 @@ class Reference:
         if t is not None:
             x = t[0] * x + t[1]
         self.set(tc, tv, x)
+        return struct.pack("<d", x) if isinstance(x, float) else x
+
+    def init_pass(self):
+        return [self.propagate(i) for i in self.init_order]
 
     def run(self, recorded, method):
         s = self.s
@@ -243,8 +254,15 @@ class Reference:
             if self.models[c].vars[self.models[c].index[var]]["type"] == "Real":
                 value = float(value)
             self.set(c, self.models[c].index[var], value)
-        for i in self.init_order:
-            self.propagate(i)
+        prev = self.init_pass()
+        if self.init_iterate:
+            for _ in range(19):
+                cur = self.init_pass()
+                if cur == prev:
+                    break
+                prev = cur
+            else:
+                raise AssertionError("initialization did not settle")
         for sl in self.slaves:
             sl.exitInitializationMode()
         for i in self.step_order:

@@ -11,6 +11,11 @@
 //!   inputs are set from the current outputs of their sources, so it sees the outputs at
 //!   `t_{n+1}` of the FMUs already stepped.
 //!
+//! During initialization the order follows the InitialUnknowns dependencies. When those form a
+//! cycle (FMUs may declare every initial unknown dependent on every input), the connections are
+//! propagated in the step order instead, pass after pass, until a pass sets exactly the values
+//! of the pass before (at most [`MAX_INIT_PASSES`]); a cycle that does not settle is an error.
+//!
 //! After the steps, a full propagation at `t_{n+1}` makes inputs and direct-feedthrough outputs
 //! consistent for recording and for the next step.
 //!
@@ -46,6 +51,9 @@ pub struct Master {
     steps_done: u64,
     steps_total: u64,
     init_order: Vec<usize>,
+    /// Set when the initialization dependencies form a cycle (FMUs often declare every initial
+    /// unknown dependent on every input): the exchange is then repeated until it settles.
+    init_loop: Option<String>,
     step_order: Vec<usize>,
     /// Gauss–Seidel: per component, the connections into its inputs, in `step_order`.
     gs_inputs: Vec<Vec<usize>>,
@@ -150,6 +158,18 @@ fn order(
     Ok(out)
 }
 
+/// Passes of the initialization exchange before a cyclic one is declared unsettled.
+pub const MAX_INIT_PASSES: usize = 20;
+
+/// Equal values, Reals compared bit for bit (so a NaN never "settles").
+fn same_bits(a: &[Value], b: &[Value]) -> bool {
+    a.len() == b.len()
+        && a.iter().zip(b).all(|(x, y)| match (x, y) {
+            (Value::Real(p), Value::Real(q)) => p.to_bits() == q.to_bits() && !p.is_nan(),
+            _ => x == y,
+        })
+}
+
 impl Master {
     /// Builds the master; fails on a bad time grid or an algebraic loop.
     pub fn new(
@@ -188,7 +208,11 @@ impl Master {
         }
         let to_input =
             |i: usize| system.var(system.connections[i].to).causality == Causality::Input;
-        let init_order = order(&system, Phase::Initialization, &|_| true)?;
+        let (init_order, init_loop) = match order(&system, Phase::Initialization, &|_| true) {
+            Ok(o) => (o, None),
+            Err(Error::AlgebraicLoop(msg)) => (order(&system, Phase::Step, &|_| true)?, Some(msg)),
+            Err(e) => return Err(e),
+        };
         let step_order = order(&system, Phase::Step, &to_input)?;
         let mut gs_inputs = vec![Vec::new(); system.components.len()];
         for &i in &step_order {
@@ -204,6 +228,7 @@ impl Master {
             steps_done: 0,
             steps_total: steps_total as u64,
             init_order,
+            init_loop,
             step_order,
             gs_inputs,
             warnings,
@@ -318,7 +343,7 @@ impl Master {
 
     /// Propagates connection `i`. A non-finite Real is passed on but reported in `bad` (the
     /// first one), so the communication point can still be recorded before the run stops.
-    fn propagate(&mut self, i: usize, bad: &mut Option<Error>) -> Result<(), Error> {
+    fn propagate(&mut self, i: usize, bad: &mut Option<Error>) -> Result<Value, Error> {
         let c = self.system.connections[i].clone();
         let mut value = self.get(c.from)?;
         if let Value::Real(x) = &mut value {
@@ -334,10 +359,16 @@ impl Master {
                 *x = t.factor * *x + t.offset;
             }
         }
-        self.set(c.to, &value)
+        self.set(c.to, &value)?;
+        Ok(value)
     }
 
-    fn exchange(&mut self, phase: Phase) -> Result<Option<Error>, Error> {
+    /// Propagates every connection of `phase` in order; `seen` collects the values set.
+    fn exchange(
+        &mut self,
+        phase: Phase,
+        mut seen: Option<&mut Vec<Value>>,
+    ) -> Result<Option<Error>, Error> {
         let order = match phase {
             Phase::Initialization => std::mem::take(&mut self.init_order),
             Phase::Step => std::mem::take(&mut self.step_order),
@@ -345,9 +376,16 @@ impl Master {
         let mut bad = None;
         let mut result = Ok(());
         for &i in &order {
-            result = self.propagate(i, &mut bad);
-            if result.is_err() {
-                break;
+            match self.propagate(i, &mut bad) {
+                Ok(v) => {
+                    if let Some(seen) = seen.as_deref_mut() {
+                        seen.push(v);
+                    }
+                }
+                Err(e) => {
+                    result = Err(e);
+                    break;
+                }
             }
         }
         match phase {
@@ -382,12 +420,34 @@ impl Master {
                 e => e,
             })?;
         }
-        let bad_init = self.exchange(Phase::Initialization)?;
+        let bad_init = match self.init_loop.clone() {
+            None => self.exchange(Phase::Initialization, None)?,
+            Some(msg) => {
+                // Repeat the exchange until a pass sets exactly the values of the pass before.
+                let (mut prev, mut cur) = (Vec::new(), Vec::new());
+                self.exchange(Phase::Initialization, Some(&mut prev))?;
+                let mut passes = 1;
+                loop {
+                    cur.clear();
+                    let bad = self.exchange(Phase::Initialization, Some(&mut cur))?;
+                    passes += 1;
+                    if same_bits(&prev, &cur) {
+                        break bad;
+                    }
+                    if passes >= MAX_INIT_PASSES {
+                        return Err(Error::AlgebraicLoop(format!(
+                            "{msg}; the initialization exchange did not settle in {passes} passes"
+                        )));
+                    }
+                    std::mem::swap(&mut prev, &mut cur);
+                }
+            }
+        };
         for c in 0..self.slaves.len() {
             let st = self.slaves[c].exit_initialization_mode();
             self.check(c, "fmi2ExitInitializationMode", st, start)?;
         }
-        let bad = self.exchange(Phase::Step)?;
+        let bad = self.exchange(Phase::Step, None)?;
         Ok(bad_init.or(bad))
     }
 
@@ -416,13 +476,13 @@ impl Master {
                 if let Some(e) = bad {
                     // A non-finite value fed a step; the outputs at t_{n+1} are still recorded.
                     self.steps_done += 1;
-                    let _ = self.exchange(Phase::Step)?;
+                    let _ = self.exchange(Phase::Step, None)?;
                     return Ok(Some(e));
                 }
             }
         }
         self.steps_done += 1;
-        self.exchange(Phase::Step)
+        self.exchange(Phase::Step, None)
     }
 
     /// fmi2Terminate on every slave; failures become warnings (the results are complete).

@@ -383,3 +383,54 @@ fn bad_time_grid_is_a_usage_error() {
     let (r, _) = run(vec![("a", m, s)], vec![], Method::Jacobi, (0.0, 1.0, 0.0));
     assert!(matches!(r, Err(Error::Usage(ref m)) if m.contains("step size")), "{r:?}");
 }
+
+#[test]
+fn cyclic_initial_dependencies_are_iterated_until_they_settle() {
+    // Both integrators declare their initial output dependent on their input (as conservative
+    // exporters do); the loop a.y → b.u → b.y → a.u is then cyclic during initialization only.
+    let calls = Calls::default();
+    let (mut ma, sa) = integrator("a", 1.5, &calls);
+    let (mut mb, sb) = integrator("b", -0.5, &calls);
+    for m in [&mut ma, &mut mb] {
+        m.initial_unknowns = vec![Unknown { index: 1, dependencies: Some(vec![0]) }];
+    }
+    let (r, mem) = run(
+        vec![("a", ma, sa), ("b", mb, sb)],
+        vec![conn((0, 1), (1, 0), None), conn((1, 1), (0, 0), None)],
+        Method::Jacobi,
+        (0.0, 0.1, 0.1),
+    );
+    r.unwrap();
+    assert_eq!(mem.series("a.y").unwrap(), vec![1.5, 1.5 + 0.1 * -0.5]);
+    let log = calls.borrow();
+    let exit = log.iter().position(|c| c == "a.exitInit").unwrap();
+    // Two passes of two connections before exitInitializationMode.
+    assert_eq!(log[..exit].iter().filter(|c| c.contains("setReal")).count(), 4, "{log:?}");
+}
+
+#[test]
+fn an_initialization_cycle_that_never_settles_is_an_error() {
+    let calls = Calls::default();
+    let mut m = model("a", &[("u", Causality::Input), ("y", Causality::Output)], &[]);
+    m.initial_unknowns = vec![Unknown { index: 1, dependencies: Some(vec![0]) }];
+    // y = u + 1 on every read: the loop a.y → a.u grows without end.
+    let s = MockSlave::new(
+        "a",
+        MockState { real: vec![0.0, 0.0], ..Default::default() },
+        |_, _, _| Status::Ok,
+        |st| st.real[1] = st.real[0] + 1.0,
+        Rc::clone(&calls),
+    );
+    // Declared without step-time feedthrough, so only initialization is cyclic.
+    let (r, _) =
+        run(vec![("a", m, s)], vec![conn((0, 1), (0, 0), None)], Method::Jacobi, (0.0, 0.1, 0.1));
+    match r {
+        Err(Error::AlgebraicLoop(msg)) => {
+            assert!(
+                msg.contains("a.y → a.u") && msg.contains("did not settle in 20 passes"),
+                "{msg}"
+            )
+        }
+        other => panic!("{other:?}"),
+    }
+}

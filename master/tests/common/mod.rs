@@ -19,9 +19,10 @@ pub fn fixture_so() -> PathBuf {
     so
 }
 
+/// The fixture's model description, rendered from the variable table compiled into this test
+/// (the same source and build as `fixture_so()`, so the GUIDs agree).
 pub fn fixture_xml() -> String {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fmu-fixture/modelDescription.xml");
-    std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+    fmi2_export::xml::model_description_xml(&fmu_fixture::SPEC.0)
 }
 
 pub fn zip(out: &Path, files: &[(&str, Vec<u8>)]) {
