@@ -84,7 +84,9 @@ fn main() -> Result<(), String> {
     }
     per_call.sort_by(f64::total_cmp);
     println!(
-        "calls={} ns_per_call={:.1} min_ns_per_call={:.1} checksum={sink:e}",
+        "bodies={} reduced_bodies={} calls={} ns_per_call={:.1} min_ns_per_call={:.1} checksum={sink:e}",
+        engine.model().tree.bodies().len(),
+        engine.reduced_tree().bodies().len(),
         7 * passes * calls_per_pass,
         per_call[3],
         per_call[0]
