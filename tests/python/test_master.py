@@ -455,6 +455,36 @@ def test_each_project_fmu_alone_matches_fmpy_reference(name, tmp_path):
     assert compare(fmu_path(name), "jacobi", tmp_path) > 0
 
 
+JOINTS = ["r_hip", "r_knee", "r_ankle", "l_hip", "l_knee", "l_ankle"]
+
+
+def paper_connections():
+    """The paper's loop: exo kinematics → human inverse dynamics → tau_int back to the exo and
+    to the CPG, exo kinematics → CPG, CPG references → exo."""
+    out = []
+    for j in JOINTS:
+        out += [f"exo.{k}_{j}=human.{k}_{j}" for k in ("q", "qd", "qdd")]
+        out += [f"human.tau_int_{j}=exo.tau_int_{j}", f"human.tau_int_{j}=cpg.tau_int_{j}",
+                f"exo.q_{j}=cpg.q_{j}", f"exo.qd_{j}=cpg.qd_{j}",
+                f"cpg.q_ref_{j}=exo.q_ref_{j}", f"cpg.qd_ref_{j}=exo.qd_ref_{j}"]
+    return out
+
+
+if {"exo", "human", "cpg"} <= set(expected_fmus()):
+    @pytest.mark.parametrize("method", ["jacobi", "gauss-seidel"])
+    def test_paper_loop_of_the_project_fmus_matches_fmpy_reference(method, tmp_path):
+        ssp = tmp_path / "paper_loop.ssp"
+        args = [str(master_binary()), "pack", str(ssp), "--stop-time", "20", "--step", "0.1"]
+        for name in ("exo", "human", "cpg"):
+            args += ["--component", f"{name}={fmu_path(name)}"]
+        for c in paper_connections():
+            args += ["--connect", c]
+        p = subprocess.run(args, capture_output=True, text=True)
+        assert p.returncode == 0, p.stderr
+        # 201 points × (time + 36 connected outputs).
+        assert compare(ssp, method, tmp_path / "cmp") == 201 * 37
+
+
 BUILT_SCENARIOS = sorted(FMU_DIR.glob("*.ssp"))
 
 if BUILT_SCENARIOS:
