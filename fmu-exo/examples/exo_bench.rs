@@ -28,13 +28,14 @@ fn main() {
     let mut best_cpu = f64::INFINITY;
     let mut internal_steps = 0u64;
     let mut grf_peak: f64 = 0.0;
+    let mut pen_peak: f64 = 0.0;
     for _ in 0..reps {
         let mut inst =
             Instance::<ExoModel>::instantiate("bench", &spec.guid, Env::default(), None, false)
                 .unwrap();
         inst.setup_experiment(0.0, Some(t_end));
         inst.enter_initialization_mode();
-        let mut params = vec![("pelvis_clearance".to_string(), "-0.01".to_string())];
+        let mut params: Vec<(String, String)> = Vec::new();
         for e in &extra {
             let (k, v) = e.split_once('=').expect("name=value");
             params.push((k.to_string(), v.to_string()));
@@ -69,6 +70,7 @@ fn main() {
             }
             assert_eq!(inst.do_step(t, h, true), Status::Ok);
             grf_peak = grf_peak.max(inst.values().real(vr("grf_r")));
+            pen_peak = pen_peak.max(inst.values().real(vr("penetration")));
         }
         let wall = start.elapsed().as_secs_f64();
         if let (Some(a), Some(b)) = (cpu0, cpu_time()) {
@@ -78,9 +80,10 @@ fn main() {
         best = best.min(wall);
     }
     println!(
-        "20 s simulated in {best:.3} s wall (best of {reps}): {:.2} us per internal step, {:.0}x faster than real time; peak grf_r {grf_peak:.1} N",
+        "20 s simulated in {best:.3} s wall (best of {reps}): {:.2} us per internal step, {:.0}x faster than real time; peak grf_r {grf_peak:.1} N, peak penetration {:.2} mm",
         best / internal_steps as f64 * 1e6,
-        t_end / best
+        t_end / best,
+        pen_peak * 1e3
     );
     if best_cpu.is_finite() {
         println!(

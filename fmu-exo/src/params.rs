@@ -56,7 +56,7 @@ pub struct Params {
     pub contact_radius: f64,
     pub contact_frequency: f64,
     pub switch_threshold: f64,
-    pub solver_iterations: i32,
+    pub solver_substeps: i32,
     pub tau_max: f64,
     pub tau_rate_max: f64,
     pub gravity_compensation: bool,
@@ -143,7 +143,7 @@ impl Params {
             contact_radius: r("contact_radius"),
             contact_frequency: r("contact_frequency"),
             switch_threshold: r("switch_threshold"),
-            solver_iterations: i("solver_iterations"),
+            solver_substeps: i("solver_substeps"),
             tau_max: r("tau_max"),
             tau_rate_max: r("tau_rate_max"),
             gravity_compensation: b("gravity_compensation"),
@@ -200,11 +200,8 @@ impl Params {
                 self.disturbance_joint
             ));
         }
-        if !(1..=50).contains(&self.solver_iterations) {
-            return err(format!(
-                "solver_iterations = {}: must be in 1..=50",
-                self.solver_iterations
-            ));
+        if !(1..=50).contains(&self.solver_substeps) {
+            return err(format!("solver_substeps = {}: must be in 1..=50", self.solver_substeps));
         }
         let positive = [
             ("tau_max", self.tau_max),

@@ -260,7 +260,7 @@ fn build() -> (ModelSpec, Vrs) {
         .min(0.0);
     b.parameter(
         "contact_frequency",
-        r(60.0),
+        r(200.0),
         "natural frequency of the contact constraint softness (stiffer = less penetration)",
     )
     .unit("Hz")
@@ -269,7 +269,7 @@ fn build() -> (ModelSpec, Vrs) {
         .unit("N")
         .min(0.0);
     b.parameter(
-        "solver_iterations",
+        "solver_substeps",
         Value::Integer(2),
         "constraint solver substeps per internal step",
     )

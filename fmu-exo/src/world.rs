@@ -67,7 +67,7 @@ impl ExoWorld {
         w.gravity = Vector::new(0.0, -p.gravity, 0.0);
         let ip = &mut w.integration_parameters;
         ip.dt = p.dt_internal;
-        ip.num_solver_iterations = p.solver_iterations as usize;
+        ip.num_solver_iterations = p.solver_substeps as usize;
         ip.static_contact_softness = SpringCoefficients::new(p.contact_frequency, 1.0);
         ip.contact_softness = SpringCoefficients::new(p.contact_frequency, 1.0);
         // 1 mm allowed penetration instead of rapier's 5 mm default.

@@ -194,3 +194,22 @@ fn interaction_torque_acts_on_the_exoskeleton_with_opposite_sign() {
     assert_eq!(a.real("q_r_knee"), b.real("q_r_knee"));
     assert_eq!(a.real("tau_motor_r_knee"), 0.0);
 }
+
+#[test]
+fn a_long_rest_does_not_put_the_model_to_sleep() {
+    // Rapier puts resting bodies to sleep by default; the exoskeleton must still answer a
+    // command after seconds at rest.
+    let mut sim = Sim::new(&[("control_mode", 0.0), ("ground_enabled", 0.0), ("q0_r_knee", 0.0)]);
+    for _ in 0..30 {
+        sim.step(0.1);
+    }
+    let q = sim.real("q_r_knee");
+    sim.set("tau_cmd_r_knee", 10.0);
+    sim.step(0.05);
+    assert!(
+        sim.real("q_r_knee") > q + 0.01,
+        "knee did not move: {} -> {}",
+        q,
+        sim.real("q_r_knee")
+    );
+}

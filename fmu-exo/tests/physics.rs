@@ -256,10 +256,36 @@ fn standing_on_the_ground_carries_the_unsupported_weight() {
             && sim.boolean("heel_l")
             && sim.boolean("toe_l")
     );
-    assert!(pen < 2e-3, "penetration {pen} m");
+    assert!(pen < 0.5e-3, "penetration {pen} m");
     // The pelvis rests where the soles touch the ground.
     let stand = 0.42 + 0.43 + 0.07;
     assert!((sim.real("pelvis_y") - stand).abs() < 3e-3, "pelvis at {}", sim.real("pelvis_y"));
+}
+
+#[test]
+fn a_drop_onto_the_ground_penetrates_little() {
+    // Slider pelvis released 5 cm above the ground with held straight legs, no support.
+    let mut sim = Sim::new(&[
+        ("pelvis_mode", 1.0),
+        ("pelvis_clearance", 0.05),
+        ("gravity_compensation", 1.0),
+    ]);
+    let mut peak: f64 = 0.0;
+    let mut grf_peak: f64 = 0.0;
+    while sim.t < 0.6 {
+        sim.step(1e-3);
+        peak = peak.max(sim.real("penetration"));
+        grf_peak = grf_peak.max(sim.real("grf_r") + sim.real("grf_l"));
+    }
+    let weight = (7.591 + 2.0 * (1.715 + 1.647 + 0.909)) * 9.81;
+    println!(
+        "drop from 5 cm: peak penetration {:.2} mm, peak vertical reaction {grf_peak:.0} N ({:.1} body weights), final {:.1} N",
+        peak * 1e3,
+        grf_peak / weight,
+        sim.real("grf_r") + sim.real("grf_l")
+    );
+    assert!(peak < 3e-3, "peak penetration {peak} m");
+    assert!(grf_peak > weight, "the impact should load the feet more than the weight");
 }
 
 #[test]

@@ -46,8 +46,14 @@ fn run_scenario(sim: &mut Sim, steps: usize) -> Vec<Vec<u64>> {
 #[test]
 fn restore_and_continue_is_bit_identical() {
     let mut sim = Sim::new(&scenario_params());
-    run_scenario(&mut sim, 25);
-    assert!(sim.real("grf_r") + sim.real("grf_l") > 10.0, "the scenario should be in contact");
+    // Save while the feet are loaded, so the contact warm-start state matters.
+    run_scenario(&mut sim, 10);
+    let mut n = 0;
+    while sim.real("grf_r") + sim.real("grf_l") < 50.0 {
+        run_scenario(&mut sim, 1);
+        n += 1;
+        assert!(n < 100, "the scenario should reach contact");
+    }
     let saved = sim.inst.save_state().expect("save");
     let t_saved = sim.t;
     let first = run_scenario(&mut sim, 30);
