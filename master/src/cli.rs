@@ -226,11 +226,10 @@ fn execute(cli: Cli) -> Result<(), Error> {
             };
             let mut csv = CsvObserver::create(&output)?;
             let mut observers: [&mut dyn Observer; 1] = [&mut csv];
-            let summary = execution::run(&file, &opts, &mut observers).map_err(|e| {
+            let summary = execution::run(&file, &opts, &mut observers).inspect_err(|e| {
                 if !quiet && e.exit_code() == exit_code::SIMULATION_FAILED {
                     eprintln!("results up to the failure are in {}", output.display());
                 }
-                e
             })?;
             if let Some(t) = &summary.timing {
                 eprintln!("{}", t.report());

@@ -120,6 +120,27 @@ pub fn load(path: &Path, load: bool) -> Result<(Loaded, Vec<Arc<Fmu>>), Error> {
             models.push(m);
         }
     }
+    // Several instances of one FMU, unless it forbids that.
+    for (i, c) in scenario.components.iter().enumerate() {
+        if models[i].can_be_instantiated_only_once_per_process {
+            let key = c.path.canonicalize().unwrap_or_else(|_| c.path.clone());
+            let users: Vec<&str> = scenario
+                .components
+                .iter()
+                .filter(|d| d.path.canonicalize().unwrap_or_else(|_| d.path.clone()) == key)
+                .map(|d| d.name.as_str())
+                .collect();
+            if users.len() > 1 {
+                return Err(Error::Fmu {
+                    file: c.source.clone(),
+                    message: format!(
+                        "declares canBeInstantiatedOnlyOncePerProcess but components {} all use it",
+                        users.join(", ")
+                    ),
+                });
+            }
+        }
+    }
     let system = System::resolve(&scenario, models)?;
     Ok((Loaded { scenario, system, single_fmu }, fmus))
 }

@@ -162,6 +162,7 @@ pub struct ModelInfo {
     /// From `<CoSimulation modelIdentifier=…>`; `None` when the FMU is not for Co-Simulation.
     pub model_identifier: Option<String>,
     pub can_get_and_set_fmu_state: bool,
+    pub can_be_instantiated_only_once_per_process: bool,
     pub default_start: Option<f64>,
     pub default_stop: Option<f64>,
     pub default_step: Option<f64>,
@@ -308,6 +309,11 @@ impl ModelInfo {
                 .co_simulation
                 .as_ref()
                 .and_then(|c| c.can_get_and_set_fmu_state)
+                .unwrap_or(false),
+            can_be_instantiated_only_once_per_process: d
+                .co_simulation
+                .as_ref()
+                .and_then(|c| c.can_be_instantiated_only_once_per_process)
                 .unwrap_or(false),
             default_start: de.and_then(|e| e.start_time),
             default_stop: de.and_then(|e| e.stop_time),

@@ -137,10 +137,8 @@ pub fn parse(text: &str, file: &str) -> Result<Element, Error> {
                     None => root = Some(el),
                 }
             }
-            Event::Text(t) => {
-                if stack.is_empty() && !t.iter().all(|b| b.is_ascii_whitespace()) {
-                    return Err(err_at(tag_pos as u64, "text outside the root element".into()));
-                }
+            Event::Text(t) if stack.is_empty() && !t.iter().all(|b| b.is_ascii_whitespace()) => {
+                return Err(err_at(tag_pos as u64, "text outside the root element".into()));
             }
             Event::Eof => break,
             _ => {}

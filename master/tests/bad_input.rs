@@ -250,3 +250,22 @@ fn bad_options() {
         &["bad.ssv:3", "parameter fixture.k", "\"two\" is not a valid Real"],
     );
 }
+
+#[test]
+fn an_fmu_that_allows_one_instance_is_not_instantiated_twice() {
+    let dir = tempfile::tempdir().unwrap();
+    let xml = fixture_xml().replace(
+        "canBeInstantiatedOnlyOncePerProcess=\"false\"",
+        "canBeInstantiatedOnlyOncePerProcess=\"true\"",
+    );
+    assert!(xml.contains("canBeInstantiatedOnlyOncePerProcess=\"true\""));
+    make_fmu(&dir.path().join("fixture.fmu"), &xml, Some(&fixture_so()));
+    let text = format!("{SSD_HEAD}  </ssd:System>\n  <ssd:DefaultExperiment startTime=\"0\" stopTime=\"1\"/>\n</ssd:SystemStructureDescription>\n");
+    let p = dir.path().join("once.ssd");
+    std::fs::write(&p, text).unwrap();
+    fails_with(
+        &run_args(p.to_str().unwrap(), "r.csv", &["--step", "0.1"]),
+        3,
+        &["fixture.fmu", "canBeInstantiatedOnlyOncePerProcess", "a, b"],
+    );
+}

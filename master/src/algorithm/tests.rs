@@ -20,6 +20,7 @@ fn model(name: &str, vars: &[(&str, Causality)], feed: &[(usize, Vec<usize>)]) -
         guid: "{mock}".into(),
         model_identifier: Some(name.into()),
         can_get_and_set_fmu_state: false,
+        can_be_instantiated_only_once_per_process: false,
         default_start: None,
         default_stop: None,
         default_step: None,
@@ -355,9 +356,11 @@ fn initialization_propagates_calculated_parameters_before_exit() {
         |st| st.real[1] = st.real[0],
         Rc::clone(&calls),
     );
-    let mut sys = System::default();
-    sys.components = vec![comp("a", ma), comp("b", mb)];
-    sys.connections = vec![conn((0, 1), (1, 0), None)];
+    let mut sys = System {
+        components: vec![comp("a", ma), comp("b", mb)],
+        connections: vec![conn((0, 1), (1, 0), None)],
+        ..Default::default()
+    };
     sys.assign("a", "p", &Value::Real(2.0), "test").unwrap();
     let mut mem = MemoryObserver::default();
     let opts = RunOptions { record: vec!["b.y".into()], ..Default::default() };

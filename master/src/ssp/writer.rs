@@ -196,6 +196,9 @@ pub fn write_ssp(out: &Path, s: &Scenario, files: &[(String, &Path)]) -> Result<
     Ok(())
 }
 
+/// `from` component.variable, `to` component.variable, LinearTransformation (factor, offset).
+pub type PackConnection = (String, String, Option<(f64, f64)>);
+
 /// What `cosim-master pack` assembles: FMU files as components, connections and parameters by
 /// `component.variable` name, and the experiment.
 #[derive(Clone, Debug, Default)]
@@ -204,7 +207,7 @@ pub struct PackSpec {
     /// (component name, FMU file).
     pub components: Vec<(String, std::path::PathBuf)>,
     /// (`from` component.variable, `to` component.variable, LinearTransformation factor/offset).
-    pub connections: Vec<(String, String, Option<(f64, f64)>)>,
+    pub connections: Vec<PackConnection>,
     /// (`component.variable`, value text), parsed by the variable's type.
     pub parameters: Vec<(String, String)>,
     pub start: f64,
