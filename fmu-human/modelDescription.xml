@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="human" guid="{5b46afa9-678f-5942-02c6-d943a93267c3}" description="Inverse dynamics of the lower limbs of an OpenSim musculoskeletal model (or a built-in 7-segment model): joint torques from joint kinematics" author="exo-cosim" version="0.1.0" generationTool="exo-cosim fmi2-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="human" guid="{f877af35-a1e5-8f0f-9df8-70e2d88c22ec}" description="Inverse dynamics of the lower limbs of an OpenSim musculoskeletal model (or a built-in 7-segment model): joint torques from joint kinematics" author="exo-cosim" version="0.1.0" generationTool="exo-cosim fmi2-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="human" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -139,76 +139,115 @@
     <ScalarVariable name="exact_kinematics" valueReference="39" description="false: CustomJoint accelerations as OpenSim computes them (matches OpenSim); true: their exact time derivatives" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="seg_mass_thigh_r" valueReference="40" description="thigh_r: mass of the human segment this link carries" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="kg"/>
+    <ScalarVariable name="mass_matrix_outputs" valueReference="40" description="true: compute the M_&lt;j&gt;_&lt;k&gt; outputs (six more inverse-dynamics passes per evaluation)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="seg_mass_shank_r" valueReference="41" description="shank_r: mass of the human segment this link carries" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="kg"/>
-    </ScalarVariable>
-    <ScalarVariable name="seg_mass_foot_r" valueReference="42" description="foot_r: mass of the human segment this link carries" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="kg"/>
-    </ScalarVariable>
-    <ScalarVariable name="seg_mass_thigh_l" valueReference="43" description="thigh_l: mass of the human segment this link carries" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="kg"/>
-    </ScalarVariable>
-    <ScalarVariable name="seg_mass_shank_l" valueReference="44" description="shank_l: mass of the human segment this link carries" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="kg"/>
-    </ScalarVariable>
-    <ScalarVariable name="seg_mass_foot_l" valueReference="45" description="foot_l: mass of the human segment this link carries" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="kg"/>
-    </ScalarVariable>
-    <ScalarVariable name="seg_com_x_thigh_r" valueReference="46" description="thigh_r: human segment's centre of mass, anterior of the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="seg_com_x_shank_r" valueReference="47" description="shank_r: human segment's centre of mass, anterior of the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="seg_com_x_foot_r" valueReference="48" description="foot_r: human segment's centre of mass, anterior of the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="seg_com_x_thigh_l" valueReference="49" description="thigh_l: human segment's centre of mass, anterior of the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="seg_com_x_shank_l" valueReference="50" description="shank_l: human segment's centre of mass, anterior of the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="seg_com_x_foot_l" valueReference="51" description="foot_l: human segment's centre of mass, anterior of the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="seg_com_y_thigh_r" valueReference="52" description="thigh_r: human segment's centre of mass, above the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="seg_com_y_shank_r" valueReference="53" description="shank_r: human segment's centre of mass, above the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="seg_com_y_foot_r" valueReference="54" description="foot_r: human segment's centre of mass, above the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="seg_com_y_thigh_l" valueReference="55" description="thigh_l: human segment's centre of mass, above the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="seg_com_y_shank_l" valueReference="56" description="shank_l: human segment's centre of mass, above the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="seg_com_y_foot_l" valueReference="57" description="foot_l: human segment's centre of mass, above the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="seg_inertia_thigh_r" valueReference="58" description="thigh_r: human segment's sagittal moment of inertia about its centre of mass" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="M_r_hip_r_hip" valueReference="41" description="Human joint-space mass matrix entry (r_hip, r_hip) at q (0 unless mass_matrix_outputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="seg_inertia_shank_r" valueReference="59" description="shank_r: human segment's sagittal moment of inertia about its centre of mass" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="M_r_hip_r_knee" valueReference="42" description="Human joint-space mass matrix entry (r_hip, r_knee) at q (0 unless mass_matrix_outputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="seg_inertia_foot_r" valueReference="60" description="foot_r: human segment's sagittal moment of inertia about its centre of mass" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="M_r_hip_r_ankle" valueReference="43" description="Human joint-space mass matrix entry (r_hip, r_ankle) at q (0 unless mass_matrix_outputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="seg_inertia_thigh_l" valueReference="61" description="thigh_l: human segment's sagittal moment of inertia about its centre of mass" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="M_r_knee_r_knee" valueReference="44" description="Human joint-space mass matrix entry (r_knee, r_knee) at q (0 unless mass_matrix_outputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="seg_inertia_shank_l" valueReference="62" description="shank_l: human segment's sagittal moment of inertia about its centre of mass" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="M_r_knee_r_ankle" valueReference="45" description="Human joint-space mass matrix entry (r_knee, r_ankle) at q (0 unless mass_matrix_outputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="seg_inertia_foot_l" valueReference="63" description="foot_l: human segment's sagittal moment of inertia about its centre of mass" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="M_r_ankle_r_ankle" valueReference="46" description="Human joint-space mass matrix entry (r_ankle, r_ankle) at q (0 unless mass_matrix_outputs)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_l_hip_l_hip" valueReference="47" description="Human joint-space mass matrix entry (l_hip, l_hip) at q (0 unless mass_matrix_outputs)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_l_hip_l_knee" valueReference="48" description="Human joint-space mass matrix entry (l_hip, l_knee) at q (0 unless mass_matrix_outputs)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_l_hip_l_ankle" valueReference="49" description="Human joint-space mass matrix entry (l_hip, l_ankle) at q (0 unless mass_matrix_outputs)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_l_knee_l_knee" valueReference="50" description="Human joint-space mass matrix entry (l_knee, l_knee) at q (0 unless mass_matrix_outputs)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_l_knee_l_ankle" valueReference="51" description="Human joint-space mass matrix entry (l_knee, l_ankle) at q (0 unless mass_matrix_outputs)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_l_ankle_l_ankle" valueReference="52" description="Human joint-space mass matrix entry (l_ankle, l_ankle) at q (0 unless mass_matrix_outputs)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_mass_thigh_r" valueReference="53" description="thigh_r: mass of the human segment this link carries" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_mass_shank_r" valueReference="54" description="shank_r: mass of the human segment this link carries" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_mass_foot_r" valueReference="55" description="foot_r: mass of the human segment this link carries" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_mass_thigh_l" valueReference="56" description="thigh_l: mass of the human segment this link carries" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_mass_shank_l" valueReference="57" description="shank_l: mass of the human segment this link carries" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_mass_foot_l" valueReference="58" description="foot_l: mass of the human segment this link carries" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_com_x_thigh_r" valueReference="59" description="thigh_r: human segment's centre of mass, anterior of the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_com_x_shank_r" valueReference="60" description="shank_r: human segment's centre of mass, anterior of the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_com_x_foot_r" valueReference="61" description="foot_r: human segment's centre of mass, anterior of the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_com_x_thigh_l" valueReference="62" description="thigh_l: human segment's centre of mass, anterior of the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_com_x_shank_l" valueReference="63" description="shank_l: human segment's centre of mass, anterior of the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_com_x_foot_l" valueReference="64" description="foot_l: human segment's centre of mass, anterior of the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_com_y_thigh_r" valueReference="65" description="thigh_r: human segment's centre of mass, above the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_com_y_shank_r" valueReference="66" description="shank_r: human segment's centre of mass, above the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_com_y_foot_r" valueReference="67" description="foot_r: human segment's centre of mass, above the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_com_y_thigh_l" valueReference="68" description="thigh_l: human segment's centre of mass, above the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_com_y_shank_l" valueReference="69" description="shank_l: human segment's centre of mass, above the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_com_y_foot_l" valueReference="70" description="foot_l: human segment's centre of mass, above the joint centre, at q = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_inertia_thigh_r" valueReference="71" description="thigh_r: human segment's sagittal moment of inertia about its centre of mass" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_inertia_shank_r" valueReference="72" description="shank_r: human segment's sagittal moment of inertia about its centre of mass" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_inertia_foot_r" valueReference="73" description="foot_r: human segment's sagittal moment of inertia about its centre of mass" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_inertia_thigh_l" valueReference="74" description="thigh_l: human segment's sagittal moment of inertia about its centre of mass" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_inertia_shank_l" valueReference="75" description="shank_l: human segment's sagittal moment of inertia about its centre of mass" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg_inertia_foot_l" valueReference="76" description="foot_l: human segment's sagittal moment of inertia about its centre of mass" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
   </ModelVariables>
@@ -220,38 +259,62 @@
       <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
       <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
       <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

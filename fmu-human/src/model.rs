@@ -176,8 +176,33 @@ impl Engine {
                 ));
             }
         }
-        let tree = &self.small;
-        let n = tree.nq();
+        self.load(q, qd, qdd);
+        self.run(self.small.gravity())
+    }
+
+    /// The joint-space mass matrix of the human in the joints' conventions at q: column j holds
+    /// the torques for a unit acceleration of joint j at rest without gravity (coupled
+    /// coordinates accelerate with it). With the pelvis held, left and right legs do not couple.
+    pub fn mass_matrix(&mut self, q: &[f64; NJ]) -> Result<[[f64; NJ]; NJ], String> {
+        if let Some(j) = q.iter().position(|v| !v.is_finite()) {
+            return Err(format!("input q_{} = {} is not a finite number", JOINTS[j], q[j]));
+        }
+        let mut m = [[0.0; NJ]; NJ];
+        for j in 0..NJ {
+            let mut e = [0.0; NJ];
+            e[j] = 1.0;
+            self.load(q, &[0.0; NJ], &e);
+            let col = self.run(nalgebra::Vector3::zeros())?;
+            for k in 0..NJ {
+                m[k][j] = col[k];
+            }
+        }
+        Ok(m)
+    }
+
+    /// Fills the reduced tree's state: defaults, the mapped joints, the coupled coordinates.
+    fn load(&mut self, q: &[f64; NJ], qd: &[f64; NJ], qdd: &[f64; NJ]) {
+        let n = self.small.nq();
         let s = &mut self.scratch;
         if s.q.len() != n {
             s.q = vec![0.0; n];
@@ -202,7 +227,13 @@ impl Engine {
             s.qd[cp.dependent] = f1 * xd;
             s.qdd[cp.dependent] = f2 * xd * xd + f1 * s.qdd[cp.independent];
         }
-        tree.inverse_dynamics_into(&mut s.ws, &s.q, &s.qd, &s.qdd, &mut s.tau)
+    }
+
+    /// Inverse dynamics of the loaded state; the mapped joints' torques with couplers folded.
+    fn run(&mut self, gravity: nalgebra::Vector3<f64>) -> Result<[f64; NJ], String> {
+        let s = &mut self.scratch;
+        self.small
+            .inverse_dynamics_with_gravity_into(&mut s.ws, &s.q, &s.qd, &s.qdd, gravity, &mut s.tau)
             .map_err(|e| format!("inverse dynamics: {e}"))?;
         // Virtual work: a coupled coordinate's force acts on its independent coordinate
         // through d(dependent)/d(independent).
@@ -376,6 +407,12 @@ impl HumanModel {
         let tau = engine.evaluate(&q, &qd, &qdd).map_err(ModelError::error)?;
         for j in 0..NJ {
             values.set_real(v.tau_int[j], tau[j]);
+        }
+        if values.boolean(v.mass_matrix_outputs) {
+            let m = engine.mass_matrix(&q).map_err(ModelError::error)?;
+            for &(a, c, vr) in &v.mass_matrix {
+                values.set_real(vr, m[a][c]);
+            }
         }
         Ok(())
     }

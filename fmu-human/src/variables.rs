@@ -27,6 +27,9 @@ pub struct Vars {
     pub coord: [Vr; NJ],
     pub sign: [Vr; NJ],
     pub exact_kinematics: Vr,
+    pub mass_matrix_outputs: Vr,
+    /// (row joint, column joint, value reference) of each within-leg mass-matrix output.
+    pub mass_matrix: Vec<(usize, usize, Vr)>,
     pub seg_mass: [Vr; NJ],
     pub seg_com_x: [Vr; NJ],
     pub seg_com_y: [Vr; NJ],
@@ -80,6 +83,12 @@ pub fn documentation() -> Vec<String> {
            connect to fmu-exo's add_mass_<link>, add_com_x_<link>, add_com_y_<link>, add_inertia_<link> \
            to build the monolithic (rigidly attached) reference. Exact for the planar built-in model; \
            the sagittal projection at the default pose for 3-D models."),
+        p("Mass matrix. With mass_matrix_outputs = true the outputs M_<j>_<k> give the human's \
+           joint-space mass matrix at the current q in the joints' conventions (coupled coordinates \
+           folded in as for the torques): the torques of a unit acceleration of joint k at rest \
+           without gravity. With the pelvis held the legs do not couple, so only the within-leg \
+           entries (j <= k) are output. An exoskeleton model can add this inertia to its own over a \
+           communication step, the coupling that stays stable at small steps. Otherwise they stay 0."),
         p("Errors (fmi2Error with the reason in the log): a missing or unreadable model file, malformed \
            XML (with the line), an unsupported joint or function type (naming the element and line), an \
            unknown or doubly mapped coordinate, a sign other than +1 or -1, body mass or height out of \
@@ -182,6 +191,35 @@ fn build() -> (ModelSpec, Vars) {
              their exact time derivatives",
         )
         .vr();
+    let mass_matrix_outputs = b
+        .parameter(
+            "mass_matrix_outputs",
+            Value::Boolean(false),
+            "true: compute the M_<j>_<k> outputs (six more inverse-dynamics passes per evaluation)",
+        )
+        .vr();
+    let q_all = q.to_vec();
+    let mut mass_matrix = Vec::new();
+    for leg in [0, 3] {
+        for a in leg..leg + 3 {
+            for c in a..leg + 3 {
+                let vr = b
+                    .output(
+                        &format!("M_{}_{}", JOINTS[a], JOINTS[c]),
+                        r(0.0),
+                        &format!(
+                            "Human joint-space mass matrix entry ({}, {}) at q (0 unless \
+                             mass_matrix_outputs)",
+                            JOINTS[a], JOINTS[c]
+                        ),
+                    )
+                    .unit("kg.m2")
+                    .depends_on(&q_all)
+                    .vr();
+                mass_matrix.push((a, c, vr));
+            }
+        }
+    }
     let seg = |b: &mut SpecBuilder, what: &str, unit: &str, desc: &str| {
         LINKS.map(|l| {
             b.calculated_parameter(&format!("seg_{what}_{l}"), r(0.0), &format!("{l}: {desc}"))
@@ -221,6 +259,8 @@ fn build() -> (ModelSpec, Vars) {
             coord,
             sign,
             exact_kinematics,
+            mass_matrix_outputs,
+            mass_matrix,
             seg_mass,
             seg_com_x,
             seg_com_y,

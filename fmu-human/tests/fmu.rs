@@ -474,3 +474,72 @@ fn exact_kinematics_parameter_switches_off_the_opensim_approximation() {
     assert!((taus[0][0] - row["hip_flexion_r"][3]).abs() < 1e-6, "default matches OpenSim");
     assert!((taus[1][0] - taus[0][0]).abs() > 0.05, "exact differs: {:?}", taus);
 }
+
+#[test]
+fn mass_matrix_is_the_coupled_full_model_inertia_and_the_legs_do_not_couple() {
+    // Against the full (unreduced) Rajagopal tree: M_joints = Jᵀ M J, J mapping joint
+    // accelerations to coordinate accelerations (the patella follows the knee with slope f').
+    let model = fmu_human::osim::load(&data_dir().join("Rajagopal2015_v4.osim")).unwrap();
+    let mut e = fmu_human::Engine::new(model.clone(), COORDS, [1.0; 6]).unwrap();
+    let q = [0.5, 1.1, -0.2, -0.3, 0.4, 0.15];
+    let m = e.mass_matrix(&q).unwrap();
+    let t = &model.tree;
+    let mut qq = t.default_q();
+    for (j, c) in COORDS.iter().enumerate() {
+        qq[t.coordinate_index(c).unwrap()] = q[j];
+    }
+    let n = t.nq();
+    model.apply_couplers(&mut qq, &mut vec![0.0; n], &mut vec![0.0; n]);
+    let full = t.mass_matrix(&qq).unwrap();
+    let mut jac = nalgebra::DMatrix::<f64>::zeros(n, 6);
+    for (j, c) in COORDS.iter().enumerate() {
+        let i = t.coordinate_index(c).unwrap();
+        jac[(i, j)] = 1.0;
+        for cp in model.couplers.iter().filter(|cp| cp.independent == i) {
+            jac[(cp.dependent, j)] = cp.eval(qq[i])[1];
+        }
+    }
+    let want = jac.transpose() * full * &jac;
+    for a in 0..6 {
+        for c in 0..6 {
+            assert!(
+                (m[a][c] - want[(a, c)]).abs() < 1e-12,
+                "M[{a}][{c}] {} vs {}",
+                m[a][c],
+                want[(a, c)]
+            );
+            assert!((m[a][c] - m[c][a]).abs() < 1e-12);
+            if (a < 3) != (c < 3) {
+                assert!(m[a][c].abs() < 1e-12, "legs couple: M[{a}][{c}] = {}", m[a][c]);
+            }
+        }
+    }
+    assert!(m[1][1] > 0.1 && m[0][1].abs() > 0.01, "{m:?}");
+}
+
+#[test]
+fn mass_matrix_outputs_only_when_enabled_and_with_signs() {
+    let path = data_dir().join("gait2392_thelen2003muscle.osim");
+    let file = s(path.to_str().unwrap());
+    let signs = [("sign_r_knee", Value::Real(-1.0)), ("sign_l_knee", Value::Real(-1.0))];
+    let mut off = init(&[("model_file", file.clone()), signs[0].clone(), signs[1].clone()]);
+    off.set_kin([0.3, 0.6, 0.1, 0.0, 0.2, 0.0], [0.0; 6], [0.0; 6]);
+    off.tau();
+    assert_eq!(get_real(&mut off, "M_r_hip_r_hip"), 0.0);
+    let mut on = init(&[
+        ("model_file", file),
+        signs[0].clone(),
+        signs[1].clone(),
+        ("mass_matrix_outputs", Value::Boolean(true)),
+    ]);
+    on.set_kin([0.3, 0.6, 0.1, 0.0, 0.2, 0.0], [0.0; 6], [0.0; 6]);
+    let base = on.tau();
+    let m_hk = get_real(&mut on, "M_r_hip_r_knee");
+    let m_kk = get_real(&mut on, "M_r_knee_r_knee");
+    assert!(m_kk > 0.0);
+    // A unit knee acceleration (joint convention) raises the torques by the knee's column.
+    on.set_kin([0.3, 0.6, 0.1, 0.0, 0.2, 0.0], [0.0; 6], [0.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
+    let acc = on.tau();
+    assert!((acc[1] - base[1] - m_kk).abs() < 1e-10);
+    assert!((acc[0] - base[0] - m_hk).abs() < 1e-10);
+}

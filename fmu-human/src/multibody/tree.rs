@@ -273,6 +273,30 @@ impl Tree {
         Ok(())
     }
 
+    /// [`Tree::inverse_dynamics_into`] under another gravity vector (zero: the inertial part).
+    pub fn inverse_dynamics_with_gravity_into(
+        &self,
+        ws: &mut Workspace,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+        gravity: Vector3<f64>,
+        tau: &mut [f64],
+    ) -> Result<(), MultibodyError> {
+        let n = self.nq();
+        check("q", q, n)?;
+        check("qd", qd, n)?;
+        check("qdd", qdd, n)?;
+        if tau.len() != n {
+            return Err(MultibodyError::Length { what: "tau", expected: n, got: tau.len() });
+        }
+        if gravity.iter().any(|g| !g.is_finite()) {
+            return Err(MultibodyError::Invalid("gravity is not finite".into()));
+        }
+        self.rnea(ws, q, qd, qdd, gravity, tau);
+        Ok(())
+    }
+
     /// Recursive Newton–Euler with classical accelerations, all quantities in body frames.
     /// Gravity enters as an upward acceleration of the ground.
     fn rnea(
