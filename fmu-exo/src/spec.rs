@@ -85,6 +85,15 @@ fn documentation() -> Vec<String> {
          perturbation), so tau_motor can exceed tau_max by its size. tau_motor_* is the \
          torque delivered over the last internal step including the disturbance; 0 before the \
          first step.",
+        "Contact model: rapier's soft velocity-level contact constraints with natural frequency \
+         contact_frequency (default 200 Hz, damping ratio 1), 1 mm allowed penetration slop, \
+         no CCD and a 5 mm prediction distance, one solver substep per internal step \
+         (solver_substeps). Measured with the defaults: standing with 30 % body-weight support \
+         the vertical reactions carry the unsupported weight to 0.03 % with 0.07 mm \
+         penetration; a drop from 5 cm with straight held legs penetrates below 1 mm. A \
+         straight leg pressed into the ground by a fixed pelvis is a rigid conflict between \
+         the joint limits and the contact and gives large penetration and force peaks: keep \
+         pelvis_clearance >= 0 with a fixed pelvis, or use pelvis_mode 1.",
         "Human interaction: tau_int_* is the torque the exoskeleton applies to the human at each \
          joint, so the exoskeleton feels -tau_int_* there. q_*, qd_* are the joint angles and \
          velocities at the end of the step; qdd_* is the difference of the velocities over \
@@ -93,6 +102,11 @@ fn documentation() -> Vec<String> {
          colliders, multibody, broad and narrow phase with contact warm-start data, islands, \
          integration parameters) and the controller state; restoring it continues \
          bit-identically. Runs are deterministic: no threads, no hash-order dependence.",
+        "Cost: with a fixed pelvis each leg is its own 3-dof multibody hanging from a fixed copy \
+         of the pelvis (half the cost of one 6-dof tree, same dynamics); with the slider both \
+         legs share the moving pelvis. 20 s at the default 1 ms internal step take about 0.3 s \
+         on one core (about 15 µs per internal step, roughly 65 times faster than real time; \
+         fmu-exo/examples/exo_bench.rs).",
     ]
     .iter()
     .map(|s| s.to_string())

@@ -359,3 +359,100 @@ fn bad_parameters_fail_with_their_name() {
         }
     }
 }
+
+#[test]
+fn attached_mass_properties_combine_rigidly_with_the_links() {
+    // A strapped human segment on each right link: the leg moves like one made of the combined
+    // rigid bodies (parallel-axis theorem), and gravity compensation leaves the attached weight
+    // to the PD (it compensates the exoskeleton's own links only).
+    let add = [(2.0, 0.02, -0.2, 0.03), (1.5, -0.01, -0.15, 0.02), (0.8, 0.06, -0.05, 0.004)];
+    let combine = |own: (f64, f64, f64, f64), a: (f64, f64, f64, f64)| {
+        let m = own.0 + a.0;
+        let cx = (own.0 * own.1 + a.0 * a.1) / m;
+        let cy = (own.0 * own.2 + a.0 * a.2) / m;
+        let d2 = |s: (f64, f64, f64, f64)| (s.1 - cx).powi(2) + (s.2 - cy).powi(2);
+        (m, cx, cy, own.3 + own.0 * d2(own) + a.3 + a.0 * d2(a))
+    };
+    let links = ["thigh_r", "shank_r", "foot_r"];
+    let names: Vec<[String; 4]> = links
+        .iter()
+        .map(|l| {
+            [
+                format!("add_mass_{l}"),
+                format!("add_com_x_{l}"),
+                format!("add_com_y_{l}"),
+                format!("add_inertia_{l}"),
+            ]
+        })
+        .collect();
+    let mut p: Vec<(&str, f64)> = vec![
+        ("control_mode", 0.0),
+        ("ground_enabled", 0.0),
+        ("gravity", 0.0),
+        ("dt_internal", 1e-5),
+    ];
+    for (k, n) in names.iter().enumerate() {
+        p.extend([
+            (n[0].as_str(), add[k].0),
+            (n[1].as_str(), add[k].1),
+            (n[2].as_str(), add[k].2),
+            (n[3].as_str(), add[k].3),
+        ]);
+    }
+    let q = [0.3, 0.5, 0.1];
+    p.extend([("q0_r_hip", q[0]), ("q0_r_knee", q[1]), ("q0_r_ankle", q[2])]);
+    let mut sim = Sim::new(&p);
+    let tau = [4.0, -2.0, 1.0];
+    sim.set("tau_cmd_r_hip", tau[0]);
+    sim.set("tau_cmd_r_knee", tau[1]);
+    sim.set("tau_cmd_r_ankle", tau[2]);
+    sim.step(1e-5);
+    let qdd = sim.joint("qdd");
+    let mut leg = Leg { gravity: 0.0, ..DEFAULT_LEG };
+    for k in 0..3 {
+        leg.seg[k] = combine(DEFAULT_LEG.seg[k], add[k]);
+    }
+    let expected = solve3(leg.mass_matrix(q), tau);
+    for k in 0..3 {
+        assert!(
+            (qdd[k] - expected[k]).abs() < 1e-4 * expected[k].abs().max(1.0),
+            "{}: {} vs {}",
+            JOINTS[k],
+            qdd[k],
+            expected[k]
+        );
+    }
+
+    // Held at a pose with gravity compensation: the static error is the attached weight's
+    // moment over the stiffness.
+    let mut p2: Vec<(&str, f64)> = vec![("ground_enabled", 0.0), ("gravity_compensation", 1.0)];
+    for (k, n) in names.iter().enumerate() {
+        p2.extend([
+            (n[0].as_str(), add[k].0),
+            (n[1].as_str(), add[k].1),
+            (n[2].as_str(), add[k].2),
+            (n[3].as_str(), add[k].3),
+        ]);
+    }
+    let mut held = Sim::new(&p2);
+    let q_ref = [0.4, 0.6, 0.1, 0.0, 0.0, 0.0];
+    held.set_joint("q_ref", q_ref);
+    for _ in 0..30 {
+        held.step(0.1);
+    }
+    let qh = held.joint("q");
+    let mut attached_only = Leg { ..DEFAULT_LEG };
+    for k in 0..3 {
+        attached_only.seg[k] = add[k];
+    }
+    let g = attached_only.holding_torque([qh[0], qh[1], qh[2]]);
+    for k in 0..3 {
+        let err = qh[k] - q_ref[k];
+        assert!(
+            (err + g[k] / 400.0).abs() < 1e-3 * (g[k] / 400.0).abs() + 1e-7,
+            "{}: error {err} vs -G_attached/Kp {}",
+            JOINTS[k],
+            -g[k] / 400.0
+        );
+    }
+}
