@@ -144,7 +144,7 @@ class OpenSimID:
 class HumanFmu:
     """fmu-human through FMPy's FMI 2.0 Co-Simulation interface."""
 
-    def __init__(self, model_file, signs):
+    def __init__(self, model_file, signs, mass_matrix=False):
         path = fmu_path("human")
         md = read_model_description(str(path))
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
@@ -155,6 +155,7 @@ class HumanFmu:
         self.fmu.enterInitializationMode()
         self.fmu.setString([self.vr["model_file"]], [model_file])
         self.fmu.setReal([self.vr[f"sign_{j}"] for j in JOINTS], [float(x) for x in signs])
+        self.fmu.setBoolean([self.vr["mass_matrix_outputs"]], [mass_matrix])
         self.fmu.exitInitializationMode()
         self.inputs = [self.vr[f"{p}_{j}"] for p in ("q", "qd", "qdd") for j in JOINTS]
         self.outputs = [self.vr[f"tau_int_{j}"] for j in JOINTS]
@@ -168,6 +169,16 @@ class HumanFmu:
         # After the step the outputs still belong to the held inputs.
         assert np.array_equal(np.array(self.fmu.getReal(self.outputs)), tau)
         return tau
+
+    def mass_matrix(self, q):
+        """The M_<j>_<k> outputs at q as a symmetric 6x6 (cross-leg entries 0)."""
+        self.fmu.setReal(self.inputs[:6], [float(x) for x in q])
+        m = np.zeros((6, 6))
+        for a in range(6):
+            for c in range(a, 6):
+                if (a < 3) == (c < 3):
+                    m[a, c] = m[c, a] = self.fmu.getReal([self.vr[f"M_{JOINTS[a]}_{JOINTS[c]}"]])[0]
+        return m
 
     def close(self):
         self.fmu.terminate()
@@ -194,6 +205,38 @@ def test_fmu_matches_opensim_inverse_dynamics(name):
     # The trajectory loads every joint (not a trivially zero comparison).
     assert np.max(np.abs([ref.joint_torques(k, signs) for k in frames[:5]])) > 1.0
     assert np.all(worst <= TOL), dict(zip(JOINTS, worst))
+
+
+@pytest.mark.parametrize("name", ["Rajagopal2016", "gait2392"])
+def test_mass_matrix_outputs_match_opensim(name):
+    """M_<j>_<k> = Jᵀ M J with OpenSim's mass matrix M (SimbodyMatterSubsystem.calcM) and J the
+    joint-to-coordinate Jacobian (signs, and the patella's slope f' for Rajagopal)."""
+    osim_file, model_file, mot, signs = MODELS[name]
+    ref = OpenSimID(osim_file)
+    fmu = HumanFmu(model_file, signs, mass_matrix=True)
+    worst = 0.0
+    try:
+        for kin in trajectory(mot, signs)[::10]:
+            ref.joint_torques(kin, signs)  # puts q (and the coupled coordinates) in the state
+            ref.model.realizePosition(ref.state)
+            mm = opensim.Matrix()
+            ref.model.getMatterSubsystem().calcM(ref.state, mm)
+            full = np.array([[mm.get(i, k) for k in range(ref.nu)] for i in range(ref.nu)])
+            jac = np.zeros((ref.nu, 6))
+            for j, c in enumerate(COORDS):
+                jac[ref.u_index[c], j] = signs[j]
+                for dep, ind, fn, scale in ref.couplers:
+                    if ind == c:
+                        x = ref.coord[c].getValue(ref.state)
+                        jac[ref.u_index[dep], j] = signs[j] * scale * ref._f(fn, x, 1)
+            want = jac.T @ full @ jac
+            got = fmu.mass_matrix(kin[0])
+            assert np.allclose(want[:3, 3:], 0.0, atol=1e-12), "OpenSim couples the legs"
+            worst = max(worst, float(np.max(np.abs(got - want))))
+    finally:
+        fmu.close()
+    print(f"{name}: max |M_fmu - M_opensim| = {worst:.2e} kg·m²")
+    assert worst <= 1e-9
 
 
 def test_human_fmu_passes_fmpy_validation():
