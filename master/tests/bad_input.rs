@@ -269,3 +269,28 @@ fn an_fmu_that_allows_one_instance_is_not_instantiated_twice() {
         &["fixture.fmu", "canBeInstantiatedOnlyOncePerProcess", "a, b"],
     );
 }
+
+#[test]
+fn fmu_messages_are_forwarded_with_instance_and_status_unless_quiet() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = fixture_fmu(dir.path());
+    let f = fmu.to_str().unwrap();
+    let out = dir.path().join("r.csv");
+    let o = out.to_str().unwrap();
+    let err = fails_with(&run_args(f, o, &["--param", "fixture.fail_at=0.3"]), 1, &[]);
+    // The FMU's own message, through the C logger shim, then the master's error that repeats it.
+    let logged = err.lines().position(|l| {
+        l.starts_with("[fixture] Error") && l.contains("fixture asked to fail at t = 0.3")
+    });
+    let reported =
+        err.lines().position(|l| l.starts_with("error: fixture: fmi2DoStep returned Error"));
+    assert!(logged.is_some() && reported.is_some() && logged < reported, "{err}");
+    let quiet = fails_with(&run_args(f, o, &["--param", "fixture.fail_at=0.3", "--quiet"]), 1, &[]);
+    assert_eq!(quiet.lines().count(), 1, "only the error under --quiet:\n{quiet}");
+    assert!(
+        quiet.starts_with(
+            "error: fixture: fmi2DoStep returned Error at t = 0.2: fixture asked to fail"
+        ),
+        "{quiet}"
+    );
+}
