@@ -287,7 +287,9 @@ fn segment_props(
                 Some(t) => t.combined(&world),
             });
         }
-        let t = total.expect("the primary body is in its group");
+        // A joint mapped onto a second coordinate of an earlier joint's body moves no segment
+        // of its own.
+        let Some(t) = total else { continue };
         out[j] = SegmentProps {
             mass: t.mass,
             com_x: t.com.x - origin.x,

@@ -543,3 +543,16 @@ fn mass_matrix_outputs_only_when_enabled_and_with_signs() {
     assert!((acc[1] - base[1] - m_kk).abs() < 1e-10);
     assert!((acc[0] - base[0] - m_hk).abs() < 1e-10);
 }
+
+#[test]
+fn two_joints_on_one_body_map_without_panicking() {
+    // Unusual but legal: r_knee drives gait2392's hip adduction (same body as the hip flexion).
+    let model = fmu_human::osim::load(&data_dir().join("gait2392_thelen2003muscle.osim")).unwrap();
+    let mut coords = COORDS;
+    coords[1] = "hip_adduction_r";
+    let mut e = fmu_human::Engine::new(model, coords, [1.0; 6]).unwrap();
+    assert_eq!(e.segments()[1].mass, 0.0);
+    assert!(e.segments()[0].mass > 5.0, "the whole right leg hangs on the hip");
+    let tau = e.evaluate(&[0.1; 6], &[0.2; 6], &[0.3; 6]).unwrap();
+    assert!(tau.iter().all(|t| t.is_finite()));
+}
