@@ -301,7 +301,7 @@ fn segment_props(
 }
 
 /// The parameters an engine is built from.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 struct Params {
     model_file: String,
     body_mass: f64,
@@ -312,6 +312,19 @@ struct Params {
 }
 
 impl Params {
+    /// Whether `values` hold these parameters (no allocation: called at every evaluation).
+    fn same_as(&self, values: &Values) -> bool {
+        let v = variables::vars();
+        self.model_file == values.string(v.model_file)
+            && self.body_mass.to_bits() == values.real(v.body_mass).to_bits()
+            && self.body_height.to_bits() == values.real(v.body_height).to_bits()
+            && (0..NJ).all(|j| {
+                self.coords[j] == values.string(v.coord[j])
+                    && self.signs[j].to_bits() == values.real(v.sign[j]).to_bits()
+            })
+            && self.exact == values.boolean(v.exact_kinematics)
+    }
+
     fn read(values: &Values) -> Params {
         let v = variables::vars();
         Params {
@@ -348,10 +361,10 @@ impl HumanModel {
     /// Builds the engine for the current parameters unless it exists already; writes the
     /// calculated parameters.
     fn ensure_engine(&mut self, values: &mut Values, log: &mut dyn Log) -> ModelResult {
-        let params = Params::read(values);
-        if self.engine.as_ref().is_some_and(|(p, _)| *p == params) {
+        if self.engine.as_ref().is_some_and(|(p, _)| p.same_as(values)) {
             return Ok(());
         }
+        let params = Params::read(values);
         self.engine = None;
         let kin = if params.exact { osim::Kinematics::Exact } else { osim::Kinematics::OpenSim };
         let model = if params.model_file.trim().is_empty() {

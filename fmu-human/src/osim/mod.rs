@@ -144,6 +144,7 @@ struct RawJoint<'e> {
     child_pose: Pose,
 }
 
+/// Function element names: the supported ones, and others recognised to report them by name.
 const FUNCTION_TAGS: &[&str] = &[
     "Constant",
     "LinearFunction",
@@ -590,6 +591,10 @@ impl<'a> Parser<'a> {
     /// The function held by `el`: a child function element, possibly inside `<function>`.
     fn function_in(&self, el: &Element) -> Result<Function, OsimError> {
         if let Some(f) = el.children.iter().find(|c| FUNCTION_TAGS.contains(&c.tag.as_str())) {
+            return self.function(f);
+        }
+        // OpenSim 4 names the function element of a TransformAxis "function".
+        if let Some(f) = el.children.iter().find(|c| c.name.as_deref() == Some("function")) {
             return self.function(f);
         }
         if let Some(wrapper) = el.child("function") {
