@@ -437,3 +437,19 @@ fn an_initialization_cycle_that_never_settles_is_an_error() {
         other => panic!("{other:?}"),
     }
 }
+
+#[test]
+fn fatal_and_pending_stop_like_error() {
+    for status in [Status::Fatal, Status::Pending] {
+        let calls = Calls::default();
+        let (m, s) = failing("exo", 0, status, &calls);
+        let (r, mem) = run(vec![("exo", m, s)], vec![], Method::GaussSeidel, (0.0, 1.0, 0.1));
+        match r {
+            Err(Error::Simulation { status: st, time, .. }) => {
+                assert_eq!((st.as_str(), time), (status.name(), 0.0));
+            }
+            other => panic!("{status:?}: {other:?}"),
+        }
+        assert_eq!(mem.rows.len(), 1, "only the initial point");
+    }
+}

@@ -10,7 +10,7 @@ use crate::slave::{Slave, Status};
 use ffi::*;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::path::Path;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 
 /// Suppresses the forwarding of FMU log messages to stderr (`--quiet`).
@@ -178,8 +178,12 @@ impl Fmu {
             CString::new(self.model.guid.as_str()).map_err(|_| bad("GUID contains NUL".into()))?;
         let c_res = CString::new(file_uri(&self.dir.path().join("resources")))
             .map_err(|_| bad("path contains NUL".into()))?;
-        let env =
-            Box::new(LogEnv { sink: log_sink, instance: name.to_string(), last: Mutex::new(None) });
+        let env = Box::new(LogEnv {
+            sink: log_sink,
+            instance: name.to_string(),
+            seq: AtomicU64::new(0),
+            last: Mutex::new(None),
+        });
         let env_ptr = &*env as *const LogEnv as *mut c_void;
         let callbacks = Box::new(fmi2CallbackFunctions {
             logger: Some(cosim_master_logger),
@@ -203,7 +207,7 @@ impl Fmu {
             )
         };
         if c.is_null() {
-            let last = env.last.lock().ok().and_then(|m| m.clone());
+            let last = env.last.lock().ok().and_then(|m| m.clone()).map(|(_, m)| m);
             return Err(bad(format!(
                 "fmi2Instantiate failed{}",
                 last.map(|m| format!(": {m}")).unwrap_or_default()
@@ -215,6 +219,7 @@ impl Fmu {
             env,
             fmu: Arc::clone(self),
             strings: Vec::new(),
+            mark: 0,
         })
     }
 }
@@ -224,7 +229,9 @@ impl Fmu {
 struct LogEnv {
     sink: unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char),
     instance: String,
-    last: Mutex<Option<String>>,
+    /// Count of Warning-or-worse messages, and the last of them with its number.
+    seq: AtomicU64,
+    last: Mutex<Option<(u64, String)>>,
 }
 
 fn cstr(p: *const c_char) -> String {
@@ -256,8 +263,9 @@ unsafe extern "C" fn log_sink(
         let inst = if inst.is_empty() { env.instance.clone() } else { inst };
         let (cat, msg) = (cstr(category), cstr(message));
         if status >= Status::Warning {
+            let n = env.seq.fetch_add(1, Ordering::Relaxed) + 1;
             if let Ok(mut last) = env.last.lock() {
-                *last = Some(msg.clone());
+                *last = Some((n, msg.clone()));
             }
         }
         if !QUIET.load(Ordering::Relaxed) {
@@ -279,11 +287,17 @@ pub struct FmuSlave {
     fmu: Arc<Fmu>,
     /// Scratch space for fmi2SetString's C strings.
     strings: Vec<CString>,
+    /// Message count when the latest call began (see `last_message`).
+    mark: u64,
 }
 
 impl FmuSlave {
     pub fn fmu(&self) -> &Arc<Fmu> {
         &self.fmu
+    }
+
+    fn begin(&mut self) {
+        self.mark = self.env.seq.load(Ordering::Relaxed);
     }
 }
 
@@ -305,6 +319,7 @@ macro_rules! checked_len {
 
 impl Slave for FmuSlave {
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
+        self.begin();
         // SAFETY: valid instance (see Drop); plain values.
         Status::from_raw(unsafe {
             (self.fmu.fns.setup_experiment)(
@@ -318,14 +333,17 @@ impl Slave for FmuSlave {
         })
     }
     fn enter_initialization_mode(&mut self) -> Status {
+        self.begin();
         // SAFETY: valid instance.
         Status::from_raw(unsafe { (self.fmu.fns.enter_initialization_mode)(self.component) })
     }
     fn exit_initialization_mode(&mut self) -> Status {
+        self.begin();
         // SAFETY: valid instance.
         Status::from_raw(unsafe { (self.fmu.fns.exit_initialization_mode)(self.component) })
     }
     fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Status {
+        self.begin();
         checked_len!(vr, values);
         // SAFETY: both arrays have `vr.len()` elements and outlive the call.
         Status::from_raw(unsafe {
@@ -333,6 +351,7 @@ impl Slave for FmuSlave {
         })
     }
     fn get_real(&mut self, vr: &[u32], values: &mut [f64]) -> Status {
+        self.begin();
         checked_len!(vr, values);
         // SAFETY: the output array has room for `vr.len()` values.
         Status::from_raw(unsafe {
@@ -340,6 +359,7 @@ impl Slave for FmuSlave {
         })
     }
     fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Status {
+        self.begin();
         checked_len!(vr, values);
         // SAFETY: as set_real; i32 is C int on linux64.
         Status::from_raw(unsafe {
@@ -347,6 +367,7 @@ impl Slave for FmuSlave {
         })
     }
     fn get_integer(&mut self, vr: &[u32], values: &mut [i32]) -> Status {
+        self.begin();
         checked_len!(vr, values);
         // SAFETY: as get_real.
         Status::from_raw(unsafe {
@@ -354,6 +375,7 @@ impl Slave for FmuSlave {
         })
     }
     fn set_boolean(&mut self, vr: &[u32], values: &[bool]) -> Status {
+        self.begin();
         checked_len!(vr, values);
         let v: Vec<fmi2Boolean> = values.iter().map(|&b| b as fmi2Boolean).collect();
         // SAFETY: as set_real.
@@ -362,6 +384,7 @@ impl Slave for FmuSlave {
         })
     }
     fn get_boolean(&mut self, vr: &[u32], values: &mut [bool]) -> Status {
+        self.begin();
         checked_len!(vr, values);
         let mut v = vec![0 as fmi2Boolean; vr.len()];
         // SAFETY: as get_real.
@@ -374,6 +397,7 @@ impl Slave for FmuSlave {
         s
     }
     fn set_string(&mut self, vr: &[u32], values: &[String]) -> Status {
+        self.begin();
         checked_len!(vr, values);
         self.strings.clear();
         for s in values {
@@ -389,6 +413,7 @@ impl Slave for FmuSlave {
         })
     }
     fn get_string(&mut self, vr: &[u32], values: &mut [String]) -> Status {
+        self.begin();
         checked_len!(vr, values);
         let mut ptrs: Vec<fmi2String> = vec![std::ptr::null(); vr.len()];
         // SAFETY: room for `vr.len()` pointers; the FMU's strings are copied out below before
@@ -402,14 +427,18 @@ impl Slave for FmuSlave {
         s
     }
     fn do_step(&mut self, t: f64, h: f64) -> Status {
+        self.begin();
         // SAFETY: valid instance; plain values.
         Status::from_raw(unsafe { (self.fmu.fns.do_step)(self.component, t, h, FMI2_TRUE) })
     }
     fn terminate(&mut self) -> Status {
+        self.begin();
         // SAFETY: valid instance.
         Status::from_raw(unsafe { (self.fmu.fns.terminate)(self.component) })
     }
     fn last_message(&self) -> Option<String> {
-        self.env.last.lock().ok().and_then(|m| m.clone())
+        // Only a message logged during the latest call belongs to its status.
+        let last = self.env.last.lock().ok()?.clone()?;
+        (last.0 > self.mark).then_some(last.1)
     }
 }
