@@ -7,7 +7,8 @@ on the same model and the same walking frames, measured in the same run.
 For each model the frames of tests/python/test_human.py are used (q, q', q'' from the .mot file).
 OpenSim: per frame, state.setQ, state.setU (prepared vectors) and InverseDynamicsSolver.solve —
 the work of one ID call, realization included. fmu-human: the `bench_id` example (release build),
-which runs the code behind tau_int on the same frames. For reference, the FMU through FMPy
+which runs the code behind tau_int on the same frames (and the same through the FMU's in-process
+fmi2_export::Instance: set 18 inputs, get 6 outputs). For reference, the FMU through FMPy
 (fmi2SetReal of 18 inputs + fmi2GetReal of 6 outputs, Python/ctypes overhead included) is timed
 too. The torques of both are compared, so both did the same work. Timings are medians of 5 repeats.
 """
@@ -77,7 +78,7 @@ def native_time(model_arg, frames, signs):
                              check=True, capture_output=True, text=True).stdout
         fields = dict(kv.split("=") for kv in out.split())
         tau = np.loadtxt(fout, delimiter=",", ndmin=2)
-    return float(fields["ns_per_call"]) / 1000.0, tau
+    return float(fields["ns_per_call"]) / 1000.0, float(fields["instance_ns_per_call"]) / 1000.0, tau
 
 
 def fmpy_time(model_file, frames, signs):
@@ -102,19 +103,19 @@ def main():
                    cwd=ROOT, check=True)
     have_fmu = (ROOT / "target" / "fmu" / "human.fmu").exists()
     print(f"{'model':18} {'frames':>6} {'OpenSim us':>11} {'fmu-human us':>13} {'ratio':>7} "
-          f"{'max |dtau| N.m':>15} {'via FMPy us':>12}")
+          f"{'max |dtau| N.m':>15} {'FMU in-proc us':>15} {'via FMPy us':>12}")
     ratios = {}
     for name in CASES:
         osim_file, model_file, mot, signs = th.MODELS[name]
         frames = th.trajectory(mot, signs)
         ref = th.OpenSimID(osim_file)
         t_os, want = opensim_time(ref, frames, signs)
-        t_rs, got = native_time("builtin" if name == "builtin" else str(osim_file), frames, signs)
+        t_rs, t_inst, got = native_time("builtin" if name == "builtin" else str(osim_file), frames, signs)
         err = float(np.max(np.abs(got - want)))
         t_fmpy = fmpy_time(model_file, frames, signs) if have_fmu else float("nan")
         ratios[name] = t_os / t_rs
         print(f"{name:18} {len(frames):6d} {t_os:11.2f} {t_rs:13.3f} {t_os / t_rs:7.1f} {err:15.2e} "
-              f"{t_fmpy:12.2f}")
+              f"{t_inst:15.3f} {t_fmpy:12.2f}")
         if err > 1e-6:
             print(f"  torques differ by {err} N.m: not the same computation", file=sys.stderr)
             return 1

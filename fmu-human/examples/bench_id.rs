@@ -8,7 +8,9 @@
 //! * OUT: CSV written with the 6 torques per frame;
 //! * SIGNS: six comma-separated ±1 (default all +1).
 //!
-//! Prints one line `calls=<n> ns_per_call=<median over repeats> min_ns_per_call=<best>`.
+//! Prints one line with `ns_per_call` (median over 7 repeats of the engine call) and
+//! `instance_ns_per_call` (the same through the FMU's in-process `fmi2_export::Instance`: 18
+//! fmi2SetReal values and 6 fmi2GetReal values per call, no C or Python in between).
 
 use std::time::Instant;
 
@@ -83,8 +85,10 @@ fn main() -> Result<(), String> {
         per_call.push(t.elapsed().as_secs_f64() * 1e9 / (passes * calls_per_pass) as f64);
     }
     per_call.sort_by(f64::total_cmp);
+    let instance_ns = instance_time(&args[1], signs, &frames, passes)?;
     println!(
-        "bodies={} reduced_bodies={} calls={} ns_per_call={:.1} min_ns_per_call={:.1} checksum={sink:e}",
+        "bodies={} reduced_bodies={} calls={} ns_per_call={:.1} min_ns_per_call={:.1} \
+         instance_ns_per_call={instance_ns:.1} checksum={sink:e}",
         engine.model().tree.bodies().len(),
         engine.reduced_tree().bodies().len(),
         7 * passes * calls_per_pass,
@@ -92,4 +96,55 @@ fn main() -> Result<(), String> {
         per_call[0]
     );
     Ok(())
+}
+
+/// Median ns per call through the FMU's `Instance` (set 18 inputs, get 6 outputs).
+fn instance_time(
+    model: &str,
+    signs: [f64; 6],
+    frames: &[[f64; 18]],
+    passes: usize,
+) -> Result<f64, String> {
+    use fmi2_export::{Env, Instance, Status, Value};
+    use fmu_human::variables::{spec, vars};
+    let mut inst = Instance::<fmu_human::HumanModel>::instantiate(
+        "bench",
+        &spec().guid,
+        Env::default(),
+        None,
+        false,
+    )?;
+    let ok = |s: Status, what: &str| {
+        if s == Status::Ok {
+            Ok(())
+        } else {
+            Err(format!("{what}: {s:?}"))
+        }
+    };
+    ok(inst.setup_experiment(0.0, None), "setup")?;
+    ok(inst.enter_initialization_mode(), "enter")?;
+    let v = vars();
+    if model != "builtin" {
+        ok(inst.set(&[v.model_file], vec![Value::String(model.to_string())]), "model_file")?;
+    }
+    ok(inst.set(&v.sign, signs.iter().map(|s| Value::Real(*s)).collect()), "signs")?;
+    ok(inst.exit_initialization_mode(), "exit")?;
+    let inputs: Vec<u32> = v.q.iter().chain(&v.qd).chain(&v.qdd).copied().collect();
+    let mut out = [0.0; 6];
+    let mut runs = Vec::new();
+    for _ in 0..7 {
+        let t = Instant::now();
+        for _ in 0..passes {
+            for f in frames {
+                inst.set(&inputs, f.iter().map(|x| Value::Real(*x)).collect());
+                inst.get(&v.tau_int, &mut out, "Real", |x| match x {
+                    Value::Real(r) => Some(*r),
+                    _ => None,
+                });
+            }
+        }
+        runs.push(t.elapsed().as_secs_f64() * 1e9 / (passes * frames.len()) as f64);
+    }
+    runs.sort_by(f64::total_cmp);
+    Ok(runs[3])
 }
