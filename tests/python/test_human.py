@@ -239,6 +239,50 @@ def test_mass_matrix_outputs_match_opensim(name):
     assert worst <= 1e-9
 
 
+CUSTOM_KNEE = """<CustomJoint name="knee_r">
+\t<socket_parent_frame>femur_r_offset</socket_parent_frame>
+\t<socket_child_frame>tibia_r_offset</socket_child_frame>
+\t<coordinates><Coordinate name="knee_angle_r"><default_value>0.1</default_value></Coordinate></coordinates>
+\t{frames}
+\t<SpatialTransform>
+\t\t<TransformAxis name="rotation1"><coordinates>knee_angle_r</coordinates><axis>0 0 1</axis>
+\t\t\t<MultiplierFunction name="function"><function><LinearFunction><coefficients>1 0</coefficients></LinearFunction></function><scale>0.9</scale></MultiplierFunction></TransformAxis>
+\t\t<TransformAxis name="rotation2"><coordinates>knee_angle_r</coordinates><axis>1 0 0</axis>
+\t\t\t<PolynomialFunction name="function"><coefficients>0.02 -0.05 0</coefficients></PolynomialFunction></TransformAxis>
+\t\t<TransformAxis name="rotation3"><coordinates></coordinates><axis>0 1 0</axis><Constant name="function"><value>0.05</value></Constant></TransformAxis>
+\t\t<TransformAxis name="translation1"><coordinates>knee_angle_r</coordinates><axis>1 0 0</axis>
+\t\t\t<MultiplierFunction name="function"><function><SimmSpline><x>-0.5 0 0.5 1 1.5 2</x><y>0.002 0 -0.003 -0.004 -0.002 0.001</y></SimmSpline></function><scale>1.1</scale></MultiplierFunction></TransformAxis>
+\t\t<TransformAxis name="translation2"><coordinates>knee_angle_r</coordinates><axis>0 1 0</axis>
+\t\t\t<PolynomialFunction name="function"><coefficients>0.001 -0.002 0.003 0</coefficients></PolynomialFunction></TransformAxis>
+\t\t<TransformAxis name="translation3"><coordinates></coordinates><axis>0 0 1</axis><Constant name="function"><value>0.001</value></Constant></TransformAxis>
+\t</SpatialTransform>
+</CustomJoint>"""
+
+
+def test_multiplier_polynomial_and_two_rotations_per_coordinate_match_opensim(tmp_path):
+    """The built-in model with its right knee replaced by a CustomJoint using
+    MultiplierFunction (of a LinearFunction and of a SimmSpline), PolynomialFunction, constant
+    axes and two rotations driven by one coordinate (Simbody's approximate term)."""
+    text = BUILTIN.read_text()
+    start = text.index('<PinJoint name="knee_r">')
+    end = text.index("</PinJoint>", start) + len("</PinJoint>")
+    block = text[start:end]
+    frames = block[block.index("<frames>"):block.index("</frames>") + len("</frames>")]
+    path = tmp_path / "custom_knee.osim"
+    path.write_text(text[:start] + CUSTOM_KNEE.format(frames=frames) + text[end:])
+    frames_kin = trajectory(OSIM / "subject01_walk1_ik_for_rajagopal.mot", [1] * 6)
+    ref = OpenSimID(path)
+    fmu = HumanFmu(str(path), [1] * 6)
+    worst = np.zeros(6)
+    try:
+        for kin in frames_kin:
+            worst = np.maximum(worst, np.abs(fmu.joint_torques(kin) - ref.joint_torques(kin, [1] * 6)))
+    finally:
+        fmu.close()
+    print("custom knee: max error per joint (N·m): " + " ".join(f"{e:.2e}" for e in worst))
+    assert np.all(worst <= TOL), worst
+
+
 def test_human_fmu_passes_fmpy_validation():
     assert validate_fmu(str(fmu_path("human"))) == []
 
