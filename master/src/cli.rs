@@ -73,6 +73,10 @@ pub enum Command {
         /// exchanged variable.
         #[arg(long)]
         timing: bool,
+        /// Jacobi only: step the FMUs on parallel threads, one per instance (same results for
+        /// FMUs whose instances are independent).
+        #[arg(long)]
+        parallel: bool,
     },
     /// Describe a scenario or FMU: components, variables, connections, parameters, experiment.
     Inspect {
@@ -208,6 +212,7 @@ fn execute(cli: Cli) -> Result<(), Error> {
             record,
             quiet,
             timing,
+            parallel,
         } => {
             crate::fmu::QUIET.store(quiet, std::sync::atomic::Ordering::Relaxed);
             let opts = RunOptions {
@@ -223,6 +228,7 @@ fn execute(cli: Cli) -> Result<(), Error> {
                 record,
                 timing,
                 progress: !quiet,
+                parallel,
             };
             let mut csv = CsvObserver::create(&output)?;
             let mut observers: [&mut dyn Observer; 1] = [&mut csv];

@@ -9,11 +9,10 @@ use crate::observer::Observer;
 use crate::slave::{Slave, Status};
 use crate::ssp::{self, ComponentDecl, Scenario};
 use crate::system::{System, VarRef};
-use std::cell::Cell;
 use std::collections::HashMap;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
-use std::rc::Rc;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
@@ -31,6 +30,8 @@ pub struct RunOptions {
     pub record: Vec<String>,
     pub timing: bool,
     pub progress: bool,
+    /// Jacobi: step the FMUs on parallel threads.
+    pub parallel: bool,
 }
 
 impl Default for RunOptions {
@@ -45,6 +46,7 @@ impl Default for RunOptions {
             record: Vec::new(),
             timing: false,
             progress: false,
+            parallel: false,
         }
     }
 }
@@ -265,16 +267,17 @@ pub fn apply_cli_parameters(sys: &mut System, opts: &RunOptions) -> Result<(), E
 /// Wraps a slave to add the time spent in its calls to a shared counter.
 struct Timed {
     inner: Box<dyn Slave>,
-    spent: Rc<Cell<Duration>>,
-    calls: Rc<Cell<u64>>,
+    /// Nanoseconds inside calls, and the number of calls (shared by all slaves).
+    spent: Arc<AtomicU64>,
+    calls: Arc<AtomicU64>,
 }
 
 macro_rules! timed {
     ($self:ident, $call:expr) => {{
         let t0 = Instant::now();
         let r = $call;
-        $self.spent.set($self.spent.get() + t0.elapsed());
-        $self.calls.set($self.calls.get() + 1);
+        $self.spent.fetch_add(t0.elapsed().as_nanos() as u64, Ordering::Relaxed);
+        $self.calls.fetch_add(1, Ordering::Relaxed);
         r
     }};
 }
@@ -498,14 +501,14 @@ pub fn run_system(
 ) -> Result<RunSummary, Error> {
     apply_cli_parameters(&mut system, opts)?;
     let vars = select_recorded(&system, &opts.record, loaded_single)?;
-    let spent = Rc::new(Cell::new(Duration::ZERO));
-    let calls = Rc::new(Cell::new(0u64));
+    let spent = Arc::new(AtomicU64::new(0));
+    let calls = Arc::new(AtomicU64::new(0));
     let timer = if opts.timing { timer_cost() } else { (Duration::ZERO, Duration::ZERO) };
     let slaves: Vec<Box<dyn Slave>> = if opts.timing {
         slaves
             .into_iter()
             .map(|s| {
-                Box::new(Timed { inner: s, spent: Rc::clone(&spent), calls: Rc::clone(&calls) })
+                Box::new(Timed { inner: s, spent: Arc::clone(&spent), calls: Arc::clone(&calls) })
                     as Box<dyn Slave>
             })
             .collect()
@@ -516,6 +519,7 @@ pub fn run_system(
     let fmus = system.components.len();
     let (start, stop, h) = times;
     let mut master = Master::new(system, slaves, opts.method, start, stop, h)?;
+    master.set_parallel(opts.parallel)?;
     let columns: Vec<String> = vars.iter().map(|&r| master.system.var_name(r)).collect();
     for o in observers.iter_mut() {
         o.header(&columns)?;
@@ -555,8 +559,8 @@ pub fn run_system(
         exchanged,
         recorded: vars.len(),
         total,
-        in_fmus: spent.get(),
-        calls: calls.get(),
+        in_fmus: Duration::from_nanos(spent.load(Ordering::Relaxed)),
+        calls: calls.load(Ordering::Relaxed),
         timer_cost: timer,
     });
     Ok(RunSummary {

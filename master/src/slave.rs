@@ -1,8 +1,7 @@
 //! The safe interface the algorithm drives. [`crate::fmu::FmuSlave`] implements it over a
 //! loaded FMU; [`MockSlave`] implements it in plain Rust for the algorithm's tests.
 
-use std::cell::RefCell;
-use std::rc::Rc;
+use std::sync::{Arc, Mutex};
 
 /// fmi2Status.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -40,8 +39,9 @@ impl Status {
     }
 }
 
-/// One FMU instance in Co-Simulation, as the algorithm sees it.
-pub trait Slave {
+/// One FMU instance in Co-Simulation, as the algorithm sees it. `Send`: with `--parallel`,
+/// Jacobi steps each instance on a thread of its own (one call at a time per instance).
+pub trait Slave: Send {
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status;
     fn enter_initialization_mode(&mut self) -> Status;
     fn exit_initialization_mode(&mut self) -> Status;
@@ -70,8 +70,8 @@ pub struct MockState {
     pub string: Vec<String>,
 }
 
-type StepFn = Box<dyn FnMut(&mut MockState, f64, f64) -> Status>;
-type EvalFn = Box<dyn FnMut(&mut MockState)>;
+type StepFn = Box<dyn FnMut(&mut MockState, f64, f64) -> Status + Send>;
+type EvalFn = Box<dyn FnMut(&mut MockState) + Send>;
 
 /// A slave written in Rust: `step` advances the state, `eval` recomputes direct-feedthrough
 /// outputs from the inputs (called before every get, as an FMU evaluates lazily). Every call is
@@ -81,7 +81,7 @@ pub struct MockSlave {
     pub state: MockState,
     step: StepFn,
     eval: EvalFn,
-    pub calls: Rc<RefCell<Vec<String>>>,
+    pub calls: Arc<Mutex<Vec<String>>>,
     pub message: Option<String>,
 }
 
@@ -89,9 +89,9 @@ impl MockSlave {
     pub fn new(
         name: &str,
         state: MockState,
-        step: impl FnMut(&mut MockState, f64, f64) -> Status + 'static,
-        eval: impl FnMut(&mut MockState) + 'static,
-        calls: Rc<RefCell<Vec<String>>>,
+        step: impl FnMut(&mut MockState, f64, f64) -> Status + Send + 'static,
+        eval: impl FnMut(&mut MockState) + Send + 'static,
+        calls: Arc<Mutex<Vec<String>>>,
     ) -> Self {
         MockSlave {
             name: name.to_string(),
@@ -104,7 +104,9 @@ impl MockSlave {
     }
 
     fn log(&self, s: String) {
-        self.calls.borrow_mut().push(format!("{}.{s}", self.name));
+        if let Ok(mut c) = self.calls.lock() {
+            c.push(format!("{}.{s}", self.name));
+        }
     }
 }
 

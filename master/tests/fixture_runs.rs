@@ -103,6 +103,16 @@ fn same_inputs_give_identical_files_and_algorithms_differ_where_they_should() {
     }
     let j1 = std::fs::read(p("j1.csv")).unwrap();
     assert_eq!(j1, std::fs::read(p("j2.csv")).unwrap(), "two runs differ");
+    let o = cli(&[
+        "run",
+        ssp.to_str().unwrap(),
+        "--parallel",
+        "--output",
+        p("jp.csv").to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(j1, std::fs::read(p("jp.csv")).unwrap(), "parallel stepping changed the results");
     // Default recording: the connected outputs a.x and b.y.
     let (header, rows) = read_csv(&p("j1.csv"));
     assert_eq!(header, vec!["time", "a.x", "b.y"]);

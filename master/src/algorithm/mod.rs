@@ -57,6 +57,8 @@ pub struct Master {
     step_order: Vec<usize>,
     /// Gauss–Seidel: per component, the connections into its inputs, in `step_order`.
     gs_inputs: Vec<Vec<usize>>,
+    /// Jacobi: step the FMUs on parallel threads.
+    parallel: bool,
     /// Messages of Warning statuses and other non-fatal events, in order.
     pub warnings: Vec<String>,
     quiet: bool,
@@ -229,11 +231,22 @@ impl Master {
             steps_total: steps_total as u64,
             init_order,
             init_loop,
+            parallel: false,
             step_order,
             gs_inputs,
             warnings,
             quiet: crate::fmu::QUIET.load(std::sync::atomic::Ordering::Relaxed),
         })
+    }
+
+    /// Jacobi only: run each communication step's doStep calls on parallel threads (one per
+    /// FMU instance). Results are the same as sequential stepping for independent instances.
+    pub fn set_parallel(&mut self, on: bool) -> Result<(), Error> {
+        if on && self.method != Method::Jacobi {
+            return Err(Error::Usage("parallel stepping needs the Jacobi algorithm".into()));
+        }
+        self.parallel = on;
+        Ok(())
     }
 
     pub fn time(&self) -> f64 {
@@ -457,6 +470,22 @@ impl Master {
         let t = self.time();
         let h = self.h;
         match self.method {
+            Method::Jacobi if self.parallel && self.slaves.len() > 1 => {
+                let statuses: Vec<Status> = std::thread::scope(|scope| {
+                    let mut slaves = self.slaves.iter_mut();
+                    let first = slaves.next();
+                    let others: Vec<_> =
+                        slaves.map(|s| scope.spawn(move || s.do_step(t, h))).collect();
+                    let mut out = vec![first.map(|s| s.do_step(t, h)).unwrap_or(Status::Ok)];
+                    // A thread that died (it cannot unwind out of an FMU) counts as Fatal.
+                    out.extend(others.into_iter().map(|j| j.join().unwrap_or(Status::Fatal)));
+                    out
+                });
+                // Reported in element order, whichever thread finished first.
+                for (c, st) in statuses.into_iter().enumerate() {
+                    self.check(c, "fmi2DoStep", st, t)?;
+                }
+            }
             Method::Jacobi => {
                 for c in 0..self.slaves.len() {
                     let st = self.slaves[c].do_step(t, h);

@@ -7,10 +7,9 @@ use crate::observer::MemoryObserver;
 use crate::slave::{MockSlave, MockState};
 use crate::ssp::LinearTransformation;
 use crate::system::{Component, Connection};
-use std::cell::RefCell;
-use std::rc::Rc;
+use std::sync::{Arc, Mutex};
 
-type Calls = Rc<RefCell<Vec<String>>>;
+type Calls = Arc<Mutex<Vec<String>>>;
 
 /// A model with Real variables `(name, causality)`, vr = index; `feed` lists output → inputs.
 fn model(name: &str, vars: &[(&str, Causality)], feed: &[(usize, Vec<usize>)]) -> ModelInfo {
@@ -82,7 +81,7 @@ fn integrator(name: &str, x0: f64, calls: &Calls) -> (ModelInfo, MockSlave) {
             Status::Ok
         },
         |_| {},
-        Rc::clone(calls),
+        Arc::clone(calls),
     );
     (m, s)
 }
@@ -95,7 +94,7 @@ fn gain(name: &str, k: f64, calls: &Calls) -> (ModelInfo, MockSlave) {
         MockState { real: vec![0.0, 0.0], ..Default::default() },
         |_, _, _| Status::Ok,
         move |st| st.real[1] = k * st.real[0],
-        Rc::clone(calls),
+        Arc::clone(calls),
     );
     (m, s)
 }
@@ -106,6 +105,16 @@ fn run(
     method: Method,
     times: (f64, f64, f64),
 ) -> (Result<crate::execution::RunSummary, Error>, MemoryObserver) {
+    run_opts(comps, connections, method, times, false)
+}
+
+fn run_opts(
+    comps: Vec<(&str, ModelInfo, MockSlave)>,
+    connections: Vec<Connection>,
+    method: Method,
+    times: (f64, f64, f64),
+    parallel: bool,
+) -> (Result<crate::execution::RunSummary, Error>, MemoryObserver) {
     let mut sys = System::default();
     let mut slaves: Vec<Box<dyn Slave>> = Vec::new();
     for (n, m, s) in comps {
@@ -114,7 +123,7 @@ fn run(
     }
     sys.connections = connections;
     let mut mem = MemoryObserver::default();
-    let opts = RunOptions { method, record: vec!["*.y".into()], ..Default::default() };
+    let opts = RunOptions { method, record: vec!["*.y".into()], parallel, ..Default::default() };
     let r = {
         let mut obs: [&mut dyn crate::observer::Observer; 1] = [&mut mem];
         run_system(sys, slaves, false, times, &opts, &mut obs)
@@ -191,7 +200,7 @@ fn communication_points_are_start_plus_n_h() {
         assert_eq!(t.to_bits(), (start + n as f64 * h).to_bits());
     }
     let steps: Vec<String> =
-        calls.borrow().iter().filter(|c| c.contains("doStep")).cloned().collect();
+        calls.lock().unwrap().iter().filter(|c| c.contains("doStep")).cloned().collect();
     assert_eq!(steps.len(), 200);
     assert_eq!(steps[199], format!("a.doStep({})", start + 199.0 * h));
 }
@@ -231,7 +240,7 @@ fn failing(name: &str, at_step: usize, status: Status, calls: &Calls) -> (ModelI
             }
         },
         |_| {},
-        Rc::clone(calls),
+        Arc::clone(calls),
     );
     s.message = Some("torque limit exceeded".into());
     (m, s)
@@ -306,7 +315,7 @@ fn nan_output_stops_after_recording_it() {
             Status::Ok
         },
         |_| {},
-        Rc::clone(&calls),
+        Arc::clone(&calls),
     );
     let (mi, si) = integrator("i", 0.0, &calls);
     let (r, mem) = run(
@@ -346,7 +355,7 @@ fn initialization_propagates_calculated_parameters_before_exit() {
         MockState { real: vec![1.0, 3.0, 0.0], ..Default::default() },
         |_, _, _| Status::Ok,
         |st| st.real[1] = 3.0 * st.real[0],
-        Rc::clone(&calls),
+        Arc::clone(&calls),
     );
     let mb = model("b", &[("q", Causality::Parameter), ("y", Causality::Output)], &[]);
     let sb = MockSlave::new(
@@ -354,7 +363,7 @@ fn initialization_propagates_calculated_parameters_before_exit() {
         MockState { real: vec![0.0, 0.0], ..Default::default() },
         |_, _, _| Status::Ok,
         |st| st.real[1] = st.real[0],
-        Rc::clone(&calls),
+        Arc::clone(&calls),
     );
     let mut sys = System {
         components: vec![comp("a", ma), comp("b", mb)],
@@ -370,7 +379,7 @@ fn initialization_propagates_calculated_parameters_before_exit() {
             .unwrap();
     }
     assert_eq!(mem.series("b.y").unwrap(), vec![6.0, 6.0, 6.0]);
-    let log = calls.borrow();
+    let log = calls.lock().unwrap();
     let pos =
         |s: &str| log.iter().position(|c| c == s).unwrap_or_else(|| panic!("{s} not in {log:?}"));
     assert!(pos("a.setReal([0])") < pos("b.setReal([0])"));
@@ -405,7 +414,7 @@ fn cyclic_initial_dependencies_are_iterated_until_they_settle() {
     );
     r.unwrap();
     assert_eq!(mem.series("a.y").unwrap(), vec![1.5, 1.5 + 0.1 * -0.5]);
-    let log = calls.borrow();
+    let log = calls.lock().unwrap();
     let exit = log.iter().position(|c| c == "a.exitInit").unwrap();
     // Two passes of two connections before exitInitializationMode.
     assert_eq!(log[..exit].iter().filter(|c| c.contains("setReal")).count(), 4, "{log:?}");
@@ -422,7 +431,7 @@ fn an_initialization_cycle_that_never_settles_is_an_error() {
         MockState { real: vec![0.0, 0.0], ..Default::default() },
         |_, _, _| Status::Ok,
         |st| st.real[1] = st.real[0] + 1.0,
-        Rc::clone(&calls),
+        Arc::clone(&calls),
     );
     // Declared without step-time feedthrough, so only initialization is cyclic.
     let (r, _) =
@@ -452,4 +461,34 @@ fn fatal_and_pending_stop_like_error() {
         }
         assert_eq!(mem.rows.len(), 1, "only the initial point");
     }
+}
+
+#[test]
+fn parallel_jacobi_gives_the_sequential_results() {
+    let h = 0.125;
+    let mut results = Vec::new();
+    for parallel in [false, true] {
+        let calls = Calls::default();
+        let (ma, sa) = integrator("a", 1.0, &calls);
+        let (mb, sb) = integrator("b", 0.5, &calls);
+        let (mc, sc) = gain("c", -2.0, &calls);
+        let (r, mem) = run_opts(
+            vec![("a", ma, sa), ("b", mb, sb), ("c", mc, sc)],
+            vec![
+                conn((1, 1), (0, 0), None),
+                conn((0, 1), (2, 0), None),
+                conn((2, 1), (1, 0), None),
+            ],
+            Method::Jacobi,
+            (0.0, 2.0, h),
+            parallel,
+        );
+        r.unwrap();
+        results.push(mem.rows);
+    }
+    assert_eq!(results[0], results[1]);
+    let calls = Calls::default();
+    let (m, s) = integrator("a", 0.0, &calls);
+    let (r, _) = run_opts(vec![("a", m, s)], vec![], Method::GaussSeidel, (0.0, 1.0, 0.1), true);
+    assert!(matches!(r, Err(Error::Usage(ref m)) if m.contains("Jacobi")), "{r:?}");
 }

@@ -291,6 +291,13 @@ pub struct FmuSlave {
     mark: u64,
 }
 
+// SAFETY: an FmuSlave owns its instance exclusively (`&mut self` for every call), so moving it
+// to another thread never lets two threads call one instance at once. FMI 2.0 instances of an
+// FMU that does not declare canBeInstantiatedOnlyOncePerProcess are independent, and the raw
+// pointers (the component and the callback environment) stay valid wherever the slave goes;
+// the logger sink only reads the environment and locks its Mutex.
+unsafe impl Send for FmuSlave {}
+
 impl FmuSlave {
     pub fn fmu(&self) -> &Arc<Fmu> {
         &self.fmu
