@@ -286,19 +286,28 @@ impl ModelInfo {
                 description: v.description.clone(),
             });
         }
-        // The crate checked that every index is within 1..=n.
-        let unknowns = |list: &Option<md::Unknowns>| -> Vec<Unknown> {
-            list.iter()
-                .flat_map(|l| &l.unknowns)
-                .map(|u| Unknown {
-                    index: u.index as usize - 1,
-                    dependencies: u
-                        .dependencies
-                        .as_ref()
-                        .map(|d| d.iter().map(|&j| j as usize - 1).collect()),
-                })
-                .collect()
+        // 1-based in the XML. The crate checks the range; an index it let through anyway is an
+        // error here, not an underflow.
+        let n = variables.len();
+        let idx = |i: u32| -> Result<usize, Error> {
+            (i as usize).checked_sub(1).filter(|&k| k < n).ok_or_else(|| Error::Fmu {
+                file: file.to_string(),
+                message: format!("ModelStructure index {i} is outside 1..={n}"),
+            })
         };
+        let unknowns = |list: &Option<md::Unknowns>| -> Result<Vec<Unknown>, Error> {
+            let mut out = Vec::new();
+            for u in list.iter().flat_map(|l| &l.unknowns) {
+                let dependencies = match &u.dependencies {
+                    None => None,
+                    Some(d) => Some(d.iter().map(|&j| idx(j)).collect::<Result<Vec<_>, _>>()?),
+                };
+                out.push(Unknown { index: idx(u.index)?, dependencies });
+            }
+            Ok(out)
+        };
+        let outputs = unknowns(&d.model_structure.outputs)?;
+        let initial_unknowns = unknowns(&d.model_structure.initial_unknowns)?;
         let de = d.default_experiment.as_ref();
         Ok(ModelInfo {
             fmi_version: d.fmi_version.clone(),
@@ -318,8 +327,8 @@ impl ModelInfo {
             default_start: de.and_then(|e| e.start_time),
             default_stop: de.and_then(|e| e.stop_time),
             default_step: de.and_then(|e| e.step_size),
-            outputs: unknowns(&d.model_structure.outputs),
-            initial_unknowns: unknowns(&d.model_structure.initial_unknowns),
+            outputs,
+            initial_unknowns,
             variables,
         })
     }
