@@ -19,7 +19,9 @@ fuzz_target!(|data: &[u8]| {
         }
         Err(e) => {
             // Messages name the document.
-            assert!(e.to_string().contains("fuzz.ssd") || matches!(e, cosim_master::Error::Io { .. }));
+            assert!(
+                e.to_string().contains("fuzz.ssd") || matches!(e, cosim_master::Error::Io { .. })
+            );
         }
     }
 });
