@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="exo" guid="{372e3cd7-4abf-6c84-5dd4-816fc761f6c3}" description="Technaid Exo-H3 exoskeleton: 6-DOF sagittal multibody with joint controllers, actuator limits, foot-ground contact and a pelvis constraint" author="exo-cosim" version="0.1.0" generationTool="exo-cosim fmi2-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="exo" guid="{a41cdcb5-0ee1-6044-4f3c-e91b8fcd58bb}" description="Technaid Exo-H3 exoskeleton: 6-DOF sagittal multibody with joint controllers, actuator limits, foot-ground contact and a pelvis constraint" author="exo-cosim" version="0.1.0" generationTool="exo-cosim fmi2-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="exo" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Hz"/>
@@ -98,423 +98,447 @@
     <ScalarVariable name="tau_int_l_ankle" valueReference="23" description="l_ankle: torque the exoskeleton applies to the human; the exoskeleton feels its negative" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q_r_hip" valueReference="24" description="r_hip: joint angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="M_h_r_hip_r_hip" valueReference="24" description="human joint-space mass matrix entry (r_hip, r_hip), held over the step; when given, the inertial part of tau_int is taken over the step (added-mass coupling)" causality="input" variability="continuous">
+      <Real unit="kg.m2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_h_r_hip_r_knee" valueReference="25" description="human joint-space mass matrix entry (r_hip, r_knee), held over the step; when given, the inertial part of tau_int is taken over the step (added-mass coupling)" causality="input" variability="continuous">
+      <Real unit="kg.m2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_h_r_hip_r_ankle" valueReference="26" description="human joint-space mass matrix entry (r_hip, r_ankle), held over the step; when given, the inertial part of tau_int is taken over the step (added-mass coupling)" causality="input" variability="continuous">
+      <Real unit="kg.m2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_h_r_knee_r_knee" valueReference="27" description="human joint-space mass matrix entry (r_knee, r_knee), held over the step; when given, the inertial part of tau_int is taken over the step (added-mass coupling)" causality="input" variability="continuous">
+      <Real unit="kg.m2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_h_r_knee_r_ankle" valueReference="28" description="human joint-space mass matrix entry (r_knee, r_ankle), held over the step; when given, the inertial part of tau_int is taken over the step (added-mass coupling)" causality="input" variability="continuous">
+      <Real unit="kg.m2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_h_r_ankle_r_ankle" valueReference="29" description="human joint-space mass matrix entry (r_ankle, r_ankle), held over the step; when given, the inertial part of tau_int is taken over the step (added-mass coupling)" causality="input" variability="continuous">
+      <Real unit="kg.m2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_h_l_hip_l_hip" valueReference="30" description="human joint-space mass matrix entry (l_hip, l_hip), held over the step; when given, the inertial part of tau_int is taken over the step (added-mass coupling)" causality="input" variability="continuous">
+      <Real unit="kg.m2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_h_l_hip_l_knee" valueReference="31" description="human joint-space mass matrix entry (l_hip, l_knee), held over the step; when given, the inertial part of tau_int is taken over the step (added-mass coupling)" causality="input" variability="continuous">
+      <Real unit="kg.m2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_h_l_hip_l_ankle" valueReference="32" description="human joint-space mass matrix entry (l_hip, l_ankle), held over the step; when given, the inertial part of tau_int is taken over the step (added-mass coupling)" causality="input" variability="continuous">
+      <Real unit="kg.m2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_h_l_knee_l_knee" valueReference="33" description="human joint-space mass matrix entry (l_knee, l_knee), held over the step; when given, the inertial part of tau_int is taken over the step (added-mass coupling)" causality="input" variability="continuous">
+      <Real unit="kg.m2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_h_l_knee_l_ankle" valueReference="34" description="human joint-space mass matrix entry (l_knee, l_ankle), held over the step; when given, the inertial part of tau_int is taken over the step (added-mass coupling)" causality="input" variability="continuous">
+      <Real unit="kg.m2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_h_l_ankle_l_ankle" valueReference="35" description="human joint-space mass matrix entry (l_ankle, l_ankle), held over the step; when given, the inertial part of tau_int is taken over the step (added-mass coupling)" causality="input" variability="continuous">
+      <Real unit="kg.m2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_r_hip" valueReference="36" description="r_hip: joint angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="q_r_knee" valueReference="25" description="r_knee: joint angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_r_knee" valueReference="37" description="r_knee: joint angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="q_r_ankle" valueReference="26" description="r_ankle: joint angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_r_ankle" valueReference="38" description="r_ankle: joint angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="q_l_hip" valueReference="27" description="l_hip: joint angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_l_hip" valueReference="39" description="l_hip: joint angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="q_l_knee" valueReference="28" description="l_knee: joint angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_l_knee" valueReference="40" description="l_knee: joint angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="q_l_ankle" valueReference="29" description="l_ankle: joint angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_l_ankle" valueReference="41" description="l_ankle: joint angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_r_hip" valueReference="30" description="r_hip: joint velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd_r_hip" valueReference="42" description="r_hip: joint velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_r_knee" valueReference="31" description="r_knee: joint velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd_r_knee" valueReference="43" description="r_knee: joint velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_r_ankle" valueReference="32" description="r_ankle: joint velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd_r_ankle" valueReference="44" description="r_ankle: joint velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_l_hip" valueReference="33" description="l_hip: joint velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd_l_hip" valueReference="45" description="l_hip: joint velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_l_knee" valueReference="34" description="l_knee: joint velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd_l_knee" valueReference="46" description="l_knee: joint velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_l_ankle" valueReference="35" description="l_ankle: joint velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd_l_ankle" valueReference="47" description="l_ankle: joint velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_r_hip" valueReference="36" description="r_hip: joint acceleration over the last internal step (velocity difference)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qdd_r_hip" valueReference="48" description="r_hip: joint acceleration over the last internal step (velocity difference)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_r_knee" valueReference="37" description="r_knee: joint acceleration over the last internal step (velocity difference)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qdd_r_knee" valueReference="49" description="r_knee: joint acceleration over the last internal step (velocity difference)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_r_ankle" valueReference="38" description="r_ankle: joint acceleration over the last internal step (velocity difference)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qdd_r_ankle" valueReference="50" description="r_ankle: joint acceleration over the last internal step (velocity difference)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_l_hip" valueReference="39" description="l_hip: joint acceleration over the last internal step (velocity difference)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qdd_l_hip" valueReference="51" description="l_hip: joint acceleration over the last internal step (velocity difference)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_l_knee" valueReference="40" description="l_knee: joint acceleration over the last internal step (velocity difference)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qdd_l_knee" valueReference="52" description="l_knee: joint acceleration over the last internal step (velocity difference)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_l_ankle" valueReference="41" description="l_ankle: joint acceleration over the last internal step (velocity difference)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qdd_l_ankle" valueReference="53" description="l_ankle: joint acceleration over the last internal step (velocity difference)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_motor_r_hip" valueReference="42" description="r_hip: actuator torque delivered over the last internal step, after saturation, rate limit and disturbance" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_motor_r_hip" valueReference="54" description="r_hip: actuator torque delivered over the last internal step, after saturation, rate limit and disturbance" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_motor_r_knee" valueReference="43" description="r_knee: actuator torque delivered over the last internal step, after saturation, rate limit and disturbance" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_motor_r_knee" valueReference="55" description="r_knee: actuator torque delivered over the last internal step, after saturation, rate limit and disturbance" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_motor_r_ankle" valueReference="44" description="r_ankle: actuator torque delivered over the last internal step, after saturation, rate limit and disturbance" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_motor_r_ankle" valueReference="56" description="r_ankle: actuator torque delivered over the last internal step, after saturation, rate limit and disturbance" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_motor_l_hip" valueReference="45" description="l_hip: actuator torque delivered over the last internal step, after saturation, rate limit and disturbance" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_motor_l_hip" valueReference="57" description="l_hip: actuator torque delivered over the last internal step, after saturation, rate limit and disturbance" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_motor_l_knee" valueReference="46" description="l_knee: actuator torque delivered over the last internal step, after saturation, rate limit and disturbance" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_motor_l_knee" valueReference="58" description="l_knee: actuator torque delivered over the last internal step, after saturation, rate limit and disturbance" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_motor_l_ankle" valueReference="47" description="l_ankle: actuator torque delivered over the last internal step, after saturation, rate limit and disturbance" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_motor_l_ankle" valueReference="59" description="l_ankle: actuator torque delivered over the last internal step, after saturation, rate limit and disturbance" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="grf_r" valueReference="48" description="right foot: vertical ground reaction force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="grf_r" valueReference="60" description="right foot: vertical ground reaction force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="grf_l" valueReference="49" description="left foot: vertical ground reaction force" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="grf_l" valueReference="61" description="left foot: vertical ground reaction force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="heel_r" valueReference="50" description="right heel switch: normal force above switch_threshold" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="heel_r" valueReference="62" description="right heel switch: normal force above switch_threshold" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="toe_r" valueReference="51" description="right toe switch: normal force above switch_threshold" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="toe_r" valueReference="63" description="right toe switch: normal force above switch_threshold" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="heel_l" valueReference="52" description="left heel switch: normal force above switch_threshold" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="heel_l" valueReference="64" description="left heel switch: normal force above switch_threshold" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="toe_l" valueReference="53" description="left toe switch: normal force above switch_threshold" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="toe_l" valueReference="65" description="left toe switch: normal force above switch_threshold" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="pelvis_y" valueReference="54" description="height of the hip axis above the ground" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pelvis_y" valueReference="66" description="height of the hip axis above the ground" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="penetration" valueReference="55" description="deepest foot-ground penetration at the end of the step (0 when none)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="penetration" valueReference="67" description="deepest foot-ground penetration at the end of the step (0 when none)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="control_mode" valueReference="56" description="0 torque (tau_cmd applied), 1 position (PD on q_ref, qd_ref plus tau_cmd feed-forward)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control_mode" valueReference="68" description="0 torque (tau_cmd applied), 1 position (PD on q_ref, qd_ref plus tau_cmd feed-forward)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pelvis_mode" valueReference="57" description="0 pelvis fixed to the world, 1 vertical slider with body-weight support" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pelvis_mode" valueReference="69" description="0 pelvis fixed to the world, 1 vertical slider with body-weight support" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="dt_internal" valueReference="58" description="internal physics and controller step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dt_internal" valueReference="70" description="internal physics and controller step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="gravity" valueReference="59" description="gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gravity" valueReference="71" description="gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0" start="9.81"/>
     </ScalarVariable>
-    <ScalarVariable name="pelvis_clearance" valueReference="60" description="height of the soles above the ground with straight legs (q = 0) at the pelvis height" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pelvis_clearance" valueReference="72" description="height of the soles above the ground with straight legs (q = 0) at the pelvis height" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="bws_fraction" valueReference="61" description="body-weight support in pelvis_mode 1: upward pelvis force as a fraction of the total weight" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bws_fraction" valueReference="73" description="body-weight support in pelvis_mode 1: upward pelvis force as a fraction of the total weight" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="belt_speed" valueReference="62" description="treadmill belt speed (the ground surface moves backwards)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="belt_speed" valueReference="74" description="treadmill belt speed (the ground surface moves backwards)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="ground_enabled" valueReference="63" description="foot-ground contact on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ground_enabled" valueReference="75" description="foot-ground contact on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="friction" valueReference="64" description="foot-ground Coulomb friction coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="friction" valueReference="76" description="foot-ground Coulomb friction coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" start="0.8"/>
     </ScalarVariable>
-    <ScalarVariable name="contact_radius" valueReference="65" description="radius of the heel and toe contact spheres" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact_radius" valueReference="77" description="radius of the heel and toe contact spheres" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="contact_frequency" valueReference="66" description="natural frequency of the contact constraint softness (stiffer = less penetration)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact_frequency" valueReference="78" description="natural frequency of the contact constraint softness (stiffer = less penetration)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="0" start="200"/>
     </ScalarVariable>
-    <ScalarVariable name="switch_threshold" valueReference="67" description="normal force above which a foot switch reads true" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="switch_threshold" valueReference="79" description="normal force above which a foot switch reads true" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="solver_substeps" valueReference="68" description="constraint solver substeps per internal step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver_substeps" valueReference="80" description="constraint solver substeps per internal step" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="50" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_max" valueReference="69" description="actuator torque saturation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_max" valueReference="81" description="actuator torque saturation" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0" start="40"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_rate_max" valueReference="70" description="actuator torque rate limit (0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_rate_max" valueReference="82" description="actuator torque rate limit (0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="gravity_compensation" valueReference="71" description="position mode adds the gravity torque of the exoskeleton's own links" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gravity_compensation" valueReference="83" description="position mode adds the gravity torque of the exoskeleton's own links" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="pd_implicit" valueReference="72" description="position mode evaluates the PD at the end of the internal step (false: at its start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pd_implicit" valueReference="84" description="position mode evaluates the PD at the end of the internal step (false: at its start)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_r_hip" valueReference="73" description="r_hip: PD stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_r_hip" valueReference="85" description="r_hip: PD stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" start="400"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_r_knee" valueReference="74" description="r_knee: PD stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_r_knee" valueReference="86" description="r_knee: PD stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" start="400"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_r_ankle" valueReference="75" description="r_ankle: PD stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_r_ankle" valueReference="87" description="r_ankle: PD stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" start="400"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_l_hip" valueReference="76" description="l_hip: PD stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_l_hip" valueReference="88" description="l_hip: PD stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" start="400"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_l_knee" valueReference="77" description="l_knee: PD stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_l_knee" valueReference="89" description="l_knee: PD stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" start="400"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_l_ankle" valueReference="78" description="l_ankle: PD stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_l_ankle" valueReference="90" description="l_ankle: PD stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" start="400"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_r_hip" valueReference="79" description="r_hip: PD damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kd_r_hip" valueReference="91" description="r_hip: PD damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" start="40"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_r_knee" valueReference="80" description="r_knee: PD damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kd_r_knee" valueReference="92" description="r_knee: PD damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" start="40"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_r_ankle" valueReference="81" description="r_ankle: PD damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kd_r_ankle" valueReference="93" description="r_ankle: PD damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" start="40"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_l_hip" valueReference="82" description="l_hip: PD damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kd_l_hip" valueReference="94" description="l_hip: PD damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" start="40"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_l_knee" valueReference="83" description="l_knee: PD damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kd_l_knee" valueReference="95" description="l_knee: PD damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" start="40"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_l_ankle" valueReference="84" description="l_ankle: PD damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kd_l_ankle" valueReference="96" description="l_ankle: PD damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" start="40"/>
     </ScalarVariable>
-    <ScalarVariable name="q0_r_hip" valueReference="85" description="r_hip: initial angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q0_r_hip" valueReference="97" description="r_hip: initial angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q0_r_knee" valueReference="86" description="r_knee: initial angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q0_r_knee" valueReference="98" description="r_knee: initial angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q0_r_ankle" valueReference="87" description="r_ankle: initial angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q0_r_ankle" valueReference="99" description="r_ankle: initial angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q0_l_hip" valueReference="88" description="l_hip: initial angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q0_l_hip" valueReference="100" description="l_hip: initial angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q0_l_knee" valueReference="89" description="l_knee: initial angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q0_l_knee" valueReference="101" description="l_knee: initial angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q0_l_ankle" valueReference="90" description="l_ankle: initial angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q0_l_ankle" valueReference="102" description="l_ankle: initial angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qd0_r_hip" valueReference="91" description="r_hip: initial velocity" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qd0_r_hip" valueReference="103" description="r_hip: initial velocity" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qd0_r_knee" valueReference="92" description="r_knee: initial velocity" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qd0_r_knee" valueReference="104" description="r_knee: initial velocity" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qd0_r_ankle" valueReference="93" description="r_ankle: initial velocity" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qd0_r_ankle" valueReference="105" description="r_ankle: initial velocity" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qd0_l_hip" valueReference="94" description="l_hip: initial velocity" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qd0_l_hip" valueReference="106" description="l_hip: initial velocity" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qd0_l_knee" valueReference="95" description="l_knee: initial velocity" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qd0_l_knee" valueReference="107" description="l_knee: initial velocity" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qd0_l_ankle" valueReference="96" description="l_ankle: initial velocity" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qd0_l_ankle" valueReference="108" description="l_ankle: initial velocity" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="hip_min" valueReference="97" description="hip lower hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hip_min" valueReference="109" description="hip lower hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="-0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="hip_max" valueReference="98" description="hip upper hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hip_max" valueReference="110" description="hip upper hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="1.7453292519943295"/>
     </ScalarVariable>
-    <ScalarVariable name="knee_min" valueReference="99" description="knee lower hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="knee_min" valueReference="111" description="knee lower hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="knee_max" valueReference="100" description="knee upper hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="knee_max" valueReference="112" description="knee upper hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="1.7453292519943295"/>
     </ScalarVariable>
-    <ScalarVariable name="ankle_min" valueReference="101" description="ankle lower hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ankle_min" valueReference="113" description="ankle lower hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="-0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="ankle_max" valueReference="102" description="ankle upper hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ankle_max" valueReference="114" description="ankle upper hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="disturbance_joint" valueReference="103" description="joint receiving the disturbance torque: 1..6 = r_hip r_knee r_ankle l_hip l_knee l_ankle, 0 = none" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="disturbance_joint" valueReference="115" description="joint receiving the disturbance torque: 1..6 = r_hip r_knee r_ankle l_hip l_knee l_ankle, 0 = none" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="6" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="disturbance_torque" valueReference="104" description="disturbance torque added to that actuator after saturation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="disturbance_torque" valueReference="116" description="disturbance torque added to that actuator after saturation" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="-20"/>
     </ScalarVariable>
-    <ScalarVariable name="disturbance_start" valueReference="105" description="disturbance start time (inclusive)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="disturbance_start" valueReference="117" description="disturbance start time (inclusive)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="13"/>
     </ScalarVariable>
-    <ScalarVariable name="disturbance_stop" valueReference="106" description="disturbance stop time (exclusive)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="disturbance_stop" valueReference="118" description="disturbance stop time (exclusive)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="13.5"/>
     </ScalarVariable>
-    <ScalarVariable name="hip_width" valueReference="107" description="lateral distance between the hip joints" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hip_width" valueReference="119" description="lateral distance between the hip joints" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.36"/>
     </ScalarVariable>
-    <ScalarVariable name="thigh_length" valueReference="108" description="hip to knee axis distance" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="thigh_length" valueReference="120" description="hip to knee axis distance" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.42"/>
     </ScalarVariable>
-    <ScalarVariable name="shank_length" valueReference="109" description="knee to ankle axis distance" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="shank_length" valueReference="121" description="knee to ankle axis distance" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.43"/>
     </ScalarVariable>
-    <ScalarVariable name="ankle_height" valueReference="110" description="ankle axis height above the sole" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ankle_height" valueReference="122" description="ankle axis height above the sole" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.07"/>
     </ScalarVariable>
-    <ScalarVariable name="heel_offset" valueReference="111" description="heel sphere centre behind the ankle axis" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="heel_offset" valueReference="123" description="heel sphere centre behind the ankle axis" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="toe_offset" valueReference="112" description="toe sphere centre in front of the ankle axis" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="toe_offset" valueReference="124" description="toe sphere centre in front of the ankle axis" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.17"/>
     </ScalarVariable>
-    <ScalarVariable name="mass_pelvis" valueReference="113" description="pelvis/back frame (origin midway between the hip axes): mass (unverified)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mass_pelvis" valueReference="125" description="pelvis/back frame (origin midway between the hip axes): mass (unverified)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="7.591"/>
     </ScalarVariable>
-    <ScalarVariable name="com_x_pelvis" valueReference="114" description="pelvis/back frame (origin midway between the hip axes): centre of mass, anterior" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="com_x_pelvis" valueReference="126" description="pelvis/back frame (origin midway between the hip axes): centre of mass, anterior" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="com_y_pelvis" valueReference="115" description="pelvis/back frame (origin midway between the hip axes): centre of mass, along the segment (up)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="com_y_pelvis" valueReference="127" description="pelvis/back frame (origin midway between the hip axes): centre of mass, along the segment (up)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="inertia_pelvis" valueReference="116" description="pelvis/back frame (origin midway between the hip axes): sagittal moment of inertia about the centre of mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="inertia_pelvis" valueReference="128" description="pelvis/back frame (origin midway between the hip axes): sagittal moment of inertia about the centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="mass_thigh" valueReference="117" description="thigh (origin at the hip axis): mass (unverified)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mass_thigh" valueReference="129" description="thigh (origin at the hip axis): mass (unverified)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="1.715"/>
     </ScalarVariable>
-    <ScalarVariable name="com_x_thigh" valueReference="118" description="thigh (origin at the hip axis): centre of mass, anterior" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="com_x_thigh" valueReference="130" description="thigh (origin at the hip axis): centre of mass, anterior" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="com_y_thigh" valueReference="119" description="thigh (origin at the hip axis): centre of mass, along the segment (up)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="com_y_thigh" valueReference="131" description="thigh (origin at the hip axis): centre of mass, along the segment (up)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-0.18"/>
     </ScalarVariable>
-    <ScalarVariable name="inertia_thigh" valueReference="120" description="thigh (origin at the hip axis): sagittal moment of inertia about the centre of mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="inertia_thigh" valueReference="132" description="thigh (origin at the hip axis): sagittal moment of inertia about the centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0.025"/>
     </ScalarVariable>
-    <ScalarVariable name="mass_shank" valueReference="121" description="shank (origin at the knee axis): mass (unverified)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mass_shank" valueReference="133" description="shank (origin at the knee axis): mass (unverified)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="1.647"/>
     </ScalarVariable>
-    <ScalarVariable name="com_x_shank" valueReference="122" description="shank (origin at the knee axis): centre of mass, anterior" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="com_x_shank" valueReference="134" description="shank (origin at the knee axis): centre of mass, anterior" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="com_y_shank" valueReference="123" description="shank (origin at the knee axis): centre of mass, along the segment (up)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="com_y_shank" valueReference="135" description="shank (origin at the knee axis): centre of mass, along the segment (up)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-0.18"/>
     </ScalarVariable>
-    <ScalarVariable name="inertia_shank" valueReference="124" description="shank (origin at the knee axis): sagittal moment of inertia about the centre of mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="inertia_shank" valueReference="136" description="shank (origin at the knee axis): sagittal moment of inertia about the centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0.025"/>
     </ScalarVariable>
-    <ScalarVariable name="mass_foot" valueReference="125" description="foot (origin at the ankle axis): mass (unverified)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mass_foot" valueReference="137" description="foot (origin at the ankle axis): mass (unverified)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="0.909"/>
     </ScalarVariable>
-    <ScalarVariable name="com_x_foot" valueReference="126" description="foot (origin at the ankle axis): centre of mass, anterior" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="com_x_foot" valueReference="138" description="foot (origin at the ankle axis): centre of mass, anterior" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="com_y_foot" valueReference="127" description="foot (origin at the ankle axis): centre of mass, along the segment (up)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="com_y_foot" valueReference="139" description="foot (origin at the ankle axis): centre of mass, along the segment (up)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-0.045"/>
     </ScalarVariable>
-    <ScalarVariable name="inertia_foot" valueReference="128" description="foot (origin at the ankle axis): sagittal moment of inertia about the centre of mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="inertia_foot" valueReference="140" description="foot (origin at the ankle axis): sagittal moment of inertia about the centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0.0047"/>
     </ScalarVariable>
-    <ScalarVariable name="add_mass_pelvis" valueReference="129" description="pelvis: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_mass_pelvis" valueReference="141" description="pelvis: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_x_pelvis" valueReference="130" description="pelvis: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_x_pelvis" valueReference="142" description="pelvis: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_y_pelvis" valueReference="131" description="pelvis: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_y_pelvis" valueReference="143" description="pelvis: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_inertia_pelvis" valueReference="132" description="pelvis: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_inertia_pelvis" valueReference="144" description="pelvis: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_mass_thigh_r" valueReference="133" description="thigh_r: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_mass_thigh_r" valueReference="145" description="thigh_r: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_x_thigh_r" valueReference="134" description="thigh_r: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_x_thigh_r" valueReference="146" description="thigh_r: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_y_thigh_r" valueReference="135" description="thigh_r: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_y_thigh_r" valueReference="147" description="thigh_r: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_inertia_thigh_r" valueReference="136" description="thigh_r: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_inertia_thigh_r" valueReference="148" description="thigh_r: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_mass_shank_r" valueReference="137" description="shank_r: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_mass_shank_r" valueReference="149" description="shank_r: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_x_shank_r" valueReference="138" description="shank_r: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_x_shank_r" valueReference="150" description="shank_r: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_y_shank_r" valueReference="139" description="shank_r: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_y_shank_r" valueReference="151" description="shank_r: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_inertia_shank_r" valueReference="140" description="shank_r: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_inertia_shank_r" valueReference="152" description="shank_r: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_mass_foot_r" valueReference="141" description="foot_r: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_mass_foot_r" valueReference="153" description="foot_r: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_x_foot_r" valueReference="142" description="foot_r: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_x_foot_r" valueReference="154" description="foot_r: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_y_foot_r" valueReference="143" description="foot_r: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_y_foot_r" valueReference="155" description="foot_r: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_inertia_foot_r" valueReference="144" description="foot_r: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_inertia_foot_r" valueReference="156" description="foot_r: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_mass_thigh_l" valueReference="145" description="thigh_l: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_mass_thigh_l" valueReference="157" description="thigh_l: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_x_thigh_l" valueReference="146" description="thigh_l: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_x_thigh_l" valueReference="158" description="thigh_l: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_y_thigh_l" valueReference="147" description="thigh_l: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_y_thigh_l" valueReference="159" description="thigh_l: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_inertia_thigh_l" valueReference="148" description="thigh_l: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_inertia_thigh_l" valueReference="160" description="thigh_l: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_mass_shank_l" valueReference="149" description="shank_l: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_mass_shank_l" valueReference="161" description="shank_l: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_x_shank_l" valueReference="150" description="shank_l: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_x_shank_l" valueReference="162" description="shank_l: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_y_shank_l" valueReference="151" description="shank_l: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_y_shank_l" valueReference="163" description="shank_l: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_inertia_shank_l" valueReference="152" description="shank_l: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_inertia_shank_l" valueReference="164" description="shank_l: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_mass_foot_l" valueReference="153" description="foot_l: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_mass_foot_l" valueReference="165" description="foot_l: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_x_foot_l" valueReference="154" description="foot_l: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_x_foot_l" valueReference="166" description="foot_l: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_y_foot_l" valueReference="155" description="foot_l: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_y_foot_l" valueReference="167" description="foot_l: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_inertia_foot_l" valueReference="156" description="foot_l: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_inertia_foot_l" valueReference="168" description="foot_l: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pelvis_height" valueReference="157" description="initial height of the hip axis above the ground" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pelvis_height" valueReference="169" description="initial height of the hip axis above the ground" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
       <Unknown index="37" dependencies=""/>
       <Unknown index="38" dependencies=""/>
       <Unknown index="39" dependencies=""/>
@@ -535,41 +559,53 @@
       <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
-      <Unknown index="158" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="170" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

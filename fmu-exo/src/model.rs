@@ -21,6 +21,21 @@ pub struct Inputs {
     pub qd_ref: [f64; 6],
     pub tau_cmd: [f64; 6],
     pub tau_int: [f64; 6],
+    /// The human's joint-space mass matrix (block diagonal per leg), when given.
+    pub m_h: Option<[[f64; 6]; 6]>,
+    /// The qdd outputs at the start of the communication step (what the human's tau_int was
+    /// computed from).
+    pub qdd_comm: [f64; 6],
+}
+
+impl Inputs {
+    /// The generalized torque that M_h contributes at joint j for accelerations `a`.
+    fn m_h_times(&self, a: &[f64; 6]) -> [f64; 6] {
+        match &self.m_h {
+            Some(m) => std::array::from_fn(|j| (0..6).map(|k| m[j][k] * a[k]).sum()),
+            None => [0.0; 6],
+        }
+    }
 }
 
 /// Joint-space dynamics terms of the planar tree, in the model's 7-coordinate layout
@@ -31,12 +46,15 @@ pub struct Terms {
     pub gravity: Vec7,
     /// Generalized gravity force of the exoskeleton's own links only.
     pub gravity_own: Vec7,
+    /// Velocity-product generalized forces −C(q, q̇) q̇ (planar: centripetal terms only).
+    pub velocity: Vec7,
 }
 
-pub fn terms(w: &ExoWorld) -> Terms {
+pub fn terms(w: &ExoWorld, qd: &[f64; 6]) -> Terms {
     let mut mass = Mat::zeros();
     let mut gravity = Vec7::zeros();
     let mut gravity_own = Vec7::zeros();
+    let mut velocity = Vec7::zeros();
     let g = w.gravity;
     let joint_pos: [[f64; 2]; 6] = std::array::from_fn(|j| w.link_points(JOINT_CHILD[j]).0);
     for (l, anc) in ANCESTORS.iter().enumerate() {
@@ -54,12 +72,26 @@ pub fn terms(w: &ExoWorld) -> Terms {
             jy[1 + j] = sg * r[0];
             jw[1 + j] = sg;
         }
+        // Velocity-product acceleration of the centre of mass: every segment vector of the
+        // chain turns at its absolute angular velocity ω, contributing −ω² r.
+        let mut acc = [0.0; 2];
+        let mut omega = 0.0;
+        for (i, &j) in anc.iter().enumerate() {
+            omega += AXIS_SIGN[j] * qd[j];
+            let end = match anc.get(i + 1) {
+                Some(&next) => joint_pos[next],
+                None => c,
+            };
+            acc[0] -= omega * omega * (end[0] - joint_pos[j][0]);
+            acc[1] -= omega * omega * (end[1] - joint_pos[j][1]);
+        }
         for a in 0..NDOF {
             for b in 0..NDOF {
                 mass[(a, b)] +=
                     s.mass * (jx[a] * jx[b] + jy[a] * jy[b]) + s.inertia * jw[a] * jw[b];
             }
             gravity[a] -= s.mass * g * jy[a];
+            velocity[a] -= s.mass * (jx[a] * acc[0] + jy[a] * acc[1]);
         }
         // Own links: their centre of mass differs from the combined one when mass is attached.
         let o = &w.own[l];
@@ -69,7 +101,7 @@ pub fn terms(w: &ExoWorld) -> Terms {
             gravity_own[1 + j] -= o.mass * g * AXIS_SIGN[j] * (co[0] - joint_pos[j][0]);
         }
     }
-    Terms { mass, gravity, gravity_own }
+    Terms { mass, gravity, gravity_own, velocity }
 }
 
 /// Everything that evolves after initialization.
@@ -114,7 +146,7 @@ impl Running {
             return u.tau_cmd;
         }
         let needs_terms = p.gravity_compensation || p.pd_implicit;
-        let t = if needs_terms { Some(terms(&self.world)) } else { None };
+        let t = if needs_terms { Some(terms(&self.world, v)) } else { None };
         // Torque terms known at the start of the step.
         let mut tau0 = [0.0; 6];
         for j in 0..6 {
@@ -131,12 +163,41 @@ impl Running {
         let Some(t) = t else { return tau0 };
         // τ = τ0 − D v⁺ with v⁺ from (M + dt D) v⁺ = M v + dt (f + τ0): the PD evaluated at
         // the end of the step, q⁺ = q + dt v⁺.
+        let d: [f64; 6] = std::array::from_fn(|j| p.kd[j] + dt * p.kp[j]);
+        let forces: [f64; 6] = std::array::from_fn(|j| other[j] + tau0[j]);
+        match self.predict(&t, u, v, &forces, &d, dt) {
+            Some(vplus) => std::array::from_fn(|j| tau0[j] - d[j] * vplus[j]),
+            None => std::array::from_fn(|j| tau0[j] - p.kd[j] * v[j]),
+        }
+    }
+
+    /// The joint velocities at the end of an internal step under the joint torques `forces`
+    /// plus gravity (and the body-weight support), with an implicit joint damping `d` and the
+    /// human's mass matrix added to the exoskeleton's: (M + M_h + dt D) v⁺ = (M + M_h) v +
+    /// dt (f + forces), f being gravity and the velocity-product terms of the exoskeleton.
+    /// Contacts and joint limits are not part of the prediction.
+    fn predict(
+        &self,
+        t: &Terms,
+        u: &Inputs,
+        v: &[f64; 6],
+        forces: &[f64; 6],
+        d: &[f64; 6],
+        dt: f64,
+    ) -> Option<[f64; 6]> {
+        let p = &self.params;
         let mut a = t.mass;
+        if let Some(m) = &u.m_h {
+            for j in 0..6 {
+                for k in 0..6 {
+                    a[(1 + j, 1 + k)] += m[j][k];
+                }
+            }
+        }
         let mut vel = Vec7::zeros();
-        let mut f = t.gravity;
-        let (_, vy) = self.world.pelvis_y();
+        let mut f = t.gravity + t.velocity;
         if self.world.slider_dof.is_some() {
-            vel[0] = vy;
+            vel[0] = self.world.pelvis_y().1;
             f[0] += p.bws_fraction * p.total_mass() * p.gravity;
         } else {
             for k in 0..NDOF {
@@ -146,11 +207,9 @@ impl Running {
             a[(0, 0)] = 1.0;
             f[0] = 0.0;
         }
-        let mut d = [0.0; 6];
         for j in 0..6 {
             vel[1 + j] = v[j];
-            f[1 + j] += other[j] + tau0[j];
-            d[j] = p.kd[j] + dt * p.kp[j];
+            f[1 + j] += forces[j];
         }
         let mut rhs = a * vel + f * dt;
         if self.world.slider_dof.is_none() {
@@ -159,11 +218,8 @@ impl Running {
         for j in 0..6 {
             a[(1 + j, 1 + j)] += dt * d[j];
         }
-        let vplus = match a.cholesky() {
-            Some(ch) => ch.solve(&rhs),
-            None => return std::array::from_fn(|j| tau0[j] - p.kd[j] * v[j]),
-        };
-        std::array::from_fn(|j| tau0[j] - d[j] * vplus[1 + j])
+        let vplus = a.cholesky()?.solve(&rhs);
+        Some(std::array::from_fn(|j| vplus[1 + j]))
     }
 
     /// One internal step at time `t`.
@@ -171,9 +227,13 @@ impl Running {
         let q = self.world.q();
         let v = self.world.qd();
         let dist = self.disturbance(t);
+        // With the human's mass matrix given, the inertial part of tau_int that the human
+        // computed from the accelerations at the communication point is replaced by the same
+        // matrix times the accelerations over this step (added-mass coupling).
+        let held_inertia = u.m_h_times(&u.qdd_comm);
         // Torques on the joints besides the actuator's own: the human's reaction and the
         // disturbance.
-        let other: [f64; 6] = std::array::from_fn(|j| dist[j] - u.tau_int[j]);
+        let other: [f64; 6] = std::array::from_fn(|j| dist[j] - u.tau_int[j] + held_inertia[j]);
         let raw = self.command(u, &q, &v, &other, dt);
         let p = &self.params;
         let mut total = [0.0; 6];
@@ -186,6 +246,21 @@ impl Running {
             self.tau_act[j] = tau;
             self.tau_motor[j] = tau + dist[j];
             total[j] = self.tau_motor[j] - u.tau_int[j];
+        }
+        if u.m_h.is_some() {
+            // −M_h q̈ over this step, with q̈ predicted from the torques now known.
+            let terms = terms(&self.world, &v);
+            let forces: [f64; 6] = std::array::from_fn(|j| total[j] + held_inertia[j]);
+            let vplus = self.predict(&terms, u, &v, &forces, &[0.0; 6], dt).ok_or_else(|| {
+                ModelError::error(format!(
+                    "t = {t} s: the exoskeleton's mass matrix plus the human's (M_h_* inputs) is not positive definite"
+                ))
+            })?;
+            let acc: [f64; 6] = std::array::from_fn(|j| (vplus[j] - v[j]) / dt);
+            let inertial = u.m_h_times(&acc);
+            for j in 0..6 {
+                total[j] += held_inertia[j] - inertial[j];
+            }
         }
         let pelvis_force = p.bws_fraction * p.total_mass() * p.gravity;
         self.world.apply(&total, pelvis_force);
@@ -242,6 +317,22 @@ pub fn read_inputs(values: &Values) -> Inputs {
         u.tau_cmd[j] = values.real(r.tau_cmd[j]);
         u.tau_int[j] = values.real(r.tau_int[j]);
     }
+    let mut m = [[0.0; 6]; 6];
+    let mut any = false;
+    for (side, vr) in r.m_h.iter().enumerate() {
+        // Upper triangle of each leg's 3×3 block, row-major: (0,0) (0,1) (0,2) (1,1) (1,2) (2,2).
+        let mut k = 0;
+        for a in 0..3 {
+            for b in a..3 {
+                let x = values.real(vr[k]);
+                any |= x != 0.0;
+                m[3 * side + a][3 * side + b] = x;
+                m[3 * side + b][3 * side + a] = x;
+                k += 1;
+            }
+        }
+    }
+    u.m_h = if any { Some(m) } else { None };
     u
 }
 
@@ -273,7 +364,8 @@ impl Model for ExoModel {
         let Some(run) = self.running.as_mut() else {
             return Err(ModelError::error("doStep before initialization"));
         };
-        let u = read_inputs(values);
+        let mut u = read_inputs(values);
+        u.qdd_comm = run.qdd;
         for (j, x) in
             u.q_ref.iter().chain(&u.qd_ref).chain(&u.tau_cmd).chain(&u.tau_int).enumerate()
         {

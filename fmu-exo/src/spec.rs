@@ -12,6 +12,9 @@ pub struct Vrs {
     pub qd_ref: [Vr; 6],
     pub tau_cmd: [Vr; 6],
     pub tau_int: [Vr; 6],
+    /// Human mass matrix inputs per leg: (hip,hip) (hip,knee) (hip,ankle) (knee,knee)
+    /// (knee,ankle) (ankle,ankle).
+    pub m_h: [[Vr; 6]; 2],
     pub q: [Vr; 6],
     pub qd: [Vr; 6],
     pub qdd: [Vr; 6],
@@ -94,6 +97,14 @@ fn documentation() -> Vec<String> {
          straight leg pressed into the ground by a fixed pelvis is a rigid conflict between \
          the joint limits and the contact and gives large penetration and force peaks: keep \
          pelvis_clearance >= 0 with a fixed pelvis, or use pelvis_mode 1.",
+        "Added-mass coupling (optional): the inputs M_h_<j>_<k> take the human's joint-space \
+         mass matrix at the communication point (the human FMU's M_<j>_<k> outputs). When any is \
+         non-zero, the exoskeleton treats tau_int as M_h qdd + (the rest), with qdd its own \
+         qdd outputs at the start of the step, and replaces the held M_h qdd by M_h times its \
+         acceleration over each internal step, solved together with its own dynamics. This \
+         removes the one-step delay of the human's inertia that makes the plain torque \
+         exchange unstable at small communication steps; with all M_h_* zero the exoskeleton \
+         feels exactly -tau_int.",
         "Human interaction: tau_int_* is the torque the exoskeleton applies to the human at each \
          joint, so the exoskeleton feels -tau_int_* there. q_*, qd_* are the joint angles and \
          velocities at the end of the step; qdd_* is the difference of the velocities over \
@@ -175,6 +186,28 @@ fn build() -> (ModelSpec, Vrs) {
             )
             .unit("N.m")
             .vr();
+    }
+
+    let mut m_h = [[0; 6]; 2];
+    for side in 0..2 {
+        let mut k = 0;
+        for a in 0..3 {
+            for c in a..3 {
+                let (ja, jc) = (JOINTS[3 * side + a], JOINTS[3 * side + c]);
+                m_h[side][k] = b
+                    .input(
+                        &format!("M_h_{ja}_{jc}"),
+                        r(0.0),
+                        &format!(
+                            "human joint-space mass matrix entry ({ja}, {jc}), held over the step; \
+                             when given, the inertial part of tau_int is taken over the step (added-mass coupling)"
+                        ),
+                    )
+                    .unit("kg.m2")
+                    .vr();
+                k += 1;
+            }
+        }
     }
 
     // Outputs.
@@ -426,6 +459,7 @@ fn build() -> (ModelSpec, Vrs) {
         qd_ref,
         tau_cmd,
         tau_int,
+        m_h,
         q,
         qd,
         qdd,

@@ -1,0 +1,155 @@
+//! Coupling with a passive human returning its inverse-dynamics torque (the paper's torque
+//! exchange) against the monolithic reference (the same human segments rigidly attached to
+//! the exoskeleton links), with and without the added-mass inputs M_h_*.
+
+mod common;
+use common::*;
+
+use fmi2_export::Status;
+
+/// de Leva-like human leg segments of a 75 kg subject, on the exoskeleton's segment frames
+/// (mass, com_x, com_y, sagittal inertia about the COM).
+const HUMAN: [(f64, f64, f64, f64); 3] =
+    [(10.6, 0.0, -0.173, 0.205), (3.25, 0.0, -0.1935, 0.0398), (1.03, 0.06, -0.05, 0.0045)];
+const LINKS: [&str; 6] = ["thigh_r", "shank_r", "foot_r", "thigh_l", "shank_l", "foot_l"];
+
+fn reference(t: f64) -> ([f64; 6], [f64; 6]) {
+    let w = 2.0 * std::f64::consts::PI * 0.5;
+    let amp = [0.35, 0.4, 0.15];
+    let off = [0.1, 0.5, 0.0];
+    let mut q = [0.0; 6];
+    let mut qd = [0.0; 6];
+    for side in 0..2 {
+        let ph = w * t + side as f64 * std::f64::consts::PI;
+        for k in 0..3 {
+            q[3 * side + k] = off[k] + amp[k] * ph.sin();
+            qd[3 * side + k] = amp[k] * w * ph.cos();
+        }
+    }
+    (q, qd)
+}
+
+const BASE: [(&str, f64); 2] = [("ground_enabled", 0.0), ("gravity_compensation", 1.0)];
+
+/// Joint angles at every 0.1 s over 4 s; Err if the run failed (diverged).
+fn run(h: f64, attach: bool, exchange: bool, added_mass: bool) -> Result<Vec<[f64; 6]>, String> {
+    let names: Vec<[String; 4]> = LINKS
+        .iter()
+        .map(|l| {
+            [
+                format!("add_mass_{l}"),
+                format!("add_com_x_{l}"),
+                format!("add_com_y_{l}"),
+                format!("add_inertia_{l}"),
+            ]
+        })
+        .collect();
+    let mut p: Vec<(&str, f64)> = BASE.to_vec();
+    if attach {
+        for (i, n) in names.iter().enumerate() {
+            let s = HUMAN[i % 3];
+            p.extend([
+                (n[0].as_str(), s.0),
+                (n[1].as_str(), s.1),
+                (n[2].as_str(), s.2),
+                (n[3].as_str(), s.3),
+            ]);
+        }
+    }
+    let (q0, _) = reference(0.0);
+    let q0n: Vec<String> = JOINTS.iter().map(|j| format!("q0_{j}")).collect();
+    for j in 0..6 {
+        p.push((q0n[j].as_str(), q0[j]));
+    }
+    let mut sim = Sim::new(&p);
+    let human = Leg { seg: HUMAN, ..DEFAULT_LEG };
+    let n = (4.0 / h).round() as usize;
+    let every = (0.1 / h).round() as usize;
+    let mut out = Vec::new();
+    for k in 0..n {
+        let t = k as f64 * h;
+        let (qr, qdr) = reference(t);
+        sim.set_joint("q_ref", qr);
+        sim.set_joint("qd_ref", qdr);
+        if exchange {
+            let (q, qd, qdd) = (sim.joint("q"), sim.joint("qd"), sim.joint("qdd"));
+            let mut tau_int = [0.0; 6];
+            for side in 0..2 {
+                let o = 3 * side;
+                let qs = [q[o], q[o + 1], q[o + 2]];
+                let qds = [qd[o], qd[o + 1], qd[o + 2]];
+                let m = human.mass_matrix(qs);
+                let c = human.coriolis(qs, qds);
+                let g = human.holding_torque(qs);
+                for a in 0..3 {
+                    tau_int[o + a] =
+                        (0..3).map(|b| m[a][b] * qdd[o + b]).sum::<f64>() + c[a] + g[a];
+                }
+                if added_mass {
+                    for a in 0..3 {
+                        for b in a..3 {
+                            sim.set(&format!("M_h_{}_{}", JOINTS[o + a], JOINTS[o + b]), m[a][b]);
+                        }
+                    }
+                }
+            }
+            if tau_int.iter().any(|x| !x.is_finite() || x.abs() > 1e6) {
+                return Err(format!("tau_int diverged at t = {t}"));
+            }
+            sim.set_joint("tau_int", tau_int);
+        }
+        if sim.inst.do_step(sim.t, h, true) != Status::Ok {
+            return Err(format!("failed at t = {t}"));
+        }
+        sim.t = sim.inst.time();
+        if (k + 1) % every == 0 {
+            let q = sim.joint("q");
+            if q.iter().any(|x| !x.is_finite() || x.abs() > 10.0) {
+                return Err(format!("diverged at t = {t}"));
+            }
+            out.push(q);
+        }
+    }
+    Ok(out)
+}
+
+fn max_dev(a: &[[f64; 6]], b: &[[f64; 6]]) -> f64 {
+    a.iter()
+        .zip(b)
+        .flat_map(|(x, y)| x.iter().zip(y).map(|(p, q)| (p - q).abs()))
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn added_mass_coupling_converges_to_the_monolithic_reference() {
+    // Each coupled run against the monolithic run with the same reference sampling.
+    let mut errs = Vec::new();
+    for h in [0.1, 0.02, 0.005] {
+        let mono = run(h, true, false, false).unwrap();
+        let coupled = run(h, false, true, true)
+            .unwrap_or_else(|e| panic!("added-mass coupling at H = {h}: {e}"));
+        let e = max_dev(&coupled, &mono);
+        println!("H = {h} s: added-mass coupling max |q - q_mono| = {e:.2e} rad");
+        errs.push(e);
+    }
+    // First order in the step: 20x smaller step, about 20x smaller error.
+    assert!(errs[0] < 0.01, "{errs:?}");
+    assert!(errs[2] < errs[0] / 10.0, "no convergence with the step: {errs:?}");
+    // The plain torque exchange at the paper's 0.1 s: stable, and further off than the
+    // added-mass coupling at the same step.
+    let mono01 = run(0.1, true, false, false).unwrap();
+    let plain01 = run(0.1, false, true, false).expect("plain exchange at H = 0.1 s");
+    let e01 = max_dev(&plain01, &mono01);
+    println!("H = 0.1 s: plain torque exchange max |q - q_mono| = {e01:.2e} rad");
+    assert!(e01 < 0.1 && e01 > errs[0], "{e01} vs added mass {}", errs[0]);
+    // The plain torque exchange at a small step: unstable or far off.
+    let mono = run(0.005, true, false, false).unwrap();
+    match run(0.005, false, true, false) {
+        Ok(plain) => {
+            let e = max_dev(&plain, &mono);
+            println!("H = 0.005 s: plain torque exchange max |q - q_mono| = {e:.2e} rad");
+            assert!(e > 10.0 * errs[2], "plain exchange {e} vs added mass {}", errs[2]);
+        }
+        Err(e) => println!("H = 0.005 s: plain torque exchange {e}"),
+    }
+}
