@@ -331,3 +331,59 @@ fn differing_units_without_a_transformation_are_reported() {
         sys.warnings
     );
 }
+
+#[test]
+fn reads_an_omsimulator_style_document() {
+    // The shape OMSimulator exports: geometry, units, signal info, tolerances, a root system
+    // named after the model, and connections with suppressUnitConversion.
+    let text = r#"<?xml version="1.0"?>
+<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" xmlns:ssm="http://ssp-standard.org/SSP1/SystemStructureParameterMapping" xmlns:ssb="http://ssp-standard.org/SSP1/SystemStructureSignalDictionary" xmlns:oms="https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd" name="model" version="1.0">
+  <ssd:System name="root" description="">
+    <ssd:Elements>
+      <ssd:Component name="A" type="application/x-fmu-sharedlibrary" source="resources/0001_A.fmu">
+        <ssd:Connectors>
+          <ssd:Connector name="y" kind="output">
+            <ssc:Real unit="m" />
+            <ssd:ConnectorGeometry x="1.000000" y="0.500000" />
+          </ssd:Connector>
+        </ssd:Connectors>
+        <ssd:ElementGeometry x1="10" y1="-10" x2="30" y2="10" rotation="0" iconRotation="0" iconFlip="false" iconFixedAspectRatio="false" />
+      </ssd:Component>
+      <ssd:Component name="B" type="application/x-fmu-sharedlibrary" source="resources/0002_B.fmu">
+        <ssd:Connectors>
+          <ssd:Connector name="u" kind="input"><ssc:Real unit="m" /></ssd:Connector>
+        </ssd:Connectors>
+      </ssd:Component>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="A" startConnector="y" endElement="B" endConnector="u" suppressUnitConversion="true" />
+    </ssd:Connections>
+    <ssd:Annotations>
+      <ssc:Annotation type="org.openmodelica">
+        <oms:Annotations>
+          <oms:SimulationInformation>
+            <oms:FixedStepMaster description="oms-ma" stepSize="1e-3" absoluteTolerance="0.000100" relativeTolerance="0.000100" />
+          </oms:SimulationInformation>
+        </oms:Annotations>
+      </ssc:Annotation>
+    </ssd:Annotations>
+  </ssd:System>
+  <ssd:Units>
+    <ssc:Unit name="m"><ssc:BaseUnit m="1" /></ssc:Unit>
+  </ssd:Units>
+  <ssd:DefaultExperiment startTime="0.000000" stopTime="1.000000">
+    <ssd:Annotations>
+      <ssc:Annotation type="org.openmodelica">
+        <oms:Annotations><oms:SimulationInformation resultFile="model_res.mat" loggingInterval="0.000000" bufferSize="10" signalFilter="resources/signalFilter.xml" /></oms:Annotations>
+      </ssc:Annotation>
+    </ssd:Annotations>
+  </ssd:DefaultExperiment>
+</ssd:SystemStructureDescription>
+"#;
+    let s = parse_ssd(text, "oms.ssd", Path::new("/x")).unwrap();
+    assert_eq!(s.components.iter().map(|c| c.name.as_str()).collect::<Vec<_>>(), ["A", "B"]);
+    assert_eq!(s.components[1].path, Path::new("/x/resources/0002_B.fmu"));
+    assert_eq!(s.components[0].connectors[0].unit.as_deref(), Some("m"));
+    assert_eq!(s.connections.len(), 1);
+    assert_eq!((s.start_time, s.stop_time, s.step_size), (Some(0.0), Some(1.0), Some(1e-3)));
+}
