@@ -25,6 +25,7 @@ const FMUS: &[FmuCrate] = &[
     FmuCrate { name: "cpg", dir: "fmu-cpg", lib: "fmu_cpg" },
     FmuCrate { name: "exo", dir: "fmu-exo", lib: "fmu_exo" },
     FmuCrate { name: "fixture", dir: "tests/fmu-fixture", lib: "fmu_fixture" },
+    FmuCrate { name: "human", dir: "fmu-human", lib: "fmu_human" },
 ];
 
 struct Described {
