@@ -456,3 +456,32 @@ fn attached_mass_properties_combine_rigidly_with_the_links() {
         );
     }
 }
+
+#[test]
+fn sign_conventions_flexion_and_dorsiflexion_are_positive() {
+    // World axes: x anterior, y up, z right. Link frames sit at their proximal joints.
+    let pose = |q: [f64; 3]| {
+        let sim = Sim::new(&[
+            ("control_mode", 0.0),
+            ("ground_enabled", 0.0),
+            ("q0_r_hip", q[0]),
+            ("q0_r_knee", q[1]),
+            ("q0_r_ankle", q[2]),
+        ]);
+        let w = &sim.inst.model().running.as_ref().unwrap().world;
+        let knee = w.link_points(2).0;
+        let ankle = w.link_points(3).0;
+        let toe = w.link_point(3, [0.17, -0.05]);
+        let hip_z = w.world.bodies[w.links[1]].translation().z;
+        (knee, ankle, toe, hip_z)
+    };
+    let (knee0, ankle0, toe0, hip_z) = pose([0.0, 0.0, 0.0]);
+    assert!(hip_z > 0.0, "the right hip is on the +z side");
+    assert!(knee0[0].abs() < 1e-12 && ankle0[0].abs() < 1e-12);
+    let (knee, _, _, _) = pose([0.5, 0.0, 0.0]);
+    assert!(knee[0] > 0.1, "hip flexion swings the knee forward: {knee:?}");
+    let (knee, ankle, _, _) = pose([0.0, 0.8, 0.0]);
+    assert!(ankle[0] < knee[0] - 0.1, "knee flexion swings the ankle backwards: {ankle:?}");
+    let (_, ankle, toe, _) = pose([0.0, 0.0, 0.3]);
+    assert!(toe[1] - ankle[1] > toe0[1] - ankle0[1] + 0.03, "dorsiflexion lifts the toes");
+}
