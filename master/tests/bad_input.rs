@@ -294,3 +294,16 @@ fn fmu_messages_are_forwarded_with_instance_and_status_unless_quiet() {
         "{quiet}"
     );
 }
+
+#[test]
+fn inspect_reports_bad_files_too() {
+    let dir = tempfile::tempdir().unwrap();
+    let junk = dir.path().join("junk.fmu");
+    std::fs::write(&junk, "not an FMU").unwrap();
+    fails_with(&["inspect", junk.to_str().unwrap()], 3, &["junk.fmu", "not a zip archive"]);
+    // inspect reads the model description only: an FMU without a binary can still be described.
+    let nobin = make_fmu(&dir.path().join("nobin.fmu"), &fixture_xml(), None);
+    let o = cli(&["inspect", nobin.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("twice_k"));
+}
