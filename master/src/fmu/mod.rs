@@ -449,3 +449,61 @@ impl Slave for FmuSlave {
         (last.0 > self.mark).then_some(last.1)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn env() -> Box<LogEnv> {
+        Box::new(LogEnv {
+            sink: log_sink,
+            instance: "exo".into(),
+            seq: AtomicU64::new(0),
+            last: Mutex::new(None),
+        })
+    }
+
+    #[test]
+    fn c_shim_formats_variadic_messages_of_any_length() {
+        let e = env();
+        let p = &*e as *const LogEnv as *mut c_void;
+        let long = "x".repeat(5000);
+        let c_long = CString::new(long.clone()).unwrap();
+        // SAFETY: `p` is a live LogEnv; the format matches the arguments (int, string, double);
+        // every string is NUL-terminated and outlives the call.
+        unsafe {
+            cosim_master_logger(
+                p,
+                c"exo".as_ptr(),
+                3,
+                c"logStatusError".as_ptr(),
+                c"joint %d: %s %.2f".as_ptr(),
+                4 as c_int,
+                c_long.as_ptr(),
+                1.5f64,
+            );
+        }
+        let last = e.last.lock().unwrap().clone().unwrap();
+        assert_eq!(last.0, 1);
+        assert_eq!(last.1, format!("joint 4: {long} 1.50"));
+        // Status OK messages are printed but not kept for error reports; a null format is empty.
+        // SAFETY: as above; a null format is handled by the shim.
+        unsafe {
+            cosim_master_logger(p, c"exo".as_ptr(), 0, c"logEvents".as_ptr(), c"fine".as_ptr());
+            cosim_master_logger(p, std::ptr::null(), 1, std::ptr::null(), std::ptr::null());
+        }
+        let last = e.last.lock().unwrap().clone().unwrap();
+        assert_eq!((last.0, last.1.as_str()), (2, ""));
+        // A null environment is ignored rather than dereferenced.
+        // SAFETY: the shim checks for null before using the environment.
+        unsafe {
+            cosim_master_logger(
+                std::ptr::null_mut(),
+                c"exo".as_ptr(),
+                3,
+                c"c".as_ptr(),
+                c"m".as_ptr(),
+            )
+        };
+    }
+}
