@@ -228,3 +228,20 @@ fn pack_writes_a_scenario_that_runs_to_the_same_results() {
     );
     assert!(!bad.exists());
 }
+
+#[test]
+fn timing_accounts_for_the_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let ssp = write_scenario(dir.path(), &loop_scenario());
+    let mut mem = MemoryObserver::default();
+    let opts = RunOptions { timing: true, ..Default::default() };
+    let t = {
+        let mut obs: [&mut dyn Observer; 1] = [&mut mem];
+        run(&ssp, &opts, &mut obs).unwrap().timing.expect("timing requested")
+    };
+    assert_eq!((t.steps, t.fmus, t.exchanged, t.recorded), (10, 3, 3, 2));
+    // Per step: 3 doStep + 3 connections × (get + set) + 2 recorded gets, plus initialization.
+    assert!(t.calls >= 10 * (3 + 6 + 2), "{} calls", t.calls);
+    assert!(t.fmus() + t.master() <= t.total);
+    assert!(t.report().contains("master overhead per step"));
+}
