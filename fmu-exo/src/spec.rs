@@ -86,8 +86,9 @@ fn documentation() -> Vec<String> {
          disturbance_torque is added to the actuator of disturbance_joint (1..6, 0 = none) \
          after saturation: it models an external torque on the joint (the paper's 20 N·m \
          perturbation), so tau_motor can exceed tau_max by its size. tau_motor_* is the \
-         torque delivered over the last internal step including the disturbance; 0 before the \
-         first step.",
+         torque delivered over the last internal step including the disturbance. Before the \
+         first step tau_motor_*, qdd_*, the ground reactions and the foot switches are 0 / \
+         false (contact forces come from the solver).",
         "Contact model: rapier's soft velocity-level contact constraints with natural frequency \
          contact_frequency (default 200 Hz, damping ratio 1), 1 mm allowed penetration slop, \
          no CCD and a 5 mm prediction distance, one solver substep per internal step \
