@@ -2,7 +2,8 @@
 //!
 //! - `package [--profile release|debug]`: packs every FMU into `target/fmu/<name>.fmu`,
 //!   byte-identical on rebuild, and fails if a committed `modelDescription.xml` is stale.
-//! - `describe`: rewrites the committed `modelDescription.xml` of every FMU crate.
+//! - `describe [name...]`: builds the FMU libraries, then rewrites their committed
+//!   `modelDescription.xml`.
 //!
 //! The model description is taken from the compiled library itself (its
 //! `exo_cosim_describe` export), so the XML, the GUID and the binary in an FMU always agree.
@@ -152,8 +153,29 @@ fn package(root: &Path, profile: &str, only: &[String]) -> Result<(), String> {
     Ok(())
 }
 
+/// Builds the selected FMU libraries so that their descriptions are current.
+fn build(profile: &str, fmus: &[&FmuCrate]) -> Result<(), String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let mut cmd = std::process::Command::new(cargo);
+    cmd.arg("build");
+    if profile == "release" {
+        cmd.arg("--release");
+    }
+    for f in fmus {
+        cmd.arg("-p").arg(Path::new(f.dir).file_name().unwrap_or_default());
+    }
+    let status = cmd.status().map_err(|e| format!("cannot run cargo: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("cargo build failed ({status})"))
+    }
+}
+
 fn write_descriptions(root: &Path, profile: &str, only: &[String]) -> Result<(), String> {
-    for fmu in selected(only)? {
+    let fmus = selected(only)?;
+    build(profile, &fmus)?;
+    for fmu in fmus {
         let lib = root.join(format!("target/{profile}/lib{}.so", fmu.lib));
         let d = describe(&lib)?;
         let path = root.join(fmu.dir).join("modelDescription.xml");
