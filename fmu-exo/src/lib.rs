@@ -2,6 +2,10 @@
 //! model, with rapier3d (f64) reduced-coordinate multibody physics, joint controllers,
 //! actuator limits, foot-ground contact and a pelvis constraint.
 
+// `!(x > 0.0)` is deliberate: it also rejects NaN. Joint-indexed loops over several parallel
+// arrays read better with an index.
+#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)]
+
 pub mod model;
 pub mod params;
 pub mod spec;

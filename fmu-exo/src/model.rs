@@ -286,6 +286,40 @@ impl Running {
         Ok(())
     }
 
+    /// An explicit PD is unstable where kd·dt exceeds twice the joint's apparent inertia (the
+    /// other joints free); say so at initialization.
+    fn warn_unstable_explicit_pd(&self, log: &mut dyn Log) {
+        let p = &self.params;
+        if p.control_mode != 1 || p.pd_implicit {
+            return;
+        }
+        let t = terms(&self.world, &[0.0; 6]);
+        let mut m = t.mass;
+        if self.world.slider_dof.is_none() {
+            for k in 0..NDOF {
+                m[(0, k)] = 0.0;
+                m[(k, 0)] = 0.0;
+            }
+            m[(0, 0)] = 1.0;
+        }
+        let Some(inv) = m.try_inverse() else { return };
+        for j in 0..6 {
+            let inertia = 1.0 / inv[(1 + j, 1 + j)];
+            if p.kd[j] * p.dt_internal > 2.0 * inertia {
+                log.log(
+                    "logStatusWarning",
+                    &format!(
+                        "kd_{} * dt_internal = {:.3} exceeds twice the joint's apparent inertia ({:.4} kg.m2): \
+                         the explicit PD (pd_implicit = false) will oscillate there",
+                        JOINTS[j],
+                        p.kd[j] * p.dt_internal,
+                        inertia
+                    ),
+                );
+            }
+        }
+    }
+
     /// Writes every output.
     pub fn write_outputs(&self, values: &mut Values) {
         let r = vrs();
@@ -351,10 +385,11 @@ impl Model for ExoModel {
         Ok(ExoModel { running: None })
     }
 
-    fn initialize(&mut self, values: &mut Values, _env: &Env, _log: &mut dyn Log) -> ModelResult {
+    fn initialize(&mut self, values: &mut Values, _env: &Env, log: &mut dyn Log) -> ModelResult {
         let params = Params::from_values(values)?;
         values.set_real(vrs().pelvis_height, params.pelvis_height());
         let running = Running::new(params)?;
+        running.warn_unstable_explicit_pd(log);
         running.write_outputs(values);
         self.running = Some(running);
         Ok(())

@@ -63,8 +63,8 @@ fn mass_props(s: &Segment) -> MassProperties {
 
 impl ExoWorld {
     pub fn build(p: &Params) -> Result<ExoWorld, String> {
-        let mut w = PhysicsWorld::default();
-        w.gravity = Vector::new(0.0, -p.gravity, 0.0);
+        let mut w =
+            PhysicsWorld { gravity: Vector::new(0.0, -p.gravity, 0.0), ..Default::default() };
         let ip = &mut w.integration_parameters;
         ip.dt = p.dt_internal;
         ip.num_solver_iterations = p.solver_substeps as usize;

@@ -213,3 +213,32 @@ fn a_long_rest_does_not_put_the_model_to_sleep() {
         sim.real("q_r_knee")
     );
 }
+
+#[test]
+fn an_unstable_explicit_pd_is_reported_at_initialization() {
+    let logged = |implicit: f64| {
+        let spec = <fmu_exo::ExoModel as fmi2_export::Model>::spec();
+        let msgs = std::sync::Arc::new(std::sync::Mutex::new(Vec::<String>::new()));
+        let m2 = msgs.clone();
+        let logger: fmi2_export::instance::Logger =
+            Box::new(move |_s, _c, m| m2.lock().unwrap().push(m.to_string()));
+        let mut inst = fmi2_export::Instance::<fmu_exo::ExoModel>::instantiate(
+            "exo",
+            &spec.guid,
+            fmi2_export::Env::default(),
+            Some(logger),
+            true,
+        )
+        .unwrap();
+        inst.setup_experiment(0.0, None);
+        inst.enter_initialization_mode();
+        inst.set(&[spec.vr("pd_implicit")], vec![value_for("pd_implicit", implicit)]);
+        assert_eq!(inst.exit_initialization_mode(), fmi2_export::Status::Ok);
+        let v = msgs.lock().unwrap().clone();
+        v
+    };
+    let explicit = logged(0.0);
+    assert!(explicit.iter().any(|m| m.contains("kd_r_ankle")), "{explicit:?}");
+    assert!(!explicit.iter().any(|m| m.contains("kd_r_hip")), "{explicit:?}");
+    assert!(logged(1.0).is_empty());
+}
