@@ -216,3 +216,80 @@ def test_fmu_state_restore_through_the_c_api_continues_bit_identically():
     fmu.freeInstance()
     assert np.array_equal(first.view(np.uint64), again.view(np.uint64))
     assert np.array_equal(first.view(np.uint64), third.view(np.uint64))
+
+
+def _coupled_run(H, added_mass, T=4.0, f0=0.2):
+    """exo + human FMUs exchanging at step H (the paper's torque coupling: exo q, qd, qdd ->
+    human inverse dynamics -> tau_int -> exo), exo in position mode on a gait-like reference,
+    pelvis fixed, no ground. With added_mass the human's mass matrix goes to the exo's M_h_*
+    inputs too. Returns the joint RMSE after 1 s, or None if the run diverged."""
+    from fmpy import extract
+    from fmpy.fmi1 import FMICallException
+    from fmpy.fmi2 import FMU2Slave
+
+    def load(name):
+        path = fmu_path(name)
+        md = read_model_description(str(path))
+        f = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)),
+                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+        f.instantiate()
+        f.setupExperiment(startTime=0.0)
+        f.enterInitializationMode()
+        return f, {v.name: v.valueReference for v in md.modelVariables}
+
+    exo, ev = load("exo")
+    hum, hv = load("human")
+    exo.setBoolean([ev["ground_enabled"], ev["gravity_compensation"]], [False, True])
+    if added_mass:
+        hum.setBoolean([hv["mass_matrix_outputs"]], [True])
+    exo.exitInitializationMode()
+    hum.exitInitializationMode()
+    pairs = [(3 * s + a, 3 * s + b) for s in range(2) for a in range(3) for b in range(a, 3)]
+    w = 2 * np.pi * f0
+    def ref(t):
+        q, qd = [], []
+        for ph in (w * t, w * t + np.pi):
+            q += [0.3 * np.sin(ph), 0.5 - 0.45 * np.cos(ph), 0.1 * np.sin(ph)]
+            qd += [0.3 * w * np.cos(ph), 0.45 * w * np.sin(ph), 0.1 * w * np.cos(ph)]
+        return q, qd
+    err = []
+    try:
+        for k in range(int(round(T / H))):
+            t = k * H
+            kin = exo.getReal([ev[f"{p}_{j}"] for p in ("q", "qd", "qdd") for j in JOINTS])
+            hum.setReal([hv[f"{p}_{j}"] for p in ("q", "qd", "qdd") for j in JOINTS], kin)
+            tau = hum.getReal([hv[f"tau_int_{j}"] for j in JOINTS])
+            if not np.all(np.isfinite(tau)) or np.abs(tau).max() > 1e4:
+                return None
+            exo.setReal([ev[f"tau_int_{j}"] for j in JOINTS], tau)
+            if added_mass:
+                names = [f"{JOINTS[a]}_{JOINTS[b]}" for a, b in pairs]
+                exo.setReal([ev[f"M_h_{n}"] for n in names], hum.getReal([hv[f"M_{n}"] for n in names]))
+            q_ref, qd_ref = ref(t)
+            exo.setReal([ev[f"q_ref_{j}"] for j in JOINTS], q_ref)
+            exo.setReal([ev[f"qd_ref_{j}"] for j in JOINTS], qd_ref)
+            exo.doStep(currentCommunicationPoint=t, communicationStepSize=H)
+            hum.doStep(currentCommunicationPoint=t, communicationStepSize=H)
+            q = np.array(exo.getReal([ev[f"q_{j}"] for j in JOINTS]))
+            if not np.all(np.isfinite(q)) or np.abs(q).max() > 10:
+                return None
+            if t + H > 1.0:
+                err.append(q - np.array(ref(t + H)[0]))
+    except FMICallException:  # the exo reports a diverged physics as an FMU error
+        return None
+    finally:
+        for f in (exo, hum):
+            f.terminate()
+            f.freeInstance()
+    return np.sqrt(np.mean(np.array(err) ** 2, axis=0))
+
+
+def test_added_mass_inputs_keep_the_coupling_with_the_human_fmu_stable_at_small_steps():
+    """With the human FMU's tau_int alone, the exchange is stable at the paper's 0.1 s and
+    diverges at 0.02 s (the human's inertia arrives one step late); handing the human's mass
+    matrix to M_h_* keeps it stable and tracking."""
+    plain_coarse = _coupled_run(0.1, False)
+    assert plain_coarse is not None and np.all(plain_coarse < 0.1), plain_coarse
+    assert _coupled_run(0.02, False) is None
+    rmse = _coupled_run(0.02, True)
+    assert rmse is not None and np.all(rmse < 0.05), rmse
