@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="exo" guid="{a41cdcb5-0ee1-6044-4f3c-e91b8fcd58bb}" description="Technaid Exo-H3 exoskeleton: 6-DOF sagittal multibody with joint controllers, actuator limits, foot-ground contact and a pelvis constraint" author="exo-cosim" version="0.1.0" generationTool="exo-cosim fmi2-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="exo" guid="{f241cdf9-c5c8-8edf-7020-d14b93366c38}" description="Technaid Exo-H3 exoskeleton: 6-DOF sagittal multibody with joint controllers, actuator limits, foot-ground contact and a pelvis constraint" author="exo-cosim" version="0.1.0" generationTool="exo-cosim fmi2-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="exo" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Hz"/>
@@ -317,223 +317,259 @@
     <ScalarVariable name="kd_l_ankle" valueReference="96" description="l_ankle: PD damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" start="40"/>
     </ScalarVariable>
-    <ScalarVariable name="q0_r_hip" valueReference="97" description="r_hip: initial angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="armature_r_hip" valueReference="97" description="r_hip: reflected rotor inertia of the actuator (gear ratio squared times rotor inertia; unknown for the Exo-H3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="armature_r_knee" valueReference="98" description="r_knee: reflected rotor inertia of the actuator (gear ratio squared times rotor inertia; unknown for the Exo-H3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="armature_r_ankle" valueReference="99" description="r_ankle: reflected rotor inertia of the actuator (gear ratio squared times rotor inertia; unknown for the Exo-H3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="armature_l_hip" valueReference="100" description="l_hip: reflected rotor inertia of the actuator (gear ratio squared times rotor inertia; unknown for the Exo-H3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="armature_l_knee" valueReference="101" description="l_knee: reflected rotor inertia of the actuator (gear ratio squared times rotor inertia; unknown for the Exo-H3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="armature_l_ankle" valueReference="102" description="l_ankle: reflected rotor inertia of the actuator (gear ratio squared times rotor inertia; unknown for the Exo-H3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="viscous_r_hip" valueReference="103" description="r_hip: viscous joint friction" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="viscous_r_knee" valueReference="104" description="r_knee: viscous joint friction" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="viscous_r_ankle" valueReference="105" description="r_ankle: viscous joint friction" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="viscous_l_hip" valueReference="106" description="l_hip: viscous joint friction" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="viscous_l_knee" valueReference="107" description="l_knee: viscous joint friction" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="viscous_l_ankle" valueReference="108" description="l_ankle: viscous joint friction" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q0_r_hip" valueReference="109" description="r_hip: initial angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q0_r_knee" valueReference="98" description="r_knee: initial angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q0_r_knee" valueReference="110" description="r_knee: initial angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q0_r_ankle" valueReference="99" description="r_ankle: initial angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q0_r_ankle" valueReference="111" description="r_ankle: initial angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q0_l_hip" valueReference="100" description="l_hip: initial angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q0_l_hip" valueReference="112" description="l_hip: initial angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q0_l_knee" valueReference="101" description="l_knee: initial angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q0_l_knee" valueReference="113" description="l_knee: initial angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q0_l_ankle" valueReference="102" description="l_ankle: initial angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q0_l_ankle" valueReference="114" description="l_ankle: initial angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qd0_r_hip" valueReference="103" description="r_hip: initial velocity" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qd0_r_hip" valueReference="115" description="r_hip: initial velocity" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qd0_r_knee" valueReference="104" description="r_knee: initial velocity" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qd0_r_knee" valueReference="116" description="r_knee: initial velocity" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qd0_r_ankle" valueReference="105" description="r_ankle: initial velocity" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qd0_r_ankle" valueReference="117" description="r_ankle: initial velocity" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qd0_l_hip" valueReference="106" description="l_hip: initial velocity" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qd0_l_hip" valueReference="118" description="l_hip: initial velocity" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qd0_l_knee" valueReference="107" description="l_knee: initial velocity" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qd0_l_knee" valueReference="119" description="l_knee: initial velocity" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="qd0_l_ankle" valueReference="108" description="l_ankle: initial velocity" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qd0_l_ankle" valueReference="120" description="l_ankle: initial velocity" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="hip_min" valueReference="109" description="hip lower hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hip_min" valueReference="121" description="hip lower hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="-0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="hip_max" valueReference="110" description="hip upper hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hip_max" valueReference="122" description="hip upper hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="1.7453292519943295"/>
     </ScalarVariable>
-    <ScalarVariable name="knee_min" valueReference="111" description="knee lower hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="knee_min" valueReference="123" description="knee lower hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="knee_max" valueReference="112" description="knee upper hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="knee_max" valueReference="124" description="knee upper hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="1.7453292519943295"/>
     </ScalarVariable>
-    <ScalarVariable name="ankle_min" valueReference="113" description="ankle lower hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ankle_min" valueReference="125" description="ankle lower hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="-0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="ankle_max" valueReference="114" description="ankle upper hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ankle_max" valueReference="126" description="ankle upper hard limit (both sides)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.4363323129985824"/>
     </ScalarVariable>
-    <ScalarVariable name="disturbance_joint" valueReference="115" description="joint receiving the disturbance torque: 1..6 = r_hip r_knee r_ankle l_hip l_knee l_ankle, 0 = none" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="disturbance_joint" valueReference="127" description="joint receiving the disturbance torque: 1..6 = r_hip r_knee r_ankle l_hip l_knee l_ankle, 0 = none" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="6" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="disturbance_torque" valueReference="116" description="disturbance torque added to that actuator after saturation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="disturbance_torque" valueReference="128" description="disturbance torque added to that actuator after saturation" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="-20"/>
     </ScalarVariable>
-    <ScalarVariable name="disturbance_start" valueReference="117" description="disturbance start time (inclusive)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="disturbance_start" valueReference="129" description="disturbance start time (inclusive)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="13"/>
     </ScalarVariable>
-    <ScalarVariable name="disturbance_stop" valueReference="118" description="disturbance stop time (exclusive)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="disturbance_stop" valueReference="130" description="disturbance stop time (exclusive)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="13.5"/>
     </ScalarVariable>
-    <ScalarVariable name="hip_width" valueReference="119" description="lateral distance between the hip joints" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hip_width" valueReference="131" description="lateral distance between the hip joints" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.36"/>
     </ScalarVariable>
-    <ScalarVariable name="thigh_length" valueReference="120" description="hip to knee axis distance" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="thigh_length" valueReference="132" description="hip to knee axis distance" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.42"/>
     </ScalarVariable>
-    <ScalarVariable name="shank_length" valueReference="121" description="knee to ankle axis distance" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="shank_length" valueReference="133" description="knee to ankle axis distance" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.43"/>
     </ScalarVariable>
-    <ScalarVariable name="ankle_height" valueReference="122" description="ankle axis height above the sole" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ankle_height" valueReference="134" description="ankle axis height above the sole" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.07"/>
     </ScalarVariable>
-    <ScalarVariable name="heel_offset" valueReference="123" description="heel sphere centre behind the ankle axis" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="heel_offset" valueReference="135" description="heel sphere centre behind the ankle axis" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="toe_offset" valueReference="124" description="toe sphere centre in front of the ankle axis" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="toe_offset" valueReference="136" description="toe sphere centre in front of the ankle axis" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.17"/>
     </ScalarVariable>
-    <ScalarVariable name="mass_pelvis" valueReference="125" description="pelvis/back frame (origin midway between the hip axes): mass (unverified)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mass_pelvis" valueReference="137" description="pelvis/back frame (origin midway between the hip axes): mass (unverified)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="7.591"/>
     </ScalarVariable>
-    <ScalarVariable name="com_x_pelvis" valueReference="126" description="pelvis/back frame (origin midway between the hip axes): centre of mass, anterior" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="com_x_pelvis" valueReference="138" description="pelvis/back frame (origin midway between the hip axes): centre of mass, anterior" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="com_y_pelvis" valueReference="127" description="pelvis/back frame (origin midway between the hip axes): centre of mass, along the segment (up)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="com_y_pelvis" valueReference="139" description="pelvis/back frame (origin midway between the hip axes): centre of mass, along the segment (up)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="inertia_pelvis" valueReference="128" description="pelvis/back frame (origin midway between the hip axes): sagittal moment of inertia about the centre of mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="inertia_pelvis" valueReference="140" description="pelvis/back frame (origin midway between the hip axes): sagittal moment of inertia about the centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="mass_thigh" valueReference="129" description="thigh (origin at the hip axis): mass (unverified)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mass_thigh" valueReference="141" description="thigh (origin at the hip axis): mass (unverified)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="1.715"/>
     </ScalarVariable>
-    <ScalarVariable name="com_x_thigh" valueReference="130" description="thigh (origin at the hip axis): centre of mass, anterior" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="com_x_thigh" valueReference="142" description="thigh (origin at the hip axis): centre of mass, anterior" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="com_y_thigh" valueReference="131" description="thigh (origin at the hip axis): centre of mass, along the segment (up)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="com_y_thigh" valueReference="143" description="thigh (origin at the hip axis): centre of mass, along the segment (up)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-0.18"/>
     </ScalarVariable>
-    <ScalarVariable name="inertia_thigh" valueReference="132" description="thigh (origin at the hip axis): sagittal moment of inertia about the centre of mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="inertia_thigh" valueReference="144" description="thigh (origin at the hip axis): sagittal moment of inertia about the centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0.025"/>
     </ScalarVariable>
-    <ScalarVariable name="mass_shank" valueReference="133" description="shank (origin at the knee axis): mass (unverified)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mass_shank" valueReference="145" description="shank (origin at the knee axis): mass (unverified)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="1.647"/>
     </ScalarVariable>
-    <ScalarVariable name="com_x_shank" valueReference="134" description="shank (origin at the knee axis): centre of mass, anterior" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="com_x_shank" valueReference="146" description="shank (origin at the knee axis): centre of mass, anterior" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="com_y_shank" valueReference="135" description="shank (origin at the knee axis): centre of mass, along the segment (up)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="com_y_shank" valueReference="147" description="shank (origin at the knee axis): centre of mass, along the segment (up)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-0.18"/>
     </ScalarVariable>
-    <ScalarVariable name="inertia_shank" valueReference="136" description="shank (origin at the knee axis): sagittal moment of inertia about the centre of mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="inertia_shank" valueReference="148" description="shank (origin at the knee axis): sagittal moment of inertia about the centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0.025"/>
     </ScalarVariable>
-    <ScalarVariable name="mass_foot" valueReference="137" description="foot (origin at the ankle axis): mass (unverified)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mass_foot" valueReference="149" description="foot (origin at the ankle axis): mass (unverified)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="0.909"/>
     </ScalarVariable>
-    <ScalarVariable name="com_x_foot" valueReference="138" description="foot (origin at the ankle axis): centre of mass, anterior" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="com_x_foot" valueReference="150" description="foot (origin at the ankle axis): centre of mass, anterior" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="com_y_foot" valueReference="139" description="foot (origin at the ankle axis): centre of mass, along the segment (up)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="com_y_foot" valueReference="151" description="foot (origin at the ankle axis): centre of mass, along the segment (up)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-0.045"/>
     </ScalarVariable>
-    <ScalarVariable name="inertia_foot" valueReference="140" description="foot (origin at the ankle axis): sagittal moment of inertia about the centre of mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="inertia_foot" valueReference="152" description="foot (origin at the ankle axis): sagittal moment of inertia about the centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0.0047"/>
     </ScalarVariable>
-    <ScalarVariable name="add_mass_pelvis" valueReference="141" description="pelvis: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_mass_pelvis" valueReference="153" description="pelvis: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_x_pelvis" valueReference="142" description="pelvis: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_x_pelvis" valueReference="154" description="pelvis: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_y_pelvis" valueReference="143" description="pelvis: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_y_pelvis" valueReference="155" description="pelvis: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_inertia_pelvis" valueReference="144" description="pelvis: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_inertia_pelvis" valueReference="156" description="pelvis: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_mass_thigh_r" valueReference="145" description="thigh_r: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_mass_thigh_r" valueReference="157" description="thigh_r: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_x_thigh_r" valueReference="146" description="thigh_r: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_x_thigh_r" valueReference="158" description="thigh_r: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_y_thigh_r" valueReference="147" description="thigh_r: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_y_thigh_r" valueReference="159" description="thigh_r: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_inertia_thigh_r" valueReference="148" description="thigh_r: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_inertia_thigh_r" valueReference="160" description="thigh_r: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_mass_shank_r" valueReference="149" description="shank_r: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_mass_shank_r" valueReference="161" description="shank_r: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_x_shank_r" valueReference="150" description="shank_r: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_x_shank_r" valueReference="162" description="shank_r: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_y_shank_r" valueReference="151" description="shank_r: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_y_shank_r" valueReference="163" description="shank_r: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_inertia_shank_r" valueReference="152" description="shank_r: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_inertia_shank_r" valueReference="164" description="shank_r: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_mass_foot_r" valueReference="153" description="foot_r: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_mass_foot_r" valueReference="165" description="foot_r: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_x_foot_r" valueReference="154" description="foot_r: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_x_foot_r" valueReference="166" description="foot_r: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_y_foot_r" valueReference="155" description="foot_r: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_y_foot_r" valueReference="167" description="foot_r: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_inertia_foot_r" valueReference="156" description="foot_r: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_inertia_foot_r" valueReference="168" description="foot_r: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_mass_thigh_l" valueReference="157" description="thigh_l: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_mass_thigh_l" valueReference="169" description="thigh_l: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_x_thigh_l" valueReference="158" description="thigh_l: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_x_thigh_l" valueReference="170" description="thigh_l: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_y_thigh_l" valueReference="159" description="thigh_l: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_y_thigh_l" valueReference="171" description="thigh_l: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_inertia_thigh_l" valueReference="160" description="thigh_l: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_inertia_thigh_l" valueReference="172" description="thigh_l: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_mass_shank_l" valueReference="161" description="shank_l: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_mass_shank_l" valueReference="173" description="shank_l: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_x_shank_l" valueReference="162" description="shank_l: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_x_shank_l" valueReference="174" description="shank_l: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_y_shank_l" valueReference="163" description="shank_l: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_y_shank_l" valueReference="175" description="shank_l: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_inertia_shank_l" valueReference="164" description="shank_l: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_inertia_shank_l" valueReference="176" description="shank_l: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_mass_foot_l" valueReference="165" description="foot_l: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_mass_foot_l" valueReference="177" description="foot_l: attached mass (e.g. a strapped human segment)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_x_foot_l" valueReference="166" description="foot_l: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_x_foot_l" valueReference="178" description="foot_l: attached centre of mass, anterior, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_com_y_foot_l" valueReference="167" description="foot_l: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_com_y_foot_l" valueReference="179" description="foot_l: attached centre of mass, along the segment, in the link frame" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="add_inertia_foot_l" valueReference="168" description="foot_l: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="add_inertia_foot_l" valueReference="180" description="foot_l: attached sagittal moment of inertia about its own centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="pelvis_height" valueReference="169" description="initial height of the hip axis above the ground" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pelvis_height" valueReference="181" description="initial height of the hip axis above the ground" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
@@ -573,39 +609,39 @@
       <Unknown index="68" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
-      <Unknown index="170" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="182" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -101,6 +101,9 @@ pub fn terms(w: &ExoWorld, qd: &[f64; 6]) -> Terms {
             gravity_own[1 + j] -= o.mass * g * AXIS_SIGN[j] * (co[0] - joint_pos[j][0]);
         }
     }
+    for j in 0..6 {
+        mass[(1 + j, 1 + j)] += w.armature[j];
+    }
     Terms { mass, gravity, gravity_own, velocity }
 }
 
@@ -174,7 +177,8 @@ impl Running {
     /// The joint velocities at the end of an internal step under the joint torques `forces`
     /// plus gravity (and the body-weight support), with an implicit joint damping `d` and the
     /// human's mass matrix added to the exoskeleton's: (M + M_h + dt D) v⁺ = (M + M_h) v +
-    /// dt (f + forces), f being gravity and the velocity-product terms of the exoskeleton.
+    /// dt (f + forces), f being gravity and the velocity-product terms of the exoskeleton
+    /// (M includes the armature, D the viscous friction).
     /// Contacts and joint limits are not part of the prediction.
     fn predict(
         &self,
@@ -216,7 +220,8 @@ impl Running {
             rhs[0] = 0.0;
         }
         for j in 0..6 {
-            a[(1 + j, 1 + j)] += dt * d[j];
+            // The viscous friction is implicit in rapier too (−c v⁺).
+            a[(1 + j, 1 + j)] += dt * (d[j] + self.world.viscous[j]);
         }
         let vplus = a.cholesky()?.solve(&rhs);
         Some(std::array::from_fn(|j| vplus[1 + j]))

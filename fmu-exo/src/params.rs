@@ -63,6 +63,10 @@ pub struct Params {
     pub pd_implicit: bool,
     pub kp: [f64; 6],
     pub kd: [f64; 6],
+    /// Reflected rotor inertia of each actuator, added to the joint's diagonal inertia.
+    pub armature: [f64; 6],
+    /// Viscous joint friction (torque −friction·q̇).
+    pub viscous: [f64; 6],
     pub q0: [f64; 6],
     pub qd0: [f64; 6],
     /// Lower and upper limits of hip, knee, ankle (both sides).
@@ -150,6 +154,8 @@ impl Params {
             pd_implicit: b("pd_implicit"),
             kp: per_joint("kp"),
             kd: per_joint("kd"),
+            armature: per_joint("armature"),
+            viscous: per_joint("viscous"),
             q0: per_joint("q0"),
             qd0: per_joint("qd0"),
             q_min: [r("hip_min"), r("knee_min"), r("ankle_min")],
@@ -242,6 +248,12 @@ impl Params {
             }
             if !(self.kd[j] >= 0.0) {
                 return err(format!("kd_{} = {}: must be >= 0", JOINTS[j], self.kd[j]));
+            }
+            if !(self.armature[j] >= 0.0) {
+                return err(format!("armature_{} = {}: must be >= 0", JOINTS[j], self.armature[j]));
+            }
+            if !(self.viscous[j] >= 0.0) {
+                return err(format!("viscous_{} = {}: must be >= 0", JOINTS[j], self.viscous[j]));
             }
         }
         let names = ["hip", "knee", "ankle"];

@@ -59,7 +59,9 @@ fn documentation() -> Vec<String> {
          segment lengths, centres of mass and inertias are estimates (uniform-rod inertias), \
          not device data, and are parameters because the real device's lengths are adjustable. \
          Joint limits hip -25..100 deg, knee 0..100 deg, ankle -25..25 deg are hard limits \
-         (rapier joint limits). Peak torque 40 N·m.",
+         (rapier joint limits). Peak torque 40 N·m. The actuators have no dynamics of their \
+         own by default: armature_* (reflected rotor inertia) and viscous_* (viscous joint \
+         friction) are 0 because the device's values are not published.",
         "pelvis_mode 0 fixes the pelvis to the world with the hip axis at pelvis_height = \
          thigh_length + shank_length + ankle_height + pelvis_clearance (the soles just touch the \
          ground with straight legs at the default clearance 0). pelvis_mode 1 lets the pelvis \
@@ -343,6 +345,20 @@ fn build() -> (ModelSpec, Vrs) {
     }
     for n in JOINTS {
         b.parameter(&format!("kd_{n}"), r(40.0), &format!("{n}: PD damping"))
+            .unit("N.m.s/rad")
+            .min(0.0);
+    }
+    for n in JOINTS {
+        b.parameter(
+            &format!("armature_{n}"),
+            r(0.0),
+            &format!("{n}: reflected rotor inertia of the actuator (gear ratio squared times rotor inertia; unknown for the Exo-H3)"),
+        )
+        .unit("kg.m2")
+        .min(0.0);
+    }
+    for n in JOINTS {
+        b.parameter(&format!("viscous_{n}"), r(0.0), &format!("{n}: viscous joint friction"))
             .unit("N.m.s/rad")
             .min(0.0);
     }

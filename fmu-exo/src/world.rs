@@ -51,6 +51,10 @@ pub struct ExoWorld {
     /// Own mass properties of each link (for gravity compensation).
     pub own: [Segment; 7],
     pub gravity: f64,
+    /// Armature and viscous friction per joint (also in the multibody), for the model's own
+    /// dynamics terms.
+    pub armature: [f64; 6],
+    pub viscous: [f64; 6],
 }
 
 fn mass_props(s: &Segment) -> MassProperties {
@@ -205,6 +209,8 @@ impl ExoWorld {
             segments,
             own,
             gravity: p.gravity,
+            armature: p.armature,
+            viscous: p.viscous,
         };
         ew.setup_multibody(p)?;
         Ok(ew)
@@ -240,6 +246,13 @@ impl ExoWorld {
         if let Some(s) = self.slider {
             let (mb, id) = w.multibody_joints.get(s).ok_or("multibody missing")?;
             self.slider_dof = Some(mb.link(id).ok_or("multibody link missing")?.assembly_id());
+        }
+        // Actuator armature and viscous friction: rapier adds both to the joint's diagonal
+        // (the friction implicitly, as dt·c).
+        for j in 0..6 {
+            let (mb, _) = w.multibody_joints.get_mut(self.joints[j]).ok_or("multibody missing")?;
+            mb.armature_mut()[self.dof[j]] = p.armature[j];
+            mb.damping_mut()[self.dof[j]] = p.viscous[j];
         }
         for &r in roots {
             let (mb, _) = w.multibody_joints.get_mut(self.joints[r]).ok_or("multibody missing")?;

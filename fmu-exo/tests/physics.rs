@@ -485,3 +485,50 @@ fn sign_conventions_flexion_and_dorsiflexion_are_positive() {
     let (_, ankle, toe, _) = pose([0.0, 0.0, 0.3]);
     assert!(toe[1] - ankle[1] > toe0[1] - ankle0[1] + 0.03, "dorsiflexion lifts the toes");
 }
+
+#[test]
+fn armature_and_viscous_friction_enter_the_joint_dynamics() {
+    // q̈ = (M + diag(armature))⁻¹ (τ − c q̇) over one short step without gravity.
+    let q = [0.3, 0.6, -0.1];
+    let qd = [1.0, -2.0, 0.5];
+    let tau = [2.0, 1.0, -0.5];
+    let arm = [0.05, 0.03, 0.01];
+    let c = [0.8, 0.5, 0.2];
+    let dt = 1e-6;
+    let mut p: Vec<(String, f64)> = vec![
+        ("control_mode".into(), 0.0),
+        ("ground_enabled".into(), 0.0),
+        ("gravity".into(), 0.0),
+        ("dt_internal".into(), dt),
+    ];
+    for k in 0..3 {
+        p.push((format!("q0_{}", JOINTS[k]), q[k]));
+        p.push((format!("qd0_{}", JOINTS[k]), qd[k]));
+        p.push((format!("armature_{}", JOINTS[k]), arm[k]));
+        p.push((format!("viscous_{}", JOINTS[k]), c[k]));
+    }
+    let pr: Vec<(&str, f64)> = p.iter().map(|(k, v)| (k.as_str(), *v)).collect();
+    let mut sim = Sim::new(&pr);
+    for k in 0..3 {
+        sim.set(&format!("tau_cmd_{}", JOINTS[k]), tau[k]);
+    }
+    sim.step(dt);
+    let qdd = sim.joint("qdd");
+    let leg = Leg { gravity: 0.0, ..DEFAULT_LEG };
+    let mut m = leg.mass_matrix(q);
+    for k in 0..3 {
+        m[k][k] += arm[k];
+    }
+    let cor = leg.coriolis(q, qd);
+    let expected = solve3(m, std::array::from_fn(|k| tau[k] - c[k] * qd[k] - cor[k]));
+    for k in 0..3 {
+        println!("{}: qdd {:.5} expected {:.5}", JOINTS[k], qdd[k], expected[k]);
+        assert!(
+            (qdd[k] - expected[k]).abs() < 1e-3 * expected[k].abs().max(1.0),
+            "{}: {} vs {}",
+            JOINTS[k],
+            qdd[k],
+            expected[k]
+        );
+    }
+}
