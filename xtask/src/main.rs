@@ -1,7 +1,8 @@
 //! `cargo run -p xtask -- <task>`: packaging tasks that need more than a shell script.
 //!
 //! - `package [--profile release|debug]`: packs every FMU into `target/fmu/<name>.fmu`,
-//!   byte-identical on rebuild, and fails if a committed `modelDescription.xml` is stale.
+//!   byte-identical on rebuild, and fails if a committed `modelDescription.xml` or
+//!   `VARIABLES.md` is stale.
 //! - `describe [name...]`: builds the FMU libraries, then rewrites their committed
 //!   `modelDescription.xml`.
 //!
@@ -121,16 +122,26 @@ fn package(root: &Path, profile: &str, only: &[String]) -> Result<(), String> {
             .as_ref()
             .map(|c| c.model_identifier.clone())
             .ok_or_else(|| format!("{}: no CoSimulation element", fmu.name))?;
-        let committed = root.join(fmu.dir).join("modelDescription.xml");
-        match fs::read_to_string(&committed) {
-            Ok(text) if text == d.xml => {}
-            Ok(_) => {
-                return Err(format!(
-                    "{} is stale: the variable table changed; run `cargo run -p xtask -- describe` and commit it",
-                    committed.display()
-                ))
+        for (file, text) in committed_files(fmu, &d) {
+            let path = root.join(fmu.dir).join(file);
+            match fs::read_to_string(&path) {
+                Ok(t) if t == text => {}
+                Ok(_) => {
+                    return Err(format!(
+                        "{} is stale: the variable table changed; run \
+                         `cargo run -p xtask -- describe {}` and commit it",
+                        path.display(),
+                        fmu.name
+                    ))
+                }
+                Err(e) => {
+                    return Err(format!(
+                        "{}: {e} (run `cargo run -p xtask -- describe {}`)",
+                        path.display(),
+                        fmu.name
+                    ))
+                }
             }
-            Err(e) => return Err(format!("{}: {e} (run `cargo run -p xtask -- describe`)", committed.display())),
         }
         let mut files = vec![
             ("modelDescription.xml".to_string(), d.xml.into_bytes()),
@@ -146,11 +157,20 @@ fn package(root: &Path, profile: &str, only: &[String]) -> Result<(), String> {
         }
         let out = out_dir.join(format!("{}.fmu", fmu.name));
         write_zip(&out, &files)?;
-        fs::write(out_dir.join(format!("{}.variables.md", fmu.name)), d.markdown)
-            .map_err(|e| e.to_string())?;
         println!("packed {}", out.strip_prefix(root).unwrap_or(&out).display());
     }
     Ok(())
+}
+
+/// The generated files each FMU crate commits: its model description, and its variables as a
+/// Markdown table for the documentation.
+fn committed_files(fmu: &FmuCrate, d: &Described) -> [(&'static str, String); 2] {
+    let md = format!(
+        "# {}.fmu: variables\n\nGenerated from the variable table by `cargo run -p xtask -- \
+         describe {}`; do not edit.\n\n{}",
+        fmu.name, fmu.name, d.markdown
+    );
+    [("modelDescription.xml", d.xml.clone()), ("VARIABLES.md", md)]
 }
 
 /// Builds the selected FMU libraries so that their descriptions are current.
@@ -178,9 +198,11 @@ fn write_descriptions(root: &Path, profile: &str, only: &[String]) -> Result<(),
     for fmu in fmus {
         let lib = root.join(format!("target/{profile}/lib{}.so", fmu.lib));
         let d = describe(&lib)?;
-        let path = root.join(fmu.dir).join("modelDescription.xml");
-        fs::write(&path, d.xml).map_err(|e| format!("{}: {e}", path.display()))?;
-        println!("wrote {}", path.strip_prefix(root).unwrap_or(&path).display());
+        for (file, text) in committed_files(fmu, &d) {
+            let path = root.join(fmu.dir).join(file);
+            fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))?;
+            println!("wrote {}", path.strip_prefix(root).unwrap_or(&path).display());
+        }
     }
     Ok(())
 }
