@@ -80,8 +80,8 @@ fn documentation() -> Vec<String> {
          torque is evaluated at the end of the internal step, with the end-of-step velocity \
          predicted from the joint-space mass matrix, gravity and velocity-product terms of the \
          planar tree (contacts and joint limits are not part of the prediction); this keeps \
-         stiff gains stable on light links such as the foot, where an explicit 1 kHz PD with kd = 40 would oscillate. The \
-         torque is then saturated at +-tau_max and, when tau_rate_max > 0, rate limited. The \
+         stiff gains stable on light links such as the foot, where an explicit 1 kHz PD with \
+         kd = 40 would oscillate. The torque is then saturated at +-tau_max and, when tau_rate_max > 0, rate limited. The \
          torque actually applied is constant over the internal step and is exactly what \
          tau_motor_* reports.",
         "Disturbance: from disturbance_start (inclusive) to disturbance_stop (exclusive), \
