@@ -74,16 +74,16 @@ fn documentation() -> Vec<String> {
          penetration at the end of the step.",
         "Actuation, evaluated at every internal step of dt_internal (the communication step is \
          divided into ceil(h/dt_internal) equal internal steps): control_mode 0 applies \
-         tau_cmd_*; control_mode 1 is a joint PD on q_ref_*, qd_ref_* with gains kp_*, kd_* plus \
-         tau_cmd_* feed-forward (and, with gravity_compensation, the gravity torque of the \
+         tau_cmd_*; control_mode 1 is a joint PD on q_ref_*, qd_ref_* with gains kp_*, kd_* \
+         plus tau_cmd_* feed-forward (and, with gravity_compensation, the gravity torque of the \
          exoskeleton's own links, not of attached masses). With pd_implicit (default) the PD \
          torque is evaluated at the end of the internal step, with the end-of-step velocity \
          predicted from the joint-space mass matrix, gravity and velocity-product terms of the \
          planar tree (contacts and joint limits are not part of the prediction); this keeps \
-         stiff gains stable on light links such as the foot, where an explicit 1 kHz PD with \
-         kd = 40 would oscillate. The torque is then saturated at +-tau_max and, when tau_rate_max > 0, rate limited. The \
-         torque actually applied is constant over the internal step and is exactly what \
-         tau_motor_* reports.",
+         stiff gains stable on light links such as the foot, where an explicit 1 kHz PD with kd \
+         = 40 would oscillate. The torque is then saturated at +-tau_max and, when tau_rate_max \
+         > 0, rate limited. The torque actually applied is constant over the internal step and \
+         is exactly what tau_motor_* reports.",
         "Disturbance: from disturbance_start (inclusive) to disturbance_stop (exclusive), \
          disturbance_torque is added to the actuator of disturbance_joint (1..6, 0 = none) \
          after saturation: it models an external torque on the joint (the paper's 20 N·m \
