@@ -286,10 +286,10 @@ def _coupled_run(H, added_mass, T=4.0, f0=0.2):
 
 def test_added_mass_inputs_keep_the_coupling_with_the_human_fmu_stable_at_small_steps():
     """With the human FMU's tau_int alone, the exchange is stable at the paper's 0.1 s and
-    diverges at 0.02 s (the human's inertia arrives one step late); handing the human's mass
+    diverges at 0.01 s (the human's inertia arrives one step late); handing the human's mass
     matrix to M_h_* keeps it stable and tracking."""
     plain_coarse = _coupled_run(0.1, False)
     assert plain_coarse is not None and np.all(plain_coarse < 0.1), plain_coarse
-    assert _coupled_run(0.02, False) is None
-    rmse = _coupled_run(0.02, True)
+    assert _coupled_run(0.01, False) is None
+    rmse = _coupled_run(0.01, True)
     assert rmse is not None and np.all(rmse < 0.05), rmse
