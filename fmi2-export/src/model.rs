@@ -168,7 +168,9 @@ pub trait Model: Sized + Serialize + DeserializeOwned + 'static {
     fn new(env: &Env) -> ModelResult<Self>;
 
     /// Parameters and inputs as set so far are the ones to use: check them, build what depends
-    /// on them, and compute the initial outputs and calculated parameters. Runs at the first
+    /// on them, and compute the initial outputs and calculated parameters. An output may use
+    /// only parameters and the inputs it declares in `depends_on` (that is what
+    /// modelDescription.xml tells importers that order initialization). Runs at the first
     /// read in initialization mode and again at fmi2ExitInitializationMode if a value changed
     /// since, so it must start from the parameters each time (idempotent).
     fn initialize(&mut self, values: &mut Values, env: &Env, log: &mut dyn Log) -> ModelResult;

@@ -82,14 +82,11 @@ pub fn model_description(spec: &ModelSpec) -> md::ModelDescription {
 
     // ModelStructure indices are 1-based positions in ModelVariables (= vr + 1 here).
     let index = |vr: u32| vr + 1;
-    // What an initial unknown may depend on: inputs and exact parameters (FMI 2.0 2.2.8).
-    let knowns: Vec<u32> = spec
+    // Exact parameters: what every initial unknown may depend on (FMI 2.0 2.2.8).
+    let parameters: Vec<u32> = spec
         .variables
         .iter()
-        .filter(|v| {
-            v.causality == Causality::Input
-                || (v.causality == Causality::Parameter && v.initial == Some(Initial::Exact))
-        })
+        .filter(|v| v.causality == Causality::Parameter && v.initial == Some(Initial::Exact))
         .map(|v| index(v.vr))
         .collect();
     let outputs: Vec<md::Unknown> = spec
@@ -110,10 +107,14 @@ pub fn model_description(spec: &ModelSpec) -> md::ModelDescription {
                 && matches!(v.initial, Some(Initial::Approx | Initial::Calculated))
         })
         .map(|v| {
-            // `initialize` sees every parameter and input, so each is a dependency.
+            // `initialize` may use every parameter, and of the inputs only those the output
+            // declares (its direct feedthrough), so closed loops are no algebraic loops at
+            // initialization unless a feedthrough chain makes one.
+            let deps: BTreeSet<u32> =
+                v.depends_on.iter().map(|d| index(*d)).chain(parameters.iter().copied()).collect();
             md::Unknown {
                 index: index(v.vr),
-                dependencies: Some(knowns.clone()),
+                dependencies: Some(deps.into_iter().collect()),
                 dependencies_kind: None,
             }
         })

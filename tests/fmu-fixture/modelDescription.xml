@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="fixture" guid="{ec1e0829-4bc6-20f0-5397-b448736cc1b3}" description="Integrator with direct feedthrough and fault injection, for tests" author="exo-cosim" version="0.1.0" generationTool="exo-cosim fmi2-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="fixture" guid="{7939668e-deee-789f-8f9d-91e4b90cab58}" description="Integrator with direct feedthrough and fault injection, for tests" author="exo-cosim" version="0.1.0" generationTool="exo-cosim fmi2-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fixture" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -66,17 +66,17 @@
     <Outputs>
       <Unknown index="4" dependencies=""/>
       <Unknown index="5" dependencies="1"/>
-      <Unknown index="6" dependencies=""/>
-      <Unknown index="7" dependencies=""/>
+      <Unknown index="6" dependencies="2"/>
+      <Unknown index="7" dependencies="3"/>
       <Unknown index="8" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="4" dependencies="1 2 3 9 10 11 12 13 14 15"/>
-      <Unknown index="5" dependencies="1 2 3 9 10 11 12 13 14 15"/>
-      <Unknown index="6" dependencies="1 2 3 9 10 11 12 13 14 15"/>
-      <Unknown index="7" dependencies="1 2 3 9 10 11 12 13 14 15"/>
-      <Unknown index="8" dependencies="1 2 3 9 10 11 12 13 14 15"/>
-      <Unknown index="16" dependencies="1 2 3 9 10 11 12 13 14 15"/>
+      <Unknown index="4" dependencies="9 10 11 12 13 14 15"/>
+      <Unknown index="5" dependencies="1 9 10 11 12 13 14 15"/>
+      <Unknown index="6" dependencies="2 9 10 11 12 13 14 15"/>
+      <Unknown index="7" dependencies="3 9 10 11 12 13 14 15"/>
+      <Unknown index="8" dependencies="9 10 11 12 13 14 15"/>
+      <Unknown index="16" dependencies="9 10 11 12 13 14 15"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -54,8 +54,12 @@ pub static SPEC: LazyLock<(ModelSpec, Vars)> = LazyLock::new(|| {
     let x = b.output("x", Value::Real(0.0), "Integral of u").unit("1").vr();
     let y =
         b.output("y", Value::Real(0.0), "k·u, direct feedthrough").unit("1").depends_on(&[u]).vr();
-    let n_steps = b.output("n_steps", Value::Integer(0), "Steps taken plus count_in").vr();
-    let positive = b.output("positive", Value::Boolean(false), "x > 0 or flag_in").vr();
+    let n_steps = b
+        .output("n_steps", Value::Integer(0), "Steps taken plus count_in")
+        .depends_on(&[count_in])
+        .vr();
+    let positive =
+        b.output("positive", Value::Boolean(false), "x > 0 or flag_in").depends_on(&[flag_in]).vr();
     let label = b.output("label", Value::String(String::new()), "Text naming the step count").vr();
     let k = b.parameter("k", Value::Real(2.0), "Feedthrough gain").unit("1").vr();
     let x0 = b.parameter("x0", Value::Real(0.0), "Initial value of x").unit("1").vr();

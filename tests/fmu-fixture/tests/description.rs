@@ -21,7 +21,14 @@ fn generated_xml_parses_and_matches_the_table() {
     assert_eq!(x.causality, Causality::Output);
     assert_eq!(x.real.as_ref().unwrap().start, None);
     assert_eq!(md.variable("k").unwrap().real.as_ref().unwrap().start, Some(2.0));
-    assert_eq!(md.feedthrough(), vec![("y".to_string(), vec!["u".to_string()])]);
+    assert_eq!(
+        md.feedthrough(),
+        vec![
+            ("y".to_string(), vec!["u".to_string()]),
+            ("n_steps".to_string(), vec!["count_in".to_string()]),
+            ("positive".to_string(), vec!["flag_in".to_string()]),
+        ]
+    );
     let outputs = &md.model_structure.outputs.as_ref().unwrap().unknowns;
     assert_eq!(outputs.len(), 5);
     let iu = &md.model_structure.initial_unknowns.as_ref().unwrap().unknowns;
@@ -45,15 +52,19 @@ fn the_guid_fingerprints_the_whole_description() {
 }
 
 #[test]
-fn initial_unknowns_depend_on_every_input_and_parameter() {
+fn initial_unknowns_depend_on_parameters_and_their_own_feedthrough_only() {
     let md = ModelDescription::parse(&model_description_xml(Fixture::spec())).unwrap();
-    let n_steps = md.model_variables.variables.iter().position(|v| v.name == "n_steps").unwrap();
-    let count_in = md.model_variables.variables.iter().position(|v| v.name == "count_in").unwrap();
-    let k = md.model_variables.variables.iter().position(|v| v.name == "k").unwrap();
+    let index = |name: &str| {
+        md.model_variables.variables.iter().position(|v| v.name == name).unwrap() as u32 + 1
+    };
     let iu = &md.model_structure.initial_unknowns.as_ref().unwrap().unknowns;
-    let u = iu.iter().find(|u| u.index as usize == n_steps + 1).unwrap();
-    let deps = u.dependencies.as_ref().unwrap();
-    assert!(deps.contains(&(count_in as u32 + 1)) && deps.contains(&(k as u32 + 1)), "{deps:?}");
+    let deps =
+        |name: &str| iu.iter().find(|u| u.index == index(name)).unwrap().dependencies.clone();
+    let n_steps = deps("n_steps").unwrap();
+    assert!(n_steps.contains(&index("count_in")) && n_steps.contains(&index("k")), "{n_steps:?}");
+    assert!(!n_steps.contains(&index("u")), "{n_steps:?}");
+    let x = deps("x").unwrap();
+    assert!(x.contains(&index("x0")) && !x.contains(&index("u")), "x has no feedthrough: {x:?}");
 }
 
 #[test]
