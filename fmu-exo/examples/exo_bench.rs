@@ -23,7 +23,10 @@ fn main() {
     let spec = ExoModel::spec();
     let vr = |n: &str| spec.vr(n);
     let joints = ["r_hip", "r_knee", "r_ankle", "l_hip", "l_knee", "l_ankle"];
-    let (t_end, h) = (20.0, 0.01);
+    // EXO_BENCH_SECONDS shortens the run (e.g. under valgrind).
+    let t_end: f64 =
+        std::env::var("EXO_BENCH_SECONDS").ok().and_then(|s| s.parse().ok()).unwrap_or(20.0);
+    let h = 0.01;
     let mut best = f64::INFINITY;
     let mut best_cpu = f64::INFINITY;
     let mut internal_steps = 0u64;
@@ -80,7 +83,7 @@ fn main() {
         best = best.min(wall);
     }
     println!(
-        "20 s simulated in {best:.3} s wall (best of {reps}): {:.2} us per internal step, {:.0}x faster than real time; peak grf_r {grf_peak:.1} N, peak penetration {:.2} mm",
+        "{t_end} s simulated in {best:.3} s wall (best of {reps}): {:.2} us per internal step, {:.0}x faster than real time; peak grf_r {grf_peak:.1} N, peak penetration {:.2} mm",
         best / internal_steps as f64 * 1e6,
         t_end / best,
         pen_peak * 1e3
