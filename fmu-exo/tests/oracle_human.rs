@@ -6,7 +6,7 @@
 mod common;
 use common::*;
 
-use fmu_human::multibody::{Joint, MassProps, Parent, Pose, TreeBuilder};
+use multibody::{Joint, MassProps, Parent, Pose, TreeBuilder};
 use nalgebra::{Matrix3, Vector3};
 
 #[test]

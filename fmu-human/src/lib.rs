@@ -11,7 +11,8 @@
 
 pub mod builtin;
 pub mod model;
-pub mod multibody;
+/// The multibody library this FMU computes with, re-exported for its users.
+pub use multibody;
 pub mod osim;
 pub mod variables;
 

@@ -22,7 +22,7 @@
 //! Building a planar two-link pendulum hanging along −y, joints about z:
 //!
 //! ```
-//! use fmu_human::multibody::{Joint, MassProps, Parent, Pose, TreeBuilder};
+//! use multibody::{Joint, MassProps, Parent, Pose, TreeBuilder};
 //! use nalgebra::{Matrix3, Vector3};
 //!
 //! let mut b = TreeBuilder::new(Vector3::new(0.0, -9.81, 0.0));
