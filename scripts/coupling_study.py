@@ -220,10 +220,15 @@ COLORS = {"torque": "tab:red", "added_mass": "tab:blue", "rigid": "tab:green"}
 def plot(path, results, steps, couplings):
     """One column per variant; top row joint-angle error, bottom row interaction-torque error;
     diverged runs as crosses above the line at the top of each panel."""
+    import warnings
+
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    # matplotlib's log-axis tick labels go through pyparsing's deprecated API.
+    warnings.filterwarnings("ignore", category=DeprecationWarning, module="matplotlib")
+    warnings.filterwarnings("ignore", message=".*deprecated.*", module="pyparsing")
     variants = list(results)
     fig, axes = plt.subplots(2, len(variants), figsize=(4.6 * len(variants) + 0.6, 7.6),
                              squeeze=False, sharex=True)

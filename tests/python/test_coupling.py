@@ -1,0 +1,129 @@
+"""The coupling study's physics, on a short run (scripts/coupling_study.py, 5 s instead of 20 s,
+steps 0.1, 0.02, 0.005 and the 1 ms reference; about 10 s in all).
+
+Measured (20 s runs, out/paper/coupling.md): with the CPG as an open-loop reference
+(cpg.adaptation=false),
+- the rigid attachment converges to its 1 ms run at first order (max |dq| 0.11, 0.021, 0.003 rad
+  at H = 0.1, 0.02, 0.005 s);
+- without foot contact the added-mass coupling converges the same way (0.077, 0.013, 0.0027 rad)
+  and agrees with the rigid attachment at each step; with contact it stays stable but levels off
+  near 0.08 rad (the exo FMU's added-mass torque ignores the contacts: a known limitation,
+  marked xfail below);
+- the paper's torque exchange is stable at 0.1 s and diverges within 0.2 s at 0.02 s and below.
+With adaptation on it also diverges at 0.1 s, after about 6.7 s.
+"""
+import importlib.util
+import math
+
+import pytest
+
+from conftest import ROOT
+
+STOP = 5.0
+STEPS = [0.1, 0.02, 0.005, 0.001]
+
+
+def load_study():
+    spec = importlib.util.spec_from_file_location("coupling_study",
+                                                  ROOT / "scripts" / "coupling_study.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+cs = load_study()
+
+
+def require_built():
+    missing = [p for p in [cs.MASTER] + [cs.SSP_DIR / f"{s}.ssp" for s, _ in cs.COUPLINGS.values()]
+               if not p.exists()]
+    if missing:
+        pytest.fail("missing " + ", ".join(map(str, missing))
+                    + ": run scripts/build and scripts/scenarios.py first")
+
+
+@pytest.fixture(scope="module")
+def study(tmp_path_factory):
+    """Runs the study script itself (CSV, markdown, figure) and reads its CSV back."""
+    require_built()
+    out = tmp_path_factory.mktemp("coupling")
+    assert cs.main(["--out", str(out), "--stop-time", str(STOP),
+                    "--steps", ",".join(map(str, STEPS)), "--variants", "off,off_noground"]) == 0
+    for f in ("coupling.csv", "coupling.md", "coupling_error.png"):
+        assert (out / f).stat().st_size > 0, f
+    return cs.read_csv(out / "coupling.csv"), (out / "coupling.md").read_text()
+
+
+def rows(results, variant, coupling):
+    rs = sorted((r for r in results[variant] if r["coupling"] == coupling),
+                key=lambda r: -r["step"])
+    assert [r["step"] for r in rs] == STEPS
+    return rs
+
+
+def assert_converges(rs, min_order):
+    """Finite at every step; error falls monotonically with the step, at least at min_order."""
+    assert not any(r["diverged"] for r in rs), [(r["step"], r["reason"]) for r in rs]
+    err = [r["max_dq"] for r in rs if r["step"] != cs.REF_STEP or r["coupling"] != "rigid"]
+    assert all(math.isfinite(e) for e in err)
+    assert all(a > b for a, b in zip(err, err[1:])), err
+    order, _ = cs.order_of(rs, "max_dq")
+    assert order >= min_order, (order, err)
+    return err
+
+
+def test_rigid_attachment_converges_first_order(study):
+    results, _ = study
+    for variant in ("off", "off_noground"):
+        err = assert_converges(rows(results, variant, "rigid"), min_order=0.9)
+        assert err[0] < 0.2 and err[-1] < 5e-3, (variant, err)
+
+
+def test_added_mass_converges_without_contact_and_matches_rigid(study):
+    results, _ = study
+    am = rows(results, "off_noground", "added_mass")
+    err = assert_converges(am, min_order=0.8)
+    assert err[-1] < 2e-3, err  # at H = 1 ms, against the rigid system at 1 ms
+    rigid = rows(results, "off_noground", "rigid")
+    for a, r in zip(am[:-1], rigid[:-1]):
+        assert abs(a["max_dq"] - r["max_dq"]) < 0.2 * r["max_dq"], (a["step"], a["max_dq"],
+                                                                   r["max_dq"])
+
+
+def test_added_mass_stays_stable_with_contact(study):
+    results, _ = study
+    am = rows(results, "off", "added_mass")
+    assert not any(r["diverged"] for r in am)
+    assert all(r["max_dq"] < 0.5 and r["max_dtau"] < 100 for r in am), am
+
+
+@pytest.mark.xfail(strict=False, reason="fmu-exo's added-mass torque uses an acceleration "
+                   "predicted without the foot contacts: with contact the coupling levels off "
+                   "near 0.08 rad from the rigid reference instead of converging")
+def test_added_mass_converges_with_contact(study):
+    results, _ = study
+    err = [r["max_dq"] for r in rows(results, "off", "added_mass")]
+    assert err[-1] < 1e-2, err
+
+
+def test_torque_exchange_stable_at_coarse_steps_only(study):
+    results, md = study
+    for variant in ("off", "off_noground"):
+        tq = rows(results, variant, "torque")
+        coarse, fine = tq[0], tq[1:]
+        assert coarse["step"] == 0.1 and not coarse["diverged"], coarse["reason"]
+        assert coarse["max_dq"] < 0.5
+        for r in fine:  # 0.02, 0.005, 0.001 s: the added-mass instability, within 0.5 s
+            assert r["diverged"] and r["t_end"] < 0.5, (variant, r["step"], r["t_end"])
+    assert "torque exchange (paper) stable at H = 0.1 s; diverged at H = 0.02 s" in md
+
+
+def test_torque_exchange_with_adaptation_diverges_at_the_papers_step(tmp_path):
+    """As packed (adaptation on), the paper's coupling at 0.1 s runs stably for several seconds,
+    then the adaptation speeds the gait up and the held exchange diverges (about 6.7 s)."""
+    require_built()
+    r = cs.run("torque", 0.1, 10.0, "on", tmp_path)
+    assert r["diverged"] and 3.0 < r["t_end"] < 10.0, (r["t_end"], r["reason"])
+    assert r["rc"] == 0  # the master runs on: the divergence is the unbounded torque
+    r = cs.run("torque", 0.01, 1.0, "on", tmp_path)
+    assert r["diverged"] and r["rc"] == 1 and r["t_end"] < 0.5, r["reason"]
