@@ -1,0 +1,566 @@
+#!/usr/bin/env python3
+"""Benchmark: the full paper scenario (20 s, 0.1 s communication, 1 ms physics) run by
+cosim-master and by an FMPy-driven master loop over the same three FMUs, in the same run.
+
+- cosim-master: the release binary, `run FILE --quiet -o CSV`, wall time measured around the
+  process (start-up, SSP and FMU unpacking, simulation, CSV), CPU time from the child's rusage.
+- FMPy: `fmpy.fmi2.FMU2Slave` instances of the FMUs inside the SSP, with the SSP's parameter
+  bindings (read from its SystemStructure.ssd) and connections, Jacobi zero-order hold at the
+  SSP's step: instantiate, setupExperiment, enterInitializationMode, parameters, the
+  connections propagated until they settle (calculatedParameter -> parameter included),
+  exitInitializationMode, then per step every FMU's doStep from the values of the step start
+  and the connections propagated in feedthrough order. Timed in-process from unpacking the SSP
+  to freeInstance (the Python interpreter's start and `import fmpy` are not included).
+Both record every connected output at every communication point; the two results are compared
+value by value (they should agree exactly: same FMUs, same inputs, same call sequence).
+
+Runs are interleaved (master, FMPy, master, ...) so that load from other processes on the
+machine hits both alike; medians of --runs runs are reported, with CPU times beside the wall
+times. Scenarios: paper_gait_rigid (the stable coupling the demo should report),
+paper_gait_added_mass, and the paper's torque exchange paper_gait (it runs to 20 s, but its
+interaction torque grows without bound: see coupling.md).
+
+Writes OUT/benchmark.md (a section for summary.md) and OUT/benchmark.json.
+Usage: .venv/bin/python scripts/bench_paper.py [--runs 5] [--out out/paper]
+       [--scenarios paper_gait_rigid,...]
+"""
+import argparse
+import json
+import math
+import os
+import pathlib
+import platform
+import re
+import resource
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+import xml.etree.ElementTree as ET
+import zipfile
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+MASTER = ROOT / "target" / "release" / "cosim-master"
+SSP_DIR = ROOT / "target" / "ssp"
+# name[@step]: an SSP in target/ssp, optionally at another communication step.
+SCENARIOS = ["paper_gait_rigid", "paper_gait_added_mass", "paper_gait", "paper_gait_rigid@0.001"]
+PAPER_WALL_S, PAPER_SIM_S = 1407.0, 20.0
+TARGET_RTF = 100.0
+# Measured separately (not by this script): `EXO_BENCH_SECONDS=10 perf record -F 4000
+# target/release/examples/exo_bench` then `perf report --no-children --sort symbol`.
+PROFILE_NOTE = (
+    "A sampling profile of the exo FMU alone (`EXO_BENCH_SECONDS=10 perf record "
+    "target/release/examples/exo_bench`, 16 µs per internal step) puts about 40 % of it in "
+    "rapier's reduced-coordinate multibody bookkeeping (`Multibody::update_mass_matrix` 17 %, "
+    "`forward_kinematics` 10 %, nalgebra `quadform` 8 %, `update_acceleration` 4 %), about 15 % "
+    "in the contact and joint-limit constraint solver, about 5 % in fmu-exo's own step "
+    "prediction (`model::terms`, `predict`) and about 5 % in allocation; the exo runs "
+    "`solver_substeps` = 2 rapier substeps per 1 ms step, and with `--param "
+    "exo.solver_substeps=1` the whole scenario takes about a third less CPU (still short of "
+    "100×, and it changes the contact results).")
+
+
+def local(tag):
+    return tag.rsplit("}", 1)[-1]
+
+
+def kids(el, name):
+    return [c for c in el if local(c.tag) == name] if el is not None else []
+
+
+def kid(el, name):
+    k = kids(el, name)
+    return k[0] if k else None
+
+
+# ------------------------------------------------------------------------- reading the SSP
+
+def parse_value(el):
+    kind, text = local(el.tag), el.get("value")
+    if kind == "Real":
+        return float(text)
+    if kind in ("Integer", "Enumeration"):
+        return int(text)
+    if kind == "Boolean":
+        return text in ("true", "1")
+    return text
+
+
+def bindings(owner, base):
+    """(name, value) of an element's ParameterBindings, inline or from .ssv files."""
+    out = []
+    for pb in kids(kid(owner, "ParameterBindings"), "ParameterBinding"):
+        if pb.get("source"):
+            pset = ET.parse(base / pb.get("source")).getroot()
+        else:
+            pset = kid(kid(pb, "ParameterValues"), "ParameterSet")
+        prefix = pb.get("prefix", "")
+        for p in kids(kid(pset, "Parameters"), "Parameter"):
+            out.append((prefix + p.get("name"), parse_value(list(p)[0])))
+    return out
+
+
+class Ssp:
+    """Components, parameter values, connections and experiment of an unpacked SSP."""
+
+    def __init__(self, path, workdir):
+        with zipfile.ZipFile(path) as z:
+            z.extractall(workdir)
+        base = pathlib.Path(workdir)
+        root = ET.parse(base / "SystemStructure.ssd").getroot()
+        system = kid(root, "System")
+        self.components = [(c.get("name"), base / c.get("source"))
+                           for c in kids(kid(system, "Elements"), "Component")]
+        names = sorted((n for n, _ in self.components), key=len, reverse=True)
+        self.params = []  # (component, variable, value), in binding order
+        for c in kids(kid(system, "Elements"), "Component"):
+            self.params += [(c.get("name"), n, v) for n, v in bindings(c, base)]
+        for n, v in bindings(system, base):
+            comp = next(c for c in names if n.startswith(c + "."))
+            self.params.append((comp, n[len(comp) + 1:], v))
+        self.connections = []
+        for c in kids(kid(system, "Connections"), "Connection"):
+            if kid(c, "LinearTransformation") is not None:
+                raise NotImplementedError("LinearTransformation in a connection")
+            self.connections.append(((c.get("startElement"), c.get("startConnector")),
+                                     (c.get("endElement"), c.get("endConnector"))))
+        de = kid(root, "DefaultExperiment")
+        self.start = float(de.get("startTime", 0))
+        self.stop = float(de.get("stopTime"))
+        self.step = float(next(e for e in de.iter() if local(e.tag) == "FixedStepAlgorithm")
+                          .get("baseStepSize"))
+
+
+class Model:
+    """Variables and output dependencies of a modelDescription.xml (read directly, so that an
+    absent `dependencies` attribute — depends on everything — is told from an empty one)."""
+
+    def __init__(self, fmu):
+        with zipfile.ZipFile(fmu) as z:
+            root = ET.fromstring(z.read("modelDescription.xml"))
+        self.guid = root.get("guid")
+        self.identifier = kid(root, "CoSimulation").get("modelIdentifier")
+        self.vars = []
+        for sv in kids(kid(root, "ModelVariables"), "ScalarVariable"):
+            ty = next(local(c.tag) for c in sv if local(c.tag) in
+                      ("Real", "Integer", "Boolean", "String", "Enumeration"))
+            self.vars.append(dict(name=sv.get("name"), vr=int(sv.get("valueReference")),
+                                  causality=sv.get("causality", "local"),
+                                  type="Integer" if ty == "Enumeration" else ty))
+        self.index = {v["name"]: i for i, v in enumerate(self.vars)}
+        inputs = {i for i, v in enumerate(self.vars) if v["causality"] == "input"}
+        self.deps = {}
+        for u in kids(kid(kid(root, "ModelStructure"), "Outputs"), "Unknown"):
+            d = u.get("dependencies")
+            self.deps[int(u.get("index")) - 1] = inputs if d is None else \
+                {int(x) - 1 for x in d.split()}
+
+
+# ------------------------------------------------------------------------- the FMPy master
+
+class FmpyMaster:
+    def __init__(self, ssp_path, workdir, stop=None, step=None):
+        from fmpy import extract
+        from fmpy.fmi2 import FMU2Slave
+
+        self.ssp = Ssp(ssp_path, pathlib.Path(workdir) / "ssp")
+        if stop is not None:
+            self.ssp.stop = stop
+        if step is not None:
+            self.ssp.step = step
+        self.names = [n for n, _ in self.ssp.components]
+        self.models, self.slaves = [], []
+        for name, fmu in self.ssp.components:
+            m = Model(fmu)
+            unzip = extract(str(fmu), unzipdir=str(pathlib.Path(workdir) / f"fmu_{name}"))
+            s = FMU2Slave(guid=m.guid, unzipDirectory=unzip, modelIdentifier=m.identifier,
+                          instanceName=name)
+            self.models.append(m)
+            self.slaves.append(s)
+        ci = {n: i for i, n in enumerate(self.names)}
+        self.conns = []
+        for (a, av), (b, bv) in self.ssp.connections:
+            fa, fb = self.models[ci[a]], self.models[ci[b]]
+            src, dst = fa.vars[fa.index[av]], fb.vars[fb.index[bv]]
+            if src["type"] != "Real" or dst["type"] != "Real":
+                raise NotImplementedError(f"non-Real connection {a}.{av} -> {b}.{bv}")
+            self.conns.append(((ci[a], fa.index[av]), (ci[b], fb.index[bv])))
+        self.plan_step = self.plan([c for c in self.conns
+                                    if self.var(c[1])["causality"] == "input"])
+        self.plan_all = self.plan(self.conns)
+        # Recorded: every connected source variable, in connection order (cosim-master's
+        # default), read with one getReal per FMU.
+        rec = []
+        for src, _ in self.conns:
+            if src not in rec:
+                rec.append(src)
+        self.rec_cols = rec
+        self.rec_plan = []
+        for c in range(len(self.slaves)):
+            idx = [k for k, (cc, _) in enumerate(rec) if cc == c]
+            if idx:
+                self.rec_plan.append((c, [self.var(rec[k])["vr"] for k in idx], idx))
+
+    def var(self, cv):
+        return self.models[cv[0]].vars[cv[1]]
+
+    def plan(self, conns):
+        """Connections in levels of the output -> input feedthrough; within a level, one
+        getReal per source FMU and one setReal per destination FMU."""
+        level = [0] * len(conns)
+        for _ in range(len(conns) + 1):
+            changed = False
+            for b, ((fc, fv), _) in enumerate(conns):
+                for a, (_, (tc, tv)) in enumerate(conns):
+                    if tc == fc and tv in self.models[fc].deps.get(fv, ()) \
+                            and level[b] < level[a] + 1:
+                        level[b] = level[a] + 1
+                        changed = True
+            if not changed:
+                break
+        else:
+            raise RuntimeError("algebraic loop among the connections")
+        steps = []
+        for lv in range(max(level, default=-1) + 1):
+            cs = [c for c, l in zip(conns, level) if l == lv]
+            gets = {}
+            for (fc, fv), _ in cs:
+                gets.setdefault(fc, [])
+                if fv not in gets[fc]:
+                    gets[fc].append(fv)
+            sets = {}
+            for (fc, fv), (tc, tv) in cs:
+                sets.setdefault(tc, []).append((fc, gets[fc].index(fv),
+                                                self.models[tc].vars[tv]["vr"]))
+            steps.append(([(fc, [self.models[fc].vars[v]["vr"] for v in vs])
+                           for fc, vs in gets.items()],
+                          [(tc, [vr for _, _, vr in s], [(fc, k) for fc, k, _ in s])
+                           for tc, s in sets.items()]))
+        return steps
+
+    def propagate(self, plan):
+        for gets, sets in plan:
+            got = {fc: self.slaves[fc].getReal(vrs) for fc, vrs in gets}
+            for tc, vrs, srcs in sets:
+                self.slaves[tc].setReal(vrs, [got[fc][k] for fc, k in srcs])
+
+    def snapshot(self, plan):
+        vals = []
+        for gets, _ in plan:
+            for fc, vrs in gets:
+                vals += self.slaves[fc].getReal(vrs)
+        return vals
+
+    def record(self):
+        row = [0.0] * len(self.rec_cols)
+        for c, vrs, idx in self.rec_plan:
+            for k, x in zip(idx, self.slaves[c].getReal(vrs)):
+                row[k] = x
+        return row
+
+    def run(self):
+        s = self.ssp
+        for sl in self.slaves:
+            sl.instantiate()
+            sl.setupExperiment(startTime=s.start, stopTime=s.stop)
+        for sl in self.slaves:
+            sl.enterInitializationMode()
+        for comp, var, value in s.params:
+            c = self.names.index(comp)
+            v = self.models[c].vars[self.models[c].index[var]]
+            setter = getattr(self.slaves[c], "set" + v["type"])
+            setter([v["vr"]], [float(value) if v["type"] == "Real" else value])
+        prev = None
+        for _ in range(20):  # propagate until a pass sets the values of the pass before
+            self.propagate(self.plan_all)
+            cur = self.snapshot(self.plan_all)
+            if cur == prev:
+                break
+            prev = cur
+        else:
+            raise RuntimeError("initialization did not settle")
+        for sl in self.slaves:
+            sl.exitInitializationMode()
+        self.propagate(self.plan_step)
+        times = [s.start]
+        rows = [self.record()]
+        do_step = [0.0] * len(self.slaves)
+        n = round((s.stop - s.start) / s.step)
+        t_loop = time.perf_counter()
+        for k in range(n):
+            t = s.start + k * s.step
+            for c, sl in enumerate(self.slaves):
+                t0 = time.perf_counter()
+                sl.doStep(currentCommunicationPoint=t, communicationStepSize=s.step)
+                do_step[c] += time.perf_counter() - t0
+            self.propagate(self.plan_step)
+            times.append(s.start + (k + 1) * s.step)
+            rows.append(self.record())
+        loop = time.perf_counter() - t_loop
+        for sl in self.slaves:
+            sl.terminate()
+            sl.freeInstance()
+        return times, rows, dict(zip(self.names, do_step)), loop
+
+    def header(self):
+        return [f"{self.names[c]}.{self.models[c].vars[v]['name']}" for c, v in self.rec_cols]
+
+
+def run_fmpy(ssp, stop=None, step=None):
+    """One FMPy run: (wall s, cpu s, times, rows, header, per-FMU doStep s, loop s)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        w0, c0 = time.perf_counter(), time.process_time()
+        m = FmpyMaster(ssp, tmp, stop, step)
+        times, rows, per_fmu, loop = m.run()
+        wall, cpu = time.perf_counter() - w0, time.process_time() - c0
+        return wall, cpu, times, rows, m.header(), per_fmu, loop
+
+
+def run_master(ssp, csv_path, extra=()):
+    """One cosim-master run: (wall s, cpu s of the child)."""
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    w0 = time.perf_counter()
+    p = subprocess.run([str(MASTER), "run", str(ssp), "--quiet", "-o", str(csv_path), *extra],
+                       capture_output=True, text=True)
+    wall = time.perf_counter() - w0
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if p.returncode != 0:
+        raise RuntimeError(f"cosim-master failed on {ssp} (exit {p.returncode}):\n{p.stderr}")
+    return wall, (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime), p.stderr
+
+
+def master_timing(ssp, tmp, extra=()):
+    """cosim-master's own breakdown (--timing): ms in FMU calls and in the master."""
+    p = subprocess.run([str(MASTER), "run", str(ssp), "--timing", "-o", str(tmp / "t.csv"),
+                        *extra],
+                       capture_output=True, text=True)
+    text = p.stdout + p.stderr
+    m = re.search(r"total ([\d.]+) ms.*?in FMU calls ([\d.]+) ms, master ([\d.]+) ms", text)
+    return None if m is None else dict(total_ms=float(m.group(1)), fmu_ms=float(m.group(2)),
+                                       master_ms=float(m.group(3)))
+
+
+def read_master_csv(path):
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+        rows = [[float(x) for x in line.split(",")] for line in f if line.strip()]
+    return header, rows
+
+
+def agreement(master_csv, times, rows, header):
+    mh, mrows = read_master_csv(master_csv)
+    if mh[1:] != header:
+        raise RuntimeError(f"recorded columns differ: cosim-master {mh[1:5]}..., FMPy {header[:4]}...")
+    if len(mrows) != len(rows):
+        raise RuntimeError(f"cosim-master wrote {len(mrows)} rows, FMPy {len(rows)}")
+    max_abs, max_rel, differ, n, nonfinite = 0.0, 0.0, 0, 0, 0
+    for mr, t, fr in zip(mrows, times, rows):
+        if abs(mr[0] - t) > 1e-12:
+            raise RuntimeError(f"time {mr[0]} vs {t}")
+        for a, b in zip(mr[1:], fr):
+            n += 1
+            if not (math.isfinite(a) and math.isfinite(b)):
+                nonfinite += 1
+                differ += not (a == b or (math.isnan(a) and math.isnan(b)))
+                continue
+            if a != b:
+                differ += 1
+                d = abs(a - b)
+                max_abs = max(max_abs, d)
+                max_rel = max(max_rel, d / max(abs(a), abs(b)))
+    return dict(values=n, differing=differ, max_abs_diff=max_abs, max_rel_diff=max_rel,
+                identical=differ == 0, nonfinite=nonfinite)
+
+
+# ------------------------------------------------------------------------- report
+
+def machine():
+    cpu = "unknown"
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return dict(cpu=cpu, cores=os.cpu_count(), python=platform.python_version(),
+                load_average=os.getloadavg())
+
+
+def markdown(res, runs, mach):
+    rig = res["scenarios"].get("paper_gait_rigid") or next(iter(res["scenarios"].values()))
+    L = ["## Benchmark", ""]
+    L.append(f"The paper's scenario, {rig['sim_s']:g} s simulated at a {rig['step_s']:g} s "
+             "communication step and 1 ms physics steps, run by cosim-master (release build, "
+             "`--quiet`, wall time around the process) and by an FMPy 2.0 master loop "
+             "(`fmpy.fmi2.FMU2Slave`, same FMUs, parameters, connections and Jacobi "
+             "zero-order hold; timed in-process from unpacking the SSP to freeing the "
+             f"instances), interleaved, median of {runs} runs each. Machine: {mach['cpu']}, "
+             f"{mach['cores']} cores shared with other work (load average "
+             f"{mach['load_average'][0]:.1f} at the start), so CPU times are given beside the "
+             "wall times. `.venv/bin/python scripts/bench_paper.py --runs "
+             f"{runs}` → `benchmark.json`.")
+    L.append("")
+    L.append("| scenario | H (s) | cosim-master wall (s) | CPU (s) | real-time factor | "
+             "FMPy wall (s) | CPU (s) | real-time factor | FMPy / cosim-master (wall, CPU) | "
+             "results |")
+    L.append("|---|---|---|---|---|---|---|---|---|---|")
+    for name, r in res["scenarios"].items():
+        a = r["agreement"]
+        agree = "identical (%d values)" % a["values"] if a["identical"] else \
+            f"{a['differing']} of {a['values']} differ, max {a['max_abs_diff']:.1e}"
+        note = " ¹" if name == "paper_gait" else ""
+        L.append(f"| `{name.split('@')[0]}`{note} | {r['step_s']:g} | "
+                 f"{r['master']['wall_median']:.3f} | "
+                 f"{r['master']['cpu_median']:.3f} | {r['master']['rtf']:.0f}× | "
+                 f"{r['fmpy']['wall_median']:.3f} | {r['fmpy']['cpu_median']:.3f} | "
+                 f"{r['fmpy']['rtf']:.0f}× | {r['ratio_wall']:.2f}, {r['ratio_cpu']:.2f} | "
+                 f"{agree} |")
+    L.append(f"| the paper (MATLAB + Simscape + OpenSim, i9-10900X) | 0.1 | {PAPER_WALL_S:g} | | "
+             f"{PAPER_SIM_S / PAPER_WALL_S:.3f}× | | | | | |")
+    L.append("")
+    if "paper_gait" in res["scenarios"]:
+        L.append("¹ The paper's torque exchange runs to the end at 0.1 s but is numerically "
+                 "unstable with adaptation on (interaction torque beyond 10⁴ N·m after ~7 s, "
+                 "see the coupling study); timed for completeness only.")
+        L.append("")
+    fine = [r for n, r in res["scenarios"].items() if "@" in n]
+    L.append("At the paper's 0.1 s step the FMUs take almost all the time (200 communication "
+             "steps, 20 000 physics steps), so an FMPy loop in Python is about as fast as "
+             "cosim-master; both pay for unpacking the SSP and the FMUs, and cosim-master also "
+             "for its process start and the CSV." + "".join(
+                 f" At H = {r['step_s']:g} s ({r['sim_s'] / r['step_s']:.0f} communication "
+                 f"steps of `{r['name'].split('@')[0]}`) the master's own work shows: "
+                 f"cosim-master {r['master']['wall_median']:.2f} s, FMPy "
+                 f"{r['fmpy']['wall_median']:.2f} s ({r['ratio_wall']:.1f}× by wall time, "
+                 f"{r['ratio_cpu']:.1f}× by CPU time)." for r in fine))
+    L.append("")
+    mw = rig["master"]
+    L.append(f"**Against the paper**: cosim-master runs the stable scenario in "
+             f"{mw['wall_median']:.2f} s, {PAPER_WALL_S / mw['wall_median']:.0f}× less than the "
+             f"paper's {PAPER_WALL_S:g} s (different machines and models: the paper's OpenSim "
+             "inverse dynamics of the full Rajagopal model dominated its cost).")
+    met = mw["rtf"] >= TARGET_RTF
+    L.append("")
+    L.append(f"**Target ≥ {TARGET_RTF:g}× real time** (issue 7, 0.1 s communication, 1 ms "
+             f"physics): **{'met' if met else 'not met'}** — {mw['rtf']:.0f}× by wall time, "
+             f"{rig['sim_s'] / mw['cpu_median']:.0f}× by CPU time.")
+    prof = rig.get("profile", {})
+    if prof:
+        fm = rig["fmpy"]["do_step_median"]
+        tot = sum(fm.values())
+        L.append("")
+        L.append("**Where the time goes** (" + rig["name"] + "): "
+                 + ", ".join(f"{k} doStep {v:.3f} s ({100 * v / tot:.0f} %)"
+                             for k, v in fm.items())
+                 + " (FMPy run, median)" + (
+                     f"; cosim-master `--timing`: {prof['fmu_ms']:.0f} ms in FMU calls, "
+                     f"{prof['master_ms']:.1f} ms in the master itself, of {prof['total_ms']:.0f} ms"
+                     if "fmu_ms" in prof else "")
+                 + f"; process start-up, unpacking and CSV: about "
+                 f"{max(0.0, mw['wall_median'] - prof.get('total_ms', 0) / 1000):.2f} s.")
+        ex = fm.get("exo", 0.0)
+        steps = rig["sim_s"] / 0.001
+        L.append(f"The exo FMU's rapier physics (two 3-link multibodies with foot contact, "
+                 f"{steps:.0f} internal steps, {1e6 * ex / steps:.1f} µs each) is "
+                 f"{100 * ex / tot:.0f} % of the FMU time; the exo alone runs at "
+                 f"{rig['sim_s'] / ex:.0f}× real time, so the target cannot be reached by the "
+                 "master: the exo's internal step would have to take ≤ "
+                 f"{1e6 * 0.001 / TARGET_RTF * (ex / tot):.0f} µs. "
+                 + rig.get("profile_note", ""))
+    L.append("")
+    a = rig["agreement"]
+    L.append("**Agreement**: " + (
+        f"cosim-master and the FMPy loop give identical results (all {a['values']} recorded "
+        "values of all communication points bit for bit)." if a["identical"] else
+        f"{a['differing']} of {a['values']} values differ, by at most {a['max_abs_diff']:.2e} "
+        f"(relative {a['max_rel_diff']:.1e})."))
+    L.append("")
+    return "\n".join(L) + "\n"
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--runs", type=int, default=5)
+    ap.add_argument("--out", default=str(ROOT / "out" / "paper"))
+    ap.add_argument("--scenarios", default=",".join(SCENARIOS))
+    ap.add_argument("--stop-time", type=float, default=None,
+                    help="stop time in s (default: the scenario's, 20 s; for quick checks)")
+    ap.add_argument("--profile-note", default=PROFILE_NOTE,
+                    help="a sentence appended to the profile paragraph")
+    a = ap.parse_args(argv)
+    names = [s for s in a.scenarios.split(",") if s]
+    missing = [p for p in [MASTER] + [SSP_DIR / f"{n.split('@')[0]}.ssp" for n in names]
+               if not p.exists()]
+    if missing:
+        sys.exit("bench_paper: missing " + ", ".join(map(str, missing))
+                 + "\n  build them with scripts/build and python3 scripts/scenarios.py")
+    try:
+        import fmpy  # noqa: F401
+    except ImportError:
+        sys.exit("bench_paper: FMPy is not installed (use .venv/bin/python, scripts/venv)")
+    out = pathlib.Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    mach = machine()
+    res = dict(runs=a.runs, machine=mach, paper=dict(wall_s=PAPER_WALL_S, sim_s=PAPER_SIM_S,
+                                                     rtf=PAPER_SIM_S / PAPER_WALL_S),
+               target_rtf=TARGET_RTF, scenarios={})
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = pathlib.Path(tmp)
+        for name in names:
+            base, _, step = name.partition("@")
+            step = float(step) if step else None
+            ssp = SSP_DIR / f"{base}.ssp"
+            sspinfo = Ssp(ssp, tmp / f"info_{name}")
+            if a.stop_time is not None:
+                sspinfo.stop = a.stop_time
+            if step is not None:
+                sspinfo.step = step
+            sim = sspinfo.stop - sspinfo.start
+            extra = [] if a.stop_time is None else ["--stop-time", repr(a.stop_time)]
+            extra += [] if step is None else ["--step", repr(step)]
+            mw, mc, fw, fc, loops, dsteps = [], [], [], [], [], []
+            agree = None
+            for k in range(a.runs):
+                csv_path = tmp / f"{name}.csv"
+                w, c, _ = run_master(ssp, csv_path, extra)
+                mw.append(w)
+                mc.append(c)
+                w, c, times, rows, header, per_fmu, loop = run_fmpy(ssp, a.stop_time, step)
+                fw.append(w)
+                fc.append(c)
+                loops.append(loop)
+                dsteps.append(per_fmu)
+                if agree is None:
+                    agree = agreement(csv_path, times, rows, header)
+                print(f"{name} run {k + 1}/{a.runs}: cosim-master {mw[-1]:.3f} s, "
+                      f"FMPy {fw[-1]:.3f} s", flush=True)
+            med = statistics.median
+            r = dict(name=name, sim_s=sim, step_s=sspinfo.step,
+                     master=dict(wall_median=med(mw), cpu_median=med(mc), wall_all=mw,
+                                 cpu_all=mc, rtf=sim / med(mw)),
+                     fmpy=dict(wall_median=med(fw), cpu_median=med(fc), wall_all=fw,
+                               cpu_all=fc, rtf=sim / med(fw), loop_median=med(loops),
+                               do_step_median={k: med(d[k] for d in dsteps)
+                                               for k in dsteps[0]}),
+                     agreement=agree)
+            r["ratio_wall"] = r["fmpy"]["wall_median"] / r["master"]["wall_median"]
+            r["ratio_cpu"] = r["fmpy"]["cpu_median"] / r["master"]["cpu_median"]
+            if name == names[0]:
+                r["profile"] = master_timing(ssp, tmp, extra) or {}
+                r["profile_note"] = a.profile_note
+            res["scenarios"][name] = r
+            print(f"{name}: cosim-master {r['master']['wall_median']:.3f} s "
+                  f"({r['master']['rtf']:.0f}x real time), FMPy {r['fmpy']['wall_median']:.3f} s "
+                  f"({r['fmpy']['rtf']:.0f}x), ratio {r['ratio_wall']:.2f}; results "
+                  + ("identical" if agree["identical"] else
+                     f"differ by up to {agree['max_abs_diff']:.2e}"), flush=True)
+    (out / "benchmark.json").write_text(json.dumps(res, indent=2) + "\n")
+    (out / "benchmark.md").write_text(markdown(res, a.runs, mach))
+    print(f"wrote {out / 'benchmark.md'} and {out / 'benchmark.json'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,41 @@
+"""The benchmark script on a short run (2 s simulated, one run each): cosim-master and the FMPy
+loop in scripts/bench_paper.py must give bit-identical results for the stable couplings, and
+the report files must be written."""
+import importlib.util
+import json
+
+import pytest
+
+from conftest import ROOT
+
+
+def load_bench():
+    spec = importlib.util.spec_from_file_location("bench_paper",
+                                                  ROOT / "scripts" / "bench_paper.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+bench = load_bench()
+
+
+def test_cosim_master_and_fmpy_loop_agree_exactly(tmp_path):
+    names = ["paper_gait_rigid", "paper_gait_added_mass"]
+    missing = [p for p in [bench.MASTER] + [bench.SSP_DIR / f"{n}.ssp" for n in names]
+               if not p.exists()]
+    if missing:
+        pytest.fail("missing " + ", ".join(map(str, missing))
+                    + ": run scripts/build and scripts/scenarios.py first")
+    assert bench.main(["--runs", "1", "--stop-time", "2", "--out", str(tmp_path),
+                       "--scenarios", ",".join(names)]) == 0
+    res = json.loads((tmp_path / "benchmark.json").read_text())
+    for n in names:
+        r = res["scenarios"][n]
+        assert r["sim_s"] == 2.0 and r["step_s"] == 0.1
+        a = r["agreement"]
+        assert a["identical"] and a["values"] > 0 and a["nonfinite"] == 0, a
+        assert r["master"]["rtf"] > 0 and r["fmpy"]["rtf"] > 0
+        assert set(r["fmpy"]["do_step_median"]) == {"exo", "human", "cpg"}
+    md = (tmp_path / "benchmark.md").read_text()
+    assert md.startswith("## Benchmark") and "1407" in md
