@@ -98,7 +98,7 @@ def run(coupling, step, stop_time, variant, workdir):
         cmd += ["--stop-time", repr(stop_time)]
     for j in JOINTS:
         cmd += ["--record", f"exo.q_{j}", "--record", f"human.tau_int_{j}"]
-    cmd += ["--record", "cpg.omega"]
+    cmd += ["--record", "cpg.omega"] + [x for j in JOINTS for x in ("--record", f"cpg.E_{j}")]
     t0 = time.perf_counter()
     p = subprocess.run(cmd, capture_output=True, text=True)
     wall = time.perf_counter() - t0
@@ -113,6 +113,7 @@ def run(coupling, step, stop_time, variant, workdir):
     qcol = [header.index(f"exo.q_{j}") for j in JOINTS]
     tcol = [header.index(f"human.tau_int_{j}") for j in JOINTS]
     wcol = header.index("cpg.omega")
+    ecol = [header.index(f"cpg.E_{j}") for j in JOINTS]
     data = np.array([[float(x) for x in r] for r in body]) if body else np.zeros((0, len(header)))
     t, q, tau, omega = data[:, 0], data[:, qcol], data[:, tcol], data[:, wcol]
     t_end = float(t[-1]) if len(t) else 0.0
@@ -128,6 +129,8 @@ def run(coupling, step, stop_time, variant, workdir):
     else:
         res.update(diverged=False, t_end=t_end, reason="")
     res["omega_end"] = float(omega[-1]) if len(t) else math.nan
+    # Interaction energy the CPG has integrated (eq. 4), summed over the joints, at the end.
+    res["E_end"] = float(data[-1, ecol].sum()) if len(t) else math.nan
     k = np.rint(t / GRID)
     on_grid = np.abs(t - k * GRID) < 1e-9 * max(1.0, t_end)
     res["grid_t"], res["q"], res["tau"] = t[on_grid], q[on_grid], tau[on_grid]
@@ -183,7 +186,8 @@ def study(steps, couplings, stop_time, variant, workdir, log=print):
 
 
 FIELDS = ["variant", "coupling", "ssp", "step_s", "status", "t_end_s", "max_dq_rad",
-          "rms_dq_rad", "max_dtau_Nm", "rms_dtau_Nm", "omega_end_rad_s", "wall_s", "reason"]
+          "rms_dq_rad", "max_dtau_Nm", "rms_dtau_Nm", "omega_end_rad_s", "E_sum_end_J", "wall_s",
+          "reason"]
 
 
 def write_csv(path, rows):
@@ -196,7 +200,8 @@ def write_csv(path, rows):
                         f"{r['t_end']:.6g}"]
                        + ["" if math.isnan(r[k]) else f"{r[k]:.6e}"
                           for k in ("max_dq", "rms_dq", "max_dtau", "rms_dtau")]
-                       + [f"{r['omega_end']:.6g}", f"{r['wall']:.3f}", r["reason"]])
+                       + [f"{r['omega_end']:.6g}", f"{r['E_end']:.6g}", f"{r['wall']:.3f}",
+                          r["reason"]])
 
 
 def read_csv(path):
@@ -210,7 +215,8 @@ def read_csv(path):
                 diverged=d["status"] == "diverged", t_end=num("t_end_s"),
                 max_dq=num("max_dq_rad"), rms_dq=num("rms_dq_rad"),
                 max_dtau=num("max_dtau_Nm"), rms_dtau=num("rms_dtau_Nm"),
-                omega_end=num("omega_end_rad_s"), wall=num("wall_s"), reason=d["reason"]))
+                omega_end=num("omega_end_rad_s"), E_end=num("E_sum_end_J"), wall=num("wall_s"),
+                reason=d["reason"]))
     return results
 
 
@@ -417,12 +423,17 @@ def findings(results, couplings, steps):
                   f"rad at {max(steps):g} s against the rigid coupling's "
                   f"{fmt(get(results, 'off', 'rigid', max(steps))['max_dq'])} rad. ")
         tq_on = [r for r in results.get("on", []) if r["coupling"] == "torque"]
-        if tq_on and all(r["diverged"] for r in tq_on):
+        if tq_on:
+            ok_on = [r["step"] for r in tq_on if not r["diverged"]]
             r = get(results, "on", "torque", max(steps))
-            s += (f"With adaptation on (the paper's set-up) it diverges at every step, at "
-                  f"{max(steps):g} s only after t = {r['t_end']:.2g} s (the master runs to the end, "
-                  "τ_int reaching 10⁴–10⁵ N·m): the adaptation speeds the gait up (below), and "
-                  "the faster motion destabilizes the held exchange.")
+            if r is not None and r["diverged"]:
+                s += (f"With adaptation on it also diverges at {max(steps):g} s, after "
+                      f"t = {r['t_end']:.2g} s. ")
+            elif ok_on:
+                s += ("With adaptation on it is stable at H = "
+                      + ", ".join(f"{h:g}" for h in sorted(ok_on, reverse=True)) + " s only. ")
+            else:
+                s += "With adaptation on it diverges at every step. "
         L += [s, ""]
     off = {r["step"]: r for r in results.get("off", []) if r["coupling"] == "added_mass"}
     nog = {r["step"]: r for r in results.get("off_noground", []) if r["coupling"] == "added_mass"}
@@ -450,7 +461,7 @@ def findings(results, couplings, steps):
             s += (f"**With foot contact it does not**: it levels off at max |Δq| ≈ "
                   f"{fmt(off[min(steps)]['max_dq'])} rad even at H = {min(steps):g} s, the "
                   "deviation concentrated in every stance phase (hip and ankle), with a stance "
-                  "ground reaction force about half the rigid system's (76 vs 156 N at 1 ms). The likely "
+                  "ground reaction force about half the rigid system's (peak 76 vs 156 N at 1 ms, adaptation off). The likely "
                   "cause is in the exo FMU: it computes the human's inertial torque −M_h q̈ from "
                   "an acceleration predicted without the contacts (fmu-exo/src/model.rs, "
                   "`internal_step` → `predict`: \"contacts and joint limits are not part of the "
@@ -462,21 +473,48 @@ def findings(results, couplings, steps):
         L += [s, ""]
     on = results.get("on", [])
     if on:
-        rg = sorted((r for r in on if r["coupling"] == "rigid" and not r["diverged"]),
+        s = "**Adaptation on** (the paper's set-up, with the scenario's adaptation gains). "
+        if "off" in results:
+            same = all(stability_text(on, c) == stability_text(results["off"], c)
+                       for c in couplings)
+            s += ("The stability picture is the same as with the CPG open-loop. " if same else
+                  "The stability picture differs from the open-loop CPG's (tables). ")
+        ron = sorted((r for r in on if r["coupling"] == "rigid" and not r["diverged"]
+                      and r["step"] != REF_STEP), key=lambda r: -r["step"])
+        if len(ron) >= 2:
+            p_on, _ = order_of(ron, "max_dq")
+            s += (f"The rigid coupling's error goes from {fmt(ron[0]['max_dq'])} rad at "
+                  f"H = {ron[0]['step']:g} s to {fmt(ron[-1]['max_dq'])} rad at "
+                  f"H = {ron[-1]['step']:g} s, observed order {p_on:.2f}")
+            roff = [r for r in results.get("off", []) if r["coupling"] == "rigid"]
+            if roff:
+                s += f" (open-loop CPG: {order_of(roff, 'max_dq')[0]:.2f})"
+            s += ("; the adaptation integrates the sampled exchange, so the reference "
+                  "trajectory itself moves with H and convergence is slower and less regular. ")
+        om = [r["omega_end"] for r in on if not r["diverged"]]
+        if om:
+            s += (f"ω(20 s) lies between {min(om):.3g} and {max(om):.3g} rad/s over the stable "
+                  "runs (Ω0 = 1.26). ")
+        ro = sorted((r for r in results.get("off", []) if r["coupling"] == "rigid"
+                     and not r["diverged"] and math.isfinite(r.get("E_end", math.nan))),
                     key=lambda r: -r["step"])
-        s = ("**Adaptation on.** With the adaptive CPG in the loop no coupling converges "
-             "within 20 s: even the rigid coupling differs from the reference by ~1 rad at "
-             "every step above 1 ms (table), because the adaptation is extremely sensitive to "
-             "the step. The frequency at the end, ω(20 s), is "
-             + ", ".join(f"{r['omega_end']:.2g}" for r in rg) + " rad/s for the rigid coupling "
-             "at H = " + ", ".join(f"{r['step']:g}" for r in rg) + " s (Ω0 = 1.26): ω integrates "
-             "the interaction energy E = ∫dz(−τ_int) q̇ (eq. 4), which a passive, conservative "
-             "human makes periodic only when τ_int and q̇ are exact; the sampled, held τ_int and "
-             "the staircase references leave a net energy per stride that grows with H, and the "
-             "faster gait it produces raises the torques further. So the coupling's accuracy "
-             "can only be judged with the CPG open-loop (the second and third tables), and "
-             "whatever the adaptation does at 0.1 s (Table I, Fig. 4) depends on the "
-             "communication step as much as on the human-exoskeleton interaction.")
+        if ro:
+            s += ("The adaptation laws read the interaction energy E_k = ∫dz(−τ_int,k) q̇_k "
+                  "(eq. 4), which the CPG integrates from τ_int and q̇ sampled at the "
+                  "communication points and held, while the exo tracks its references as a "
+                  "staircase; the sampling alone shifts that energy: with the CPG open-loop "
+                  "(the same reference at every step) the summed energy at the end, "
+                  "ΣE_k(20 s), is " + ", ".join(f"{r['E_end']:+.1f}" for r in ro)
+                  + " J at H = " + ", ".join(f"{r['step']:g}" for r in ro) + " s — energy the "
+                  "frequency and amplitude laws take for human effort. With the transcribed "
+                  "gains (ψ = 0.141, λ = 0.056, β = 2, the FMU defaults) this made ω run to "
+                  "7.2 rad/s at H = 0.1 s and 0.95 rad/s at 1 ms for the rigid coupling, and "
+                  "every coupling stayed ~1 rad from the reference at every step (measured "
+                  "before the scenario's gains were sized to the passive leg, "
+                  "scripts/paper_params.txt). For the adaptation's results to be independent of "
+                  "H, the CPG would need the interaction work integrated at the physics rate "
+                  "(e.g. an exo or human FMU output of ∫τ_int q̇ dt over each step) rather than "
+                  "products of held samples.")
         L += [s, ""]
     return L
 

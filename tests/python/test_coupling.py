@@ -1,5 +1,5 @@
 """The coupling study's physics, on a short run (scripts/coupling_study.py, 5 s instead of 20 s,
-steps 0.1, 0.02, 0.005 and the 1 ms reference; about 10 s in all).
+steps 0.1, 0.02, 0.005 and the 1 ms reference, three variants; about 10 s in all).
 
 Measured (20 s runs, out/paper/coupling.md): with the CPG as an open-loop reference
 (cpg.adaptation=false),
@@ -10,7 +10,8 @@ Measured (20 s runs, out/paper/coupling.md): with the CPG as an open-loop refere
   near 0.08 rad (the exo FMU's added-mass torque ignores the contacts: a known limitation,
   marked xfail below);
 - the paper's torque exchange is stable at 0.1 s and diverges within 0.2 s at 0.02 s and below.
-With adaptation on it also diverges at 0.1 s, after about 6.7 s.
+With adaptation on (the scenario's gains, scripts/paper_params.txt) the picture is the same, the
+rigid coupling converging more slowly over 20 s (order ~0.5) and regularly over 5 s.
 """
 import importlib.util
 import math
@@ -48,7 +49,7 @@ def study(tmp_path_factory):
     require_built()
     out = tmp_path_factory.mktemp("coupling")
     assert cs.main(["--out", str(out), "--stop-time", str(STOP),
-                    "--steps", ",".join(map(str, STEPS)), "--variants", "off,off_noground"]) == 0
+                    "--steps", ",".join(map(str, STEPS)), "--variants", "on,off,off_noground"]) == 0
     for f in ("coupling.csv", "coupling.md", "coupling_error.png"):
         assert (out / f).stat().st_size > 0, f
     return cs.read_csv(out / "coupling.csv"), (out / "coupling.md").read_text()
@@ -118,12 +119,15 @@ def test_torque_exchange_stable_at_coarse_steps_only(study):
     assert "torque exchange (paper) stable at H = 0.1 s; diverged at H = 0.02 s" in md
 
 
-def test_torque_exchange_with_adaptation_diverges_at_the_papers_step(tmp_path):
-    """As packed (adaptation on), the paper's coupling at 0.1 s runs stably for several seconds,
-    then the adaptation speeds the gait up and the held exchange diverges (about 6.7 s)."""
-    require_built()
-    r = cs.run("torque", 0.1, 10.0, "on", tmp_path)
-    assert r["diverged"] and 3.0 < r["t_end"] < 10.0, (r["t_end"], r["reason"])
-    assert r["rc"] == 0  # the master runs on: the divergence is the unbounded torque
-    r = cs.run("torque", 0.01, 1.0, "on", tmp_path)
-    assert r["diverged"] and r["rc"] == 1 and r["t_end"] < 0.5, r["reason"]
+def test_with_adaptation_rigid_converges_and_torque_exchange_diverges_below_01(study):
+    """As packed (adaptation on, the scenario's gains), over 5 s: the rigid coupling converges
+    (max |dq| 0.10, 0.021, 0.008 rad) and the paper's exchange behaves as with the CPG
+    open-loop, stable at 0.1 s and divergent below."""
+    results, md = study
+    assert_converges(rows(results, "on", "rigid"), min_order=0.6)
+    am = rows(results, "on", "added_mass")
+    assert not any(r["diverged"] for r in am)
+    tq = rows(results, "on", "torque")
+    assert not tq[0]["diverged"] and all(r["diverged"] and r["t_end"] < 0.5 for r in tq[1:]), \
+        [(r["step"], r["diverged"], r["t_end"]) for r in tq]
+    assert md.count("**diverged**") == sum(r["diverged"] for rs in results.values() for r in rs)
