@@ -31,9 +31,12 @@ SETTLE_S = 2.0
 # The paper's perturbation: a step decrease of 20 N·m on the right hip actuator (joint 1).
 PERTURBATION = {"exo.disturbance_joint": "1", "exo.disturbance_torque": "-20",
                 "exo.disturbance_start": "13.0", "exo.disturbance_stop": "13.5"}
-# Recovered: the perturbed right-hip interaction torque stays within this band of the
-# unperturbed trace from then on.
-RECOVERY_BAND_NM = 0.5
+# Recovered: the perturbed right-hip interaction torque is back within this fraction of the
+# unperturbed run's RMS of the unperturbed trace and stays there for RECOVERY_HOLD_S. Foot-belt
+# contacts later in the run can still differ (the CPG's integral laws keep a trace of the
+# perturbation), which the residual RMS after recovery reports.
+RECOVERY_BAND = 0.10
+RECOVERY_HOLD_S = 1.0
 
 RECORD = ["exo.q_*", "exo.qd_*", "exo.qdd_*", "exo.tau_motor_*", "exo.grf_*",
           "human.tau_int_*", "cpg.q_ref_*", "cpg.qd_ref_*", "cpg.omega", "cpg.rho_*",
@@ -84,26 +87,40 @@ def all_finite(d):
 
 
 def perturbation_response(nominal, perturbed, joint="r_hip"):
-    """Peak deviation of the interaction torque caused by the perturbation, and when it
-    returned for good to within RECOVERY_BAND_NM of the unperturbed trace."""
+    """How the perturbation shows in the interaction torque and how it is recovered."""
     t = nominal["time"]
-    dev = perturbed[f"human.tau_int_{joint}"] - nominal[f"human.tau_int_{joint}"]
+    ref = nominal[f"human.tau_int_{joint}"]
+    dev = perturbed[f"human.tau_int_{joint}"] - ref
     start = float(PERTURBATION["exo.disturbance_start"])
     stop = float(PERTURBATION["exo.disturbance_stop"])
+    nominal_rms = float(np.sqrt(np.mean(ref[window(nominal)] ** 2)))
+    band = RECOVERY_BAND * nominal_rms
     after = t >= start - 1e-9
-    peak_i = int(np.argmax(np.where(after, np.abs(dev), -1)))
-    outside = np.where(after & (np.abs(dev) > RECOVERY_BAND_NM))[0]
-    if len(outside) == 0:
-        recovered_at = start
-    elif outside[-1] + 1 < len(t):
-        recovered_at = float(t[outside[-1] + 1])
-    else:
-        recovered_at = float("inf")
-    nominal_peak = float(np.max(np.abs(nominal[f"human.tau_int_{joint}"])))
+    dt = float(t[1] - t[0])
+    hold = max(1, int(round(RECOVERY_HOLD_S / dt)))
+    recovered_at = float("inf")
+    for i in np.where(t >= stop - 1e-9)[0]:
+        if i + hold <= len(t) and np.all(np.abs(dev[i:i + hold]) <= band):
+            recovered_at = float(t[i])
+            break
+    rest = t >= recovered_at
+    residual = float(np.sqrt(np.mean(dev[rest] ** 2))) if np.any(rest) else float("inf")
+    late = float(np.max(np.abs(dev[rest]))) if np.any(rest) else float("inf")
+    transient = after & ~rest
+    peak_i = int(np.argmax(np.where(transient, np.abs(dev), -1)))
     return {"peak_deviation": float(abs(dev[peak_i])), "peak_time": float(t[peak_i]),
-            "recovered_at": recovered_at, "recovery_after_stop": recovered_at - stop,
+            "late_max_deviation": late,
+            "band": band, "nominal_rms": nominal_rms, "recovered_at": recovered_at,
+            "recovery_after_stop": recovered_at - stop, "residual_rms": residual,
             "max_abs_perturbed": float(np.max(np.abs(perturbed[f"human.tau_int_{joint}"]))),
-            "max_abs_nominal": nominal_peak, "band": RECOVERY_BAND_NM}
+            "max_abs_nominal": float(np.max(np.abs(ref)))}
+
+
+# The paper's wiring (held torque exchange) and the monolithic reference (human segments
+# rigidly attached to the exoskeleton links); both are reported.
+SCENARIOS = ["paper_gait", "paper_gait_rigid"]
+CASES = {"adaptation_on": {}, "adaptation_off": {"cpg.adaptation": "false"},
+         "perturbation": dict(PERTURBATION)}
 
 
 def run_paper(out, scenario="paper_gait"):
@@ -111,14 +128,12 @@ def run_paper(out, scenario="paper_gait"):
     ssp = SSP / f"{scenario}.ssp"
     if not ssp.exists():
         raise SystemExit(f"{ssp} does not exist: run scripts/build first")
-    cases = {"adaptation_on": {}, "adaptation_off": {"cpg.adaptation": "false"},
-             "perturbation": dict(PERTURBATION)}
     results, walls = {}, {}
-    for name, params in cases.items():
-        csv = out / f"{name}.csv"
+    for name, params in CASES.items():
+        csv = out / f"{scenario}_{name}.csv"
         rc, wall, err = run(ssp, csv, params)
         if rc != 0:
-            raise SystemExit(f"cosim-master failed on {name} (exit {rc}):\n{err}")
+            raise SystemExit(f"cosim-master failed on {scenario} {name} (exit {rc}):\n{err}")
         results[name] = load_csv(csv)
         walls[name] = wall
     return results, walls
@@ -178,64 +193,97 @@ def figures(out, res):
     plt.close(fig)
 
 
-def summary(out, res, walls, scenario):
-    on, off, pert = res["adaptation_on"], res["adaptation_off"], res["perturbation"]
-    rmse = tracking_rmse(on)
-    rms_on, rms_off = rms_tau(on), rms_tau(off)
-    p = perturbation_response(on, pert)
+def table_i(res):
+    on, off = rms_tau(res["adaptation_on"]), rms_tau(res["adaptation_off"])
+    return on, off, sum(on.values()), sum(off.values())
+
+
+def summary(out, all_res, all_walls):
+    main = SCENARIOS[0]
+    res, walls = all_res[main], all_walls[main]
+    on = res["adaptation_on"]
     sim_s = float(on["time"][-1] - on["time"][0])
-    lines = [f"# exo-cosim: the paper's experiment ({scenario}.ssp)", ""]
-    lines += ["Generated by `scripts/demo` (`scripts/paper.py`); figures in this folder.", ""]
-    lines += [f"## Tracking (Fig. 3)", "",
-              f"RMSE of the exoskeleton's joint angles against the CPG's references at the "
+    lines = ["# exo-cosim: the paper's experiment", ""]
+    lines += ["Generated by `scripts/demo` (`scripts/paper.py`). Figures 3–5 in this folder are "
+              f"from `{main}.ssp`: the paper's wiring, the human's inverse-dynamics torque held "
+              "over each 0.1 s step and applied to the exoskeleton. Every table also gives "
+              "`paper_gait_rigid.ssp`, the same system with the human's segments rigidly "
+              "attached to the exoskeleton links (the monolithic reference, exact at any step). "
+              "Scenario parameters: `scripts/paper_params.txt`.", ""]
+    lines += ["## Tracking (Fig. 3)", "",
+              "RMSE of the exoskeleton's joint angles against the CPG's references at the "
               f"communication points, adaptation on, excluding the first {SETTLE_S:g} s in which "
-              f"the exoskeleton settles under gravity against the held pelvis.", "",
-              "| joint | RMSE (rad) | RMSE (deg) |", "|---|---|---|"]
+              "the exoskeleton settles under gravity against the held pelvis.", "",
+              "| joint | " + " | ".join(f"{sc} (rad)" for sc in SCENARIOS) + " |",
+              "|---|" + "---|" * len(SCENARIOS)]
+    rmses = {sc: tracking_rmse(all_res[sc]["adaptation_on"]) for sc in SCENARIOS}
     for j in JOINTS:
-        lines.append(f"| {LABELS[j]} | {rmse[j]:.4f} | {np.degrees(rmse[j]):.2f} |")
-    worst = max(rmse.values())
-    lines += ["", f"Largest: {worst:.4f} rad (paper: < 0.10 rad for all joints).", ""]
-    tot_on, tot_off = sum(rms_on.values()), sum(rms_off.values())
+        lines.append(f"| {LABELS[j]} | " + " | ".join(f"{rmses[sc][j]:.4f}" for sc in SCENARIOS) + " |")
+    lines += ["", "Largest: " + ", ".join(f"{max(rmses[sc].values()):.4f} rad ({sc})"
+                                         for sc in SCENARIOS) +
+              " — the paper reports < 0.10 rad for all joints.", ""]
     lines += ["## Table I — RMS interaction torque before / after enabling adaptation", "",
-              f"RMS of the human FMU's tau_int over {SETTLE_S:g}–{sim_s:g} s.", "",
-              "| joint | off (N·m) | on (N·m) | change | paper off | paper on | paper change |",
-              "|---|---|---|---|---|---|---|"]
+              f"RMS of the human FMU's tau_int over {SETTLE_S:g}–{sim_s:g} s, N·m.", "",
+              "| joint | paper off | paper on | paper change | " +
+              " | ".join(f"{sc} off | on | change" for sc in SCENARIOS) + " |",
+              "|---|---|---|---|" + "---|---|---|" * len(SCENARIOS)]
+    tabs = {sc: table_i(all_res[sc]) for sc in SCENARIOS}
     for j in ["r_hip", "l_hip", "r_knee", "l_knee", "r_ankle", "l_ankle"]:
         po, pn = PAPER_TABLE_I[j]
-        lines.append(f"| {LABELS[j]} | {rms_off[j]:.2f} | {rms_on[j]:.2f} | "
-                     f"{100 * (rms_on[j] - rms_off[j]) / rms_off[j]:+.2f} % | {po:.2f} | {pn:.2f} | "
-                     f"{100 * (pn - po) / po:+.2f} % |")
+        row = f"| {LABELS[j]} | {po:.2f} | {pn:.2f} | {100 * (pn - po) / po:+.2f} % |"
+        for sc in SCENARIOS:
+            t_on, t_off = tabs[sc][0][j], tabs[sc][1][j]
+            row += f" {t_off:.2f} | {t_on:.2f} | {100 * (t_on - t_off) / t_off:+.2f} % |"
+        lines.append(row)
     p_off = sum(v[0] for v in PAPER_TABLE_I.values())
     p_on = sum(v[1] for v in PAPER_TABLE_I.values())
-    lines.append(f"| **total** | {tot_off:.2f} | {tot_on:.2f} | "
-                 f"{100 * (tot_on - tot_off) / tot_off:+.2f} % | {p_off:.2f} | {p_on:.2f} | "
-                 f"{100 * (p_on - p_off) / p_off:+.2f} % |")
-    lines += ["", "## Perturbation (Fig. 5)", "",
+    row = f"| **total** | {p_off:.2f} | {p_on:.2f} | {100 * (p_on - p_off) / p_off:+.2f} % |"
+    for sc in SCENARIOS:
+        t_on, t_off = tabs[sc][2], tabs[sc][3]
+        row += f" {t_off:.2f} | {t_on:.2f} | **{100 * (t_on - t_off) / t_off:+.2f} %** |"
+    lines += [row, "",
+              "The paper states a 6.2 % lower total effort; the sum of its own Table I falls by "
+              f"{100 * (p_off - p_on) / p_off:.2f} %.", ""]
+    lines += ["## Perturbation (Fig. 5)", "",
               f"−20 N·m on the right hip actuator from {PERTURBATION['exo.disturbance_start']} s "
-              f"to {PERTURBATION['exo.disturbance_stop']} s, adaptation on.", "",
-              f"- peak deviation of the right-hip interaction torque from the unperturbed run: "
-              f"{p['peak_deviation']:.2f} N·m at {p['peak_time']:.2f} s",
-              f"- largest |tau_int| at the right hip: {p['max_abs_perturbed']:.2f} N·m perturbed, "
-              f"{p['max_abs_nominal']:.2f} N·m unperturbed",
-              f"- back within ±{p['band']:g} N·m of the unperturbed trace for good at "
-              f"{p['recovered_at']:.2f} s, {p['recovery_after_stop']:.2f} s after the "
-              f"perturbation ends", ""]
-    lines += ["## Cost", "",
-              "| run | wall time (s) | real-time factor |", "|---|---|---|"]
-    for name, w in walls.items():
-        lines.append(f"| {name} | {w:.3f} | {sim_s / w:.0f}× |")
+              f"to {PERTURBATION['exo.disturbance_stop']} s, adaptation on. Recovered: the "
+              f"right-hip interaction torque is back within {100 * RECOVERY_BAND:g} % of the "
+              f"unperturbed RMS of the unperturbed trace and stays there for "
+              f"{RECOVERY_HOLD_S:g} s.", "",
+              "| | " + " | ".join(SCENARIOS) + " |", "|---|" + "---|" * len(SCENARIOS)]
+    pr = {sc: perturbation_response(all_res[sc]["adaptation_on"], all_res[sc]["perturbation"])
+          for sc in SCENARIOS}
+    rows = [("peak deviation from the unperturbed run until recovered (N·m)", "peak_deviation",
+             "{:.2f}"),
+            ("at (s)", "peak_time", "{:.1f}"),
+            ("largest perturbed torque (N·m)", "max_abs_perturbed", "{:.2f}"),
+            ("largest unperturbed torque (N·m)", "max_abs_nominal", "{:.2f}"),
+            ("recovery band (N·m)", "band", "{:.2f}"),
+            ("recovered at (s)", "recovered_at", "{:.1f}"),
+            ("recovery time after the perturbation ends (s)", "recovery_after_stop", "{:.1f}"),
+            ("RMS deviation after recovery (N·m)", "residual_rms", "{:.2f}"),
+            ("largest deviation after recovery (N·m)", "late_max_deviation", "{:.2f}")]
+    for label, key, fmt in rows:
+        lines.append(f"| {label} | " + " | ".join(fmt.format(pr[sc][key]) for sc in SCENARIOS) + " |")
+    lines += ["", "## Cost", "", "| run | wall time (s) | real-time factor |", "|---|---|---|"]
+    for sc in SCENARIOS:
+        for name, w in all_walls[sc].items():
+            lines.append(f"| {sc} {name} | {w:.3f} | {sim_s / w:.0f}× |")
     lines += ["", f"The paper: {PAPER_WALL_S:g} s wall time for {sim_s:g} s simulated "
-              f"(real-time factor ≈ {sim_s / PAPER_WALL_S:.3f}); the adaptation-on run here is "
-              f"{PAPER_WALL_S / walls['adaptation_on']:.0f}× faster (different machines; the "
-              f"benchmark below compares peers measured in the same run).", ""]
-    for extra in ["coupling.md", "benchmark.md", "adaptation.md"]:
-        f = out / extra
+              f"(real-time factor ≈ {sim_s / PAPER_WALL_S:.3f}) on an i9-10900X; the "
+              f"adaptation-on run here took {walls['adaptation_on']:.2f} s, "
+              f"{PAPER_WALL_S / walls['adaptation_on']:.0f}× less (different machines: the "
+              "benchmark section compares peers measured in the same run).", ""]
+    for extra in ["adaptation.md", "coupling.md", "benchmark.md"]:
+        f = ROOT / "docs" / extra if extra == "adaptation.md" else out / extra
         if f.exists():
             lines += [f.read_text().rstrip(), ""]
     (out / "summary.md").write_text("\n".join(lines))
-    metrics = {"tracking_rmse": rmse, "rms_tau_on": rms_on, "rms_tau_off": rms_off,
-               "total_change_percent": 100 * (tot_on - tot_off) / tot_off,
-               "perturbation": p, "wall_s": walls, "settle_s": SETTLE_S}
+    metrics = {sc: {"tracking_rmse": rmses[sc], "rms_tau_on": tabs[sc][0],
+                    "rms_tau_off": tabs[sc][1],
+                    "total_change_percent": 100 * (tabs[sc][2] - tabs[sc][3]) / tabs[sc][3],
+                    "perturbation": pr[sc], "wall_s": all_walls[sc]} for sc in SCENARIOS}
+    metrics["settle_s"] = SETTLE_S
     (out / "metrics.json").write_text(json.dumps(metrics, indent=2))
     return metrics
 
@@ -243,7 +291,6 @@ def summary(out, res, walls, scenario):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--out", default=str(ROOT / "out" / "paper"))
-    ap.add_argument("--scenario", default="paper_gait")
     ap.add_argument("--skip-studies", action="store_true",
                     help="do not run the coupling study and the benchmark")
     args = ap.parse_args(argv)
@@ -252,19 +299,20 @@ def main(argv=None):
     py = sys.executable
     if not args.skip_studies:
         for script in ["coupling_study.py", "bench_paper.py"]:
-            path = ROOT / "scripts" / script
-            if path.exists():
-                subprocess.run([py, str(path), "--out", str(out)], check=True)
-    res, walls = run_paper(out, args.scenario)
-    for name, d in res.items():
-        if not all_finite(d):
-            raise SystemExit(f"{name}: non-finite values in the results")
-    figures(out, res)
-    m = summary(out, res, walls, args.scenario)
+            subprocess.run([py, str(ROOT / "scripts" / script), "--out", str(out)], check=True)
+    all_res, all_walls = {}, {}
+    for sc in SCENARIOS:
+        all_res[sc], all_walls[sc] = run_paper(out, sc)
+        for name, d in all_res[sc].items():
+            if not all_finite(d):
+                raise SystemExit(f"{sc} {name}: non-finite values in the results")
+    figures(out, all_res[SCENARIOS[0]])
+    m = summary(out, all_res, all_walls)
     print((out / "summary.md").read_text())
-    worst = max(m["tracking_rmse"].values())
-    print(f"wrote {out}: worst tracking RMSE {worst:.4f} rad, total interaction torque change "
-          f"{m['total_change_percent']:+.2f} %")
+    for sc in SCENARIOS:
+        print(f"{sc}: worst tracking RMSE {max(m[sc]['tracking_rmse'].values()):.4f} rad, total "
+              f"interaction torque change {m[sc]['total_change_percent']:+.2f} %")
+    print(f"wrote {out}")
     return 0
 
 

@@ -1,0 +1,74 @@
+"""The paper's headline results, asserted on fresh runs of the scenarios in target/ssp/ with
+the code scripts/demo uses to write out/paper/summary.md."""
+import pathlib
+import sys
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "scripts"))
+import paper  # noqa: E402
+
+# Stated in summary.md's perturbation section: recovered within this long after it ends.
+RECOVERY_LIMIT_S = 2.0
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    out = tmp_path_factory.mktemp("paper")
+    return {sc: paper.run_paper(out, sc)[0] for sc in paper.SCENARIOS}
+
+
+@pytest.mark.parametrize("scenario", paper.SCENARIOS)
+def test_no_nan_anywhere_and_the_runs_reach_20_s(runs, scenario):
+    for name, d in runs[scenario].items():
+        assert paper.all_finite(d), name
+        assert d["time"][-1] == pytest.approx(20.0)
+
+
+@pytest.mark.parametrize("scenario", paper.SCENARIOS)
+@pytest.mark.parametrize("case", ["adaptation_on", "adaptation_off"])
+def test_tracking_rmse_below_a_tenth_of_a_radian(runs, scenario, case):
+    rmse = paper.tracking_rmse(runs[scenario][case])
+    assert max(rmse.values()) < 0.10, rmse
+
+
+def test_adaptation_lowers_the_total_rms_interaction_torque_with_the_rigid_coupling(runs):
+    on, off, total_on, total_off = paper.table_i(runs["paper_gait_rigid"])
+    assert total_on < 0.98 * total_off, (total_on, total_off)
+    # The knees carry the saving (amplitude adaptation where the passive leg takes energy).
+    assert on["r_knee"] < off["r_knee"] and on["l_knee"] < off["l_knee"]
+
+
+def test_adaptation_moves_the_gait_and_keeps_it_in_bounds(runs):
+    d = runs["paper_gait"]["adaptation_on"]
+    assert np.ptp(d["cpg.rho_r_knee"]) > 0.01, "amplitude adapts"
+    assert np.ptp(d["cpg.xi_r_knee"]) > 1e-3, "offset adapts"
+    assert np.all(np.abs(d["cpg.omega"] - 2 * np.pi * 0.2) < 0.05), "frequency stays near 0.2 Hz"
+
+
+@pytest.mark.parametrize("scenario", paper.SCENARIOS)
+def test_perturbation_is_recovered_and_bounded(runs, scenario):
+    p = paper.perturbation_response(runs[scenario]["adaptation_on"], runs[scenario]["perturbation"])
+    assert p["peak_deviation"] > 2.0, "the perturbation shows in the interaction torque"
+    assert p["recovery_after_stop"] <= RECOVERY_LIMIT_S, p
+    assert p["max_abs_perturbed"] <= 1.5 * p["max_abs_nominal"], p
+    assert p["residual_rms"] <= 0.15 * p["nominal_rms"], p
+
+
+def test_the_perturbation_changes_nothing_before_it_starts(runs):
+    on, pert = runs["paper_gait"]["adaptation_on"], runs["paper_gait"]["perturbation"]
+    before = on["time"] < float(paper.PERTURBATION["exo.disturbance_start"]) - 1e-9
+    for j in paper.JOINTS:
+        np.testing.assert_array_equal(on[f"exo.q_{j}"][before], pert[f"exo.q_{j}"][before])
+        np.testing.assert_array_equal(on[f"human.tau_int_{j}"][before],
+                                      pert[f"human.tau_int_{j}"][before])
+
+
+def test_runs_are_bit_identical(tmp_path, runs):
+    csv = tmp_path / "again.csv"
+    rc, _, err = paper.run(paper.SSP / "paper_gait.ssp", csv, {"cpg.adaptation": "false"})
+    assert rc == 0, err
+    again = paper.load_csv(csv)
+    for k, v in runs["paper_gait"]["adaptation_off"].items():
+        np.testing.assert_array_equal(v, again[k], err_msg=k)
