@@ -17,8 +17,9 @@ value by value (they should agree exactly: same FMUs, same inputs, same call seq
 Runs are interleaved (master, FMPy, master, ...) so that load from other processes on the
 machine hits both alike; medians of --runs runs are reported, with CPU times beside the wall
 times. Scenarios: paper_gait_rigid (the stable coupling the demo should report),
-paper_gait_added_mass, and the paper's torque exchange paper_gait (it runs to 20 s, but its
-interaction torque grows without bound: see coupling.md).
+paper_gait_added_mass, the paper's torque exchange paper_gait (stable at 0.1 s, divergent at
+0.02 s and below: see coupling.md), and paper_gait_rigid at a 1 ms communication step, where
+the masters' own per-step work shows.
 
 Writes OUT/benchmark.md (a section for summary.md) and OUT/benchmark.json.
 Usage: .venv/bin/python scripts/bench_paper.py [--runs 5] [--out out/paper]
@@ -355,6 +356,8 @@ def agreement(master_csv, times, rows, header):
     if len(mrows) != len(rows):
         raise RuntimeError(f"cosim-master wrote {len(mrows)} rows, FMPy {len(rows)}")
     max_abs, max_rel, differ, n, nonfinite = 0.0, 0.0, 0, 0, 0
+    tau_cols = [k for k, h in enumerate(mh[1:]) if ".tau_int_" in h and h.startswith("human.")]
+    tau_max = max((abs(mr[1 + k]) for mr in mrows for k in tau_cols), default=math.nan)
     for mr, t, fr in zip(mrows, times, rows):
         if abs(mr[0] - t) > 1e-12:
             raise RuntimeError(f"time {mr[0]} vs {t}")
@@ -370,7 +373,7 @@ def agreement(master_csv, times, rows, header):
                 max_abs = max(max_abs, d)
                 max_rel = max(max_rel, d / max(abs(a), abs(b)))
     return dict(values=n, differing=differ, max_abs_diff=max_abs, max_rel_diff=max_rel,
-                identical=differ == 0, nonfinite=nonfinite)
+                identical=differ == 0, nonfinite=nonfinite, max_abs_tau_int=tau_max)
 
 
 # ------------------------------------------------------------------------- report
@@ -421,9 +424,13 @@ def markdown(res, runs, mach):
              f"{PAPER_SIM_S / PAPER_WALL_S:.3f}× | | | | | |")
     L.append("")
     if "paper_gait" in res["scenarios"]:
-        L.append("¹ The paper's torque exchange runs to the end at 0.1 s but is numerically "
-                 "unstable with adaptation on (interaction torque beyond 10⁴ N·m after ~7 s, "
-                 "see the coupling study); timed for completeness only.")
+        tmax = res["scenarios"]["paper_gait"]["agreement"]["max_abs_tau_int"]
+        L.append("¹ The paper's torque exchange: " + (
+            f"it runs to the end at 0.1 s but its interaction torque grows without bound (max "
+            f"|τ_int| {tmax:.3g} N·m); timed for completeness only." if tmax > 1000 else
+            f"stable at 0.1 s with these parameters (max |τ_int| {tmax:.3g} N·m), but it "
+            "diverges at communication steps of 0.02 s and below (coupling study), so the "
+            "stable couplings are the ones to report."))
         L.append("")
     fine = [r for n, r in res["scenarios"].items() if "@" in n]
     L.append("At the paper's 0.1 s step the FMUs take almost all the time (200 communication "
