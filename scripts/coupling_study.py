@@ -151,12 +151,12 @@ def compare(res, ref):
                 max_dtau=float(dt.max()), rms_dtau=float(np.sqrt(np.mean(dt ** 2))))
 
 
-def order_of(rows, key):
+def order_of(rows, key, min_points=2):
     """Least-squares slope of log(error) against log(H) over the finite, non-zero errors of one
     coupling, and the local orders between neighbouring steps."""
     pts = sorted(((r["step"], r[key]) for r in rows
                   if not r["diverged"] and math.isfinite(r[key]) and r[key] > 0), reverse=True)
-    if len(pts) < 2:
+    if len(pts) < min_points:
         return math.nan, []
     x, y = np.log([p[0] for p in pts]), np.log([p[1] for p in pts])
     slope = float(np.polyfit(x, y, 1)[0])
@@ -328,7 +328,7 @@ def orders(rows, couplings):
         rs = [r for r in rows if r["coupling"] == c]
         parts = []
         for key, what in (("max_dq", "max|Δq|"), ("max_dtau", "max|Δτ|")):
-            p, local = order_of(rs, key)
+            p, local = order_of(rs, key, min_points=3)
             if not math.isnan(p):
                 parts.append(f"{what} {p:.2f} (" + ", ".join(
                     f"{a:g}→{b:g}: {o:.1f}" for a, b, o in local) + ")")
@@ -360,6 +360,8 @@ def markdown(results, couplings, stop, steps):
         "150 N·m, unstable ones pass 10⁴ N·m); the time given is where that happened. "
         "Produced by `.venv/bin/python scripts/coupling_study.py`.")
     L.append("")
+    L.append("Cells: max |Δq| (rad) / max |Δτ_int| (N·m) against the reference.")
+    L.append("")
     for v, rows in results.items():
         L.append(f"**{VARIANTS[v][0]}**" + (f" (`--param {' --param '.join(VARIANTS[v][1])}`)"
                                             if VARIANTS[v][1] else "") + ":")
@@ -371,7 +373,8 @@ def markdown(results, couplings, stop, steps):
         o = orders(rows, couplings)
         if o:
             L.append("- Observed order (least-squares slope of log error vs log H over the stable "
-                     "runs; local orders between neighbouring steps in brackets):")
+                     "runs, where there are three or more; local orders between neighbouring "
+                     "steps in brackets):")
             L += o
         if v == "on":
             L.append("- ω at the end (rad/s, Ω0 = 1.26): " + "; ".join(
