@@ -1,8 +1,10 @@
 """Shared fixtures for the Python cross-checks: where the repository, the FMUs and the shared
 data are. FMUs are built by scripts/build; a missing FMU fails the test that needs it."""
+import csv
 import pathlib
 import subprocess
 
+import numpy as np
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -33,3 +35,23 @@ def fmu_path(name):
 @pytest.fixture
 def fmu():
     return fmu_path
+
+
+def read_columns(path):
+    """A CSV written by an in-process runner, as {column: float array}."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header, body = rows[0], rows[1:]
+    return {name: np.array([float(r[i]) for r in body]) for i, name in enumerate(header)}
+
+
+def bit_mismatches(result, other, names):
+    """Where two runs differ in any bit, named by variable and time (first few)."""
+    out = []
+    for name in names:
+        a = np.ascontiguousarray(result[name], dtype=np.float64).view(np.uint64)
+        b = np.ascontiguousarray(other[name], dtype=np.float64).view(np.uint64)
+        if not np.array_equal(a, b):
+            k = int(np.argmax(a != b))
+            out.append(f"{name} at t={other['time'][k]}: {result[name][k]!r} vs {other[name][k]!r}")
+    return out

@@ -8,7 +8,7 @@ import sys
 import numpy as np
 from fmpy import read_model_description, simulate_fmu
 
-from conftest import ROOT, fmu_path
+from conftest import ROOT, fmu_path, bit_mismatches, read_columns
 
 STEP = 0.1
 STOP = 10.0
@@ -63,10 +63,7 @@ def run_rust(tmp_path, names, values):
         cmd += ["--param", f"{k}={v!r}"]
     proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
-    with open(out, newline="") as f:
-        rows = list(csv.reader(f))
-    header, body = rows[0], rows[1:]
-    return {name: np.array([float(r[i]) for r in body]) for i, name in enumerate(header)}
+    return read_columns(out)
 
 
 def test_simulate_fmu_matches_the_in_process_model_bit_for_bit(tmp_path):
@@ -87,13 +84,7 @@ def test_simulate_fmu_matches_the_in_process_model_bit_for_bit(tmp_path):
     n = int(round(STOP / STEP)) + 1
     assert len(result) == n and len(rust["time"]) == n, (len(result), len(rust["time"]))
     assert np.array_equal(result["time"], rust["time"])
-    mismatched = []
-    for name in outputs:
-        a = np.ascontiguousarray(result[name], dtype=np.float64).view(np.uint64)
-        b = rust[name].view(np.uint64)
-        if not np.array_equal(a, b):
-            k = int(np.argmax(a != b))
-            mismatched.append(f"{name} at t={rust['time'][k]}: {result[name][k]!r} vs {rust[name][k]!r}")
+    mismatched = bit_mismatches(result, rust, outputs)
     assert not mismatched, "\n".join(mismatched[:10])
     # The run is not trivial: the adaptation moved, and a barrier was reached.
     assert np.ptp(result["omega"]) > 1e-3
