@@ -118,12 +118,23 @@ pub struct Running {
     /// Delivered torque of the last internal step.
     pub tau_motor: [f64; 6],
     pub qdd: [f64; 6],
+    /// Generalized force of the contact, friction and joint-limit impulses of the last internal
+    /// step (index 0 the pelvis slider, 1..=6 the joints), N·m: what rapier's constraint solver
+    /// added to the unconstrained step. Only tracked with the added-mass coupling.
+    pub constraint_force: [f64; NDOF],
 }
 
 impl Running {
     pub fn new(params: Params) -> ModelResult<Running> {
         let world = ExoWorld::build(&params).map_err(ModelError::error)?;
-        Ok(Running { params, world, tau_act: [0.0; 6], tau_motor: [0.0; 6], qdd: [0.0; 6] })
+        Ok(Running {
+            params,
+            world,
+            tau_act: [0.0; 6],
+            tau_motor: [0.0; 6],
+            qdd: [0.0; 6],
+            constraint_force: [0.0; NDOF],
+        })
     }
 
     fn disturbance(&self, t: f64) -> [f64; 6] {
@@ -168,7 +179,7 @@ impl Running {
         // the end of the step, q⁺ = q + dt v⁺.
         let d: [f64; 6] = std::array::from_fn(|j| p.kd[j] + dt * p.kp[j]);
         let forces: [f64; 6] = std::array::from_fn(|j| other[j] + tau0[j]);
-        match self.predict(&t, u, v, &forces, &d, dt) {
+        match self.predict(&t, u, v, &forces, &[0.0; NDOF], &d, dt) {
             Some(vplus) => std::array::from_fn(|j| tau0[j] - d[j] * vplus[j]),
             None => std::array::from_fn(|j| tau0[j] - p.kd[j] * v[j]),
         }
@@ -178,14 +189,17 @@ impl Running {
     /// plus gravity (and the body-weight support), with an implicit joint damping `d` and the
     /// human's mass matrix added to the exoskeleton's: (M + M_h + dt D) v⁺ = (M + M_h) v +
     /// dt (f + forces), f being gravity and the velocity-product terms of the exoskeleton
-    /// (M includes the armature, D the viscous friction).
-    /// Contacts and joint limits are not part of the prediction.
+    /// (M includes the armature, D the viscous friction), plus the generalized constraint
+    /// force `constraint` (slider first) taken as known.
+    /// Contacts and joint limits are not solved in the prediction.
+    #[allow(clippy::too_many_arguments)]
     fn predict(
         &self,
         t: &Terms,
         u: &Inputs,
         v: &[f64; 6],
         forces: &[f64; 6],
+        constraint: &[f64; NDOF],
         d: &[f64; 6],
         dt: f64,
     ) -> Option<[f64; 6]> {
@@ -202,7 +216,7 @@ impl Running {
         let mut f = t.gravity + t.velocity;
         if self.world.slider_dof.is_some() {
             vel[0] = self.world.pelvis_y().1;
-            f[0] += p.bws_fraction * p.total_mass() * p.gravity;
+            f[0] += p.bws_fraction * p.total_mass() * p.gravity + constraint[0];
         } else {
             for k in 0..NDOF {
                 a[(0, k)] = 0.0;
@@ -213,7 +227,7 @@ impl Running {
         }
         for j in 0..6 {
             vel[1 + j] = v[j];
-            f[1 + j] += forces[j];
+            f[1 + j] += forces[j] + constraint[1 + j];
         }
         let mut rhs = a * vel + f * dt;
         if self.world.slider_dof.is_none() {
@@ -225,6 +239,31 @@ impl Running {
         }
         let vplus = a.cholesky()?.solve(&rhs);
         Some(std::array::from_fn(|j| vplus[1 + j]))
+    }
+
+    /// The generalized force of the constraint impulses (contacts, friction, joint limits) of
+    /// the step just taken: (M + dt·c) Δv_c / dt, Δv_c the velocity change beyond rapier's
+    /// unconstrained one (rapier's constraint impulses act through M + dt·c; M is taken at the
+    /// start of the step).
+    fn constraint_force(&self, t: &Terms, v0: &[f64; 6], vy0: f64, dt: f64) -> [f64; NDOF] {
+        let (acc, acc_y) = self.world.free_acceleration();
+        let v1 = self.world.qd();
+        let mut dv = Vec7::zeros();
+        if self.world.slider_dof.is_some() {
+            dv[0] = self.world.pelvis_y().1 - vy0 - dt * acc_y;
+        }
+        for j in 0..6 {
+            dv[1 + j] = v1[j] - v0[j] - dt * acc[j];
+        }
+        let mut f = t.mass * dv;
+        for j in 0..6 {
+            f[1 + j] += dt * self.world.viscous[j] * dv[1 + j];
+        }
+        if self.world.slider_dof.is_none() {
+            // The pelvis row of the mass matrix is the fixed pelvis's reaction, not a dof.
+            f[0] = 0.0;
+        }
+        std::array::from_fn(|k| f[k] / dt)
     }
 
     /// One internal step at time `t`.
@@ -252,27 +291,38 @@ impl Running {
             self.tau_motor[j] = tau + dist[j];
             total[j] = self.tau_motor[j] - u.tau_int[j];
         }
+        let mut added_mass_terms = None;
         if u.m_h.is_some() {
-            // −M_h q̈ over this step, with q̈ predicted from the torques now known.
+            // −M_h q̈ over this step, with q̈ predicted from the torques now known and from the
+            // constraint (contact, friction, joint-limit) force of the last internal step: the
+            // human's inertia has to take its share of the ground reaction, or its predicted
+            // unobstructed fall would cancel part of its weight during stance.
             let terms = terms(&self.world, &v);
             let forces: [f64; 6] = std::array::from_fn(|j| total[j] + held_inertia[j]);
-            let vplus = self.predict(&terms, u, &v, &forces, &[0.0; 6], dt).ok_or_else(|| {
-                ModelError::error(format!(
-                    "t = {t} s: the exoskeleton's mass matrix plus the human's (M_h_* inputs) is not positive definite"
-                ))
-            })?;
+            let vplus = self
+                .predict(&terms, u, &v, &forces, &self.constraint_force, &[0.0; 6], dt)
+                .ok_or_else(|| {
+                    ModelError::error(format!(
+                        "t = {t} s: the exoskeleton's mass matrix plus the human's (M_h_* inputs) is not positive definite"
+                    ))
+                })?;
             let acc: [f64; 6] = std::array::from_fn(|j| (vplus[j] - v[j]) / dt);
             let inertial = u.m_h_times(&acc);
             for j in 0..6 {
                 total[j] += held_inertia[j] - inertial[j];
             }
+            added_mass_terms = Some(terms);
         }
         let pelvis_force = p.bws_fraction * p.total_mass() * p.gravity;
+        let vy0 = self.world.pelvis_y().1;
         self.world.apply(&total, pelvis_force);
         self.world.step(dt);
         let v1 = self.world.qd();
         for j in 0..6 {
             self.qdd[j] = (v1[j] - v[j]) / dt;
+        }
+        if let Some(terms) = &added_mass_terms {
+            self.constraint_force = self.constraint_force(terms, &v, vy0, dt);
         }
         if !self.world.world.quarantine().is_empty() {
             return Err(ModelError::error(format!(

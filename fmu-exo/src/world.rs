@@ -295,6 +295,20 @@ impl ExoWorld {
         std::array::from_fn(|j| self.joint_multibody(j).0.generalized_velocity()[self.dof[j]])
     }
 
+    /// rapier's unconstrained generalized accelerations of the last step (of its last solver
+    /// substep): gravity, applied and velocity-product forces, no contact or limit impulses.
+    /// Joints, then the pelvis slider (0 with a fixed pelvis).
+    pub fn free_acceleration(&self) -> ([f64; 6], f64) {
+        let a = std::array::from_fn(|j| {
+            self.joint_multibody(j).0.generalized_acceleration()[self.dof[j]]
+        });
+        let ay = match self.slider_dof {
+            Some(d) => self.joint_multibody(0).0.generalized_acceleration()[d],
+            None => 0.0,
+        };
+        (a, ay)
+    }
+
     /// Pelvis (hip axis) height and vertical velocity.
     pub fn pelvis_y(&self) -> (f64, f64) {
         let y = self.world.bodies[self.links[0]].translation().y;

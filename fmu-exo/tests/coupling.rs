@@ -31,8 +31,25 @@ fn reference(t: f64) -> ([f64; 6], [f64; 6]) {
 
 const BASE: [(&str, f64); 2] = [("ground_enabled", 0.0), ("gravity_compensation", 1.0)];
 
+/// Feet on the ground: the pelvis held 4 cm low, so that each foot is pressed into the belt
+/// around its leg's extension (stance phases with heel strike, flat foot and toe-off).
+const GROUND: [(&str, f64); 3] =
+    [("ground_enabled", 1.0), ("gravity_compensation", 1.0), ("pelvis_clearance", -0.04)];
+
 /// Joint angles at every 0.1 s over 4 s; Err if the run failed (diverged).
 fn run(h: f64, attach: bool, exchange: bool, added_mass: bool) -> Result<Vec<[f64; 6]>, String> {
+    run_with(&BASE, h, attach, exchange, added_mass).map(|(q, _)| q)
+}
+
+/// As [`run`] with the given base parameters; also the ground reaction of both feet summed
+/// over every communication step (N·s).
+fn run_with(
+    base: &[(&str, f64)],
+    h: f64,
+    attach: bool,
+    exchange: bool,
+    added_mass: bool,
+) -> Result<(Vec<[f64; 6]>, f64), String> {
     let names: Vec<[String; 4]> = LINKS
         .iter()
         .map(|l| {
@@ -44,7 +61,7 @@ fn run(h: f64, attach: bool, exchange: bool, added_mass: bool) -> Result<Vec<[f6
             ]
         })
         .collect();
-    let mut p: Vec<(&str, f64)> = BASE.to_vec();
+    let mut p: Vec<(&str, f64)> = base.to_vec();
     if attach {
         for (i, n) in names.iter().enumerate() {
             let s = HUMAN[i % 3];
@@ -66,6 +83,7 @@ fn run(h: f64, attach: bool, exchange: bool, added_mass: bool) -> Result<Vec<[f6
     let n = (4.0 / h).round() as usize;
     let every = (0.1 / h).round() as usize;
     let mut out = Vec::new();
+    let mut grf = 0.0;
     for k in 0..n {
         let t = k as f64 * h;
         let (qr, qdr) = reference(t);
@@ -102,6 +120,7 @@ fn run(h: f64, attach: bool, exchange: bool, added_mass: bool) -> Result<Vec<[f6
             return Err(format!("failed at t = {t}"));
         }
         sim.t = sim.inst.time();
+        grf += h * (sim.real("grf_r") + sim.real("grf_l"));
         if (k + 1) % every == 0 {
             let q = sim.joint("q");
             if q.iter().any(|x| !x.is_finite() || x.abs() > 10.0) {
@@ -110,7 +129,7 @@ fn run(h: f64, attach: bool, exchange: bool, added_mass: bool) -> Result<Vec<[f6
             out.push(q);
         }
     }
-    Ok(out)
+    Ok((out, grf))
 }
 
 fn max_dev(a: &[[f64; 6]], b: &[[f64; 6]]) -> f64 {
@@ -152,4 +171,26 @@ fn added_mass_coupling_converges_to_the_monolithic_reference() {
         }
         Err(e) => println!("H = 0.005 s: plain torque exchange {e}"),
     }
+}
+
+#[test]
+fn added_mass_coupling_with_foot_contact_matches_the_monolithic_reference() {
+    // The human's inertia has to take its share of the ground reaction: predicting its
+    // acceleration without the contacts let its unobstructed fall cancel part of its weight
+    // during stance (half the reference's ground reaction, 0.08 rad off at every step).
+    let mut errs = Vec::new();
+    for h in [0.1, 0.01] {
+        let (mono, grf_mono) = run_with(&GROUND, h, true, false, false).unwrap();
+        let (coupled, grf) = run_with(&GROUND, h, false, true, true)
+            .unwrap_or_else(|e| panic!("added-mass coupling with contact at H = {h}: {e}"));
+        let e = max_dev(&coupled, &mono);
+        println!(
+            "H = {h} s, feet on the ground: added-mass max |q - q_mono| = {e:.2e} rad, \
+             ground impulse {grf:.1} vs {grf_mono:.1} N.s"
+        );
+        assert!(grf_mono > 100.0, "the feet hardly touch the ground: {grf_mono} N.s");
+        assert!((grf - grf_mono).abs() < 0.03 * grf_mono, "ground impulse {grf} vs {grf_mono}");
+        errs.push(e);
+    }
+    assert!(errs[0] < 0.02 && errs[1] < 0.01, "{errs:?}");
 }
