@@ -48,7 +48,7 @@ fn run(args: &[String]) -> Result<(), String> {
             ));
         }
         if let Some((t_prev, _)) = rows.last() {
-            if !(cells[0] > *t_prev) {
+            if cells[0].partial_cmp(t_prev) != Some(std::cmp::Ordering::Greater) {
                 return Err(format!("{input}:{}: time {} does not increase", n + 1, cells[0]));
             }
         }

@@ -104,10 +104,14 @@ fn documentation() -> Vec<String> {
          mass matrix at the communication point (the human FMU's M_<j>_<k> outputs). When any is \
          non-zero, the exoskeleton treats tau_int as M_h qdd + (the rest), with qdd its own \
          qdd outputs at the start of the step, and replaces the held M_h qdd by M_h times its \
-         acceleration over each internal step, solved together with its own dynamics. This \
+         acceleration over each internal step, solved together with its own dynamics and \
+         with the constraint force (foot contact, friction, joint limits) of the previous \
+         internal step, so that the human's share of the ground reaction is carried. This \
          removes the one-step delay of the human's inertia that makes the plain torque \
          exchange unstable at small communication steps; with all M_h_* zero the exoskeleton \
-         feels exactly -tau_int.",
+         feels exactly -tau_int. The contacts themselves are solved with the exoskeleton's \
+         inertia alone: with foot contact the coupling stays near, but does not converge to, \
+         the rigid attachment (add_*), which is the coupling to use there.",
         "Human interaction: tau_int_* is the torque the exoskeleton applies to the human at each \
          joint, so the exoskeleton feels -tau_int_* there. q_*, qd_* are the joint angles and \
          velocities at the end of the step; qdd_* is the difference of the velocities over \

@@ -170,7 +170,7 @@ fn disturbance_is_added_after_saturation_in_its_window() {
         sim.step(1e-3);
         let tau = sim.joint("tau_motor");
         // The step from t uses the disturbance active at t.
-        let expected = if t >= 0.1 - 1e-12 && t < 0.15 - 1e-12 { -55.0 } else { -35.0 };
+        let expected = if (0.1 - 1e-12..0.15 - 1e-12).contains(&t) { -55.0 } else { -35.0 };
         assert_eq!(tau[3], expected, "t = {t}");
         for j in [0, 1, 2, 4, 5] {
             assert_eq!(tau[j], 0.0);

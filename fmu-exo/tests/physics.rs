@@ -409,8 +409,8 @@ fn attached_mass_properties_combine_rigidly_with_the_links() {
     sim.step(1e-5);
     let qdd = sim.joint("qdd");
     let mut leg = Leg { gravity: 0.0, ..DEFAULT_LEG };
-    for k in 0..3 {
-        leg.seg[k] = combine(DEFAULT_LEG.seg[k], add[k]);
+    for (k, a) in add.iter().enumerate() {
+        leg.seg[k] = combine(DEFAULT_LEG.seg[k], *a);
     }
     let expected = solve3(leg.mass_matrix(q), tau);
     for k in 0..3 {
@@ -442,9 +442,7 @@ fn attached_mass_properties_combine_rigidly_with_the_links() {
     }
     let qh = held.joint("q");
     let mut attached_only = Leg { ..DEFAULT_LEG };
-    for k in 0..3 {
-        attached_only.seg[k] = add[k];
-    }
+    attached_only.seg[..3].copy_from_slice(&add[..3]);
     let g = attached_only.holding_torque([qh[0], qh[1], qh[2]]);
     for k in 0..3 {
         let err = qh[k] - q_ref[k];
