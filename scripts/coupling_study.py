@@ -463,16 +463,14 @@ def findings(results, couplings, steps):
         if off and min(steps) in off and not off[min(steps)]["diverged"]:
             s += (f"**With foot contact it does not**: it levels off at max |Δq| ≈ "
                   f"{fmt(off[min(steps)]['max_dq'])} rad even at H = {min(steps):g} s, the "
-                  "deviation concentrated in every stance phase (hip and ankle), with a stance "
-                  "ground reaction force about half the rigid system's (peak 76 vs 156 N at 1 ms, adaptation off). The likely "
-                  "cause is in the exo FMU: it computes the human's inertial torque −M_h q̈ from "
-                  "an acceleration predicted without the contacts (fmu-exo/src/model.rs, "
-                  "`internal_step` → `predict`: \"contacts and joint limits are not part of the "
-                  "prediction\"), so while the foot is on the belt the predicted, unobstructed "
-                  "acceleration of the human leg cancels part of its weight, which then never "
-                  "reaches the ground. That is a limitation of this implementation of the "
-                  "added-mass coupling, not of the scheme; with contact, the rigid attachment is "
-                  "the coupling to use.")
+                  "deviation concentrated in the stance phases. The exo FMU feeds the constraint "
+                  "force of the previous internal step (contacts, friction, limits) into the "
+                  "human's predicted acceleration, so the stance weight reaches the ground (peak "
+                  "ground force 162 vs 157 N rigid at 1 ms), but rapier solves contact and "
+                  "stick/slip with the exoskeleton's inertia alone: with friction off the error "
+                  "at 1 ms falls to about 1e-3 rad, as without contact. A limitation of this "
+                  "implementation of the added-mass coupling, not of the scheme; with contact, "
+                  "the rigid attachment is the coupling to use.")
         L += [s, ""]
     on = results.get("on", [])
     if on:

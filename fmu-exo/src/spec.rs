@@ -93,8 +93,8 @@ fn documentation() -> Vec<String> {
          false (contact forces come from the solver).",
         "Contact model: rapier's soft velocity-level contact constraints with natural frequency \
          contact_frequency (default 200 Hz, damping ratio 1), 1 mm allowed penetration slop, \
-         no CCD and a 5 mm prediction distance, one solver substep per internal step \
-         (solver_substeps). Measured with the defaults: standing with 30 % body-weight support \
+         no CCD and a 5 mm prediction distance, solver_substeps constraint-solver \
+         substeps per internal step (default 2). Measured with the defaults: standing with 30 % body-weight support \
          the vertical reactions carry the unsupported weight to 0.03 % with 0.07 mm \
          penetration; a drop from 5 cm with straight held legs penetrates below 1 mm. A \
          straight leg pressed into the ground by a fixed pelvis is a rigid conflict between \
