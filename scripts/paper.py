@@ -208,7 +208,8 @@ def summary(out, all_res, all_walls):
               f"from `{main}.ssp`: the paper's wiring, the human's inverse-dynamics torque held "
               "over each 0.1 s step and applied to the exoskeleton. Every table also gives "
               "`paper_gait_rigid.ssp`, the same system with the human's segments rigidly "
-              "attached to the exoskeleton links (the monolithic reference, exact at any step). "
+              "attached to the exoskeleton links (the monolithic reference: exoskeleton and human in "
+              "one physics world, only the CPG's inputs sampled at the communication step). "
               "Scenario parameters: `scripts/paper_params.txt`.", ""]
     lines += ["## Tracking (Fig. 3)", "",
               "RMSE of the exoskeleton's joint angles against the CPG's references at the "
