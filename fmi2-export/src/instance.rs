@@ -163,6 +163,9 @@ pub struct Instance<M: Model> {
     dirty: bool,
     /// `initialize` ran in this initialization mode with the current values.
     init_done: bool,
+    /// The values before the step in progress, restored if the model discards it (a scratch
+    /// buffer kept between steps so the copy does not allocate).
+    before_step: Values,
     start_time: f64,
     stop_time: Option<f64>,
     /// The communication step of the current run of equal steps, and how many were taken.
@@ -239,6 +242,7 @@ impl<M: Model> Instance<M> {
             values: Values::from_spec(spec),
             dirty: true,
             init_done: false,
+            before_step: Values::from_spec(spec),
             start_time: 0.0,
             stop_time: None,
             steps_h: None,
@@ -585,7 +589,7 @@ impl<M: Model> Instance<M> {
             self.steps_h = None;
         }
         // FMI: after a discarded step the values are those of the last successful time.
-        let before = self.values.clone();
+        self.before_step.clone_from(&self.values);
         let mut log = LogAdapter {
             logger: &mut self.logger,
             on: self.logging_on,
@@ -606,7 +610,7 @@ impl<M: Model> Instance<M> {
                 Status::Ok
             }
             Err(e) => {
-                self.values = before;
+                std::mem::swap(&mut self.values, &mut self.before_step);
                 self.fail(e, true)
             }
         }

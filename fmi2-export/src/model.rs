@@ -55,9 +55,19 @@ impl std::fmt::Display for ModelError {
 pub type ModelResult<T = ()> = Result<T, ModelError>;
 
 /// The current values of every variable, indexed by value reference.
-#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Values {
     values: Vec<Value>,
+}
+
+impl Clone for Values {
+    fn clone(&self) -> Self {
+        Values { values: self.values.clone() }
+    }
+    /// Reuses the allocation: the layer copies the values before every step.
+    fn clone_from(&mut self, source: &Self) {
+        self.values.clone_from(&source.values);
+    }
 }
 
 impl Values {
