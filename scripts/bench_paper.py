@@ -38,12 +38,12 @@ import subprocess
 import sys
 import tempfile
 import time
-import xml.etree.ElementTree as ET
-import zipfile
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 MASTER = ROOT / "target" / "release" / "cosim-master"
 SSP_DIR = ROOT / "target" / "ssp"
+sys.path.insert(0, str(ROOT / "scripts"))
+from ssp_model import Model, Scenario  # noqa: E402
 # name[@step]: an SSP in target/ssp, optionally at another communication step.
 SCENARIOS = ["paper_gait_rigid", "paper_gait_added_mass", "paper_gait", "paper_gait_rigid@0.001"]
 PAPER_WALL_S, PAPER_SIM_S = 1407.0, 20.0
@@ -62,102 +62,6 @@ PROFILE_NOTE = (
     "100×, and it changes the contact results).")
 
 
-def local(tag):
-    return tag.rsplit("}", 1)[-1]
-
-
-def kids(el, name):
-    return [c for c in el if local(c.tag) == name] if el is not None else []
-
-
-def kid(el, name):
-    k = kids(el, name)
-    return k[0] if k else None
-
-
-# ------------------------------------------------------------------------- reading the SSP
-
-def parse_value(el):
-    kind, text = local(el.tag), el.get("value")
-    if kind == "Real":
-        return float(text)
-    if kind in ("Integer", "Enumeration"):
-        return int(text)
-    if kind == "Boolean":
-        return text in ("true", "1")
-    return text
-
-
-def bindings(owner, base):
-    """(name, value) of an element's ParameterBindings, inline or from .ssv files."""
-    out = []
-    for pb in kids(kid(owner, "ParameterBindings"), "ParameterBinding"):
-        if pb.get("source"):
-            pset = ET.parse(base / pb.get("source")).getroot()
-        else:
-            pset = kid(kid(pb, "ParameterValues"), "ParameterSet")
-        prefix = pb.get("prefix", "")
-        for p in kids(kid(pset, "Parameters"), "Parameter"):
-            out.append((prefix + p.get("name"), parse_value(list(p)[0])))
-    return out
-
-
-class Ssp:
-    """Components, parameter values, connections and experiment of an unpacked SSP."""
-
-    def __init__(self, path, workdir):
-        with zipfile.ZipFile(path) as z:
-            z.extractall(workdir)
-        base = pathlib.Path(workdir)
-        root = ET.parse(base / "SystemStructure.ssd").getroot()
-        system = kid(root, "System")
-        self.components = [(c.get("name"), base / c.get("source"))
-                           for c in kids(kid(system, "Elements"), "Component")]
-        names = sorted((n for n, _ in self.components), key=len, reverse=True)
-        self.params = []  # (component, variable, value), in binding order
-        for c in kids(kid(system, "Elements"), "Component"):
-            self.params += [(c.get("name"), n, v) for n, v in bindings(c, base)]
-        for n, v in bindings(system, base):
-            comp = next(c for c in names if n.startswith(c + "."))
-            self.params.append((comp, n[len(comp) + 1:], v))
-        self.connections = []
-        for c in kids(kid(system, "Connections"), "Connection"):
-            if kid(c, "LinearTransformation") is not None:
-                raise NotImplementedError("LinearTransformation in a connection")
-            self.connections.append(((c.get("startElement"), c.get("startConnector")),
-                                     (c.get("endElement"), c.get("endConnector"))))
-        de = kid(root, "DefaultExperiment")
-        self.start = float(de.get("startTime", 0))
-        self.stop = float(de.get("stopTime"))
-        self.step = float(next(e for e in de.iter() if local(e.tag) == "FixedStepAlgorithm")
-                          .get("baseStepSize"))
-
-
-class Model:
-    """Variables and output dependencies of a modelDescription.xml (read directly, so that an
-    absent `dependencies` attribute — depends on everything — is told from an empty one)."""
-
-    def __init__(self, fmu):
-        with zipfile.ZipFile(fmu) as z:
-            root = ET.fromstring(z.read("modelDescription.xml"))
-        self.guid = root.get("guid")
-        self.identifier = kid(root, "CoSimulation").get("modelIdentifier")
-        self.vars = []
-        for sv in kids(kid(root, "ModelVariables"), "ScalarVariable"):
-            ty = next(local(c.tag) for c in sv if local(c.tag) in
-                      ("Real", "Integer", "Boolean", "String", "Enumeration"))
-            self.vars.append(dict(name=sv.get("name"), vr=int(sv.get("valueReference")),
-                                  causality=sv.get("causality", "local"),
-                                  type="Integer" if ty == "Enumeration" else ty))
-        self.index = {v["name"]: i for i, v in enumerate(self.vars)}
-        inputs = {i for i, v in enumerate(self.vars) if v["causality"] == "input"}
-        self.deps = {}
-        for u in kids(kid(kid(root, "ModelStructure"), "Outputs"), "Unknown"):
-            d = u.get("dependencies")
-            self.deps[int(u.get("index")) - 1] = inputs if d is None else \
-                {int(x) - 1 for x in d.split()}
-
-
 # ------------------------------------------------------------------------- the FMPy master
 
 class FmpyMaster:
@@ -165,7 +69,7 @@ class FmpyMaster:
         from fmpy import extract
         from fmpy.fmi2 import FMU2Slave
 
-        self.ssp = Ssp(ssp_path, pathlib.Path(workdir) / "ssp")
+        self.ssp = Scenario(ssp_path, pathlib.Path(workdir) / "ssp")
         if stop is not None:
             self.ssp.stop = stop
         if step is not None:
@@ -181,7 +85,9 @@ class FmpyMaster:
             self.slaves.append(s)
         ci = {n: i for i, n in enumerate(self.names)}
         self.conns = []
-        for (a, av), (b, bv) in self.ssp.connections:
+        for (a, av), (b, bv), transform in self.ssp.connections:
+            if transform is not None:
+                raise NotImplementedError(f"LinearTransformation on {a}.{av} -> {b}.{bv}")
             fa, fb = self.models[ci[a]], self.models[ci[b]]
             src, dst = fa.vars[fa.index[av]], fb.vars[fb.index[bv]]
             if src["type"] != "Real" or dst["type"] != "Real":
@@ -214,7 +120,7 @@ class FmpyMaster:
             changed = False
             for b, ((fc, fv), _) in enumerate(conns):
                 for a, (_, (tc, tv)) in enumerate(conns):
-                    if tc == fc and tv in self.models[fc].deps.get(fv, ()) \
+                    if tc == fc and tv in self.models[fc].deps(fv, "step") \
                             and level[b] < level[a] + 1:
                         level[b] = level[a] + 1
                         changed = True
@@ -519,7 +425,7 @@ def main(argv=None):
             base, _, step = name.partition("@")
             step = float(step) if step else None
             ssp = SSP_DIR / f"{base}.ssp"
-            sspinfo = Ssp(ssp, tmp / f"info_{name}")
+            sspinfo = Scenario(ssp, tmp / f"info_{name}")
             if a.stop_time is not None:
                 sspinfo.stop = a.stop_time
             if step is not None:
