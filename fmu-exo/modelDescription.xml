@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="exo" guid="{6f70fb67-2c97-4960-ea31-e98483bee18b}" description="Technaid Exo-H3 exoskeleton: 6-DOF sagittal multibody with joint controllers, actuator limits, foot-ground contact and a pelvis constraint" author="exo-cosim" version="0.1.0" generationTool="exo-cosim fmi2-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="exo" guid="{d044a1e3-db5e-89cd-cbd1-ffc61ac8ffde}" description="Technaid Exo-H3 exoskeleton: 6-DOF sagittal multibody with joint controllers, actuator limits, foot-ground contact and a pelvis constraint" author="exo-cosim" version="0.1.0" generationTool="exo-cosim fmi2-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="exo" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Hz"/>
@@ -593,7 +593,7 @@
       <Real unit="kg.m2" min="0" start="0.009054751602453722"/>
     </ScalarVariable>
     <ScalarVariable name="engine" valueReference="188" description="physics engine: 0 native planar reduced coordinates (compliant contact, linearly implicit 1 ms step, about 18 times cheaper), 1 rapier3d (constraint solver)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="1"/>
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="contact_stiffness" valueReference="189" description="engine 0: normal stiffness of each contact sphere (Simscape Spatial Contact Force default)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" start="1000000"/>

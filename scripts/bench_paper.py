@@ -2,9 +2,10 @@
 """Benchmark: the full paper scenario (20 s, 0.1 s communication, 1 ms physics) run by
 cosim-master and by an FMPy-driven master loop over the same three FMUs, in the same run.
 
-- cosim-master: the release binary (the exo's default engine, rapier, and again with
-  `--param exo.engine=0`, the native planar engine, in the same runs), `run FILE --quiet -o CSV`, wall time measured around the
-  process (start-up, SSP and FMU unpacking, simulation, CSV), CPU time from the child's rusage.
+- cosim-master: the release binary (the exo's default engine, native, and again with
+  `--param exo.engine=1`, the rapier engine, in the same runs), `run FILE --quiet -o CSV`, wall
+  time measured around the process (start-up, SSP and FMU unpacking, simulation, CSV), CPU time
+  from the child's rusage.
 - FMPy: `fmpy.fmi2.FMU2Slave` instances of the FMUs inside the SSP, with the SSP's parameter
   bindings (read from its SystemStructure.ssd) and connections, Jacobi zero-order hold at the
   SSP's step: instantiate, setupExperiment, enterInitializationMode, parameters, the
@@ -49,6 +50,9 @@ from ssp_model import Model, Scenario  # noqa: E402
 SCENARIOS = ["paper_gait", "paper_gait_added_mass", "paper_gait_torque", "paper_gait@0.001"]
 PAPER_WALL_S, PAPER_SIM_S = 1407.0, 20.0
 TARGET_RTF = 100.0
+# Issue 16: the exo FMU's own time at >= 1000x real time, the whole process <= 0.1 s.
+TARGET_EXO_RTF, TARGET_PROCESS_S = 1000.0, 0.1
+PEER_ENGINE = ["--param", "exo.engine=1"]
 # Measured separately (not by this script): `EXO_BENCH_SECONDS=10 perf record -F 4000
 # target/release/examples/exo_bench` then `perf report --no-children --sort symbol`.
 PROFILE_NOTE = (
@@ -329,6 +333,54 @@ def machine():
                 load_average=os.getloadavg())
 
 
+def engine_table(res):
+    """The two exo engines side by side in cosim-master (whole process)."""
+    L = ["The exoskeleton's two physics engines: cosim-master as above (the default engine, "
+         "native) and with `--param exo.engine=1` (the rapier engine), interleaved in the "
+         "same runs:", "",
+         "| scenario | H (s) | native wall (s) | CPU (s) | real-time factor | rapier wall (s) "
+         "| CPU (s) | real-time factor | rapier / native (wall, CPU) |",
+         "|---|---|---|---|---|---|---|---|---|"]
+    for name, r in res["scenarios"].items():
+        q, m = r["master"], r.get("master_rapier")
+        if m is None:
+            L.append(f"| `{name.split('@')[0]}` | {r['step_s']:g} | "
+                     f"rapier only ({r['peer_error']}) | | | {q['wall_median']:.3f} | "
+                     f"{q['cpu_median']:.3f} | {q['rtf']:.0f}× | |")
+            continue
+        L.append(f"| `{name.split('@')[0]}` | {r['step_s']:g} | {q['wall_median']:.3f} | "
+                 f"{q['cpu_median']:.3f} | {q['rtf']:.0f}× | {m['wall_median']:.3f} | "
+                 f"{m['cpu_median']:.3f} | {m['rtf']:.0f}× | {r['ratio_rapier_wall']:.1f}, "
+                 f"{r['ratio_rapier_cpu']:.1f} |")
+    L.append("")
+    return L
+
+
+def exo_paragraph(rig, fm, tot):
+    """The exo FMU's share of the time and the issue-16 targets."""
+    ex = fm.get("exo", 0.0)
+    steps = rig["sim_s"] / 0.001
+    eng = rig.get("exo_engines", {})
+    L = [f"The exo FMU's native physics (two planar 3-link chains with foot contact, "
+         f"{steps:.0f} internal steps, {1e6 * ex / steps:.2f} µs each with the master's calls) "
+         f"is {100 * ex / tot:.0f} % of the FMU time."]
+    if eng:
+        n, r = eng["native"], eng["rapier"]
+        rtf, proc = rig["sim_s"] / n, rig["master"]["wall_median"]
+        full = rig["sim_s"] == PAPER_SIM_S
+        L.append(f"The exo FMU's own doStep time (FMPy runs, native and rapier interleaved, "
+                 f"median): native {1e3 * n:.1f} ms for {rig['sim_s']:g} s ({rtf:.0f}× real "
+                 f"time), rapier {1e3 * r:.1f} ms ({rig['sim_s'] / r:.0f}×): rapier / native "
+                 f"{r / n:.1f}.")
+        L.append(f"**Targets** (issue 16): exo ≥ {TARGET_EXO_RTF:g}× real time: "
+                 f"**{'met' if rtf >= TARGET_EXO_RTF else 'not met'}** ({rtf:.0f}×); the whole "
+                 f"cosim-master process ≤ {TARGET_PROCESS_S:g} s for 20 s: "
+                 + (f"**{'met' if proc <= TARGET_PROCESS_S else 'not met'}** ({proc:.3f} s)."
+                    if full else f"not measured ({proc:.3f} s for {rig['sim_s']:g} s)."))
+    L.append(rig.get("profile_note", ""))
+    return [" ".join(L)]
+
+
 def markdown(res, runs, mach):
     rig = res["scenarios"].get("paper_gait") or next(iter(res["scenarios"].values()))
     L = ["## Benchmark", ""]
@@ -361,24 +413,7 @@ def markdown(res, runs, mach):
     L.append(f"| the paper (MATLAB + Simscape + OpenSim, i9-10900X) | 0.1 | {PAPER_WALL_S:g} | | "
              f"{PAPER_SIM_S / PAPER_WALL_S:.3f}× | | | | | |")
     L.append("")
-    L.append("The exoskeleton's two physics engines: cosim-master as above (the default engine, "
-             "rapier) and with `--param exo.engine=0` (the native planar engine), interleaved "
-             "in the same runs (a scenario the native engine does not finish is marked):")
-    L.append("")
-    L.append("| scenario | H (s) | native wall (s) | CPU (s) | real-time factor | rapier wall (s) "
-             "| CPU (s) | real-time factor | rapier / native (wall, CPU) |")
-    L.append("|---|---|---|---|---|---|---|---|---|")
-    for name, r in res["scenarios"].items():
-        q, m = r["master"], r.get("master_native")
-        if m is None:
-            L.append(f"| `{name.split('@')[0]}` | {r['step_s']:g} | fails: {r['native_error']} | "
-                     f"| | {q['wall_median']:.3f} | {q['cpu_median']:.3f} | {q['rtf']:.0f}× | |")
-            continue
-        L.append(f"| `{name.split('@')[0]}` | {r['step_s']:g} | {m['wall_median']:.3f} | "
-                 f"{m['cpu_median']:.3f} | {m['rtf']:.0f}× | {q['wall_median']:.3f} | "
-                 f"{q['cpu_median']:.3f} | {q['rtf']:.0f}× | {r['ratio_native_wall']:.1f}, "
-                 f"{r['ratio_native_cpu']:.1f} |")
-    L.append("")
+    L += engine_table(res)
     if "paper_gait_torque" in res["scenarios"]:
         tmax = res["scenarios"]["paper_gait_torque"]["agreement"]["max_abs_tau_int"]
         L.append("¹ The paper's torque exchange: " + (
@@ -423,15 +458,7 @@ def markdown(res, runs, mach):
                      if "fmu_ms" in prof else "")
                  + f"; process start-up, unpacking and CSV: about "
                  f"{max(0.0, mw['wall_median'] - prof.get('total_ms', 0) / 1000):.2f} s.")
-        ex = fm.get("exo", 0.0)
-        steps = rig["sim_s"] / 0.001
-        L.append(f"The exo FMU's rapier physics (two 3-link multibodies with foot contact, "
-                 f"{steps:.0f} internal steps, {1e6 * ex / steps:.1f} µs each) is "
-                 f"{100 * ex / tot:.0f} % of the FMU time; the exo alone runs at "
-                 f"{rig['sim_s'] / ex:.0f}× real time, so the target cannot be reached by the "
-                 "master: the exo's internal step would have to take ≤ "
-                 f"{1e6 * 0.001 / TARGET_RTF * (ex / tot):.0f} µs. "
-                 + rig.get("profile_note", ""))
+        L += exo_paragraph(rig, fm, tot)
     L.append("")
     a = rig["agreement"]
     L.append("**Agreement**: " + (
@@ -441,6 +468,76 @@ def markdown(res, runs, mach):
         f"(relative {a['max_rel_diff']:.1e})."))
     L.append("")
     return "\n".join(L) + "\n"
+
+
+def bench_scenario(name, a, tmp):
+    """Interleaved runs of one scenario: cosim-master with the default engine, cosim-master
+    with the rapier engine, and the FMPy loop; medians and the agreement of the first run."""
+    base, _, step = name.partition("@")
+    step = float(step) if step else None
+    ssp = SSP_DIR / f"{base}.ssp"
+    sspinfo = Scenario(ssp, tmp / f"info_{name}")
+    if a.stop_time is not None:
+        sspinfo.stop = a.stop_time
+    if step is not None:
+        sspinfo.step = step
+    sim = sspinfo.stop - sspinfo.start
+    extra = [] if a.stop_time is None else ["--stop-time", repr(a.stop_time)]
+    extra += [] if step is None else ["--step", repr(step)]
+    peer = not any(c == "exo" and v == "engine" and str(x) == "1" for c, v, x in sspinfo.params)
+    mw, mc, fw, fc, loops, dsteps, rw, rc = [], [], [], [], [], [], [], []
+    peer_error, agree = None, None
+    for k in range(a.runs):
+        csv_path = tmp / f"{name}.csv"
+        w, c, _ = run_master(ssp, csv_path, extra)
+        mw.append(w)
+        mc.append(c)
+        if peer:
+            try:
+                w, c, _ = run_master(ssp, tmp / f"{name}_rapier.csv", extra + PEER_ENGINE)
+                rw.append(w)
+                rc.append(c)
+            except RuntimeError as e:
+                peer_error = str(e).strip().splitlines()[-1]
+        w, c, times, rows, header, per_fmu, loop = run_fmpy(ssp, a.stop_time, step)
+        fw.append(w)
+        fc.append(c)
+        loops.append(loop)
+        dsteps.append(per_fmu)
+        if agree is None:
+            agree = agreement(csv_path, times, rows, header)
+        print(f"{name} run {k + 1}/{a.runs}: cosim-master {mw[-1]:.3f} s "
+              f"(rapier engine {rw[-1] if rw else float('nan'):.3f} s), FMPy {fw[-1]:.3f} s",
+              flush=True)
+    med = statistics.median
+    r = dict(name=name, sim_s=sim, step_s=sspinfo.step, extra=extra,
+             master=dict(wall_median=med(mw), cpu_median=med(mc), wall_all=mw,
+                         cpu_all=mc, rtf=sim / med(mw)),
+             peer_error=peer_error if peer else "the scenario binds exo.engine = 1",
+             fmpy=dict(wall_median=med(fw), cpu_median=med(fc), wall_all=fw,
+                       cpu_all=fc, rtf=sim / med(fw), loop_median=med(loops),
+                       do_step_median={k: med(d[k] for d in dsteps) for k in dsteps[0]}),
+             agreement=agree)
+    r["ratio_wall"] = r["fmpy"]["wall_median"] / r["master"]["wall_median"]
+    r["ratio_cpu"] = r["fmpy"]["cpu_median"] / r["master"]["cpu_median"]
+    if peer and peer_error is None:
+        r["master_rapier"] = dict(wall_median=med(rw), cpu_median=med(rc), wall_all=rw,
+                                  cpu_all=rc, rtf=sim / med(rw))
+        r["ratio_rapier_wall"] = med(rw) / r["master"]["wall_median"]
+        r["ratio_rapier_cpu"] = med(rc) / r["master"]["cpu_median"]
+    return r
+
+
+def exo_engine_times(ssp, a, tmp):
+    """The exo FMU's own doStep time per engine, from FMPy runs of the scenario interleaved
+    engine by engine (median of --runs): {engine: seconds}."""
+    times = {"native": [], "rapier": []}
+    for _ in range(a.runs):
+        for engine, value in (("native", 0), ("rapier", 1)):
+            with tempfile.TemporaryDirectory(dir=tmp) as d:
+                m = FmpyMaster(ssp, d, a.stop_time, None, params=[("exo", "engine", value)])
+                times[engine].append(m.run()[2]["exo"])
+    return {k: statistics.median(v) for k, v in times.items()}
 
 
 def main(argv=None):
@@ -472,64 +569,16 @@ def main(argv=None):
     with tempfile.TemporaryDirectory() as tmp:
         tmp = pathlib.Path(tmp)
         for name in names:
-            base, _, step = name.partition("@")
-            step = float(step) if step else None
-            ssp = SSP_DIR / f"{base}.ssp"
-            sspinfo = Scenario(ssp, tmp / f"info_{name}")
-            if a.stop_time is not None:
-                sspinfo.stop = a.stop_time
-            if step is not None:
-                sspinfo.step = step
-            sim = sspinfo.stop - sspinfo.start
-            extra = [] if a.stop_time is None else ["--stop-time", repr(a.stop_time)]
-            extra += [] if step is None else ["--step", repr(step)]
-            mw, mc, fw, fc, loops, dsteps = [], [], [], [], [], []
-            rw, rc = [], []
-            native_error = None
-            agree = None
-            for k in range(a.runs):
-                csv_path = tmp / f"{name}.csv"
-                w, c, _ = run_master(ssp, csv_path, extra)
-                mw.append(w)
-                mc.append(c)
-                try:
-                    w, c, _ = run_master(ssp, tmp / f"{name}_native.csv",
-                                         extra + ["--param", "exo.engine=0"])
-                    rw.append(w)
-                    rc.append(c)
-                except RuntimeError as e:
-                    native_error = str(e).strip().splitlines()[-1]
-                    rw.append(float("nan"))
-                w, c, times, rows, header, per_fmu, loop = run_fmpy(ssp, a.stop_time, step)
-                fw.append(w)
-                fc.append(c)
-                loops.append(loop)
-                dsteps.append(per_fmu)
-                if agree is None:
-                    agree = agreement(csv_path, times, rows, header)
-                print(f"{name} run {k + 1}/{a.runs}: cosim-master {mw[-1]:.3f} s "
-                      f"(native engine {rw[-1]:.3f} s), FMPy {fw[-1]:.3f} s", flush=True)
-            med = statistics.median
-            r = dict(name=name, sim_s=sim, step_s=sspinfo.step,
-                     master=dict(wall_median=med(mw), cpu_median=med(mc), wall_all=mw,
-                                 cpu_all=mc, rtf=sim / med(mw)),
-                     native_error=native_error,
-                     fmpy=dict(wall_median=med(fw), cpu_median=med(fc), wall_all=fw,
-                               cpu_all=fc, rtf=sim / med(fw), loop_median=med(loops),
-                               do_step_median={k: med(d[k] for d in dsteps)
-                                               for k in dsteps[0]}),
-                     agreement=agree)
-            r["ratio_wall"] = r["fmpy"]["wall_median"] / r["master"]["wall_median"]
-            r["ratio_cpu"] = r["fmpy"]["cpu_median"] / r["master"]["cpu_median"]
-            if native_error is None:
-                r["master_native"] = dict(wall_median=med(rw), cpu_median=med(rc), wall_all=rw,
-                                          cpu_all=rc, rtf=sim / med(rw))
-                r["ratio_native_wall"] = r["master"]["wall_median"] / med(rw)
-                r["ratio_native_cpu"] = r["master"]["cpu_median"] / med(rc)
+            r = bench_scenario(name, a, tmp)
             if name == names[0]:
+                extra = r.pop("extra")
+                ssp = SSP_DIR / f"{name.split('@')[0]}.ssp"
                 r["profile"] = master_timing(ssp, tmp, extra) or {}
                 r["profile_note"] = a.profile_note
+                r["exo_engines"] = exo_engine_times(ssp, a, tmp)
+            r.pop("extra", None)
             res["scenarios"][name] = r
+            agree = r["agreement"]
             print(f"{name}: cosim-master {r['master']['wall_median']:.3f} s "
                   f"({r['master']['rtf']:.0f}x real time), FMPy {r['fmpy']['wall_median']:.3f} s "
                   f"({r['fmpy']['rtf']:.0f}x), ratio {r['ratio_wall']:.2f}; results "

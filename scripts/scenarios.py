@@ -10,7 +10,10 @@ connections and parameter bindings are written, so any SSP 1.0 tool can load the
   FMU at pack time); tau_int goes to the CPG only. Stable at every communication step.
 - paper_gait_torque.ssp: the paper's torque exchange (exo coupling 0): the human's
   inverse-dynamics torque is held over each communication step and applied (negated) to the
-  exoskeleton. Stable at 0.1 s, divergent below about 0.05 s.
+  exoskeleton. Stable at 0.1 s, divergent below about 0.05 s. It keeps the exo's rapier
+  engine (exo.engine=1): with the native engine's stiffer penalty contact a heel strike's
+  acceleration spike, held for 0.1 s, makes it diverge at the paper's own step as well
+  (fmu-exo/README.md), and the scenario is there to show the paper's scheme at that step.
 - paper_gait_added_mass.ssp: the torque exchange plus the human's joint-space mass matrix
   handed to the exoskeleton at every communication point (exo coupling 1).
 """
@@ -66,7 +69,7 @@ def scenario_params():
 
 SCENARIOS = {
     "paper_gait": (base_connections(), []),
-    "paper_gait_torque": (base_connections() + torque_feedback(), ["exo.coupling=0"]),
+    "paper_gait_torque": (base_connections() + torque_feedback(), ["exo.coupling=0", "exo.engine=1"]),
     "paper_gait_added_mass": (base_connections() + torque_feedback() + mass_matrix(),
                               ["exo.coupling=1", "human.mass_matrix_outputs=true"]),
 }

@@ -107,7 +107,7 @@ pub fn vars() -> &'static Vars {
 }
 
 /// The engine parameter's start value: 0 native, 1 rapier.
-pub const ENGINE_DEFAULT: i32 = 1;
+pub const ENGINE_DEFAULT: i32 = 0;
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
 

@@ -105,11 +105,11 @@ def test_added_mass_stays_stable_with_contact(study):
     assert all(r["max_dq"] < 0.5 and r["max_dtau"] < 100 for r in am), am
 
 
-@pytest.mark.xfail(strict=False, reason="rapier solves foot contact and friction with the "
-                   "exoskeleton's inertia alone (the human's mass matrix enters outside the "
-                   "contact solve): with contact the added-mass coupling levels off near "
-                   "0.025 rad from the rigid reference instead of converging")
 def test_added_mass_converges_with_contact(study):
+    """The native engine solves contact, friction and limits with the exoskeleton's and the
+    human's inertia together, so with contact the added-mass coupling converges to the rigid
+    reference too (rapier, which solves contact with the exoskeleton's inertia alone, levels
+    off near 0.025 rad)."""
     results, _ = study
     err = [r["max_dq"] for r in rows(results, "off", "added_mass")]
     assert err[-1] < 1e-2, err

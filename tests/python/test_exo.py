@@ -7,6 +7,7 @@ import sys
 import zipfile
 
 import numpy as np
+import pytest
 from fmpy import read_model_description, simulate_fmu
 
 from conftest import ROOT, fmu_path, bit_mismatches, read_columns
@@ -161,9 +162,11 @@ def test_documentation_explains_the_model():
         assert phrase in html, phrase
 
 
-def test_fmu_state_restore_through_the_c_api_continues_bit_identically():
+@pytest.mark.parametrize("engine", [0, 1])
+def test_fmu_state_restore_through_the_c_api_continues_bit_identically(engine):
     """fmi2GetFMUstate / fmi2SetFMUstate and the serialized form, through FMPy's FMU2Slave:
-    restoring a state taken in contact and stepping again repeats the outputs bit for bit."""
+    restoring a state taken in contact and stepping again repeats the outputs bit for bit,
+    with either physics engine."""
     from fmpy import extract
     from fmpy.fmi2 import FMU2Slave
 
@@ -178,8 +181,8 @@ def test_fmu_state_restore_through_the_c_api_continues_bit_identically():
     fmu.instantiate()
     fmu.setupExperiment(startTime=0.0)
     fmu.enterInitializationMode()
-    fmu.setInteger([vr["pelvis_mode"]], [1])
-    fmu.setReal([vr["bws_fraction"], vr["pelvis_clearance"]], [0.3, -0.02])
+    fmu.setInteger([vr["pelvis_mode"], vr["engine"]], [1, engine])
+    fmu.setReal([vr["bws_fraction"], vr["pelvis_clearance"]], [0.3, 0.0])
     fmu.exitInitializationMode()
     refs = [vr[f"q_ref_{j}"] for j in JOINTS]
 
