@@ -50,7 +50,7 @@ from ssp_model import Model, Scenario  # noqa: E402
 SCENARIOS = ["paper_gait", "paper_gait_added_mass", "paper_gait_torque", "paper_gait@0.001"]
 PAPER_WALL_S, PAPER_SIM_S = 1407.0, 20.0
 TARGET_RTF = 100.0
-# Issue 16: the exo FMU's own time at >= 1000x real time, the whole process <= 0.1 s.
+# The native engine's targets: the exo FMU's own time at >= 1000x real time, the whole process <= 0.1 s.
 TARGET_EXO_RTF, TARGET_PROCESS_S = 1000.0, 0.1
 PEER_ENGINE = ["--param", "exo.engine=1"]
 # Measured separately (not by this script): `EXO_BENCH_SECONDS=10 perf record -F 4000
@@ -357,7 +357,7 @@ def engine_table(res):
 
 
 def exo_paragraph(rig, fm, tot):
-    """The exo FMU's share of the time and the issue-16 targets."""
+    """The exo FMU's share of the time and the native engine's targets."""
     ex = fm.get("exo", 0.0)
     steps = rig["sim_s"] / 0.001
     eng = rig.get("exo_engines", {})
@@ -372,7 +372,7 @@ def exo_paragraph(rig, fm, tot):
                  f"median): native {1e3 * n:.1f} ms for {rig['sim_s']:g} s ({rtf:.0f}× real "
                  f"time), rapier {1e3 * r:.1f} ms ({rig['sim_s'] / r:.0f}×): rapier / native "
                  f"{r / n:.1f}.")
-        L.append(f"**Targets** (issue 16): exo ≥ {TARGET_EXO_RTF:g}× real time: "
+        L.append(f"**Targets** of the native engine: exo ≥ {TARGET_EXO_RTF:g}× real time: "
                  f"**{'met' if rtf >= TARGET_EXO_RTF else 'not met'}** ({rtf:.0f}×); the whole "
                  f"cosim-master process ≤ {TARGET_PROCESS_S:g} s for 20 s: "
                  + (f"**{'met' if proc <= TARGET_PROCESS_S else 'not met'}** ({proc:.3f} s)."

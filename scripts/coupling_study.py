@@ -348,11 +348,13 @@ def markdown(results, couplings, stop, steps):
         f"The paper's scenario ({stop:g} s, exo in position mode tracking the CPG, 1 ms physics "
         f"and controller steps) run by cosim-master at H = {', '.join(f'{h:g}' for h in steps)} s "
         "for three couplings of the passive human to the exoskeleton: the paper's torque "
-        "exchange (`paper_gait_torque.ssp`), the same plus the human's joint-space mass matrix handed "
+        "exchange (`paper_gait_torque.ssp`, which keeps the exo's rapier engine: "
+        "fmu-exo/README.md), the same plus the human's joint-space mass matrix handed "
         "to the exo every step (`paper_gait_added_mass.ssp`), and the human segments' mass "
         "properties attached rigidly to the exo links (`paper_gait.ssp`). "
         "**Reference**: `paper_gait.ssp` at H = 1 ms, the physics step, with the same "
-        "parameters — one rapier world carrying exo and human, nothing exchanged slower than "
+        "parameters — one exo physics (the default native engine) carrying exo and human, "
+        "nothing exchanged slower than "
         "the physics. **Metric**: at the 0.1 s points, over the six joints, max |q − q_ref| (rad) "
         "/ max |τ_int − τ_int,ref| (N·m); RMS values and ω at the end are in `coupling.csv`. "
         "**Diverged**: cosim-master stopped (non-zero exit: a non-finite value or an FMU error) "
@@ -461,16 +463,13 @@ def findings(results, couplings, steps):
                   f"H = {small:g} s, REFERENCE.md's planar model: 2e-3 rad at 0.1 s and 2e-5 rad "
                   "at 2 ms, first order). ")
         if off and min(steps) in off and not off[min(steps)]["diverged"]:
-            s += (f"**With foot contact it does not**: it levels off at max |Δq| ≈ "
-                  f"{fmt(off[min(steps)]['max_dq'])} rad even at H = {min(steps):g} s, the "
-                  "deviation concentrated in the stance phases. The exo FMU feeds the constraint "
-                  "force of the previous internal step (contacts, friction, limits) into the "
-                  "human's predicted acceleration, so the stance weight reaches the ground (peak "
-                  "ground force 162 vs 157 N rigid at 1 ms), but rapier solves contact and "
-                  "stick/slip with the exoskeleton's inertia alone: with friction off the error "
-                  "at 1 ms falls to about 1e-3 rad, as without contact. A limitation of this "
-                  "implementation of the added-mass coupling, not of the scheme; with contact, "
-                  "the rigid attachment is the coupling to use.")
+            s += (f"With foot contact it comes within max |Δq| "
+                  f"{fmt(off[min(steps)]['max_dq'])} rad of the rigid reference at H = "
+                  f"{min(steps):g} s: the exo's native engine solves contacts, friction and "
+                  "limits with the exoskeleton's and the human's inertia together. With the "
+                  "rapier engine (`--param exo.engine=1`), which solves contact and stick/slip "
+                  "with the exoskeleton's inertia alone, it levels off near 2.5e-2 rad even at "
+                  "1 ms.")
         L += [s, ""]
     on = results.get("on", [])
     if on:

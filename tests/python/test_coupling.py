@@ -1,14 +1,13 @@
 """The coupling study's physics, on a short run (scripts/coupling_study.py, 5 s instead of 20 s,
 steps 0.1, 0.02, 0.005 and the 1 ms reference, three variants; about 10 s in all).
 
-Measured (20 s runs, out/paper/coupling.md): with the CPG as an open-loop reference
-(cpg.adaptation=false),
-- the rigid attachment converges to its 1 ms run at first order (max |dq| 0.092, 0.017, 0.0053
-  rad at H = 0.1, 0.02, 0.005 s over 5 s with Rajagopal's human and foot contact);
-- without foot contact the added-mass coupling converges the same way (0.077, 0.013, 0.0027 rad)
-  and agrees with the rigid attachment at each step; with contact it stays stable but levels off
-  near 0.08 rad (the exo FMU's added-mass torque ignores the contacts: a known limitation,
-  marked xfail below);
+Measured (20 s runs, out/paper/coupling.md, the native exo engine):
+with the CPG as an open-loop reference (cpg.adaptation=false),
+- the rigid attachment converges to its 1 ms run at first order (max |dq| 0.097, 0.017, 0.0032
+  rad at H = 0.1, 0.02, 0.005 s with Rajagopal's human and foot contact);
+- without foot contact the added-mass coupling converges the same way (0.076, 0.013, 0.0051 rad)
+  and agrees with the rigid attachment at each step; with contact it comes within 7e-3 rad of
+  the rigid reference at 1 ms (the native engine solves contact with both inertias);
 - the paper's torque exchange is stable at 0.1 s and diverges within 0.2 s at 0.02 s and below.
 With adaptation on (the CPG's default gains) the picture is the same, the
 rigid coupling converging more slowly over 20 s (order ~0.5) and regularly over 5 s.
