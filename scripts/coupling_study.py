@@ -395,6 +395,15 @@ def markdown(results, couplings, stop, steps):
 def findings(results, couplings, steps):
     """The explanation, with the numbers of this run filled in."""
     L = []
+    for s in (torque_findings(results, steps), stable_findings(results, steps),
+              adaptation_findings(results, couplings)):
+        if s is not None:
+            L += [s, ""]
+    return L
+
+
+def torque_findings(results, steps):
+    """The paper's torque exchange: where it is stable, and why it diverges."""
     tq_off = [r for r in results.get("off", []) if r["coupling"] == "torque"]
     if tq_off:
         ok = [r["step"] for r in tq_off if not r["diverged"]]
@@ -439,7 +448,12 @@ def findings(results, couplings, steps):
                       + ", ".join(f"{h:g}" for h in sorted(ok_on, reverse=True)) + " s only. ")
             else:
                 s += "With adaptation on it diverges at every step. "
-        L += [s, ""]
+        return s
+    return None
+
+
+def stable_findings(results, steps):
+    """The added-mass and rigid couplings: stability and convergence."""
     off = {r["step"]: r for r in results.get("off", []) if r["coupling"] == "added_mass"}
     nog = {r["step"]: r for r in results.get("off_noground", []) if r["coupling"] == "added_mass"}
     rig = {r["step"]: r for r in results.get("off", []) if r["coupling"] == "rigid"}
@@ -470,7 +484,12 @@ def findings(results, couplings, steps):
                   "rapier engine (`--param exo.engine=1`), which solves contact and stick/slip "
                   "with the exoskeleton's inertia alone, it levels off near 2.5e-2 rad even at "
                   "1 ms.")
-        L += [s, ""]
+        return s
+    return None
+
+
+def adaptation_findings(results, couplings):
+    """What adaptation changes in the picture, with the sampled interaction energy."""
     on = results.get("on", [])
     if on:
         s = "**Adaptation on** (the paper's set-up, with the scenario's adaptation gains). "
@@ -507,16 +526,16 @@ def findings(results, couplings, steps):
                   "ΣE_k(20 s), is " + ", ".join(f"{r['E_end']:+.1f}" for r in ro)
                   + " J at H = " + ", ".join(f"{r['step']:g}" for r in ro) + " s — energy the "
                   "frequency and amplitude laws take for human effort. With the transcribed "
-                  "gains (ψ = 0.141, λ = 0.056, β = 2, the FMU defaults) this made ω run to "
+                  "gains (ψ = 0.141, λ = 0.056, β = 2, Sharifi et al.'s) this made ω run to "
                   "7.2 rad/s at H = 0.1 s and 0.95 rad/s at 1 ms for the rigid coupling, and "
                   "every coupling stayed ~1 rad from the reference at every step (measured "
-                  "before the scenario's gains were sized to the passive leg, "
-                  "scripts/paper_params.txt). For the adaptation's results to be independent of "
+                  "before the CPG's default gains were sized to the passive leg, "
+                  "fmu-cpg/src/variables.rs). For the adaptation's results to be independent of "
                   "H, the CPG would need the interaction work integrated at the physics rate "
                   "(e.g. an exo or human FMU output of ∫τ_int q̇ dt over each step) rather than "
                   "products of held samples.")
-        L += [s, ""]
-    return L
+        return s
+    return None
 
 
 def main(argv=None):
