@@ -381,24 +381,22 @@ def exo_paragraph(rig, fm, tot):
     return [" ".join(L)]
 
 
-def markdown(res, runs, mach):
-    rig = res["scenarios"].get("paper_gait") or next(iter(res["scenarios"].values()))
-    L = ["## Benchmark", ""]
-    L.append(f"The paper's scenario, {rig['sim_s']:g} s simulated at a {rig['step_s']:g} s "
-             "communication step and 1 ms physics steps, run by cosim-master (release build, "
-             "`--quiet`, wall time around the process) and by an FMPy 2.0 master loop "
-             "(`fmpy.fmi2.FMU2Slave`, same FMUs, parameters, connections and Jacobi "
-             "zero-order hold; timed in-process from unpacking the SSP to freeing the "
-             f"instances), interleaved, median of {runs} runs each. Machine: {mach['cpu']}, "
-             f"{mach['cores']} cores shared with other work (load average "
-             f"{mach['load_average'][0]:.1f} at the start), so CPU times are given beside the "
-             "wall times. `.venv/bin/python scripts/bench_paper.py --runs "
-             f"{runs}` → `benchmark.json`.")
-    L.append("")
-    L.append("| scenario | H (s) | cosim-master wall (s) | CPU (s) | real-time factor | "
-             "FMPy wall (s) | CPU (s) | real-time factor | FMPy / cosim-master (wall, CPU) | "
-             "results |")
-    L.append("|---|---|---|---|---|---|---|---|---|---|")
+def master_table(res, runs, mach, rig):
+    """The intro paragraph and the cosim-master vs FMPy table."""
+    L = [f"The paper's scenario, {rig['sim_s']:g} s simulated at a {rig['step_s']:g} s "
+         "communication step and 1 ms physics steps, run by cosim-master (release build, "
+         "`--quiet`, wall time around the process) and by an FMPy 2.0 master loop "
+         "(`fmpy.fmi2.FMU2Slave`, same FMUs, parameters, connections and Jacobi "
+         "zero-order hold; timed in-process from unpacking the SSP to freeing the "
+         f"instances), interleaved, median of {runs} runs each. Machine: {mach['cpu']}, "
+         f"{mach['cores']} cores shared with other work (load average "
+         f"{mach['load_average'][0]:.1f} at the start), so CPU times are given beside the "
+         "wall times. `.venv/bin/python scripts/bench_paper.py --runs "
+         f"{runs}` → `benchmark.json`.", "",
+         "| scenario | H (s) | cosim-master wall (s) | CPU (s) | real-time factor | "
+         "FMPy wall (s) | CPU (s) | real-time factor | FMPy / cosim-master (wall, CPU) | "
+         "results |",
+         "|---|---|---|---|---|---|---|---|---|---|"]
     for name, r in res["scenarios"].items():
         a = r["agreement"]
         agree = "identical (%d values)" % a["values"] if a["identical"] else \
@@ -410,63 +408,77 @@ def markdown(res, runs, mach):
                  f"{r['fmpy']['wall_median']:.3f} | {r['fmpy']['cpu_median']:.3f} | "
                  f"{r['fmpy']['rtf']:.0f}× | {r['ratio_wall']:.2f}, {r['ratio_cpu']:.2f} | "
                  f"{agree} |")
-    L.append(f"| the paper (MATLAB + Simscape + OpenSim, i9-10900X) | 0.1 | {PAPER_WALL_S:g} | | "
-             f"{PAPER_SIM_S / PAPER_WALL_S:.3f}× | | | | | |")
-    L.append("")
-    L += engine_table(res)
-    if "paper_gait_torque" in res["scenarios"]:
-        tmax = res["scenarios"]["paper_gait_torque"]["agreement"]["max_abs_tau_int"]
-        L.append("¹ The paper's torque exchange: " + (
-            f"it runs to the end at 0.1 s but its interaction torque grows without bound (max "
-            f"|τ_int| {tmax:.3g} N·m); timed for completeness only." if tmax > 1000 else
-            f"stable at 0.1 s with these parameters (max |τ_int| {tmax:.3g} N·m), but it "
-            "diverges at communication steps of 0.02 s and below (coupling study), so the "
-            "stable couplings are the ones to report."))
-        L.append("")
+    L += [f"| the paper (MATLAB + Simscape + OpenSim, i9-10900X) | 0.1 | {PAPER_WALL_S:g} | | "
+          f"{PAPER_SIM_S / PAPER_WALL_S:.3f}× | | | | | |", ""]
+    return L
+
+
+def torque_note(res):
+    """The footnote on the paper's torque exchange."""
+    if "paper_gait_torque" not in res["scenarios"]:
+        return []
+    tmax = res["scenarios"]["paper_gait_torque"]["agreement"]["max_abs_tau_int"]
+    return ["¹ The paper's torque exchange (with the rapier engine, which its scenario keeps): " + (
+        f"it runs to the end at 0.1 s but its interaction torque grows without bound (max "
+        f"|τ_int| {tmax:.3g} N·m); timed for completeness only." if tmax > 1000 else
+        f"stable at 0.1 s with these parameters (max |τ_int| {tmax:.3g} N·m), but it "
+        "diverges at communication steps of 0.05 s and below (coupling study), so the "
+        "stable couplings are the ones to report."), ""]
+
+
+def cost_paragraphs(res, rig):
+    """The master's own work at fine steps, the comparison with the paper, the 100× target."""
     fine = [r for n, r in res["scenarios"].items() if "@" in n]
-    L.append("At the paper's 0.1 s step the FMUs take almost all the time (200 communication "
-             "steps, 20 000 physics steps), so an FMPy loop in Python is about as fast as "
-             "cosim-master; both pay for unpacking the SSP and the FMUs, and cosim-master also "
-             "for its process start and the CSV." + "".join(
-                 f" At H = {r['step_s']:g} s ({r['sim_s'] / r['step_s']:.0f} communication "
-                 f"steps of `{r['name'].split('@')[0]}`) the master's own work shows: "
-                 f"cosim-master {r['master']['wall_median']:.2f} s, FMPy "
-                 f"{r['fmpy']['wall_median']:.2f} s ({r['ratio_wall']:.1f}× by wall time, "
-                 f"{r['ratio_cpu']:.1f}× by CPU time)." for r in fine))
-    L.append("")
     mw = rig["master"]
-    L.append(f"**Against the paper**: cosim-master runs the stable scenario in "
-             f"{mw['wall_median']:.2f} s, {PAPER_WALL_S / mw['wall_median']:.0f}× less than the "
-             f"paper's {PAPER_WALL_S:g} s (different machines and models: the paper's OpenSim "
-             "inverse dynamics of the full Rajagopal model dominated its cost).")
     met = mw["rtf"] >= TARGET_RTF
-    L.append("")
-    L.append(f"**Target ≥ {TARGET_RTF:g}× real time** (issue 7, 0.1 s communication, 1 ms "
-             f"physics): **{'met' if met else 'not met'}** — {mw['rtf']:.0f}× by wall time, "
-             f"{rig['sim_s'] / mw['cpu_median']:.0f}× by CPU time.")
+    return [
+        "At the paper's 0.1 s step the FMUs take almost all the time (200 communication "
+        "steps, 20 000 physics steps), so an FMPy loop in Python is about as fast as "
+        "cosim-master; both pay for unpacking the SSP and the FMUs, and cosim-master also "
+        "for its process start and the CSV." + "".join(
+            f" At H = {r['step_s']:g} s ({r['sim_s'] / r['step_s']:.0f} communication "
+            f"steps of `{r['name'].split('@')[0]}`) the master's own work shows: "
+            f"cosim-master {r['master']['wall_median']:.2f} s, FMPy "
+            f"{r['fmpy']['wall_median']:.2f} s ({r['ratio_wall']:.1f}× by wall time, "
+            f"{r['ratio_cpu']:.1f}× by CPU time)." for r in fine), "",
+        f"**Against the paper**: cosim-master runs the stable scenario in "
+        f"{mw['wall_median']:.2f} s, {PAPER_WALL_S / mw['wall_median']:.0f}× less than the "
+        f"paper's {PAPER_WALL_S:g} s (different machines and models: the paper's OpenSim "
+        "inverse dynamics of the full Rajagopal model dominated its cost).", "",
+        f"**Target ≥ {TARGET_RTF:g}× real time** (issue 7, 0.1 s communication, 1 ms "
+        f"physics): **{'met' if met else 'not met'}** — {mw['rtf']:.0f}× by wall time, "
+        f"{rig['sim_s'] / mw['cpu_median']:.0f}× by CPU time."]
+
+
+def time_breakdown(rig):
+    """Where the time goes: per-FMU doStep, the master's own share, the exo engines."""
     prof = rig.get("profile", {})
-    if prof:
-        fm = rig["fmpy"]["do_step_median"]
-        tot = sum(fm.values())
-        L.append("")
-        L.append("**Where the time goes** (" + rig["name"] + "): "
-                 + ", ".join(f"{k} doStep {v:.3f} s ({100 * v / tot:.0f} %)"
-                             for k, v in fm.items())
-                 + " (FMPy run, median)" + (
-                     f"; cosim-master `--timing`: {prof['fmu_ms']:.0f} ms in FMU calls, "
-                     f"{prof['master_ms']:.1f} ms in the master itself, of {prof['total_ms']:.0f} ms"
-                     if "fmu_ms" in prof else "")
-                 + f"; process start-up, unpacking and CSV: about "
-                 f"{max(0.0, mw['wall_median'] - prof.get('total_ms', 0) / 1000):.2f} s.")
-        L += exo_paragraph(rig, fm, tot)
-    L.append("")
+    if not prof:
+        return []
+    mw = rig["master"]
+    fm = rig["fmpy"]["do_step_median"]
+    tot = sum(fm.values())
+    return ["", "**Where the time goes** (" + rig["name"] + "): "
+            + ", ".join(f"{k} doStep {v:.3f} s ({100 * v / tot:.0f} %)" for k, v in fm.items())
+            + " (FMPy run, median)" + (
+                f"; cosim-master `--timing`: {prof['fmu_ms']:.0f} ms in FMU calls, "
+                f"{prof['master_ms']:.1f} ms in the master itself, of {prof['total_ms']:.0f} ms"
+                if "fmu_ms" in prof else "")
+            + f"; process start-up, unpacking and CSV: about "
+            f"{max(0.0, mw['wall_median'] - prof.get('total_ms', 0) / 1000):.2f} s."
+            ] + exo_paragraph(rig, fm, tot)
+
+
+def markdown(res, runs, mach):
+    rig = res["scenarios"].get("paper_gait") or next(iter(res["scenarios"].values()))
+    L = ["## Benchmark", ""] + master_table(res, runs, mach, rig)
+    L += engine_table(res) + torque_note(res) + cost_paragraphs(res, rig) + time_breakdown(rig)
     a = rig["agreement"]
-    L.append("**Agreement**: " + (
+    L += ["", "**Agreement**: " + (
         f"cosim-master and the FMPy loop give identical results (all {a['values']} recorded "
         "values of all communication points bit for bit)." if a["identical"] else
         f"{a['differing']} of {a['values']} values differ, by at most {a['max_abs_diff']:.2e} "
-        f"(relative {a['max_rel_diff']:.1e})."))
-    L.append("")
+        f"(relative {a['max_rel_diff']:.1e})."), ""]
     return "\n".join(L) + "\n"
 
 
