@@ -5,7 +5,11 @@
 //! internal step, real-time factor and the ratio to rapier, the best of several
 //! repetitions per engine, interleaved (the machine is shared).
 //!
-//! Usage: exo_bench [repetitions] [name=value ...]   (EXO_BENCH_SECONDS shortens the run)
+//! The soles start on the belt (`pelvis_clearance = 0` unless given), so that both engines
+//! work through their contacts.
+//!
+//! Usage: exo_bench [repetitions] [name=value ...]   (EXO_BENCH_SECONDS shortens the run;
+//! EXO_BENCH_ENGINE=0 or 1 runs one engine only, for a profiler)
 
 use fmi2_export::{Env, Instance, Model, Status, Value};
 use fmu_exo::ExoModel;
@@ -84,12 +88,16 @@ fn run(engine: i32, params: &[(String, String)], t_end: f64) -> (f64, f64, f64, 
 fn main() {
     let mut args = std::env::args().skip(1);
     let reps: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(5);
-    let params: Vec<(String, String)> = args
+    let mut params: Vec<(String, String)> = args
         .map(|e| {
             let (k, v) = e.split_once('=').expect("name=value");
             (k.to_string(), v.to_string())
         })
         .collect();
+    if !params.iter().any(|(k, _)| k == "pelvis_clearance") {
+        params.push(("pelvis_clearance".into(), "0".into()));
+    }
+    let only: Option<usize> = std::env::var("EXO_BENCH_ENGINE").ok().and_then(|s| s.parse().ok());
     let t_end: f64 =
         std::env::var("EXO_BENCH_SECONDS").ok().and_then(|s| s.parse().ok()).unwrap_or(20.0);
     let dt = params
@@ -104,6 +112,9 @@ fn main() {
     }
     for _ in 0..reps {
         for (engine, t) in timing.iter_mut().enumerate() {
+            if only.is_some_and(|o| o != engine) {
+                continue;
+            }
             let (wall, cpu, g, p) = run(engine as i32, &params, t_end);
             t.wall = t.wall.min(wall);
             t.cpu = t.cpu.min(cpu);
@@ -117,6 +128,9 @@ fn main() {
     println!("| engine | wall s | CPU s | CPU µs per internal step | real time (CPU) | CPU vs rapier | peak grf_r N | peak penetration mm |");
     println!("|---|---|---|---|---|---|---|---|");
     for (engine, t) in timing.iter().enumerate() {
+        if !t.cpu.is_finite() {
+            continue;
+        }
         println!(
             "| {} | {:.4} | {:.4} | {:.3} | {:.0}× | {:.1}× faster | {:.1} | {:.2} |",
             ["0 native", "1 rapier"][engine],
