@@ -50,46 +50,8 @@ fn run_with(
     exchange: bool,
     added_mass: bool,
 ) -> Result<(Vec<[f64; 6]>, f64), String> {
-    let names: Vec<[String; 4]> = LINKS
-        .iter()
-        .map(|l| {
-            [
-                format!("add_mass_{l}"),
-                format!("add_com_x_{l}"),
-                format!("add_com_y_{l}"),
-                format!("add_inertia_{l}"),
-            ]
-        })
-        .collect();
-    let mut p: Vec<(&str, f64)> = base.to_vec();
-    // 2 rigid (segments attached), 1 added mass, 0 the plain torque exchange.
-    p.push((
-        "coupling",
-        if attach {
-            2.0
-        } else if added_mass {
-            1.0
-        } else {
-            0.0
-        },
-    ));
-    if attach {
-        for (i, n) in names.iter().enumerate() {
-            let s = HUMAN[i % 3];
-            p.extend([
-                (n[0].as_str(), s.0),
-                (n[1].as_str(), s.1),
-                (n[2].as_str(), s.2),
-                (n[3].as_str(), s.3),
-            ]);
-        }
-    }
-    let (q0, _) = reference(0.0);
-    let q0n: Vec<String> = JOINTS.iter().map(|j| format!("q0_{j}")).collect();
-    for j in 0..6 {
-        p.push((q0n[j].as_str(), q0[j]));
-    }
-    let mut sim = Sim::new(&p);
+    let p = coupled_params(base, attach, added_mass);
+    let mut sim = Sim::new(&by_ref(&p));
     let human = Leg { seg: HUMAN, ..DEFAULT_LEG };
     let n = (4.0 / h).round() as usize;
     let every = (0.1 / h).round() as usize;
@@ -101,27 +63,7 @@ fn run_with(
         sim.set_joint("q_ref", qr);
         sim.set_joint("qd_ref", qdr);
         if exchange {
-            let (q, qd, qdd) = (sim.joint("q"), sim.joint("qd"), sim.joint("qdd"));
-            let mut tau_int = [0.0; 6];
-            for side in 0..2 {
-                let o = 3 * side;
-                let qs = [q[o], q[o + 1], q[o + 2]];
-                let qds = [qd[o], qd[o + 1], qd[o + 2]];
-                let m = human.mass_matrix(qs);
-                let c = human.coriolis(qs, qds);
-                let g = human.holding_torque(qs);
-                for a in 0..3 {
-                    tau_int[o + a] =
-                        (0..3).map(|b| m[a][b] * qdd[o + b]).sum::<f64>() + c[a] + g[a];
-                }
-                if added_mass {
-                    for a in 0..3 {
-                        for b in a..3 {
-                            sim.set(&format!("M_h_{}_{}", JOINTS[o + a], JOINTS[o + b]), m[a][b]);
-                        }
-                    }
-                }
-            }
+            let tau_int = passive_human_torque(&mut sim, &human, added_mass);
             if tau_int.iter().any(|x| !x.is_finite() || x.abs() > 1e6) {
                 return Err(format!("tau_int diverged at t = {t}"));
             }
@@ -141,6 +83,52 @@ fn run_with(
         }
     }
     Ok((out, grf))
+}
+
+/// The base parameters, the coupling (2 rigid with the human's segments attached, 1 added
+/// mass, 0 the plain torque exchange) and the reference's initial pose.
+fn coupled_params(base: &[(&str, f64)], attach: bool, added_mass: bool) -> Vec<(String, f64)> {
+    let mut p: Vec<(String, f64)> = base.iter().map(|(n, x)| (n.to_string(), *x)).collect();
+    let coupling = if attach {
+        2.0
+    } else if added_mass {
+        1.0
+    } else {
+        0.0
+    };
+    p.push(("coupling".into(), coupling));
+    if attach {
+        p.extend(attached_params(&LINKS, &[HUMAN, HUMAN].concat()));
+    }
+    let (q0, _) = reference(0.0);
+    p.extend(joint_params("q0", &q0));
+    p
+}
+
+/// The passive human's inverse-dynamics torque at the exoskeleton's state (its own qdd
+/// outputs of the last step); with `added_mass`, also sets the human's mass matrix on M_h_*.
+fn passive_human_torque(sim: &mut Sim, human: &Leg, added_mass: bool) -> [f64; 6] {
+    let (q, qd, qdd) = (sim.joint("q"), sim.joint("qd"), sim.joint("qdd"));
+    let mut tau_int = [0.0; 6];
+    for side in 0..2 {
+        let o = 3 * side;
+        let qs = [q[o], q[o + 1], q[o + 2]];
+        let qds = [qd[o], qd[o + 1], qd[o + 2]];
+        let m = human.mass_matrix(qs);
+        let c = human.coriolis(qs, qds);
+        let g = human.holding_torque(qs);
+        for a in 0..3 {
+            tau_int[o + a] = (0..3).map(|b| m[a][b] * qdd[o + b]).sum::<f64>() + c[a] + g[a];
+        }
+        if added_mass {
+            for a in 0..3 {
+                for b in a..3 {
+                    sim.set(&format!("M_h_{}_{}", JOINTS[o + a], JOINTS[o + b]), m[a][b]);
+                }
+            }
+        }
+    }
+    tau_int
 }
 
 fn max_dev(a: &[[f64; 6]], b: &[[f64; 6]]) -> f64 {

@@ -138,21 +138,7 @@ fn forward_dynamics_with_gravity_and_velocities_matches_the_lagrangian() {
     let q = [0.5, 0.8, -0.2, -0.3, 0.4, 0.15];
     let qd = [1.5, -2.0, 3.0, -1.0, 2.5, -1.5];
     let tau = [5.0, -3.0, 1.0, -2.0, 4.0, 0.5];
-    let dt = 1e-6;
-    let mut p: Vec<(String, f64)> = vec![
-        ("control_mode".into(), 0.0),
-        ("ground_enabled".into(), 0.0),
-        ("dt_internal".into(), dt),
-    ];
-    for j in 0..6 {
-        p.push((format!("q0_{}", JOINTS[j]), q[j]));
-        p.push((format!("qd0_{}", JOINTS[j]), qd[j]));
-    }
-    let pr: Vec<(&str, f64)> = p.iter().map(|(k, v)| (k.as_str(), *v)).collect();
-    let mut sim = Sim::new(&pr);
-    sim.set_joint("tau_cmd", tau);
-    sim.step(dt);
-    let qdd = sim.joint("qdd");
+    let qdd = qdd_after_one_step(&[], q, qd, tau, 1e-6);
     for side in 0..2 {
         let o = 3 * side;
         let expected = DEFAULT_LEG.forward_dynamics(
@@ -162,13 +148,7 @@ fn forward_dynamics_with_gravity_and_velocities_matches_the_lagrangian() {
         );
         for k in 0..3 {
             println!("{}: qdd {:.5} oracle {:.5}", JOINTS[o + k], qdd[o + k], expected[k]);
-            assert!(
-                (qdd[o + k] - expected[k]).abs() < 1e-3 * expected[k].abs().max(1.0),
-                "{}: {} vs {}",
-                JOINTS[o + k],
-                qdd[o + k],
-                expected[k]
-            );
+            assert_rel(JOINTS[o + k], qdd[o + k], expected[k], 1e-3);
         }
     }
 }
@@ -378,76 +358,55 @@ fn attached_mass_properties_combine_rigidly_with_the_links() {
     // rigid bodies (parallel-axis theorem), and gravity compensation leaves the attached weight
     // to the PD (it compensates the exoskeleton's own links only).
     let add = [(2.0, 0.02, -0.2, 0.03), (1.5, -0.01, -0.15, 0.02), (0.8, 0.06, -0.05, 0.004)];
-    let combine = |own: (f64, f64, f64, f64), a: (f64, f64, f64, f64)| {
-        let m = own.0 + a.0;
-        let cx = (own.0 * own.1 + a.0 * a.1) / m;
-        let cy = (own.0 * own.2 + a.0 * a.2) / m;
-        let d2 = |s: (f64, f64, f64, f64)| (s.1 - cx).powi(2) + (s.2 - cy).powi(2);
-        (m, cx, cy, own.3 + own.0 * d2(own) + a.3 + a.0 * d2(a))
-    };
-    let links = ["thigh_r", "shank_r", "foot_r"];
-    let names: Vec<[String; 4]> = links
-        .iter()
-        .map(|l| {
-            [
-                format!("add_mass_{l}"),
-                format!("add_com_x_{l}"),
-                format!("add_com_y_{l}"),
-                format!("add_inertia_{l}"),
-            ]
-        })
-        .collect();
-    let mut p: Vec<(&str, f64)> = vec![
-        ("coupling", 2.0),
-        ("control_mode", 0.0),
-        ("ground_enabled", 0.0),
-        ("gravity", 0.0),
-        ("dt_internal", 1e-5),
-    ];
-    for (k, n) in names.iter().enumerate() {
-        p.extend([
-            (n[0].as_str(), add[k].0),
-            (n[1].as_str(), add[k].1),
-            (n[2].as_str(), add[k].2),
-            (n[3].as_str(), add[k].3),
-        ]);
-    }
+    let attached = attached_params(&["thigh_r", "shank_r", "foot_r"], &add);
+    attached_segments_add_their_inertia(&attached, &add);
+    gravity_compensation_leaves_the_attached_weight_to_the_pd(&attached, &add);
+}
+}
+
+/// Two rigid bodies (mass, com_x, com_y, inertia) as one, about their common centre of mass.
+fn combine_rigidly(own: Seg, a: Seg) -> Seg {
+    let m = own.0 + a.0;
+    let cx = (own.0 * own.1 + a.0 * a.1) / m;
+    let cy = (own.0 * own.2 + a.0 * a.2) / m;
+    let d2 = |s: Seg| (s.1 - cx).powi(2) + (s.2 - cy).powi(2);
+    (m, cx, cy, own.3 + own.0 * d2(own) + a.3 + a.0 * d2(a))
+}
+
+/// (mass, com_x, com_y, inertia).
+type Seg = (f64, f64, f64, f64);
+
+/// The right leg's values, the left leg's zero.
+fn right_leg(x: [f64; 3]) -> [f64; 6] {
+    [x[0], x[1], x[2], 0.0, 0.0, 0.0]
+}
+
+/// Without gravity, the accelerations under joint torques are those of the combined links.
+fn attached_segments_add_their_inertia(attached: &[(String, f64)], add: &[Seg; 3]) {
+    let mut extra = vec![("coupling".to_string(), 2.0), ("gravity".to_string(), 0.0)];
+    extra.extend_from_slice(attached);
     let q = [0.3, 0.5, 0.1];
-    p.extend([("q0_r_hip", q[0]), ("q0_r_knee", q[1]), ("q0_r_ankle", q[2])]);
-    let mut sim = Sim::new(&p);
     let tau = [4.0, -2.0, 1.0];
-    sim.set("tau_cmd_r_hip", tau[0]);
-    sim.set("tau_cmd_r_knee", tau[1]);
-    sim.set("tau_cmd_r_ankle", tau[2]);
-    sim.step(1e-5);
-    let qdd = sim.joint("qdd");
+    let qdd = qdd_after_one_step(&extra, right_leg(q), [0.0; 6], right_leg(tau), 1e-5);
     let mut leg = Leg { gravity: 0.0, ..DEFAULT_LEG };
     for (k, a) in add.iter().enumerate() {
-        leg.seg[k] = combine(DEFAULT_LEG.seg[k], *a);
+        leg.seg[k] = combine_rigidly(DEFAULT_LEG.seg[k], *a);
     }
     let expected = solve3(leg.mass_matrix(q), tau);
     for k in 0..3 {
-        assert!(
-            (qdd[k] - expected[k]).abs() < 1e-4 * expected[k].abs().max(1.0),
-            "{}: {} vs {}",
-            JOINTS[k],
-            qdd[k],
-            expected[k]
-        );
+        assert_rel(JOINTS[k], qdd[k], expected[k], 1e-4);
     }
+}
 
-    // Held at a pose with gravity compensation: the static error is the attached weight's
-    // moment over the stiffness.
+/// Held at a pose with gravity compensation: the static error is the attached weight's
+/// moment over the stiffness.
+fn gravity_compensation_leaves_the_attached_weight_to_the_pd(
+    attached: &[(String, f64)],
+    add: &[Seg; 3],
+) {
     let mut p2: Vec<(&str, f64)> =
         vec![("coupling", 2.0), ("ground_enabled", 0.0), ("gravity_compensation", 1.0)];
-    for (k, n) in names.iter().enumerate() {
-        p2.extend([
-            (n[0].as_str(), add[k].0),
-            (n[1].as_str(), add[k].1),
-            (n[2].as_str(), add[k].2),
-            (n[3].as_str(), add[k].3),
-        ]);
-    }
+    p2.extend(by_ref(attached));
     let mut held = Sim::new(&p2);
     let q_ref = [0.4, 0.6, 0.1, 0.0, 0.0, 0.0];
     held.set_joint("q_ref", q_ref);
@@ -467,7 +426,6 @@ fn attached_mass_properties_combine_rigidly_with_the_links() {
             -g[k] / 400.0
         );
     }
-}
 }
 
 engine_test! {
@@ -514,26 +472,10 @@ fn armature_and_viscous_friction_enter_the_joint_dynamics() {
     let tau = [2.0, 1.0, -0.5];
     let arm = [0.05, 0.03, 0.01];
     let c = [0.8, 0.5, 0.2];
-    let dt = 1e-6;
-    let mut p: Vec<(String, f64)> = vec![
-        ("control_mode".into(), 0.0),
-        ("ground_enabled".into(), 0.0),
-        ("gravity".into(), 0.0),
-        ("dt_internal".into(), dt),
-    ];
-    for k in 0..3 {
-        p.push((format!("q0_{}", JOINTS[k]), q[k]));
-        p.push((format!("qd0_{}", JOINTS[k]), qd[k]));
-        p.push((format!("armature_{}", JOINTS[k]), arm[k]));
-        p.push((format!("viscous_{}", JOINTS[k]), c[k]));
-    }
-    let pr: Vec<(&str, f64)> = p.iter().map(|(k, v)| (k.as_str(), *v)).collect();
-    let mut sim = Sim::new(&pr);
-    for k in 0..3 {
-        sim.set(&format!("tau_cmd_{}", JOINTS[k]), tau[k]);
-    }
-    sim.step(dt);
-    let qdd = sim.joint("qdd");
+    let mut extra = vec![("gravity".to_string(), 0.0)];
+    extra.extend(joint_params("armature", &arm));
+    extra.extend(joint_params("viscous", &c));
+    let qdd = qdd_after_one_step(&extra, right_leg(q), right_leg(qd), right_leg(tau), 1e-6);
     let leg = Leg { gravity: 0.0, ..DEFAULT_LEG };
     let mut m = leg.mass_matrix(q);
     for k in 0..3 {
@@ -543,13 +485,7 @@ fn armature_and_viscous_friction_enter_the_joint_dynamics() {
     let expected = solve3(m, std::array::from_fn(|k| tau[k] - c[k] * qd[k] - cor[k]));
     for k in 0..3 {
         println!("{}: qdd {:.5} expected {:.5}", JOINTS[k], qdd[k], expected[k]);
-        assert!(
-            (qdd[k] - expected[k]).abs() < 1e-3 * expected[k].abs().max(1.0),
-            "{}: {} vs {}",
-            JOINTS[k],
-            qdd[k],
-            expected[k]
-        );
+        assert_rel(JOINTS[k], qdd[k], expected[k], 1e-3);
     }
 }
 }

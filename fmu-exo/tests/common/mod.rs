@@ -62,12 +62,62 @@ pub fn value_for(name: &str, x: f64) -> Value {
 /// full extension. A test that attaches segments sets coupling 2 with its add_*.
 pub fn bare_device() -> Vec<(String, f64)> {
     let mut p = vec![("coupling".to_string(), 0.0), ("pelvis_clearance".to_string(), 0.0)];
-    for l in fmu_exo::params::LINKS {
-        for what in ["mass", "com_x", "com_y", "inertia"] {
-            p.push((format!("add_{what}_{l}"), 0.0));
-        }
+    p.extend(attached_params(&fmu_exo::params::LINKS, &[(0.0, 0.0, 0.0, 0.0); 7]));
+    p
+}
+
+/// add_mass_*, add_com_x_*, add_com_y_*, add_inertia_* of each link, from the link's
+/// (mass, com_x, com_y, inertia) at the same position in `segs`.
+pub fn attached_params(links: &[&str], segs: &[(f64, f64, f64, f64)]) -> Vec<(String, f64)> {
+    assert_eq!(links.len(), segs.len(), "one segment per link");
+    let mut p = Vec::new();
+    for (l, s) in links.iter().zip(segs) {
+        p.extend([
+            (format!("add_mass_{l}"), s.0),
+            (format!("add_com_x_{l}"), s.1),
+            (format!("add_com_y_{l}"), s.2),
+            (format!("add_inertia_{l}"), s.3),
+        ]);
     }
     p
+}
+
+/// `<prefix>_<joint>` = `x[j]` for the first `x.len()` joints.
+pub fn joint_params(prefix: &str, x: &[f64]) -> Vec<(String, f64)> {
+    x.iter().zip(JOINTS).map(|(v, j)| (format!("{prefix}_{j}"), *v)).collect()
+}
+
+/// Parameters with borrowed names, as [`Sim::new`] takes them.
+pub fn by_ref(p: &[(String, f64)]) -> Vec<(&str, f64)> {
+    p.iter().map(|(k, v)| (k.as_str(), *v)).collect()
+}
+
+/// The joint accelerations over one internal step of `dt` from the state (q, qd) under the
+/// joint torques `tau` (torque mode, no ground), with the further parameters `extra`.
+pub fn qdd_after_one_step(
+    extra: &[(String, f64)],
+    q: [f64; 6],
+    qd: [f64; 6],
+    tau: [f64; 6],
+    dt: f64,
+) -> [f64; 6] {
+    let mut p: Vec<(String, f64)> = vec![
+        ("control_mode".into(), 0.0),
+        ("ground_enabled".into(), 0.0),
+        ("dt_internal".into(), dt),
+    ];
+    p.extend(joint_params("q0", &q));
+    p.extend(joint_params("qd0", &qd));
+    p.extend_from_slice(extra);
+    let mut sim = Sim::new(&by_ref(&p));
+    sim.set_joint("tau_cmd", tau);
+    sim.step(dt);
+    sim.joint("qdd")
+}
+
+/// Asserts |got − want| < rel · max(|want|, 1).
+pub fn assert_rel(name: &str, got: f64, want: f64, rel: f64) {
+    assert!((got - want).abs() < rel * want.abs().max(1.0), "{name}: {got} vs {want}");
 }
 
 impl Sim {
