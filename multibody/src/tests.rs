@@ -72,15 +72,6 @@ fn spline_tree() -> Tree {
         .iter()
         .map(|n| b.add_coordinate(n, 0.0))
         .collect();
-    let inertia = |m: f64| MassProps {
-        mass: m,
-        com: Vector3::new(0.02 * m, -0.1, 0.01),
-        inertia: Matrix3::new(0.1, 0.01, -0.02, 0.01, 0.05, 0.005, -0.02, 0.005, 0.12) * m,
-    };
-    let spline = |ys: &[f64]| {
-        let xs: Vec<f64> = (0..ys.len()).map(|i| -2.0 + i as f64 * 0.8).collect();
-        Function::SimmSpline(SimmSpline::new(xs, ys.to_vec()).unwrap())
-    };
     // Pelvis moves vertically (prismatic) so the root is not fixed.
     let pelvis = b
         .add_body(
@@ -88,10 +79,68 @@ fn spline_tree() -> Tree {
             Parent::Ground,
             Pose::from_xyz_body_fixed(Vector3::new(0.1, -0.2, 0.3), Vector3::new(0.0, 0.9, 0.0)),
             Joint::prismatic(Vector3::new(0.1, 1.0, 0.0), c[5]).unwrap(),
-            inertia(11.0),
+            skewed_inertia(11.0),
         )
         .unwrap();
-    let hip = Joint::custom(
+    let thigh = b
+        .add_body(
+            "thigh",
+            Parent::Body(pelvis),
+            Pose::from_xyz_body_fixed(
+                Vector3::new(0.0, 0.2, -0.1),
+                Vector3::new(-0.05, -0.07, 0.08),
+            ),
+            spline_tree_hip(&c),
+            skewed_inertia(9.0),
+        )
+        .unwrap();
+    let shank = b
+        .add_body(
+            "shank",
+            Parent::Body(thigh),
+            Pose::identity(),
+            spline_tree_knee(&c),
+            skewed_inertia(3.5),
+        )
+        .unwrap();
+    b.add_body(
+        "foot",
+        Parent::Body(shank),
+        Pose::from_xyz_body_fixed(Vector3::new(0.05, 0.0, 0.1), Vector3::new(0.0, -0.43, 0.0)),
+        Joint::revolute(Vector3::new(-0.1, -0.2, 1.0), c[4]).unwrap(),
+        skewed_inertia(1.2),
+    )
+    .unwrap();
+    b.add_body(
+        "thigh_l",
+        Parent::Body(pelvis),
+        Pose::translation(Vector3::new(-0.05, -0.07, -0.08)),
+        Joint::universal(c[6], c[1]).unwrap(),
+        skewed_inertia(8.0),
+    )
+    .unwrap();
+    b.build()
+}
+
+/// Mass `m` with an offset centre of mass and an inertia with off-diagonal terms.
+fn skewed_inertia(m: f64) -> MassProps {
+    MassProps {
+        mass: m,
+        com: Vector3::new(0.02 * m, -0.1, 0.01),
+        inertia: Matrix3::new(0.1, 0.01, -0.02, 0.01, 0.05, 0.005, -0.02, 0.005, 0.12) * m,
+    }
+}
+
+/// A SIMM spline through `ys` at x = -2, -1.2, -0.4, ...
+fn spline(ys: &[f64]) -> Function {
+    let xs: Vec<f64> = (0..ys.len()).map(|i| -2.0 + i as f64 * 0.8).collect();
+    Function::SimmSpline(SimmSpline::new(xs, ys.to_vec()).unwrap())
+}
+
+/// The spline tree's hip: three rotations on non-orthogonal axes (one through a linear
+/// function), a polynomial and a constant translation.
+fn spline_tree_hip(c: &[usize]) -> Joint {
+    Joint::custom(
         [
             TransformAxis::identity(Vector3::z(), c[0]),
             TransformAxis {
@@ -111,20 +160,13 @@ fn spline_tree() -> Tree {
             TransformAxis { axis: Vector3::z(), function: Function::Constant(0.08), coord: None },
         ],
     )
-    .unwrap();
-    let thigh = b
-        .add_body(
-            "thigh",
-            Parent::Body(pelvis),
-            Pose::from_xyz_body_fixed(
-                Vector3::new(0.0, 0.2, -0.1),
-                Vector3::new(-0.05, -0.07, 0.08),
-            ),
-            hip,
-            inertia(9.0),
-        )
-        .unwrap();
-    let knee = Joint::custom(
+    .unwrap()
+}
+
+/// The spline tree's knee: one coordinate driving spline (and scaled spline) rotations and
+/// translations, like OpenSim's knee.
+fn spline_tree_knee(c: &[usize]) -> Joint {
+    Joint::custom(
         [
             TransformAxis {
                 axis: Vector3::x(),
@@ -155,26 +197,7 @@ fn spline_tree() -> Tree {
             TransformAxis::fixed(Vector3::z()),
         ],
     )
-    .unwrap();
-    let shank =
-        b.add_body("shank", Parent::Body(thigh), Pose::identity(), knee, inertia(3.5)).unwrap();
-    b.add_body(
-        "foot",
-        Parent::Body(shank),
-        Pose::from_xyz_body_fixed(Vector3::new(0.05, 0.0, 0.1), Vector3::new(0.0, -0.43, 0.0)),
-        Joint::revolute(Vector3::new(-0.1, -0.2, 1.0), c[4]).unwrap(),
-        inertia(1.2),
-    )
-    .unwrap();
-    b.add_body(
-        "thigh_l",
-        Parent::Body(pelvis),
-        Pose::translation(Vector3::new(-0.05, -0.07, -0.08)),
-        Joint::universal(c[6], c[1]).unwrap(),
-        inertia(8.0),
-    )
-    .unwrap();
-    b.build()
+    .unwrap()
 }
 
 /// Kinetic and potential energy from body poses alone (finite differences along q̇), so the
