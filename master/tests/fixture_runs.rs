@@ -155,33 +155,7 @@ fn pack_writes_a_scenario_that_runs_to_the_same_results() {
     let fmu = fixture_fmu(dir.path());
     let f = fmu.to_str().unwrap();
     let ssp = dir.path().join("packed.ssp");
-    let (a, b, c) = (format!("a={f}"), format!("b={f}"), format!("c={f}"));
-    let o = cli(&[
-        "pack",
-        ssp.to_str().unwrap(),
-        "--component",
-        &a,
-        "--component",
-        &b,
-        "--component",
-        &c,
-        "--connect",
-        "a.x=b.u",
-        "--connect",
-        "b.y=a.u,-0.5,0.25",
-        "--connect",
-        "b.y=c.u",
-        "--param",
-        "a.k=2",
-        "--param",
-        "b.k=3",
-        "--param",
-        "a.x0=1",
-        "--stop-time",
-        "1",
-        "--step",
-        "0.1",
-    ]);
+    let o = pack_loop_scenario(&ssp, f);
     assert!(o.status.success(), "{}", stderr(&o));
     let out = dir.path().join("r.csv");
     let o = cli(&[
@@ -206,8 +180,43 @@ fn pack_writes_a_scenario_that_runs_to_the_same_results() {
             assert_eq!(r[k + 1].to_bits(), w[k].to_bits());
         }
     }
-    // Bad names are refused before anything is written.
-    let bad = dir.path().join("bad.ssp");
+    pack_refuses_bad_names_before_writing(&dir.path().join("bad.ssp"), f);
+}
+
+/// `cosim-master pack` of the loop scenario: three instances a, b, c of the FMU `f`.
+fn pack_loop_scenario(ssp: &std::path::Path, f: &str) -> std::process::Output {
+    let (a, b, c) = (format!("a={f}"), format!("b={f}"), format!("c={f}"));
+    cli(&[
+        "pack",
+        ssp.to_str().unwrap(),
+        "--component",
+        &a,
+        "--component",
+        &b,
+        "--component",
+        &c,
+        "--connect",
+        "a.x=b.u",
+        "--connect",
+        "b.y=a.u,-0.5,0.25",
+        "--connect",
+        "b.y=c.u",
+        "--param",
+        "a.k=2",
+        "--param",
+        "b.k=3",
+        "--param",
+        "a.x0=1",
+        "--stop-time",
+        "1",
+        "--step",
+        "0.1",
+    ])
+}
+
+/// A connection between mismatched types fails with exit code 3 and writes no file.
+fn pack_refuses_bad_names_before_writing(bad: &std::path::Path, f: &str) {
+    let a = format!("a={f}");
     let o = cli(&[
         "pack",
         bad.to_str().unwrap(),

@@ -230,6 +230,34 @@ fn nested_systems_are_flattened_through_their_connectors() {
 fn writer_round_trip_and_foreign_annotations() {
     let d = fixture_dir();
     let s = parse_ssd(SSD, "demo.ssd", d.path()).unwrap();
+    let flat = flat_with_typed_connectors(&s);
+    let xml = writer::ssd_xml(&flat).unwrap();
+    step_annotations_of_both_tools(&xml);
+    let back = parse_ssd(&xml, "w.ssd", d.path()).unwrap();
+    assert!(back.warnings.is_empty(), "{:?}", back.warnings);
+    assert_eq!(back.step_size, Some(0.1));
+    assert_eq!((back.start_time, back.stop_time), (Some(0.5), Some(20.0)));
+    assert_eq!(back.components.len(), 2);
+    for (a, b) in back.components.iter().zip(&flat.components) {
+        assert_eq!((&a.name, &a.source, &a.path), (&b.name, &b.source, &b.path));
+        assert_eq!(a.connectors[0].unit.as_deref(), Some("rad"));
+    }
+    assert_eq!(connection_ends(&back.connections), connection_ends(&flat.connections));
+    assert_eq!(parameter_values(&back.parameters), parameter_values(&flat.parameters));
+    // Deterministic archives.
+    let fmu = d.path().join("resources/g1.ssv");
+    let (a, b) = (d.path().join("a.ssp"), d.path().join("b.ssp"));
+    writer::write_ssp(&a, &flat, &[("resources/g1.ssv".into(), fmu.as_path())]).unwrap();
+    writer::write_ssp(&b, &flat, &[("resources/g1.ssv".into(), fmu.as_path())]).unwrap();
+    assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+    let opened = open(&a).unwrap();
+    assert_eq!(opened.components.len(), 2);
+    assert!(opened.unpacked.as_ref().unwrap().path().join("resources/g1.ssv").is_file());
+}
+
+/// The scenario as the writer takes it: flat, a step size, every connector typed (a Real
+/// output `y` in rad per component).
+fn flat_with_typed_connectors(s: &Scenario) -> Scenario {
     let mut flat = Scenario {
         name: s.name.clone(),
         system_name: s.system_name.clone(),
@@ -250,56 +278,43 @@ fn writer_round_trip_and_foreign_annotations() {
             line: 0,
         }];
     }
-    let xml = writer::ssd_xml(&flat).unwrap();
-    // Both tools' step annotations are written, in the places they read them.
-    let root = xml_tree::parse(&xml, "w.ssd").unwrap();
+    flat
+}
+
+/// Both tools' step annotations are written, in the places they read them.
+fn step_annotations_of_both_tools(xml: &str) {
+    let root = xml_tree::parse(xml, "w.ssd").unwrap();
     let de = root.child("DefaultExperiment").unwrap();
     let osp = de.descendants_named("FixedStepAlgorithm").next().unwrap();
     assert_eq!(osp.attr("baseStepSize"), Some("0.1"));
     let ann = root.child("System").unwrap().child("Annotations").unwrap();
     let oms = ann.descendants_named("FixedStepMaster").next().unwrap();
     assert_eq!(oms.attr("stepSize"), Some("0.1"));
-    let back = parse_ssd(&xml, "w.ssd", d.path()).unwrap();
-    assert!(back.warnings.is_empty(), "{:?}", back.warnings);
-    assert_eq!(back.step_size, Some(0.1));
-    assert_eq!((back.start_time, back.stop_time), (Some(0.5), Some(20.0)));
-    assert_eq!(back.components.len(), 2);
-    for (a, b) in back.components.iter().zip(&flat.components) {
-        assert_eq!((&a.name, &a.source, &a.path), (&b.name, &b.source, &b.path));
-        assert_eq!(a.connectors[0].unit.as_deref(), Some("rad"));
-    }
-    let strip = |v: &[ConnectionDecl]| {
-        v.iter()
-            .map(|c| {
-                (
-                    c.start_element.clone(),
-                    c.start_connector.clone(),
-                    c.end_element.clone(),
-                    c.end_connector.clone(),
-                    c.transform,
-                )
-            })
-            .collect::<Vec<_>>()
-    };
-    assert_eq!(strip(&back.connections), strip(&flat.connections));
-    let vals = |v: &[ParameterAssignment]| {
-        let mut x: Vec<(String, String, String)> = v
-            .iter()
-            .map(|p| (p.component.clone(), p.variable.clone(), p.value.to_string()))
-            .collect();
-        x.sort();
-        x
-    };
-    assert_eq!(vals(&back.parameters), vals(&flat.parameters));
-    // Deterministic archives.
-    let fmu = d.path().join("resources/g1.ssv");
-    let (a, b) = (d.path().join("a.ssp"), d.path().join("b.ssp"));
-    writer::write_ssp(&a, &flat, &[("resources/g1.ssv".into(), fmu.as_path())]).unwrap();
-    writer::write_ssp(&b, &flat, &[("resources/g1.ssv".into(), fmu.as_path())]).unwrap();
-    assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
-    let opened = open(&a).unwrap();
-    assert_eq!(opened.components.len(), 2);
-    assert!(opened.unpacked.as_ref().unwrap().path().join("resources/g1.ssv").is_file());
+}
+
+/// The connections' ends and transformations, without their source lines.
+type ConnectionEnds = (String, String, String, String, Option<LinearTransformation>);
+
+fn connection_ends(v: &[ConnectionDecl]) -> Vec<ConnectionEnds> {
+    v.iter()
+        .map(|c| {
+            (
+                c.start_element.clone(),
+                c.start_connector.clone(),
+                c.end_element.clone(),
+                c.end_connector.clone(),
+                c.transform,
+            )
+        })
+        .collect()
+}
+
+/// (component, variable, value) of each assignment, sorted, without their origins.
+fn parameter_values(v: &[ParameterAssignment]) -> Vec<(String, String, String)> {
+    let mut x: Vec<(String, String, String)> =
+        v.iter().map(|p| (p.component.clone(), p.variable.clone(), p.value.to_string())).collect();
+    x.sort();
+    x
 }
 
 #[test]
