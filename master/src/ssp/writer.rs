@@ -4,9 +4,10 @@
 //! system); parameters are inline component-level bindings. Archives are deterministic (fixed
 //! entry order and timestamps).
 
-use super::{ConnectionDecl, ConnectorDecl, ParameterAssignment, Scenario};
+use super::{ComponentDecl, ConnectionDecl, ConnectorDecl, ParameterAssignment, Scenario};
 use crate::error::Error;
-use crate::modeldesc::{Value, VarType};
+use crate::modeldesc::{Causality, ModelInfo, Value, VarType};
+use crate::system::System;
 use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::Path;
@@ -55,6 +56,25 @@ pub fn ssd_xml(s: &Scenario) -> Result<String, Error> {
     let stop = s.stop_time.ok_or_else(|| bad("a stop time is required to write an SSP".into()))?;
     let start = s.start_time.unwrap_or(0.0);
     let mut o = String::new();
+    write_ssd_open(&mut o, s);
+    o.push_str("    <ssd:Elements>\n");
+    for c in &s.components {
+        write_component(&mut o, s, c)?;
+    }
+    o.push_str("    </ssd:Elements>\n    <ssd:Connections>\n");
+    for c in &s.connections {
+        write_connection(&mut o, c);
+    }
+    o.push_str("    </ssd:Connections>\n");
+    write_oms_step(&mut o, step);
+    o.push_str("  </ssd:System>\n");
+    write_default_experiment(&mut o, start, stop, step);
+    o.push_str("</ssd:SystemStructureDescription>\n");
+    Ok(o)
+}
+
+/// The XML declaration, the root element with its namespaces and the opening `ssd:System`.
+fn write_ssd_open(o: &mut String, s: &Scenario) {
     o.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
         o,
@@ -71,93 +91,105 @@ version=\"1.0\" name=\"{}\">",
         "  <ssd:System name=\"{}\">",
         esc(if s.system_name.is_empty() { "root" } else { &s.system_name })
     );
-    o.push_str("    <ssd:Elements>\n");
-    for c in &s.components {
-        if c.name.contains('.') {
-            return Err(bad(format!(
-                "component name \"{}\" contains '.'; the writer handles flat systems only",
-                c.name
-            )));
-        }
+}
+
+/// One `ssd:Component` with its typed connectors and its inline parameter bindings.
+fn write_component(o: &mut String, s: &Scenario, c: &ComponentDecl) -> Result<(), Error> {
+    let bad = |m: String| Error::scenario(&s.name, m);
+    if c.name.contains('.') {
+        return Err(bad(format!(
+            "component name \"{}\" contains '.'; the writer handles flat systems only",
+            c.name
+        )));
+    }
+    let _ = writeln!(
+        o,
+        "      <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" source=\"{}\">",
+        esc(&c.name),
+        esc(&c.source)
+    );
+    o.push_str("        <ssd:Connectors>\n");
+    for ConnectorDecl { name, kind, ty, unit, .. } in &c.connectors {
+        let ty = ty.ok_or_else(|| bad(format!("connector {}.{name} has no type", c.name)))?;
         let _ = writeln!(
             o,
-            "      <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" source=\"{}\">",
-            esc(&c.name),
-            esc(&c.source)
+            "          <ssd:Connector name=\"{}\" kind=\"{}\">{}</ssd:Connector>",
+            esc(name),
+            esc(kind),
+            type_element(ty, unit.as_deref())
         );
-        o.push_str("        <ssd:Connectors>\n");
-        for ConnectorDecl { name, kind, ty, unit, .. } in &c.connectors {
-            let ty = ty.ok_or_else(|| bad(format!("connector {}.{name} has no type", c.name)))?;
-            let _ = writeln!(
-                o,
-                "          <ssd:Connector name=\"{}\" kind=\"{}\">{}</ssd:Connector>",
-                esc(name),
-                esc(kind),
-                type_element(ty, unit.as_deref())
-            );
-        }
-        o.push_str("        </ssd:Connectors>\n");
-        let params: Vec<&ParameterAssignment> =
-            s.parameters.iter().filter(|p| p.component == c.name).collect();
-        if !params.is_empty() {
-            o.push_str("        <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            <ssd:ParameterValues>\n");
-            let _ = writeln!(
-                o,
-                "              <ssv:ParameterSet version=\"1.0\" name=\"{}\">",
-                esc(&c.name)
-            );
-            o.push_str("                <ssv:Parameters>\n");
-            for p in params {
-                let _ = writeln!(
-                    o,
-                    "                  <ssv:Parameter name=\"{}\">{}</ssv:Parameter>",
-                    esc(&p.variable),
-                    value_element(&p.value)
-                );
-            }
-            o.push_str("                </ssv:Parameters>\n              </ssv:ParameterSet>\n");
-            o.push_str("            </ssd:ParameterValues>\n          </ssd:ParameterBinding>\n        </ssd:ParameterBindings>\n");
-        }
-        o.push_str("      </ssd:Component>\n");
     }
-    o.push_str("    </ssd:Elements>\n    <ssd:Connections>\n");
-    for ConnectionDecl {
+    o.push_str("        </ssd:Connectors>\n");
+    let params: Vec<&ParameterAssignment> =
+        s.parameters.iter().filter(|p| p.component == c.name).collect();
+    if !params.is_empty() {
+        write_parameter_bindings(o, &c.name, &params);
+    }
+    o.push_str("      </ssd:Component>\n");
+    Ok(())
+}
+
+/// A component's parameters as one inline `ssv:ParameterSet` named after the component.
+fn write_parameter_bindings(o: &mut String, component: &str, params: &[&ParameterAssignment]) {
+    o.push_str("        <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            <ssd:ParameterValues>\n");
+    let _ =
+        writeln!(o, "              <ssv:ParameterSet version=\"1.0\" name=\"{}\">", esc(component));
+    o.push_str("                <ssv:Parameters>\n");
+    for p in params {
+        let _ = writeln!(
+            o,
+            "                  <ssv:Parameter name=\"{}\">{}</ssv:Parameter>",
+            esc(&p.variable),
+            value_element(&p.value)
+        );
+    }
+    o.push_str("                </ssv:Parameters>\n              </ssv:ParameterSet>\n");
+    o.push_str("            </ssd:ParameterValues>\n          </ssd:ParameterBinding>\n        </ssd:ParameterBindings>\n");
+}
+
+/// One `ssd:Connection`, with its `ssc:LinearTransformation` when it has one.
+fn write_connection(o: &mut String, c: &ConnectionDecl) {
+    let ConnectionDecl {
         start_element,
         start_connector,
         end_element,
         end_connector,
         transform,
         ..
-    } in &s.connections
-    {
-        let open = format!(
-            "      <ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"",
-            esc(start_element),
-            esc(start_connector),
-            esc(end_element),
-            esc(end_connector)
-        );
-        match transform {
-            None => {
-                let _ = writeln!(o, "{open}/>");
-            }
-            Some(t) => {
-                let _ = writeln!(
-                    o,
-                    "{open}>\n        <ssc:LinearTransformation factor=\"{}\" offset=\"{}\"/>\n      </ssd:Connection>",
-                    num(t.factor),
-                    num(t.offset)
-                );
-            }
+    } = c;
+    let open = format!(
+        "      <ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"",
+        esc(start_element),
+        esc(start_connector),
+        esc(end_element),
+        esc(end_connector)
+    );
+    match transform {
+        None => {
+            let _ = writeln!(o, "{open}/>");
+        }
+        Some(t) => {
+            let _ = writeln!(
+                o,
+                "{open}>\n        <ssc:LinearTransformation factor=\"{}\" offset=\"{}\"/>\n      </ssd:Connection>",
+                num(t.factor),
+                num(t.offset)
+            );
         }
     }
-    o.push_str("    </ssd:Connections>\n");
+}
+
+/// The step size as OMSimulator reads it: `oms:FixedStepMaster` on the root system.
+fn write_oms_step(o: &mut String, step: f64) {
     let _ = writeln!(
         o,
         "    <ssd:Annotations>\n      <ssc:Annotation type=\"org.openmodelica\">\n        <oms:Annotations>\n          <oms:SimulationInformation>\n            <oms:FixedStepMaster description=\"oms-ma\" stepSize=\"{}\"/>\n          </oms:SimulationInformation>\n        </oms:Annotations>\n      </ssc:Annotation>\n    </ssd:Annotations>",
         num(step)
     );
-    o.push_str("  </ssd:System>\n");
+}
+
+/// The experiment, with the step size as OSP reads it: `osp:FixedStepAlgorithm`.
+fn write_default_experiment(o: &mut String, start: f64, stop: f64, step: f64) {
     let _ = writeln!(
         o,
         "  <ssd:DefaultExperiment startTime=\"{}\" stopTime=\"{}\">\n    <ssd:Annotations>\n      <ssc:Annotation type=\"com.opensimulationplatform\">\n        <osp:Algorithm>\n          <osp:FixedStepAlgorithm baseStepSize=\"{}\"/>\n        </osp:Algorithm>\n      </ssc:Annotation>\n    </ssd:Annotations>\n  </ssd:DefaultExperiment>",
@@ -165,8 +197,6 @@ version=\"1.0\" name=\"{}\">",
         num(stop),
         num(step)
     );
-    o.push_str("</ssd:SystemStructureDescription>\n");
-    Ok(o)
 }
 
 /// Writes an `.ssp` archive: `SystemStructure.ssd` first, then `files` as (path in the archive,
@@ -220,9 +250,6 @@ pub struct PackSpec {
 /// connector, as OMSimulator expects; connections and parameters are validated against the
 /// model descriptions before anything is written.
 pub fn pack(out: &Path, spec: &PackSpec) -> Result<(), Error> {
-    use crate::modeldesc::Causality;
-    use crate::system::System;
-    let bad = |m: String| Error::Usage(m);
     let mut s = Scenario {
         name: spec.name.clone(),
         file: out.display().to_string(),
@@ -235,97 +262,133 @@ pub fn pack(out: &Path, spec: &PackSpec) -> Result<(), Error> {
     let mut files: Vec<(String, &Path)> = Vec::new();
     let mut models = Vec::new();
     for (name, path) in &spec.components {
-        if name.is_empty() || name.contains(['.', '/', '"']) {
-            return Err(bad(format!(
-                "component name \"{name}\" must be non-empty without '.', '/' or '\"'"
-            )));
-        }
-        if s.components.iter().any(|c| &c.name == name) {
-            return Err(bad(format!("two components are named {name}")));
-        }
-        let file = path
-            .file_name()
-            .and_then(|f| f.to_str())
-            .ok_or_else(|| bad(format!("{}: not a file name", path.display())))?;
-        let source = format!("resources/{file}");
-        match files.iter().find(|(n, _)| *n == source) {
-            Some((_, p)) if *p != path.as_path() => {
-                return Err(bad(format!(
-                    "{} and {} would both be {source}",
-                    p.display(),
-                    path.display()
-                )))
-            }
-            Some(_) => {}
-            None => files.push((source.clone(), path.as_path())),
-        }
+        check_component_name(&s, name)?;
+        let source = archive_source(&mut files, path)?;
         let md = crate::fmu::read_model_description(path)?;
         md.check_cosimulation(&path.display().to_string())?;
-        let connectors = md
-            .variables
-            .iter()
-            .filter(|v| {
-                matches!(
-                    v.causality,
-                    Causality::Input
-                        | Causality::Output
-                        | Causality::Parameter
-                        | Causality::CalculatedParameter
-                )
-            })
-            .map(|v| ConnectorDecl {
-                name: v.name.clone(),
-                kind: v.causality.name().to_string(),
-                ty: Some(v.ty),
-                unit: v.unit.clone(),
-                line: 0,
-            })
-            .collect();
-        s.components.push(super::ComponentDecl {
+        s.components.push(ComponentDecl {
             name: name.clone(),
             source,
             path: path.clone(),
-            connectors,
+            connectors: connectors(&md),
             line: 0,
         });
         models.push(md);
     }
     let mut sys = System::resolve(&s, models)?;
     for (from, to, t) in &spec.connections {
-        let a = sys
-            .lookup(from)
-            .ok_or_else(|| bad(format!("--connect {from}={to}: no variable {from}")))?;
-        let b = sys
-            .lookup(to)
-            .ok_or_else(|| bad(format!("--connect {from}={to}: no variable {to}")))?;
-        s.connections.push(ConnectionDecl {
-            start_element: sys.components[a.comp].name.clone(),
-            start_connector: sys.var(a).name.clone(),
-            end_element: sys.components[b.comp].name.clone(),
-            end_connector: sys.var(b).name.clone(),
-            transform: t.map(|(factor, offset)| super::LinearTransformation { factor, offset }),
-            line: 0,
-        });
+        s.connections.push(pack_connection(&sys, from, to, *t)?);
     }
     for (name, text) in &spec.parameters {
-        let r = sys
-            .lookup(name)
-            .ok_or_else(|| bad(format!("--param {name}={text}: no variable {name}")))?;
-        let ty = sys.var(r).ty;
-        let value = Value::parse_as(ty, text).ok_or_else(|| {
-            bad(format!("--param {name}={text}: \"{text}\" is not a valid {}", ty.name()))
-        })?;
-        let (c, v) = (sys.components[r.comp].name.clone(), sys.var(r).name.clone());
-        sys.assign(&c, &v, &value, "--param")?;
-        s.parameters.retain(|p| !(p.component == c && p.variable == v));
-        s.parameters.push(ParameterAssignment {
-            component: c,
-            variable: v,
-            value,
-            origin: String::new(),
-        });
+        pack_parameter(&mut s, &mut sys, name, text)?;
     }
     // The connections must form a valid system (types, directions, no double drivers).
     System::resolve(&s, sys.components.iter().map(|c| c.model.clone()).collect())?;
     write_ssp(out, &s, &files)
+}
+
+/// A component name the SSD and `component.variable` names can carry, not taken yet.
+fn check_component_name(s: &Scenario, name: &str) -> Result<(), Error> {
+    if name.is_empty() || name.contains(['.', '/', '"']) {
+        return Err(Error::Usage(format!(
+            "component name \"{name}\" must be non-empty without '.', '/' or '\"'"
+        )));
+    }
+    if s.components.iter().any(|c| c.name == name) {
+        return Err(Error::Usage(format!("two components are named {name}")));
+    }
+    Ok(())
+}
+
+/// The FMU's path in the archive, `resources/<file name>`, added to `files` once; two
+/// different FMU files of the same name are refused.
+fn archive_source<'a>(
+    files: &mut Vec<(String, &'a Path)>,
+    path: &'a Path,
+) -> Result<String, Error> {
+    let file = path
+        .file_name()
+        .and_then(|f| f.to_str())
+        .ok_or_else(|| Error::Usage(format!("{}: not a file name", path.display())))?;
+    let source = format!("resources/{file}");
+    match files.iter().find(|(n, _)| *n == source) {
+        Some((_, p)) if *p != path => {
+            return Err(Error::Usage(format!(
+                "{} and {} would both be {source}",
+                p.display(),
+                path.display()
+            )))
+        }
+        Some(_) => {}
+        None => files.push((source.clone(), path)),
+    }
+    Ok(source)
+}
+
+/// Every input, output and (calculated) parameter of a model, as a typed connector.
+fn connectors(md: &ModelInfo) -> Vec<ConnectorDecl> {
+    md.variables
+        .iter()
+        .filter(|v| {
+            matches!(
+                v.causality,
+                Causality::Input
+                    | Causality::Output
+                    | Causality::Parameter
+                    | Causality::CalculatedParameter
+            )
+        })
+        .map(|v| ConnectorDecl {
+            name: v.name.clone(),
+            kind: v.causality.name().to_string(),
+            ty: Some(v.ty),
+            unit: v.unit.clone(),
+            line: 0,
+        })
+        .collect()
+}
+
+/// The connection `--connect from=to` names, between variables the system has.
+fn pack_connection(
+    sys: &System,
+    from: &str,
+    to: &str,
+    t: Option<(f64, f64)>,
+) -> Result<ConnectionDecl, Error> {
+    let a = sys
+        .lookup(from)
+        .ok_or_else(|| Error::Usage(format!("--connect {from}={to}: no variable {from}")))?;
+    let b = sys
+        .lookup(to)
+        .ok_or_else(|| Error::Usage(format!("--connect {from}={to}: no variable {to}")))?;
+    Ok(ConnectionDecl {
+        start_element: sys.components[a.comp].name.clone(),
+        start_connector: sys.var(a).name.clone(),
+        end_element: sys.components[b.comp].name.clone(),
+        end_connector: sys.var(b).name.clone(),
+        transform: t.map(|(factor, offset)| super::LinearTransformation { factor, offset }),
+        line: 0,
+    })
+}
+
+/// `--param name=text`: the text parsed by the variable's type, checked by the system and
+/// recorded in the scenario, replacing an earlier value of the same variable.
+fn pack_parameter(s: &mut Scenario, sys: &mut System, name: &str, text: &str) -> Result<(), Error> {
+    let r = sys
+        .lookup(name)
+        .ok_or_else(|| Error::Usage(format!("--param {name}={text}: no variable {name}")))?;
+    let ty = sys.var(r).ty;
+    let value = Value::parse_as(ty, text).ok_or_else(|| {
+        Error::Usage(format!("--param {name}={text}: \"{text}\" is not a valid {}", ty.name()))
+    })?;
+    let (c, v) = (sys.components[r.comp].name.clone(), sys.var(r).name.clone());
+    sys.assign(&c, &v, &value, "--param")?;
+    s.parameters.retain(|p| !(p.component == c && p.variable == v));
+    s.parameters.push(ParameterAssignment {
+        component: c,
+        variable: v,
+        value,
+        origin: String::new(),
+    });
+    Ok(())
 }
