@@ -2,6 +2,7 @@
 
 use std::sync::LazyLock;
 
+use fmi2_export::spec::VarBuilder;
 use fmi2_export::{ModelInfo, ModelSpec, SpecBuilder, Value, Vr};
 
 use crate::human_default::HUMAN_SEGMENTS;
@@ -111,7 +112,23 @@ pub const ENGINE_DEFAULT: i32 = 0;
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
 
+/// The paragraphs of documentation/index.html, by topic.
 fn documentation() -> Vec<String> {
+    [
+        doc_device().as_slice(),
+        &doc_pelvis_and_actuation(),
+        &doc_contact(),
+        &doc_coupling(),
+        &doc_state_and_cost(),
+    ]
+    .concat()
+    .iter()
+    .map(|s| s.to_string())
+    .collect()
+}
+
+/// The device, its two engines, its links' mass properties and its defaults.
+fn doc_device() -> [&'static str; 3] {
     [
         "The Technaid Exo-H3 lower-limb exoskeleton as an FMI 2.0 Co-Simulation FMU: a \
          planar reduced-coordinate multibody made of a pelvis/back frame, two thighs, two \
@@ -148,6 +165,12 @@ fn documentation() -> Vec<String> {
          constraints). Peak torque 40 N·m. The actuators have no dynamics of their \
          own by default: armature_* (reflected rotor inertia) and viscous_* (viscous joint \
          friction) are 0 because the device's values are not published.",
+    ]
+}
+
+/// The pelvis modes and the ground, the actuation and the disturbance.
+fn doc_pelvis_and_actuation() -> [&'static str; 3] {
+    [
         "pelvis_mode 0 fixes the pelvis to the world with the hip axis at pelvis_height = \
          thigh_length + shank_length + ankle_height + pelvis_clearance (the soles just touch the \
          ground with straight legs at clearance 0; the default 0.01 m lets the feet brush the \
@@ -178,6 +201,12 @@ fn documentation() -> Vec<String> {
          torque delivered over the last internal step including the disturbance. Before the \
          first step tau_motor_*, qdd_*, the ground reactions and the foot switches are 0 / \
          false (contact forces come from the solver).",
+    ]
+}
+
+/// The contact models of the two engines.
+fn doc_contact() -> [&'static str; 2] {
+    [
         "Contact model of engine 0 (Simscape's Spatial Contact Force form): a sphere whose \
          centre is less than contact_radius above the belt presses with s(d/w) (k d + b \
          dd/dt), d the penetration, k = contact_stiffness, b = contact_damping, s the cubic \
@@ -198,6 +227,12 @@ fn documentation() -> Vec<String> {
          straight leg pressed into the ground by a fixed pelvis is a rigid conflict between \
          the joint limits and the contact and gives large penetration and force peaks: keep \
          pelvis_clearance >= 0 with a fixed pelvis, or use pelvis_mode 1.",
+    ]
+}
+
+/// The couplings to the human and the interaction torque.
+fn doc_coupling() -> [&'static str; 3] {
+    [
         "Couplings (parameter coupling). 2, rigid (default): the human's segments add_* are \
          attached to the links and the human's own joint torque tau_cns_* acts at the joints; \
          tau_int_* and M_h_* are not applied (connect the human's tau_int_* to the controller \
@@ -224,6 +259,12 @@ fn documentation() -> Vec<String> {
          joint, so the exoskeleton feels -tau_int_* there. q_*, qd_* are the joint angles and \
          velocities at the end of the step; qdd_* is the difference of the velocities over \
          the last internal step, so it includes contact and joint-limit impulses.",
+    ]
+}
+
+/// The FMU state, the limits of a doStep, determinism and cost.
+fn doc_state_and_cost() -> [&'static str; 2] {
+    [
         "The FMU state (fmi2GetFMUstate / serialization) holds the whole engine state (engine 0: \
          coordinates, velocities, last accelerations and contact forces; engine 1: the whole \
          rapier world with its contact warm-start data) and the controller state; restoring it \
@@ -236,9 +277,6 @@ fn documentation() -> Vec<String> {
          engine 1 (15 µs; with a fixed pelvis each leg is its own 3-dof rapier multibody \
          hanging from a fixed copy of the pelvis).",
     ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect()
 }
 
 fn info() -> ModelInfo {
@@ -275,13 +313,8 @@ fn build() -> (ModelSpec, Vars) {
 }
 
 fn inputs(b: &mut SpecBuilder) -> InputVars {
-    let input = |b: &mut SpecBuilder, prefix: &str, unit: &str, what: &str| -> [Vr; 6] {
-        std::array::from_fn(|j| {
-            let n = JOINTS[j];
-            b.input(&format!("{prefix}_{n}"), Value::Real(0.0), &format!("{n}: {what}"))
-                .unit(unit)
-                .vr()
-        })
+    let input = |b: &mut SpecBuilder, prefix: &str, unit: &str, what: &str| {
+        per_joint(b, SpecBuilder::input, prefix, 0.0, unit, what, None)
     };
     let q_ref = input(b, "q_ref", "rad", "position reference (control_mode 1)");
     let qd_ref = input(b, "qd_ref", "rad/s", "velocity reference (control_mode 1)");
@@ -306,6 +339,13 @@ fn inputs(b: &mut SpecBuilder) -> InputVars {
          where the human's segments ride on the links; not applied otherwise (tau_int then \
          contains it)",
     );
+    let m_h = mass_matrix_inputs(b);
+    InputVars { q_ref, qd_ref, tau_cmd, tau_int, tau_cns, m_h }
+}
+
+/// M_h_<j>_<k>: the upper triangle of each leg's 3x3 block of the human's joint-space mass
+/// matrix, (hip,hip) (hip,knee) (hip,ankle) (knee,knee) (knee,ankle) (ankle,ankle).
+fn mass_matrix_inputs(b: &mut SpecBuilder) -> [[Vr; 6]; 2] {
     let mut m_h = [[0; 6]; 2];
     for side in 0..2 {
         let mut k = 0;
@@ -327,17 +367,12 @@ fn inputs(b: &mut SpecBuilder) -> InputVars {
             }
         }
     }
-    InputVars { q_ref, qd_ref, tau_cmd, tau_int, tau_cns, m_h }
+    m_h
 }
 
 fn outputs(b: &mut SpecBuilder) -> OutputVars {
-    let output = |b: &mut SpecBuilder, prefix: &str, unit: &str, what: &str| -> [Vr; 6] {
-        std::array::from_fn(|j| {
-            let n = JOINTS[j];
-            b.output(&format!("{prefix}_{n}"), Value::Real(0.0), &format!("{n}: {what}"))
-                .unit(unit)
-                .vr()
-        })
+    let output = |b: &mut SpecBuilder, prefix: &str, unit: &str, what: &str| {
+        per_joint(b, SpecBuilder::output, prefix, 0.0, unit, what, None)
     };
     let q = output(b, "q", "rad", "joint angle");
     let qd = output(b, "qd", "rad/s", "joint velocity");
@@ -382,6 +417,7 @@ fn parameters(b: &mut SpecBuilder) -> ParamVars {
     mode_parameters(b, &mut p);
     contact_parameters(b, &mut p);
     controller_parameters(b, &mut p);
+    joint_parameters(b, &mut p);
     limit_and_disturbance_parameters(b, &mut p);
     geometry_parameters(b, &mut p);
     segment_parameters(b, &mut p);
@@ -471,6 +507,32 @@ fn contact_parameters(b: &mut SpecBuilder, p: &mut ParamVars) {
         .vr();
 }
 
+/// `SpecBuilder::input`, `::output` or `::parameter`.
+type AddVar = for<'a> fn(&'a mut SpecBuilder, &str, Value, &str) -> VarBuilder<'a>;
+
+/// One real variable per joint added by `add`, `<prefix>_<joint>` described as
+/// "<joint>: <what>", with a lower bound when `min` is given.
+fn per_joint(
+    b: &mut SpecBuilder,
+    add: AddVar,
+    prefix: &str,
+    start: f64,
+    unit: &str,
+    what: &str,
+    min: Option<f64>,
+) -> [Vr; 6] {
+    std::array::from_fn(|j| {
+        let n = JOINTS[j];
+        let v = add(b, &format!("{prefix}_{n}"), Value::Real(start), &format!("{n}: {what}"))
+            .unit(unit);
+        match min {
+            Some(m) => v.min(m).vr(),
+            None => v.vr(),
+        }
+    })
+}
+
+/// The actuator's saturation and rate limit and the position controller's options and gains.
 fn controller_parameters(b: &mut SpecBuilder, p: &mut ParamVars) {
     let r = Value::Real;
     p.tau_max =
@@ -494,47 +556,32 @@ fn controller_parameters(b: &mut SpecBuilder, p: &mut ParamVars) {
             "position mode evaluates the PD at the end of the internal step (false: at its start)",
         )
         .vr();
-    p.kp = std::array::from_fn(|j| {
-        let n = JOINTS[j];
-        b.parameter(&format!("kp_{n}"), r(400.0), &format!("{n}: PD stiffness"))
-            .unit("N.m/rad")
-            .min(0.0)
-            .vr()
-    });
-    p.kd = std::array::from_fn(|j| {
-        let n = JOINTS[j];
-        b.parameter(&format!("kd_{n}"), r(40.0), &format!("{n}: PD damping"))
-            .unit("N.m.s/rad")
-            .min(0.0)
-            .vr()
-    });
-    p.armature = std::array::from_fn(|j| {
-        let n = JOINTS[j];
-        b.parameter(
-            &format!("armature_{n}"),
-            r(0.0),
-            &format!("{n}: reflected rotor inertia of the actuator (gear ratio squared times rotor inertia; unknown for the Exo-H3)"),
-        )
-        .unit("kg.m2")
-        .min(0.0).vr()
-    });
-    p.viscous = std::array::from_fn(|j| {
-        let n = JOINTS[j];
-        b.parameter(&format!("viscous_{n}"), r(0.0), &format!("{n}: viscous joint friction"))
-            .unit("N.m.s/rad")
-            .min(0.0)
-            .vr()
-    });
-    p.q0 = std::array::from_fn(|j| {
-        let n = JOINTS[j];
-        b.parameter(&format!("q0_{n}"), r(0.0), &format!("{n}: initial angle")).unit("rad").vr()
-    });
-    p.qd0 = std::array::from_fn(|j| {
-        let n = JOINTS[j];
-        b.parameter(&format!("qd0_{n}"), r(0.0), &format!("{n}: initial velocity"))
-            .unit("rad/s")
-            .vr()
-    });
+    p.kp = per_joint(b, SpecBuilder::parameter, "kp", 400.0, "N.m/rad", "PD stiffness", Some(0.0));
+    p.kd = per_joint(b, SpecBuilder::parameter, "kd", 40.0, "N.m.s/rad", "PD damping", Some(0.0));
+}
+
+/// Per joint: the actuator's reflected inertia, the joint friction and the initial state.
+fn joint_parameters(b: &mut SpecBuilder, p: &mut ParamVars) {
+    p.armature = per_joint(
+        b,
+        SpecBuilder::parameter,
+        "armature",
+        0.0,
+        "kg.m2",
+        "reflected rotor inertia of the actuator (gear ratio squared times rotor inertia; unknown for the Exo-H3)",
+        Some(0.0),
+    );
+    p.viscous = per_joint(
+        b,
+        SpecBuilder::parameter,
+        "viscous",
+        0.0,
+        "N.m.s/rad",
+        "viscous joint friction",
+        Some(0.0),
+    );
+    p.q0 = per_joint(b, SpecBuilder::parameter, "q0", 0.0, "rad", "initial angle", None);
+    p.qd0 = per_joint(b, SpecBuilder::parameter, "qd0", 0.0, "rad/s", "initial velocity", None);
 }
 
 fn limit_and_disturbance_parameters(b: &mut SpecBuilder, p: &mut ParamVars) {
@@ -610,7 +657,6 @@ fn geometry_parameters(b: &mut SpecBuilder, p: &mut ParamVars) {
 
 /// The exoskeleton's own segments and the attached (human) mass properties per link.
 fn segment_parameters(b: &mut SpecBuilder, p: &mut ParamVars) {
-    let r = Value::Real;
     for (k, (n, m, cx, cy, i, what)) in [
         (
             "pelvis",
@@ -627,73 +673,84 @@ fn segment_parameters(b: &mut SpecBuilder, p: &mut ParamVars) {
     .into_iter()
     .enumerate()
     {
-        p.segments[k] = [
-            b.parameter(&format!("mass_{n}"), r(m), &format!("{what}: mass (unverified)"))
-                .unit("kg")
-                .min(0.0)
-                .vr(),
-            b.parameter(&format!("com_x_{n}"), r(cx), &format!("{what}: centre of mass, anterior"))
-                .unit("m")
-                .vr(),
-            b.parameter(
-                &format!("com_y_{n}"),
-                r(cy),
-                &format!("{what}: centre of mass, along the segment (up)"),
-            )
-            .unit("m")
-            .vr(),
-            b.parameter(
-                &format!("inertia_{n}"),
-                r(i),
-                &format!("{what}: sagittal moment of inertia about the centre of mass"),
-            )
-            .unit("kg.m2")
-            .min(0.0)
-            .vr(),
-        ];
+        p.segments[k] = own_segment(b, n, [m, cx, cy, i], what);
     }
     for (l, n) in LINKS.into_iter().enumerate() {
         // The default human's segments on the legs' links (none on the pelvis frame).
         let human = if l == 0 { [0.0; 4] } else { HUMAN_SEGMENTS[l - 1] };
-        p.attached[l] = [
-            b.parameter(
-                &format!("add_mass_{n}"),
-                r(human[0]),
-                &format!("{n}: attached mass (e.g. a strapped human segment)"),
-            )
+        p.attached[l] = attached_segment(b, n, human);
+    }
+}
+
+/// mass, com_x, com_y, inertia of one of the exoskeleton's segments.
+fn own_segment(b: &mut SpecBuilder, n: &str, [m, cx, cy, i]: [f64; 4], what: &str) -> [Vr; 4] {
+    let r = Value::Real;
+    [
+        b.parameter(&format!("mass_{n}"), r(m), &format!("{what}: mass (unverified)"))
             .unit("kg")
             .min(0.0)
             .vr(),
-            b.parameter(
-                &format!("add_com_x_{n}"),
-                r(human[1]),
-                &format!("{n}: attached centre of mass, anterior, in the link frame"),
-            )
+        b.parameter(&format!("com_x_{n}"), r(cx), &format!("{what}: centre of mass, anterior"))
             .unit("m")
             .vr(),
-            b.parameter(
-                &format!("add_com_y_{n}"),
-                r(human[2]),
-                &format!("{n}: attached centre of mass, along the segment, in the link frame"),
-            )
-            .unit("m")
-            .vr(),
-            b.parameter(
-                &format!("add_inertia_{n}"),
-                r(human[3]),
-                &format!("{n}: attached sagittal moment of inertia about its own centre of mass"),
-            )
-            .unit("kg.m2")
-            .min(0.0)
-            .vr(),
-        ];
-    }
+        b.parameter(
+            &format!("com_y_{n}"),
+            r(cy),
+            &format!("{what}: centre of mass, along the segment (up)"),
+        )
+        .unit("m")
+        .vr(),
+        b.parameter(
+            &format!("inertia_{n}"),
+            r(i),
+            &format!("{what}: sagittal moment of inertia about the centre of mass"),
+        )
+        .unit("kg.m2")
+        .min(0.0)
+        .vr(),
+    ]
+}
+
+/// add_mass, add_com_x, add_com_y, add_inertia of link `n`, starting at `start`.
+fn attached_segment(b: &mut SpecBuilder, n: &str, start: [f64; 4]) -> [Vr; 4] {
+    let r = Value::Real;
+    [
+        b.parameter(
+            &format!("add_mass_{n}"),
+            r(start[0]),
+            &format!("{n}: attached mass (e.g. a strapped human segment)"),
+        )
+        .unit("kg")
+        .min(0.0)
+        .vr(),
+        b.parameter(
+            &format!("add_com_x_{n}"),
+            r(start[1]),
+            &format!("{n}: attached centre of mass, anterior, in the link frame"),
+        )
+        .unit("m")
+        .vr(),
+        b.parameter(
+            &format!("add_com_y_{n}"),
+            r(start[2]),
+            &format!("{n}: attached centre of mass, along the segment, in the link frame"),
+        )
+        .unit("m")
+        .vr(),
+        b.parameter(
+            &format!("add_inertia_{n}"),
+            r(start[3]),
+            &format!("{n}: attached sagittal moment of inertia about its own centre of mass"),
+        )
+        .unit("kg.m2")
+        .min(0.0)
+        .vr(),
+    ]
 }
 
 /// The choice of physics engine and the parameters of engine 0's compliant contact and
 /// joint limits (engine 1, rapier, solves contacts and limits as constraints).
 fn engine_parameters(b: &mut SpecBuilder, p: &mut ParamVars) {
-    let r = Value::Real;
     p.engine = b
         .parameter(
             "engine",
@@ -702,6 +759,13 @@ fn engine_parameters(b: &mut SpecBuilder, p: &mut ParamVars) {
         )
         .range(0.0, 1.0)
         .vr();
+    compliant_contact_parameters(b, p);
+    limit_spring_parameters(b, p);
+}
+
+/// Engine 0's contact spheres: normal spring-damper and smoothed stick-slip friction.
+fn compliant_contact_parameters(b: &mut SpecBuilder, p: &mut ParamVars) {
+    let r = Value::Real;
     p.contact_stiffness = b
         .parameter(
             "contact_stiffness",
@@ -746,6 +810,11 @@ fn engine_parameters(b: &mut SpecBuilder, p: &mut ParamVars) {
         .unit("m/s")
         .min(0.0)
         .vr();
+}
+
+/// Engine 0's one-sided joint-limit spring-dampers.
+fn limit_spring_parameters(b: &mut SpecBuilder, p: &mut ParamVars) {
+    let r = Value::Real;
     p.limit_stiffness = b
         .parameter(
             "limit_stiffness",
