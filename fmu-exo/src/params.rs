@@ -1,7 +1,7 @@
 //! The parameters of the exoskeleton model: one struct, read once from the variable table at
 //! initialization and checked there, so bad values fail with the variable's name.
 
-use fmi2_export::{ModelResult, Values};
+use fmi2_export::{ModelResult, Values, Vr};
 use serde::{Deserialize, Serialize};
 
 use crate::variables::vars;
@@ -112,6 +112,27 @@ pub struct Params {
     pub limit_damping: f64,
 }
 
+/// The six per-joint values of a parameter.
+fn joints(v: &Values, vrs: &[Vr; 6]) -> [f64; 6] {
+    std::array::from_fn(|j| v.real(vrs[j]))
+}
+
+/// A segment from its mass, com_x, com_y, inertia parameters.
+fn segment(v: &Values, vrs: &[Vr; 4]) -> Segment {
+    Segment { mass: v.real(vrs[0]), com: [v.real(vrs[1]), v.real(vrs[2])], inertia: v.real(vrs[3]) }
+}
+
+/// The attached segments per link. They are the human only in the rigid coupling; in the
+/// others the human's inertia and weight come through tau_int.
+fn attached_segments(v: &Values) -> [Segment; 7] {
+    let pv = &vars().params;
+    let coupling = v.integer(pv.coupling);
+    std::array::from_fn(|l| match coupling {
+        COUPLING_RIGID => segment(v, &pv.attached[l]),
+        _ => Segment { mass: 0.0, com: [0.0; 2], inertia: 0.0 },
+    })
+}
+
 /// The smallest internal step (the physics tests measure accelerations over 1 µs steps);
 /// together with [`MAX_INTERNAL_STEPS`] it bounds the work of one doStep.
 pub const DT_INTERNAL_MIN: f64 = 1e-6;
@@ -143,25 +164,20 @@ impl Params {
         (0..LINKS.len()).map(|l| self.total(l).mass).sum()
     }
 
+    /// Every parameter from the variable table, checked.
     pub fn from_values(v: &Values) -> ModelResult<Params> {
+        let p = Params::read(v);
+        p.check()?;
+        Ok(p)
+    }
+
+    /// Every parameter as the variable table holds it, unchecked.
+    fn read(v: &Values) -> Params {
         let pv = &vars().params;
         let r = |vr| v.real(vr);
-        let per_joint = |vrs: &[u32; 6]| -> [f64; 6] { std::array::from_fn(|j| v.real(vrs[j])) };
-        let seg = |vrs: &[u32; 4]| Segment {
-            mass: r(vrs[0]),
-            com: [r(vrs[1]), r(vrs[2])],
-            inertia: r(vrs[3]),
-        };
-        let coupling = v.integer(pv.coupling);
-        // The attached segments are the human only in the rigid coupling; in the others the
-        // human's inertia and weight come through tau_int.
-        let attached = |l: usize| match coupling {
-            COUPLING_RIGID => seg(&pv.attached[l]),
-            _ => Segment { mass: 0.0, com: [0.0; 2], inertia: 0.0 },
-        };
-        let p = Params {
+        Params {
             control_mode: v.integer(pv.control_mode),
-            coupling,
+            coupling: v.integer(pv.coupling),
             pelvis_mode: v.integer(pv.pelvis_mode),
             dt_internal: r(pv.dt_internal),
             gravity: r(pv.gravity),
@@ -178,12 +194,12 @@ impl Params {
             tau_rate_max: r(pv.tau_rate_max),
             gravity_compensation: v.boolean(pv.gravity_compensation),
             pd_implicit: v.boolean(pv.pd_implicit),
-            kp: per_joint(&pv.kp),
-            kd: per_joint(&pv.kd),
-            armature: per_joint(&pv.armature),
-            viscous: per_joint(&pv.viscous),
-            q0: per_joint(&pv.q0),
-            qd0: per_joint(&pv.qd0),
+            kp: joints(v, &pv.kp),
+            kd: joints(v, &pv.kd),
+            armature: joints(v, &pv.armature),
+            viscous: joints(v, &pv.viscous),
+            q0: joints(v, &pv.q0),
+            qd0: joints(v, &pv.qd0),
             q_min: pv.q_min.map(r),
             q_max: pv.q_max.map(r),
             disturbance_joint: v.integer(pv.disturbance_joint),
@@ -196,11 +212,11 @@ impl Params {
             ankle_height: r(pv.ankle_height),
             heel_offset: r(pv.heel_offset),
             toe_offset: r(pv.toe_offset),
-            pelvis: seg(&pv.segments[0]),
-            thigh: seg(&pv.segments[1]),
-            shank: seg(&pv.segments[2]),
-            foot: seg(&pv.segments[3]),
-            attached: std::array::from_fn(attached),
+            pelvis: segment(v, &pv.segments[0]),
+            thigh: segment(v, &pv.segments[1]),
+            shank: segment(v, &pv.segments[2]),
+            foot: segment(v, &pv.segments[3]),
+            attached: attached_segments(v),
             engine: v.integer(pv.engine),
             contact_stiffness: r(pv.contact_stiffness),
             contact_damping: r(pv.contact_damping),
@@ -209,9 +225,7 @@ impl Params {
             friction_critical_velocity: r(pv.friction_critical_velocity),
             limit_stiffness: r(pv.limit_stiffness),
             limit_damping: r(pv.limit_damping),
-        };
-        p.check()?;
-        Ok(p)
+        }
     }
 
     fn check(&self) -> ModelResult {

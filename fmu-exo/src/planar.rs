@@ -173,16 +173,32 @@ impl Planar {
         dt: f64,
     ) -> Result<(), String> {
         let v = self.velocity7();
-        let mut mass = t.mass;
-        if let Some(mh) = m_h {
-            for j in 0..6 {
-                for k in 0..6 {
-                    mass[(1 + j, 1 + k)] += mh[j][k];
-                }
-            }
-        }
+        let mass = with_human_mass(t.mass, m_h);
+        let (mut sys, known) = self.smooth_system(m, t, &mass, tau, pelvis_force, dt);
+        let (q_half, y_half) = self.midpoint(dt);
+        let contacts =
+            if p.ground_enabled { self.add_contacts(p, kin, &mut sys, &v, dt) } else { [None; 4] };
+        let vplus = self.solve_with_limits(p, &q_half, sys, &mass, &v, dt)?;
+        self.q = q_half;
+        self.y = y_half;
+        self.finish_step(m, &mass, &v, &vplus, &known, &contacts, dt);
+        Ok(())
+    }
+
+    /// The step's system before contacts and limits: the mass matrix, the gravity and
+    /// velocity-product terms, the joint torques, the viscous friction (implicit) and the
+    /// pelvis force. Also returns the known generalized forces (all but the friction).
+    fn smooth_system(
+        &self,
+        m: &Inertia,
+        t: &Terms,
+        mass: &Mat,
+        tau: &[f64; 6],
+        pelvis_force: f64,
+        dt: f64,
+    ) -> (System, Vec7) {
         let mut sys =
-            System { a: mass, rhs_force: t.gravity + t.velocity, damping_v: Vec7::zeros() };
+            System { a: *mass, rhs_force: t.gravity + t.velocity, damping_v: Vec7::zeros() };
         let mut known = t.gravity + t.velocity;
         for j in 0..6 {
             let c = m.viscous[j];
@@ -195,42 +211,30 @@ impl Planar {
             sys.rhs_force[0] += pelvis_force;
             known[0] += pelvis_force;
         }
-        let (q_half, y_half) = self.midpoint(dt);
-        let contacts =
-            if p.ground_enabled { self.add_contacts(p, kin, &mut sys, &v, dt) } else { [None; 4] };
-        // The limits as an active set: a limit engaged for the step whose spring would pull
-        // at its end (the joint stopping short of the limit or leaving it) is released and the
-        // step solved again.
+        (sys, known)
+    }
+
+    /// Solves the step with the joint limits as an active set: a limit engaged for the step
+    /// whose spring would pull at its end (the joint stopping short of the limit or leaving
+    /// it) is released and the step solved again. Returns v⁺.
+    fn solve_with_limits(
+        &self,
+        p: &Params,
+        q_half: &[f64; 6],
+        sys: System,
+        mass: &Mat,
+        v: &Vec7,
+        dt: f64,
+    ) -> Result<Vec7, String> {
         let mut released = [false; 6];
-        let mut vplus;
         loop {
             let mut s = sys;
-            let engaged = self.add_limits(p, &q_half, &released, &mut s, &v, dt);
-            vplus = self.solve(s, &mass, &v, dt)?;
-            let mut again = false;
-            for j in 0..6 {
-                if let Some(dir) = engaged[j] {
-                    let (lo, hi) = (p.q_min[j % 3], p.q_max[j % 3]);
-                    let (q1, v1) = (q_half[j] + 0.5 * dt * vplus[1 + j], vplus[1 + j]);
-                    let push = if dir < 0.0 {
-                        p.limit_stiffness * (q1 - hi) + p.limit_damping * v1
-                    } else {
-                        p.limit_stiffness * (lo - q1) - p.limit_damping * v1
-                    };
-                    if push < 0.0 {
-                        released[j] = true;
-                        again = true;
-                    }
-                }
-            }
-            if !again {
-                break;
+            let engaged = self.add_limits(p, q_half, &released, &mut s, v, dt);
+            let vplus = self.solve(s, mass, v, dt)?;
+            if !release_pulling_limits(p, q_half, &engaged, &vplus, dt, &mut released) {
+                return Ok(vplus);
             }
         }
-        self.q = q_half;
-        self.y = y_half;
-        self.finish_step(m, &mass, &v, &vplus, &known, &contacts, dt);
-        Ok(())
     }
 
     /// Solves the step's linear system for v⁺ (pinning the slider with a fixed pelvis).
@@ -294,6 +298,47 @@ impl Planar {
             self.q[j] += 0.5 * dt * self.v[j];
         }
     }
+}
+
+/// The exoskeleton's mass matrix plus, in the added-mass coupling, the human's.
+fn with_human_mass(mut mass: Mat, m_h: Option<&[[f64; 6]; 6]>) -> Mat {
+    if let Some(mh) = m_h {
+        for j in 0..6 {
+            for k in 0..6 {
+                mass[(1 + j, 1 + k)] += mh[j][k];
+            }
+        }
+    }
+    mass
+}
+
+/// Marks as released every engaged limit whose spring would pull at the end of the step
+/// solved to `vplus`; true when any was, so that the step must be solved again.
+fn release_pulling_limits(
+    p: &Params,
+    q_half: &[f64; 6],
+    engaged: &[Option<f64>; 6],
+    vplus: &Vec7,
+    dt: f64,
+    released: &mut [bool; 6],
+) -> bool {
+    let mut again = false;
+    for j in 0..6 {
+        if let Some(dir) = engaged[j] {
+            let (lo, hi) = (p.q_min[j % 3], p.q_max[j % 3]);
+            let (q1, v1) = (q_half[j] + 0.5 * dt * vplus[1 + j], vplus[1 + j]);
+            let push = if dir < 0.0 {
+                p.limit_stiffness * (q1 - hi) + p.limit_damping * v1
+            } else {
+                p.limit_stiffness * (lo - q1) - p.limit_damping * v1
+            };
+            if push < 0.0 {
+                released[j] = true;
+                again = true;
+            }
+        }
+    }
+    again
 }
 
 /// A contact's linearization, kept to report its force at the end of the step.
