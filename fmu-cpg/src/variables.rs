@@ -98,15 +98,23 @@ pub struct Vars {
 
 /// The documentation paragraphs (ModelInfo.documentation → documentation/index.html).
 pub fn documentation() -> Vec<String> {
-    let p = |s: &str| s.to_string();
-    vec![
-        p("The adaptive Central Pattern Generator (CPG) of the exo-cosim platform: the high-level gait \
+    [doc_interaction().as_slice(), &doc_adaptation(), &doc_reference(), &doc_integration()]
+        .concat()
+        .iter()
+        .map(|s| s.to_string())
+        .collect()
+}
+
+/// The CPG and its interface, and the interaction metrics E and T (eqs. 4, 5).
+fn doc_interaction() -> [&'static str; 2] {
+    [
+        "The adaptive Central Pattern Generator (CPG) of the exo-cosim platform: the high-level gait \
            controller of the paper (section II-C, eqs. 4-9), after Sharifi et al. (IEEE RA-L 2021). It \
            generates a joint reference q_ref for the six sagittal joints r_hip r_knee r_ankle l_hip \
            l_knee l_ankle (rad; hip and knee flexion and ankle dorsiflexion positive), with its exact \
            first and second time derivatives qd_ref and qdd_ref for velocity and acceleration \
-           feed-forward, and adapts frequency, amplitude and offset to the interaction torque."),
-        p("Interaction metrics (eqs. 4, 5). The input tau_int_<j> is the torque the exoskeleton applies \
+           feed-forward, and adapts frequency, amplitude and offset to the interaction torque.",
+        "Interaction metrics (eqs. 4, 5). The input tau_int_<j> is the torque the exoskeleton applies \
            to the human (for a passive human: the human's inverse-dynamics torque). The CPG works with \
            the human's torque on the exoskeleton, tau_h = -tau_int (Sharifi's tau_HRI), through a \
            continuous dead zone dz(tau) = sign(tau) max(|tau| - tau_dz_<j>, 0): E_<j> = integral of \
@@ -114,8 +122,14 @@ pub fn documentation() -> Vec<String> {
            of dz(tau_h) dt (N.m.s; positive when the human pushes towards flexion). Torques inside the \
            dead zone leave E and T unchanged; outside it, the threshold is subtracted, so E and T are \
            continuous in tau. The input q_<j> is part of the interface (the exoskeleton's measured \
-           angle) but does not enter eqs. 4-9."),
-        p("Adaptation laws (eqs. 6-8). Each is the critically damped second-order law \
+           angle) but does not enter eqs. 4-9.",
+    ]
+}
+
+/// The adaptation laws (eqs. 6-8) and the barriers that bound rho and xi.
+fn doc_adaptation() -> [&'static str; 2] {
+    [
+        "Adaptation laws (eqs. 6-8). Each is the critically damped second-order law \
            x'' = gamma ((gamma/4)(target - x) - x'), a double pole at -gamma/2 (no overshoot; 95 % of a \
            step in 4.74/(gamma/2) = 0.43 s at gamma = 22): omega with target Omega0 + sum_k psi_k E_k (one \
            frequency shared by all joints, not bounded, as in the paper); rho_j with target \
@@ -130,8 +144,8 @@ pub fn documentation() -> Vec<String> {
            within its barriers. The phases follow phi_j' = omega + sum_k eta_j_k sin(phi_j - phi_k - dphi_jk) \
            with dphi_jk = dphi_j - dphi_k (desired phase offsets, default 0 for the right joints and pi \
            for the left ones); eta_j_k < 0 pulls the phase differences to dphi_jk (with eta > 0 that \
-           equilibrium is unstable), the default eta = 0 leaves the phases uncoupled."),
-        p("Barriers. B_rho and B_xi are logarithmic barriers. The paper's eqs. 7 and 8 print them outside \
+           equilibrium is unstable), the default eta = 0 leaves the phases uncoupled.",
+        "Barriers. B_rho and B_xi are logarithmic barriers. The paper's eqs. 7 and 8 print them outside \
            the bracket; exo-cosim adds them to the target. For the upper side with threshold x_th, bound \
            x_max, gain k, w = x_max - x_th and s = (x - x_th)/w: B(x) = 0 for x <= x_th and \
            B(x) = k (ln((x_max - x)/w) + s + s^2/2) for x_th < x < x_max. That is the log barrier \
@@ -150,8 +164,14 @@ pub fn documentation() -> Vec<String> {
            the thresholds the law is exactly the paper's. Defaults: rho thresholds 0.9 / 1.1, bounds \
            0.8 / 1.2, gains 1.6 (the upper side from a third-party transcription of Sharifi's code, \
            unverified; the lower side mirrors it, because rho <= 0 would invert the gait); xi thresholds \
-           A_xi_j -/+ 5 deg, bounds A_xi_j -/+ 8 deg, gains 5 rad."),
-        p("Reference (eq. 9): q_ref_j = xi_j + rho_j sum_{l=1..6} (c_j_l cos(l phi_j) + d_j_l sin(l phi_j)). \
+           A_xi_j -/+ 5 deg, bounds A_xi_j -/+ 8 deg, gains 5 rad.",
+    ]
+}
+
+/// The reference (eq. 9) with its default coefficients, and the adaptation defaults.
+fn doc_reference() -> [&'static str; 2] {
+    [
+        "Reference (eq. 9): q_ref_j = xi_j + rho_j sum_{l=1..6} (c_j_l cos(l phi_j) + d_j_l sin(l phi_j)). \
            qd_ref and qdd_ref are its analytic time derivatives including the rho', xi' (states of the \
            second-order laws), rho'', xi'', phi' and phi'' (from omega' and the coupling) terms. The \
            default coefficients are a 6-harmonic least-squares fit (scripts/fit_fourier.py) of D. A. \
@@ -162,8 +182,8 @@ pub fn documentation() -> Vec<String> {
            p maps to phi = 2 pi p/100; the left leg uses the right \
            leg's coefficients half a period apart. Default initial phases: right joints 0 (the run starts \
            at right heel strike), left joints pi. A_xi_j defaults to the cycle mean of the data and \
-           A_rho_j to 1 (the coefficients carry the amplitude)."),
-        p("Parameter adaptation = false holds omega = Omega0, rho = A_rho, xi = A_xi (the paper's run \
+           A_rho_j to 1 (the coefficients carry the amplitude).",
+        "Parameter adaptation = false holds omega = Omega0, rho = A_rho, xi = A_xi (the paper's run \
            before adaptive feedback is enabled); the phases still advance and E, T still integrate and \
            are output. Defaults: Omega0 = 2 pi 0.2 rad/s (the paper); gamma_omega = gamma_rho = gamma_xi = \
            22 1/s; adaptation gains sized to the interaction torque of a passive human leg: psi = \
@@ -173,8 +193,14 @@ pub fn documentation() -> Vec<String> {
            user can set them, but with a passive human they run away (omega to about 7 rad/s, xi \
            between its barriers within every stride), because the laws integrate the leg's \
            gravitational moment, which oscillates at the stride (fmu-cpg/README.md); dead-zone thresholds 1 N.m (exo-cosim's choice: ten times the \
-           Exo-H3's 0.1 N.m torque resolution)."),
-        p("Integration: the state (omega, omega', and per joint phi, the barrier coordinates of rho and \
+           Exo-H3's 0.1 N.m torque resolution).",
+    ]
+}
+
+/// The internal Runge-Kutta steps and how a communication step is split.
+fn doc_integration() -> [&'static str; 1] {
+    [
+        "Integration: the state (omega, omega', and per joint phi, the barrier coordinates of rho and \
            xi and their rates, E, T) is advanced by classic 4th-order Runge-Kutta with the fixed internal \
            step dt_internal (default 1 ms), inputs held over the communication step. A communication \
            step h is split into round(h/dt_internal) full steps when h is a multiple of dt_internal to \
@@ -183,7 +209,7 @@ pub fn documentation() -> Vec<String> {
            hundred of 1 ms) takes the same internal steps and gives bit-identical results with equal \
            inputs. dt_internal lies in 1 us ..= 1 s, and a doStep that would need more than a million \
            internal steps is refused with fmi2Error before any work. Outputs have no direct feedthrough: \
-           they are functions of the state."),
+           they are functions of the state.",
     ]
 }
 
