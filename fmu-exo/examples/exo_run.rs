@@ -11,30 +11,24 @@
 
 use std::fmt::Write as _;
 use std::process::ExitCode;
+use std::sync::{Arc, Mutex};
 
-use fmi2_export::{Causality, Env, Instance, Model, Status, Value};
+use fmi2_export::instance::Logger;
+use fmi2_export::{Causality, Env, Instance, Model, Status, Value, VarDef, Vr};
 use fmu_exo::ExoModel;
 
-fn run(args: &[String]) -> Result<(), String> {
-    let [input, output, params @ ..] = args else {
-        return Err("usage: exo_run INPUT.csv OUTPUT.csv [name=value ...]".into());
-    };
-    let spec = ExoModel::spec();
+/// The input table: the value references of its columns and its rows as (time, inputs).
+struct Table {
+    vrs: Vec<Vr>,
+    rows: Vec<(f64, Vec<f64>)>,
+}
+
+fn read_table(input: &str) -> Result<Table, String> {
     let text = std::fs::read_to_string(input).map_err(|e| format!("{input}: {e}"))?;
     let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty());
     let (_, header) = lines.next().ok_or_else(|| format!("{input}: empty file"))?;
     let cols: Vec<&str> = header.split(',').map(str::trim).collect();
-    if cols.first() != Some(&"time") {
-        return Err(format!("{input}:1: the first column must be `time`"));
-    }
-    let mut vrs = Vec::new();
-    for c in &cols[1..] {
-        let v = spec.by_name(c).ok_or_else(|| format!("{input}:1: no variable named {c}"))?;
-        if v.causality != Causality::Input {
-            return Err(format!("{input}:1: {c} is not an input"));
-        }
-        vrs.push(v.vr);
-    }
+    let vrs = input_columns(input, &cols)?;
     let mut rows: Vec<(f64, Vec<f64>)> = Vec::new();
     for (n, l) in lines {
         let cells: Result<Vec<f64>, _> = l.split(',').map(|c| c.trim().parse::<f64>()).collect();
@@ -57,91 +51,158 @@ fn run(args: &[String]) -> Result<(), String> {
     if rows.is_empty() {
         return Err(format!("{input}: no rows"));
     }
+    Ok(Table { vrs, rows })
+}
 
-    let msgs = std::sync::Arc::new(std::sync::Mutex::new(Vec::<String>::new()));
-    let m2 = msgs.clone();
-    let logger: fmi2_export::instance::Logger =
-        Box::new(move |_s, _c, m| m2.lock().unwrap().push(m.to_string()));
-    let fail = |what: &str| format!("{what} failed: {}", msgs.lock().unwrap().join("; "));
-    let mut inst =
-        Instance::<ExoModel>::instantiate("exo", &spec.guid, Env::default(), Some(logger), false)?;
-    let (t0, t_end) = (rows[0].0, rows[rows.len() - 1].0);
-    if inst.setup_experiment(t0, Some(t_end)) != Status::Ok {
-        return Err(fail("setup_experiment"));
+/// The value references of the header's input columns after `time`.
+fn input_columns(input: &str, cols: &[&str]) -> Result<Vec<Vr>, String> {
+    if cols.first() != Some(&"time") {
+        return Err(format!("{input}:1: the first column must be `time`"));
     }
-    if inst.enter_initialization_mode() != Status::Ok {
-        return Err(fail("enter_initialization_mode"));
+    let mut vrs = Vec::new();
+    for c in &cols[1..] {
+        let v = ExoModel::spec()
+            .by_name(c)
+            .ok_or_else(|| format!("{input}:1: no variable named {c}"))?;
+        if v.causality != Causality::Input {
+            return Err(format!("{input}:1: {c} is not an input"));
+        }
+        vrs.push(v.vr);
     }
-    for p in params {
-        let (name, val) =
-            p.split_once('=').ok_or_else(|| format!("parameter `{p}`: expected name=value"))?;
-        let def = spec.by_name(name).ok_or_else(|| format!("no variable named {name}"))?;
-        let bad = |e: String| format!("{name} = {val}: {e}");
-        let v = match def.start {
-            Value::Real(_) => {
-                Value::Real(val.parse().map_err(|e: std::num::ParseFloatError| bad(e.to_string()))?)
-            }
-            Value::Integer(_) => Value::Integer(
-                val.parse().map_err(|e: std::num::ParseIntError| bad(e.to_string()))?,
-            ),
-            Value::Boolean(_) => Value::Boolean(match val {
-                "1" | "true" => true,
-                "0" | "false" => false,
-                _ => return Err(bad("expected true/false/1/0".into())),
-            }),
-            Value::String(_) => Value::String(val.to_string()),
-        };
-        if inst.set(&[def.vr], vec![v]) != Status::Ok {
-            return Err(fail(&format!("setting {name}")));
+    Ok(vrs)
+}
+
+/// An instance whose log messages are kept, to explain a failing call.
+struct Run {
+    inst: Instance<ExoModel>,
+    msgs: Arc<Mutex<Vec<String>>>,
+}
+
+impl Run {
+    fn new() -> Result<Run, String> {
+        let msgs = Arc::new(Mutex::new(Vec::<String>::new()));
+        let m2 = msgs.clone();
+        let logger: Logger = Box::new(move |_s, _c, m| m2.lock().unwrap().push(m.to_string()));
+        let guid = &ExoModel::spec().guid;
+        let inst =
+            Instance::<ExoModel>::instantiate("exo", guid, Env::default(), Some(logger), false)?;
+        Ok(Run { inst, msgs })
+    }
+
+    /// Ok for `Status::Ok`, else an error naming `what` with the messages logged so far.
+    fn check(&self, what: &str, s: Status) -> Result<(), String> {
+        if s == Status::Ok {
+            Ok(())
+        } else {
+            Err(format!("{what} failed: {}", self.msgs.lock().unwrap().join("; ")))
         }
     }
-    let set_inputs = |inst: &mut Instance<ExoModel>, row: &[f64]| {
+
+    fn set_inputs(&mut self, vrs: &[Vr], row: &[f64]) -> Status {
         let vals = row.iter().map(|x| Value::Real(*x)).collect();
-        inst.set(&vrs, vals)
-    };
-    if set_inputs(&mut inst, &rows[0].1) != Status::Ok {
-        return Err(fail("setting the initial inputs"));
-    }
-    if inst.exit_initialization_mode() != Status::Ok {
-        return Err(fail("exit_initialization_mode"));
+        self.inst.set(vrs, vals)
     }
 
-    let outs: Vec<_> = spec.variables.iter().filter(|v| v.causality == Causality::Output).collect();
+    /// Sets the `name=value` parameters, parsed by the variable's type.
+    fn set_params(&mut self, params: &[String]) -> Result<(), String> {
+        for p in params {
+            let (name, val) =
+                p.split_once('=').ok_or_else(|| format!("parameter `{p}`: expected name=value"))?;
+            let def = ExoModel::spec()
+                .by_name(name)
+                .ok_or_else(|| format!("no variable named {name}"))?;
+            let v = parse_value(name, val, &def.start)?;
+            let s = self.inst.set(&[def.vr], vec![v]);
+            self.check(&format!("setting {name}"), s)?;
+        }
+        Ok(())
+    }
+
+    /// Initializes from the first row's time and inputs to the last row's time.
+    fn initialize(&mut self, table: &Table, params: &[String]) -> Result<(), String> {
+        let (t0, t_end) = (table.rows[0].0, table.rows[table.rows.len() - 1].0);
+        let s = self.inst.setup_experiment(t0, Some(t_end));
+        self.check("setup_experiment", s)?;
+        let s = self.inst.enter_initialization_mode();
+        self.check("enter_initialization_mode", s)?;
+        self.set_params(params)?;
+        let s = self.set_inputs(&table.vrs, &table.rows[0].1);
+        self.check("setting the initial inputs", s)?;
+        let s = self.inst.exit_initialization_mode();
+        self.check("exit_initialization_mode", s)
+    }
+}
+
+/// `val` as a value of the type of `start`; Booleans as true/false/1/0.
+fn parse_value(name: &str, val: &str, start: &Value) -> Result<Value, String> {
+    let bad = |e: String| format!("{name} = {val}: {e}");
+    Ok(match start {
+        Value::Real(_) => {
+            Value::Real(val.parse().map_err(|e: std::num::ParseFloatError| bad(e.to_string()))?)
+        }
+        Value::Integer(_) => {
+            Value::Integer(val.parse().map_err(|e: std::num::ParseIntError| bad(e.to_string()))?)
+        }
+        Value::Boolean(_) => Value::Boolean(match val {
+            "1" | "true" => true,
+            "0" | "false" => false,
+            _ => return Err(bad("expected true/false/1/0".into())),
+        }),
+        Value::String(_) => Value::String(val.to_string()),
+    })
+}
+
+/// The CSV header: time and every output.
+fn csv_header(outs: &[&VarDef]) -> String {
     let mut csv = String::from("time");
-    for o in &outs {
+    for o in outs {
         csv.push(',');
         csv.push_str(&o.name);
     }
     csv.push('\n');
-    let record = |csv: &mut String, t: f64, inst: &Instance<ExoModel>| {
-        let _ = write!(csv, "{t:?}");
-        for o in &outs {
-            match inst.values().get(o.vr) {
-                Some(Value::Real(x)) => {
-                    let _ = write!(csv, ",{x:?}");
-                }
-                Some(Value::Boolean(b)) => {
-                    let _ = write!(csv, ",{}", *b as i32);
-                }
-                Some(Value::Integer(i)) => {
-                    let _ = write!(csv, ",{i}");
-                }
-                _ => csv.push(','),
+    csv
+}
+
+/// One CSV row: Reals in shortest round-trip form, Booleans as 0/1.
+fn record(csv: &mut String, outs: &[&VarDef], t: f64, inst: &Instance<ExoModel>) {
+    let _ = write!(csv, "{t:?}");
+    for o in outs {
+        match inst.values().get(o.vr) {
+            Some(Value::Real(x)) => {
+                let _ = write!(csv, ",{x:?}");
             }
+            Some(Value::Boolean(b)) => {
+                let _ = write!(csv, ",{}", *b as i32);
+            }
+            Some(Value::Integer(i)) => {
+                let _ = write!(csv, ",{i}");
+            }
+            _ => csv.push(','),
         }
-        csv.push('\n');
+    }
+    csv.push('\n');
+}
+
+fn run(args: &[String]) -> Result<(), String> {
+    let [input, output, params @ ..] = args else {
+        return Err("usage: exo_run INPUT.csv OUTPUT.csv [name=value ...]".into());
     };
-    record(&mut csv, t0, &inst);
+    let table = read_table(input)?;
+    let mut run = Run::new()?;
+    run.initialize(&table, params)?;
+    let outs: Vec<_> =
+        ExoModel::spec().variables.iter().filter(|v| v.causality == Causality::Output).collect();
+    let mut csv = csv_header(&outs);
+    let rows = &table.rows;
+    record(&mut csv, &outs, rows[0].0, &run.inst);
     for k in 0..rows.len() - 1 {
         let (t, ref u) = rows[k];
         let h = rows[k + 1].0 - t;
-        if set_inputs(&mut inst, u) != Status::Ok {
-            return Err(fail(&format!("setting the inputs at t = {t}")));
-        }
-        if inst.do_step(t, h, true) != Status::Ok {
-            return Err(fail(&format!("doStep at t = {t}")));
-        }
-        record(&mut csv, rows[k + 1].0, &inst);
+        let s = run.set_inputs(&table.vrs, u);
+        run.check(&format!("setting the inputs at t = {t}"), s)?;
+        let s = run.inst.do_step(t, h, true);
+        run.check(&format!("doStep at t = {t}"), s)?;
+        record(&mut csv, &outs, rows[k + 1].0, &run.inst);
     }
     std::fs::write(output, csv).map_err(|e| format!("{output}: {e}"))?;
     Ok(())
