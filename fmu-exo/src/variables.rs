@@ -136,13 +136,14 @@ fn doc_device() -> [&'static str; 3] {
          (r_hip r_knee r_ankle l_hip l_knee l_ankle, the device's joints 1-6). World axes: x \
          anterior, y up, z to the right. Angles in rad; hip and knee flexion and ankle \
          dorsiflexion are positive, torques in N·m about the same axes. Two physics engines \
-         integrate it, chosen by engine: 0 the native planar engine (the six joint \
-         angles and the pelvis height as coordinates, compliant contact, a drift-kick-drift \
-         step linearly implicit in the stiff forces, about 0.8 µs per internal step), 1 \
-         (default) rapier3d (f64) with its constraint solver (about 15 µs). engine 0 is not \
-         the default yet: with the paper's plain torque exchange (tau_int from the exo's qdd, \
-         held 0.1 s) the acceleration spikes of its stiff joint limits are fed back and the run \
-         diverges; with the rigid and added-mass couplings it runs. Both agree on the joint \
+         integrate it, chosen by engine: 0 (default) the native planar engine (the six \
+         joint angles and the pelvis height as coordinates, compliant contact, a \
+         drift-kick-drift step linearly implicit in the stiff forces, about 0.8 µs per internal \
+         step), 1 rapier3d (f64) with its constraint solver (about 15 µs), kept as the \
+         cross-check. With the paper's plain torque exchange (coupling 0: tau_int from the \
+         exo's qdd, held 0.1 s) a heel strike's acceleration spike under the native engine's \
+         stiff contact is fed back and the run diverges even at 0.1 s, so that scenario uses \
+         engine 1; the rigid and added-mass couplings are stable with either. Both agree on the joint \
          dynamics to 2e-3 rad over the paper's 20 s without contact (fmu-exo/tests/crossval.rs).",
         "Each link carries its mass, centre of mass (com_x_*, com_y_* in the segment frame: \
          origin at the proximal joint, x anterior, y along the segment, which extends towards \
