@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="human" guid="{83aa56dc-e7d6-5dab-08ff-30c03f45a850}" description="Inverse dynamics of the lower limbs of an OpenSim musculoskeletal model (or a built-in 7-segment model): joint torques from joint kinematics" author="exo-cosim" version="0.1.0" generationTool="exo-cosim fmi2-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="human" guid="{9677985f-8d80-76a9-83c8-fe958bc8ace0}" description="Inverse dynamics of the lower limbs of an OpenSim musculoskeletal model (or a built-in 7-segment model): joint torques from joint kinematics" author="exo-cosim" version="0.1.0" generationTool="exo-cosim fmi2-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="human" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -76,22 +76,22 @@
     <ScalarVariable name="qdd_l_ankle" valueReference="17" description="Joint angular acceleration at l_ankle" causality="input" variability="continuous">
       <Real unit="rad/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_int_r_hip" valueReference="18" description="Torque the exoskeleton applies to the human at r_hip: the inverse-dynamics generalized force of the mapped coordinate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_int_r_hip" valueReference="18" description="Torque the exoskeleton applies to the human at r_hip: the inverse-dynamics generalized force of the mapped coordinate (dynamics = 0); with dynamics = 1 the torque tau_ext_r_hip applied over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_int_r_knee" valueReference="19" description="Torque the exoskeleton applies to the human at r_knee: the inverse-dynamics generalized force of the mapped coordinate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_int_r_knee" valueReference="19" description="Torque the exoskeleton applies to the human at r_knee: the inverse-dynamics generalized force of the mapped coordinate (dynamics = 0); with dynamics = 1 the torque tau_ext_r_knee applied over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_int_r_ankle" valueReference="20" description="Torque the exoskeleton applies to the human at r_ankle: the inverse-dynamics generalized force of the mapped coordinate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_int_r_ankle" valueReference="20" description="Torque the exoskeleton applies to the human at r_ankle: the inverse-dynamics generalized force of the mapped coordinate (dynamics = 0); with dynamics = 1 the torque tau_ext_r_ankle applied over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_int_l_hip" valueReference="21" description="Torque the exoskeleton applies to the human at l_hip: the inverse-dynamics generalized force of the mapped coordinate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_int_l_hip" valueReference="21" description="Torque the exoskeleton applies to the human at l_hip: the inverse-dynamics generalized force of the mapped coordinate (dynamics = 0); with dynamics = 1 the torque tau_ext_l_hip applied over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_int_l_knee" valueReference="22" description="Torque the exoskeleton applies to the human at l_knee: the inverse-dynamics generalized force of the mapped coordinate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_int_l_knee" valueReference="22" description="Torque the exoskeleton applies to the human at l_knee: the inverse-dynamics generalized force of the mapped coordinate (dynamics = 0); with dynamics = 1 the torque tau_ext_l_knee applied over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_int_l_ankle" valueReference="23" description="Torque the exoskeleton applies to the human at l_ankle: the inverse-dynamics generalized force of the mapped coordinate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_int_l_ankle" valueReference="23" description="Torque the exoskeleton applies to the human at l_ankle: the inverse-dynamics generalized force of the mapped coordinate (dynamics = 0); with dynamics = 1 the torque tau_ext_l_ankle applied over the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="model_file" valueReference="24" description="OpenSim 4.x .osim model (default: Rajagopal et al. 2016, shipped in resources/); empty = built-in model scaled from body_mass and body_height; relative paths are resolved against the FMU's resources folder" causality="parameter" variability="fixed" initial="exact">
@@ -451,6 +451,84 @@
     <ScalarVariable name="sensed_phase_l" valueReference="142" description="Phase of the actual motion of leg l as the person senses it (0 unless active)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
+    <ScalarVariable name="dynamics" valueReference="143" description="0: inverse dynamics at the inputs q, qd, qdd (the rigid coupling, the default); 1: forward dynamics, the six joints are the human's own states driven by tau_ext_&lt;j&gt; (plus tau_cns_&lt;j&gt; when active), starting from the inputs q, qd at initialization" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dt_internal" valueReference="144" description="Internal step of the human's forward dynamics (semi-implicit Euler; dynamics &gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.000001" max="0.01" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_ext_r_hip" valueReference="145" description="Generalized torque applied to the human at r_hip (dynamics = 1), held over the step" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_ext_r_knee" valueReference="146" description="Generalized torque applied to the human at r_knee (dynamics = 1), held over the step" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_ext_r_ankle" valueReference="147" description="Generalized torque applied to the human at r_ankle (dynamics = 1), held over the step" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_ext_l_hip" valueReference="148" description="Generalized torque applied to the human at l_hip (dynamics = 1), held over the step" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_ext_l_knee" valueReference="149" description="Generalized torque applied to the human at l_knee (dynamics = 1), held over the step" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_ext_l_ankle" valueReference="150" description="Generalized torque applied to the human at l_ankle (dynamics = 1), held over the step" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_h_r_hip" valueReference="151" description="The human's own joint angle at r_hip (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_h_r_knee" valueReference="152" description="The human's own joint angle at r_knee (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_h_r_ankle" valueReference="153" description="The human's own joint angle at r_ankle (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_h_l_hip" valueReference="154" description="The human's own joint angle at l_hip (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_h_l_knee" valueReference="155" description="The human's own joint angle at l_knee (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_h_l_ankle" valueReference="156" description="The human's own joint angle at l_ankle (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_h_r_hip" valueReference="157" description="The human's own joint angular velocity at r_hip (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_h_r_knee" valueReference="158" description="The human's own joint angular velocity at r_knee (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_h_r_ankle" valueReference="159" description="The human's own joint angular velocity at r_ankle (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_h_l_hip" valueReference="160" description="The human's own joint angular velocity at l_hip (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_h_l_knee" valueReference="161" description="The human's own joint angular velocity at l_knee (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_h_l_ankle" valueReference="162" description="The human's own joint angular velocity at l_ankle (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_h_r_hip" valueReference="163" description="The human's joint angular acceleration at its state under the current tau_ext at r_hip (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_h_r_knee" valueReference="164" description="The human's joint angular acceleration at its state under the current tau_ext at r_knee (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_h_r_ankle" valueReference="165" description="The human's joint angular acceleration at its state under the current tau_ext at r_ankle (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_h_l_hip" valueReference="166" description="The human's joint angular acceleration at its state under the current tau_ext at l_hip (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_h_l_knee" valueReference="167" description="The human's joint angular acceleration at its state under the current tau_ext at l_knee (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_h_l_ankle" valueReference="168" description="The human's joint angular acceleration at its state under the current tau_ext at l_ankle (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -490,68 +568,104 @@
       <Unknown index="141" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
       <Unknown index="142" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
       <Unknown index="143" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="152" dependencies=""/>
+      <Unknown index="153" dependencies=""/>
+      <Unknown index="154" dependencies=""/>
+      <Unknown index="155" dependencies=""/>
+      <Unknown index="156" dependencies=""/>
+      <Unknown index="157" dependencies=""/>
+      <Unknown index="158" dependencies=""/>
+      <Unknown index="159" dependencies=""/>
+      <Unknown index="160" dependencies=""/>
+      <Unknown index="161" dependencies=""/>
+      <Unknown index="162" dependencies=""/>
+      <Unknown index="163" dependencies=""/>
+      <Unknown index="164" dependencies="146 147 148 149 150 151"/>
+      <Unknown index="165" dependencies="146 147 148 149 150 151"/>
+      <Unknown index="166" dependencies="146 147 148 149 150 151"/>
+      <Unknown index="167" dependencies="146 147 148 149 150 151"/>
+      <Unknown index="168" dependencies="146 147 148 149 150 151"/>
+      <Unknown index="169" dependencies="146 147 148 149 150 151"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="54" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="55" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="56" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="57" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="58" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="59" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="60" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="61" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="62" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="63" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="64" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="65" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="66" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="67" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="68" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="69" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="70" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="71" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="72" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="73" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="74" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="75" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="76" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="77" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="132" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="133" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="134" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="135" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="136" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="137" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="138" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="139" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="140" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="141" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="142" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
-      <Unknown index="143" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125"/>
+      <Unknown index="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="54" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="55" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="56" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="57" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="58" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="59" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="60" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="61" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="62" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="63" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="64" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="65" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="66" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="67" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="68" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="69" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="70" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="71" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="72" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="73" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="74" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="75" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="76" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="77" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="132" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="133" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="134" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="135" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="136" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="137" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="138" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="139" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="140" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="141" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="142" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="143" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="152" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="153" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="154" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="155" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="156" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="157" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="158" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="159" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="160" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="161" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="162" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="163" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145"/>
+      <Unknown index="164" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 146 147 148 149 150 151"/>
+      <Unknown index="165" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 146 147 148 149 150 151"/>
+      <Unknown index="166" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 146 147 148 149 150 151"/>
+      <Unknown index="167" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 146 147 148 149 150 151"/>
+      <Unknown index="168" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 146 147 148 149 150 151"/>
+      <Unknown index="169" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 146 147 148 149 150 151"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -5,7 +5,8 @@ use std::path::{Path, PathBuf};
 use fmi2_export::{Env, Log, Model, ModelError, ModelResult, ModelSpec, Values};
 use serde::{Deserialize, Serialize};
 
-use crate::active::{ActiveParams, ActiveState};
+use crate::active::{ActiveOutputs, ActiveParams, ActiveState};
+use crate::forward::{self, JointState, DT_INTERNAL};
 use crate::multibody::{MassProps, Parent, Tree, Workspace};
 use crate::osim::{self, Coupler, OsimModel};
 use crate::variables::{self, JOINTS, NJ};
@@ -347,6 +348,72 @@ pub struct HumanModel {
     engine: Option<(Params, Engine)>,
     /// The active human's state (intended phases, sensed history); None for the passive human.
     active: Option<ActiveState>,
+    /// The human's own joint state with `dynamics = 1`; None for inverse dynamics.
+    forward: Option<ForwardRun>,
+}
+
+/// The human's own dynamics: its joint state and the torque the last step applied to it.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+struct ForwardRun {
+    dt: f64,
+    state: JointState,
+    /// The torque the exoskeleton applied over the last communication step (tau_int).
+    tau_applied: [f64; NJ],
+}
+
+impl ForwardRun {
+    /// `dynamics = 1` from the parameters; the human starts at the inputs (q, q').
+    fn start(values: &Values) -> ModelResult<Option<ForwardRun>> {
+        let v = variables::vars();
+        match values.integer(v.forward.dynamics) {
+            0 => Ok(None),
+            1 => Ok(Some(ForwardRun {
+                dt: DT_INTERNAL.check(values.real(v.forward.dt_internal))?,
+                state: JointState {
+                    q: v.q.map(|vr| values.real(vr)),
+                    qd: v.qd.map(|vr| values.real(vr)),
+                },
+                tau_applied: v.forward.tau_ext.map(|vr| values.real(vr)),
+            })),
+            d => Err(ModelError::error(format!(
+                "parameter dynamics = {d}: must be 0 (inverse dynamics) or 1 (forward dynamics)"
+            ))),
+        }
+    }
+}
+
+/// The engine, once built.
+fn built(engine: &mut Option<(Params, Engine)>) -> ModelResult<&mut Engine> {
+    engine
+        .as_mut()
+        .map(|(_, e)| e)
+        .ok_or_else(|| ModelError::error("human: the model is not initialized"))
+}
+
+/// Writes the active human's outputs.
+fn write_active(values: &mut Values, out: &ActiveOutputs) {
+    let a = &variables::vars().active.out;
+    for j in 0..NJ {
+        values.set_real(a.tau_cns[j], out.tau_cns[j]);
+        values.set_real(a.intent_q[j], out.intent_q[j]);
+    }
+    for s in 0..crate::active::LEGS {
+        values.set_real(a.intent_phase[s], out.theta[s]);
+        values.set_real(a.intent_rate[s], out.rate[s]);
+        values.set_real(a.sensed_phase[s], out.sensed[s]);
+    }
+}
+
+/// Writes the M_<j>_<k> outputs at q when they are enabled.
+fn write_mass_matrix(engine: &mut Engine, values: &mut Values, q: &[f64; NJ]) -> ModelResult {
+    let v = variables::vars();
+    if values.boolean(v.mass_matrix_outputs) {
+        let m = engine.mass_matrix(q).map_err(ModelError::error)?;
+        for &(a, c, vr) in &v.mass_matrix {
+            values.set_real(vr, m[a][c]);
+        }
+    }
+    Ok(())
 }
 
 /// Where `model_file` points: absolute as given, relative against the FMU's resources.
@@ -414,37 +481,85 @@ impl HumanModel {
     }
 
     fn compute(&mut self, values: &mut Values) -> ModelResult {
+        if self.forward.is_some() {
+            return self.compute_forward(values);
+        }
         let v = variables::vars();
-        let (_, engine) = self
-            .engine
-            .as_mut()
-            .ok_or_else(|| ModelError::error("human: the model is not initialized"))?;
+        let engine = self.engine_mut()?;
         let q = v.q.map(|vr| values.real(vr));
         let qd = v.qd.map(|vr| values.real(vr));
         let qdd = v.qdd.map(|vr| values.real(vr));
         let mut tau = engine.evaluate(&q, &qd, &qdd).map_err(ModelError::error)?;
         if let Some(state) = &self.active {
-            let out = state.outputs(engine, &q, &qd)?;
-            let a = &v.active.out;
+            let out = state.outputs(built(&mut self.engine)?, &q, &qd)?;
             for j in 0..NJ {
                 tau[j] -= out.tau_cns[j];
-                values.set_real(a.tau_cns[j], out.tau_cns[j]);
-                values.set_real(a.intent_q[j], out.intent_q[j]);
             }
-            for s in 0..crate::active::LEGS {
-                values.set_real(a.intent_phase[s], out.theta[s]);
-                values.set_real(a.intent_rate[s], out.rate[s]);
-                values.set_real(a.sensed_phase[s], out.sensed[s]);
-            }
+            write_active(values, &out);
         }
         for j in 0..NJ {
             values.set_real(v.tau_int[j], tau[j]);
         }
-        if values.boolean(v.mass_matrix_outputs) {
-            let m = engine.mass_matrix(&q).map_err(ModelError::error)?;
-            for &(a, c, vr) in &v.mass_matrix {
-                values.set_real(vr, m[a][c]);
+        write_mass_matrix(self.engine_mut()?, values, &q)
+    }
+
+    fn engine_mut(&mut self) -> ModelResult<&mut Engine> {
+        built(&mut self.engine)
+    }
+
+    /// The torque on the human's joints at its state: tau_ext plus the active human's own.
+    fn forward_torque(&mut self, values: &mut Values, s: &JointState) -> ModelResult<[f64; NJ]> {
+        let mut tau = variables::vars().forward.tau_ext.map(|vr| values.real(vr));
+        if let Some(state) = &self.active {
+            let out = state.outputs(built(&mut self.engine)?, &s.q, &s.qd)?;
+            for j in 0..NJ {
+                tau[j] += out.tau_cns[j];
             }
+            write_active(values, &out);
+        }
+        Ok(tau)
+    }
+
+    /// The outputs of `dynamics = 1`: the human's state, its acceleration under the current
+    /// torques, the torque applied over the last step, the mass matrix at the human's q.
+    fn compute_forward(&mut self, values: &mut Values) -> ModelResult {
+        let v = variables::vars();
+        let f = &v.forward;
+        let run = self.forward.clone().expect("forward mode");
+        let s = run.state;
+        let tau = self.forward_torque(values, &s)?;
+        let engine = self.engine_mut()?;
+        let qdd = forward::accelerations(engine, &s.q, &s.qd, &tau).map_err(ModelError::error)?;
+        for j in 0..NJ {
+            values.set_real(f.q_h[j], s.q[j]);
+            values.set_real(f.qd_h[j], s.qd[j]);
+            values.set_real(f.qdd_h[j], qdd[j]);
+            values.set_real(v.tau_int[j], run.tau_applied[j]);
+        }
+        write_mass_matrix(engine, values, &s.q)
+    }
+
+    /// A step of `dynamics = 1`: the torques at t held over the step (the active human's own
+    /// torque from its state at t), the joints integrated at dt_internal. On an error the state
+    /// is left as it was at t.
+    fn step_forward(&mut self, values: &mut Values, t: f64, h: f64) -> ModelResult {
+        let run = self.forward.clone().expect("forward mode");
+        DT_INTERNAL.check_steps(run.dt, h)?;
+        let s = run.state;
+        let tau = self.forward_torque(values, &s)?;
+        let engine = self.engine_mut()?;
+        let x = forward::integrate(engine, &s, &tau, h, run.dt).map_err(ModelError::error)?;
+        let tau_ext = variables::vars().forward.tau_ext.map(|vr| values.real(vr));
+        let before_forward =
+            self.forward.replace(ForwardRun { state: x, tau_applied: tau_ext, ..run });
+        let before_active = self.active.clone();
+        if let Some(state) = &self.active {
+            self.active = Some(state.stepped(t, h, &s.q, &s.qd));
+        }
+        if let Err(e) = self.compute(values) {
+            self.forward = before_forward;
+            self.active = before_active;
+            return Err(e);
         }
         Ok(())
     }
@@ -456,7 +571,12 @@ impl Model for HumanModel {
     }
 
     fn new(env: &Env) -> ModelResult<Self> {
-        Ok(HumanModel { resources: env.resources.clone(), engine: None, active: None })
+        Ok(HumanModel {
+            resources: env.resources.clone(),
+            engine: None,
+            active: None,
+            forward: None,
+        })
     }
 
     fn initialize(&mut self, values: &mut Values, env: &Env, log: &mut dyn Log) -> ModelResult {
@@ -471,7 +591,18 @@ impl Model for HumanModel {
         } else {
             None
         };
+        self.forward = ForwardRun::start(values)?;
         self.compute(values)
+    }
+
+    fn check_state(&self, _values: &Values) -> Result<(), String> {
+        match &self.forward {
+            Some(run) if !run.state.is_finite() => {
+                Err("the human's joint state (dynamics = 1) is not finite".to_string())
+            }
+            Some(run) => DT_INTERNAL.check(run.dt).map(|_| ()).map_err(|e| e.message),
+            None => Ok(()),
+        }
     }
 
     fn evaluate(&mut self, values: &mut Values, log: &mut dyn Log) -> ModelResult {
@@ -484,6 +615,9 @@ impl Model for HumanModel {
         // Inputs are held over the step; the outputs belong to them. The active human's
         // intention advances and the inputs at t join its sensed history; on an error the
         // state is left as it was at t.
+        if self.forward.is_some() {
+            return self.step_forward(values, t, h);
+        }
         if let Some(state) = &self.active {
             let v = variables::vars();
             let q = v.q.map(|vr| values.real(vr));

@@ -37,6 +37,18 @@ pub struct Vars {
     pub seg_com_y: [Vr; NJ],
     pub seg_inertia: [Vr; NJ],
     pub active: ActiveVars,
+    pub forward: ForwardVars,
+}
+
+/// Value references of the human's own dynamics (`dynamics` >= 1, see `crate::forward`).
+#[derive(Debug)]
+pub struct ForwardVars {
+    pub dynamics: Vr,
+    pub dt_internal: Vr,
+    pub tau_ext: [Vr; NJ],
+    pub q_h: [Vr; NJ],
+    pub qd_h: [Vr; NJ],
+    pub qdd_h: [Vr; NJ],
 }
 
 /// Value references of the active human (see `crate::active`).
@@ -153,6 +165,18 @@ pub fn documentation() -> Vec<String> {
            - spasticity_gain_<j> dz(qd_<j>, spasticity_threshold_<j>), with e = q_int - q and the \
            feedback and reflex read neural_delay earlier (linear interpolation between the samples \
            received). Equations, defaults and their sources: fmu-human/README.md."),
+        p("Forward dynamics (dynamics = 1; default 0, inverse dynamics as above, bit for bit). The six \
+           joints become the human's own states q_h_<j>, qd_h_<j>, started from the inputs q_<j>, qd_<j> \
+           at initialization and integrated inside each doStep by semi-implicit Euler at internal steps \
+           of at most dt_internal (default 1 ms, 1 us ..= 10 ms; the step is split into equal internal \
+           steps) on the same reduced tree as the inverse dynamics: M(q_h) qdd_h + C qd_h + G = \
+           tau_ext + tau_cns, with tau_ext_<j> the torque applied to the human (held over the step) and \
+           tau_cns_<j> the active human's own torque (active = true; sensed from the human's own joint \
+           state and held over the step; 0 for the passive human). Unmapped coordinates stay locked at \
+           their defaults and coupled coordinates follow their coupler (a holonomic constraint), so \
+           these are OpenSim's accelerations for the same model with those coordinates locked. \
+           qdd_h_<j> is the acceleration at the current state and tau_ext; tau_int_<j> is the tau_ext \
+           applied over the last step; M_<j>_<k> are taken at q_h."),
         p("Errors (fmi2Error with the reason in the log): a missing or unreadable model file, malformed \
            XML (with the line), an unsupported joint or function type (naming the element and line), an \
            unknown or doubly mapped coordinate, a sign other than +1 or -1, body mass or height out of \
@@ -208,7 +232,8 @@ fn kinematics(b: &mut SpecBuilder) -> Kinematics {
             r(0.0),
             &format!(
                 "Torque the exoskeleton applies to the human at {j}: the inverse-dynamics \
-                 generalized force of the mapped coordinate"
+                 generalized force of the mapped coordinate (dynamics = 0); with dynamics = 1 the \
+                 torque tau_ext_{j} applied over the last communication step"
             ),
         )
         .unit("N.m")
@@ -369,11 +394,12 @@ fn build() -> (ModelSpec, Vars) {
     let Segments { seg_mass, seg_com_x, seg_com_y, seg_inertia } = segments(&mut b);
     let kin: Vec<Vr> = q.iter().chain(&qd).copied().collect();
     let active = active_table(&mut b, &kin);
+    let forward = forward_table(&mut b);
     #[rustfmt::skip]
     let vars = Vars {
         q, qd, qdd, tau_int, model_file, body_mass, body_height, coord, sign,
         exact_kinematics, mass_matrix_outputs, mass_matrix,
-        seg_mass, seg_com_x, seg_com_y, seg_inertia, active,
+        seg_mass, seg_com_x, seg_com_y, seg_inertia, active, forward,
     };
     (b.build(), vars)
 }
@@ -513,6 +539,63 @@ fn active_outputs(b: &mut SpecBuilder, kin: &[Vr]) -> ActiveOutputVars {
             )
         }),
     }
+}
+
+/// The human's own dynamics: the mode switch, its internal step, the applied torques and the
+/// joint state (appended, so the earlier table keeps its value references).
+fn forward_table(b: &mut SpecBuilder) -> ForwardVars {
+    let r = Value::Real;
+    let dynamics = b
+        .parameter(
+            "dynamics",
+            Value::Integer(0),
+            "0: inverse dynamics at the inputs q, qd, qdd (the rigid coupling, the default); 1: \
+             forward dynamics, the six joints are the human's own states driven by tau_ext_<j> \
+             (plus tau_cns_<j> when active), starting from the inputs q, qd at initialization",
+        )
+        .range(0.0, 1.0)
+        .vr();
+    let dt_internal = b
+        .parameter(
+            "dt_internal",
+            r(1e-3),
+            "Internal step of the human's forward dynamics (semi-implicit Euler; dynamics >= 1)",
+        )
+        .unit("s")
+        .range(crate::forward::DT_INTERNAL.min, crate::forward::DT_INTERNAL.max)
+        .vr();
+    let tau_ext = JOINTS.map(|j| {
+        b.input(
+            &format!("tau_ext_{j}"),
+            r(0.0),
+            &format!(
+                "Generalized torque applied to the human at {j} (dynamics = 1), held over the step"
+            ),
+        )
+        .unit("N.m")
+        .vr()
+    });
+    let mut state = |what: &str, unit: &str, desc: &str, deps: &[Vr]| {
+        JOINTS.map(|j| {
+            b.output(
+                &format!("{what}_{j}"),
+                r(0.0),
+                &format!("{desc} at {j} (0 unless dynamics >= 1)"),
+            )
+            .unit(unit)
+            .depends_on(deps)
+            .vr()
+        })
+    };
+    let q_h = state("q_h", "rad", "The human's own joint angle", &[]);
+    let qd_h = state("qd_h", "rad/s", "The human's own joint angular velocity", &[]);
+    let qdd_h = state(
+        "qdd_h",
+        "rad/s2",
+        "The human's joint angular acceleration at its state under the current tau_ext",
+        &tau_ext,
+    );
+    ForwardVars { dynamics, dt_internal, tau_ext, q_h, qd_h, qdd_h }
 }
 
 static TABLE: LazyLock<(ModelSpec, Vars)> = LazyLock::new(build);

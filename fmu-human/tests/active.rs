@@ -6,19 +6,11 @@ use fmi2_export::{Env, Instance, Status, Value};
 use fmu_human::variables::{spec, DEFAULT_COORDS, JOINTS};
 use fmu_human::{osim, Engine, HumanModel};
 
+mod common;
+
 /// An initialized instance with these parameters.
 fn human(params: &[(&str, Value)]) -> Instance<HumanModel> {
-    let mut inst =
-        Instance::<HumanModel>::instantiate("human", &spec().guid, Env::default(), None, false)
-            .expect("instantiate");
-    assert_eq!(inst.setup_experiment(0.0, None), Status::Ok);
-    assert_eq!(inst.enter_initialization_mode(), Status::Ok);
-    // The built-in model at its defaults (the reference engine below), not the FMU's default
-    // Rajagopal model.
-    let builtin = ("model_file", Value::String(String::new()));
-    for (name, v) in std::iter::once(&builtin).chain(params) {
-        assert_eq!(inst.set(&[spec().vr(name)], vec![v.clone()]), Status::Ok, "{name}");
-    }
+    let mut inst = common::begin(params);
     assert_eq!(inst.exit_initialization_mode(), Status::Ok);
     inst
 }

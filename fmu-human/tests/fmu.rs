@@ -362,11 +362,12 @@ fn committed_model_description_is_current() {
 }
 
 #[test]
-fn outputs_declare_direct_feedthrough_from_every_input() {
+fn outputs_declare_direct_feedthrough_from_every_kinematic_input() {
     let inputs: Vec<u32> = spec()
         .variables
         .iter()
         .filter(|v| v.causality == fmi2_export::Causality::Input)
+        .filter(|v| !v.name.starts_with("tau_ext_"))
         .map(|v| v.vr)
         .collect();
     assert_eq!(inputs.len(), 18);

@@ -65,6 +65,22 @@ def trajectory(mot, signs):
     return frames[2:-2:STRIDE]
 
 
+def enforced_couplers(model):
+    """The model's enforced CoordinateCouplerConstraints, each with one independent
+    coordinate: (dependent, independent, function, scale factor)."""
+    couplers = []
+    cons = model.getConstraintSet()
+    for i in range(cons.getSize()):
+        cc = opensim.CoordinateCouplerConstraint.safeDownCast(cons.get(i))
+        if cc is None or not cc.get_isEnforced():
+            continue
+        names = cc.getIndependentCoordinateNames()
+        assert names.getSize() == 1
+        scale = opensim.PropertyHelper.getValueDouble(cc.getPropertyByName("scale_factor"))
+        couplers.append((cc.getDependentCoordinateName(), names.get(0), cc.getFunction(), scale))
+    return couplers
+
+
 class OpenSimID:
     """InverseDynamicsSolver on a model with every force removed; coordinates by name."""
 
@@ -90,18 +106,7 @@ class OpenSimID:
             self.u_index[name] = hits[0]
         for c in self.coord.values():
             c.setSpeedValue(self.state, 0.0)
-        # Enforced coordinate couplers with one independent coordinate.
-        self.couplers = []
-        cons = model.getConstraintSet()
-        for i in range(cons.getSize()):
-            cc = opensim.CoordinateCouplerConstraint.safeDownCast(cons.get(i))
-            if cc is None or not cc.get_isEnforced():
-                continue
-            names = cc.getIndependentCoordinateNames()
-            assert names.getSize() == 1
-            scale = opensim.PropertyHelper.getValueDouble(cc.getPropertyByName("scale_factor"))
-            self.couplers.append((cc.getDependentCoordinateName(), names.get(0), cc.getFunction(),
-                                  scale))
+        self.couplers = enforced_couplers(model)
 
     @staticmethod
     def _f(fn, x, order):
@@ -141,20 +146,27 @@ class OpenSimID:
         return np.array(out)
 
 
+def open_in_initialization(model_file, signs):
+    """The human FMU through FMPy, in initialization mode with the model and signs set;
+    returns the FMU2Slave and the value references by name."""
+    path = fmu_path("human")
+    md = read_model_description(str(path))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)),
+                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="human")
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.setString([vr["model_file"]], [model_file])
+    fmu.setReal([vr[f"sign_{j}"] for j in JOINTS], [float(x) for x in signs])
+    return fmu, vr
+
+
 class HumanFmu:
     """fmu-human through FMPy's FMI 2.0 Co-Simulation interface."""
 
     def __init__(self, model_file, signs, mass_matrix=False):
-        path = fmu_path("human")
-        md = read_model_description(str(path))
-        self.vr = {v.name: v.valueReference for v in md.modelVariables}
-        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)),
-                             modelIdentifier=md.coSimulation.modelIdentifier, instanceName="human")
-        self.fmu.instantiate()
-        self.fmu.setupExperiment(startTime=0.0)
-        self.fmu.enterInitializationMode()
-        self.fmu.setString([self.vr["model_file"]], [model_file])
-        self.fmu.setReal([self.vr[f"sign_{j}"] for j in JOINTS], [float(x) for x in signs])
+        self.fmu, self.vr = open_in_initialization(model_file, signs)
         self.fmu.setBoolean([self.vr["mass_matrix_outputs"]], [mass_matrix])
         self.fmu.exitInitializationMode()
         self.inputs = [self.vr[f"{p}_{j}"] for p in ("q", "qd", "qdd") for j in JOINTS]

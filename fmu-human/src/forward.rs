@@ -1,0 +1,179 @@
+//! The human's own dynamics (`dynamics = 1`): forward dynamics of the six joints on the same
+//! reduced tree as the inverse dynamics, and its fixed-step integration.
+//!
+//! In the joints' conventions the reduced tree obeys M(q) q̈ + b(q, q̇) = τ, with M the
+//! joint-space mass matrix ([`Engine::mass_matrix`]) and b = C q̇ + G the inverse dynamics at zero
+//! acceleration. Unmapped coordinates are locked at their defaults and coupled coordinates follow
+//! their independent coordinate through the coupler function (a holonomic constraint, eliminated
+//! by the coupler's Jacobian, which is how `Engine` folds their forces), so these are the
+//! accelerations OpenSim computes for the same model with those coordinates locked and the
+//! couplers enforced.
+
+use fmi2_export::InternalStep;
+use nalgebra::{Matrix6, Vector6};
+use serde::{Deserialize, Serialize};
+
+use crate::model::Engine;
+use crate::variables::{JOINTS, NJ};
+
+/// Bounds of the internal step of the human's integration (`dt_internal`).
+pub const DT_INTERNAL: InternalStep =
+    InternalStep { parameter: "dt_internal", min: 1e-6, max: 0.01, max_per_do_step: 1_000_000 };
+
+/// The joint-space dynamics at one state: M(q) and b(q, q̇) = C(q, q̇) q̇ + G(q).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointDynamics {
+    pub mass: Matrix6<f64>,
+    pub bias: Vector6<f64>,
+}
+
+/// M(q) (symmetrized) and b(q, q̇) of the engine's model.
+pub fn joint_dynamics(
+    engine: &mut Engine,
+    q: &[f64; NJ],
+    qd: &[f64; NJ],
+) -> Result<JointDynamics, String> {
+    let bias = engine.evaluate(q, qd, &[0.0; NJ])?;
+    let m = engine.mass_matrix(q)?;
+    let mass = Matrix6::from_fn(|r, c| 0.5 * (m[r][c] + m[c][r]));
+    Ok(JointDynamics { mass, bias: Vector6::from_column_slice(&bias) })
+}
+
+/// Solves `a x = rhs` for the symmetric positive-definite `a` (a mass matrix, possibly plus
+/// implicit damping and stiffness terms).
+pub fn solve_spd(a: &Matrix6<f64>, rhs: &Vector6<f64>) -> Result<Vector6<f64>, String> {
+    let chol = a.cholesky().ok_or_else(|| {
+        let zero = (0..NJ).filter(|&j| a[(j, j)] <= 0.0).map(|j| JOINTS[j]).collect::<Vec<_>>();
+        format!(
+            "forward dynamics: the joint-space mass matrix is not positive definite (joints \
+             moving no mass: {}); every joint must move a body with mass",
+            if zero.is_empty() { "none on the diagonal".to_string() } else { zero.join(" ") }
+        )
+    })?;
+    Ok(chol.solve(rhs))
+}
+
+/// The accelerations q̈ = M(q)⁻¹ (τ − b(q, q̇)) for the generalized torques τ on the joints.
+pub fn accelerations(
+    engine: &mut Engine,
+    q: &[f64; NJ],
+    qd: &[f64; NJ],
+    tau: &[f64; NJ],
+) -> Result<[f64; NJ], String> {
+    if let Some(j) = tau.iter().position(|v| !v.is_finite()) {
+        return Err(format!("torque on {} = {} is not a finite number", JOINTS[j], tau[j]));
+    }
+    let d = joint_dynamics(engine, q, qd)?;
+    let qdd = solve_spd(&d.mass, &(Vector6::from_column_slice(tau) - d.bias))?;
+    Ok(qdd.into())
+}
+
+/// The human's joint state: angles and velocities in the joints' conventions.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct JointState {
+    pub q: [f64; NJ],
+    pub qd: [f64; NJ],
+}
+
+impl JointState {
+    /// Whether every entry is a finite number.
+    pub fn is_finite(&self) -> bool {
+        self.q.iter().chain(&self.qd).all(|v| v.is_finite())
+    }
+}
+
+/// One semi-implicit (symplectic) Euler step of length `h` with the torques τ held:
+/// q̇⁺ = q̇ + h q̈(q, q̇, τ), q⁺ = q + h q̇⁺.
+pub fn euler_step(
+    engine: &mut Engine,
+    s: &JointState,
+    tau: &[f64; NJ],
+    h: f64,
+) -> Result<JointState, String> {
+    let qdd = accelerations(engine, &s.q, &s.qd, tau)?;
+    let mut next = *s;
+    for j in 0..NJ {
+        next.qd[j] += h * qdd[j];
+        next.q[j] += h * next.qd[j];
+    }
+    Ok(next)
+}
+
+/// The equal internal steps, none longer than `dt`, that make up a communication step `h`
+/// (the small tolerance keeps h = k·dt from rounding up to k + 1 steps).
+pub fn internal_steps(h: f64, dt: f64) -> (u64, f64) {
+    let n = ((h / dt) * (1.0 - 1e-9)).ceil().max(1.0);
+    (n as u64, h / n)
+}
+
+/// Integrates from `s` over `h` in internal steps of at most `dt` with the torques held.
+pub fn integrate(
+    engine: &mut Engine,
+    s: &JointState,
+    tau: &[f64; NJ],
+    h: f64,
+    dt: f64,
+) -> Result<JointState, String> {
+    let (n, step) = internal_steps(h, dt);
+    let mut x = *s;
+    for _ in 0..n {
+        x = euler_step(engine, &x, tau, step)?;
+    }
+    if !x.is_finite() {
+        return Err(format!(
+            "the human's joint state would not be finite after the step of {h} s: the torques \
+             are too large or dt_internal = {dt} s too long"
+        ));
+    }
+    Ok(x)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn builtin() -> Engine {
+        let text = crate::builtin::osim_text(75.0, 1.75).unwrap();
+        let model = crate::osim::parse(&text, "built-in").unwrap();
+        Engine::new(model, crate::variables::DEFAULT_COORDS, [1.0; NJ]).unwrap()
+    }
+
+    #[test]
+    fn internal_steps_split_evenly_and_a_multiple_does_not_round_up() {
+        assert_eq!(internal_steps(0.1, 1e-3).0, 100);
+        assert_eq!(internal_steps(1e-3, 1e-3), (1, 1e-3));
+        let (n, step) = internal_steps(0.0105, 1e-3);
+        assert_eq!(n, 11);
+        assert!((step * 11.0 - 0.0105).abs() < 1e-15);
+    }
+
+    #[test]
+    fn forward_dynamics_inverts_inverse_dynamics_of_the_builtin_model() {
+        let mut e = builtin();
+        let q = [0.4, 0.7, -0.1, -0.2, 0.3, 0.15];
+        let qd = [1.0, -2.0, 0.5, -0.7, 1.5, -0.3];
+        let qdd = [3.0, -5.0, 10.0, -2.0, 4.0, 7.0];
+        let tau = e.evaluate(&q, &qd, &qdd).unwrap();
+        let back = accelerations(&mut e, &q, &qd, &tau).unwrap();
+        for j in 0..NJ {
+            assert!((back[j] - qdd[j]).abs() < 1e-10, "{j}: {} vs {}", back[j], qdd[j]);
+        }
+    }
+
+    #[test]
+    fn a_joint_that_moves_no_mass_is_an_error_naming_it() {
+        let mut a = Matrix6::identity();
+        a[(4, 4)] = 0.0;
+        let e = solve_spd(&a, &Vector6::zeros()).unwrap_err();
+        assert!(e.contains("l_knee"), "{e}");
+    }
+
+    #[test]
+    fn non_finite_torques_are_refused_with_the_joint() {
+        let mut e = builtin();
+        let mut tau = [0.0; NJ];
+        tau[2] = f64::NAN;
+        let err = accelerations(&mut e, &[0.0; NJ], &[0.0; NJ], &tau).unwrap_err();
+        assert!(err.contains("r_ankle"), "{err}");
+    }
+}
