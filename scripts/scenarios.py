@@ -13,6 +13,11 @@ connections and parameter bindings are written, so any SSP 1.0 tool can load the
   exoskeleton. Stable at 0.1 s, divergent below about 0.05 s.
 - paper_gait_added_mass.ssp: the torque exchange plus the human's joint-space mass matrix
   handed to the exoskeleton at every communication point (exo coupling 1).
+- paper_gait_compliant.ssp: the human with its own dynamics strapped to the exoskeleton by
+  compliant cuffs (human dynamics 2): the human FMU integrates the cuffs against the
+  exoskeleton's extrapolated motion and returns their torque averaged over the step, the
+  exoskeleton takes it with the human's mass matrix (exo coupling 1), as in
+  paper_gait_added_mass (fmu-human/README.md, "Cuffs").
 """
 import math
 import pathlib
@@ -69,6 +74,9 @@ SCENARIOS = {
     "paper_gait_torque": (base_connections() + torque_feedback(), ["exo.coupling=0"]),
     "paper_gait_added_mass": (base_connections() + torque_feedback() + mass_matrix(),
                               ["exo.coupling=1", "human.mass_matrix_outputs=true"]),
+    "paper_gait_compliant": (base_connections() + torque_feedback() + mass_matrix(),
+                             ["exo.coupling=1", "human.mass_matrix_outputs=true",
+                              "human.dynamics=2"]),
 }
 
 

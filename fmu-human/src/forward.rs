@@ -13,6 +13,7 @@ use fmi2_export::InternalStep;
 use nalgebra::{Matrix6, Vector6};
 use serde::{Deserialize, Serialize};
 
+use crate::cuff::{joint_torques, Cuff};
 use crate::model::Engine;
 use crate::variables::{JOINTS, NJ};
 
@@ -80,6 +81,20 @@ impl JointState {
     pub fn is_finite(&self) -> bool {
         self.q.iter().chain(&self.qd).all(|v| v.is_finite())
     }
+
+    pub fn plus(&self, other: &JointState) -> JointState {
+        JointState {
+            q: std::array::from_fn(|j| self.q[j] + other.q[j]),
+            qd: std::array::from_fn(|j| self.qd[j] + other.qd[j]),
+        }
+    }
+
+    pub fn minus(&self, other: &JointState) -> JointState {
+        JointState {
+            q: std::array::from_fn(|j| self.q[j] - other.q[j]),
+            qd: std::array::from_fn(|j| self.qd[j] - other.qd[j]),
+        }
+    }
 }
 
 /// One semi-implicit (symplectic) Euler step of length `h` with the torques τ held:
@@ -126,6 +141,162 @@ pub fn integrate(
         ));
     }
     Ok(x)
+}
+
+/// The exoskeleton's motion over a communication step, extrapolated quadratically from its
+/// state at the communication point: q(s) = q + s q̇ + ½ s² q̈, q̇(s) = q̇ + s q̈.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ExoMotion {
+    pub q: [f64; NJ],
+    pub qd: [f64; NJ],
+    pub qdd: [f64; NJ],
+}
+
+impl ExoMotion {
+    pub fn at(&self, s: f64) -> JointState {
+        JointState {
+            q: std::array::from_fn(|j| self.q[j] + s * self.qd[j] + 0.5 * s * s * self.qdd[j]),
+            qd: std::array::from_fn(|j| self.qd[j] + s * self.qdd[j]),
+        }
+    }
+}
+
+/// What the cuff did over an interval.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct CuffRecord {
+    /// ∫ J_eᵀ F dt: the time integral of the torque the cuff applies to the human as the
+    /// exoskeleton's joints transmit it (tau_int times the interval).
+    pub impulse: [f64; NJ],
+    /// The work the cuff did on the human, Σ (J_hᵀ F)·Δq_h.
+    pub work_human: f64,
+    /// The work the cuff did on the exoskeleton's extrapolated motion, Σ (−J_eᵀ F)·Δq_e.
+    pub work_exo: f64,
+    /// The strap forces on the human at the end (N, x anterior, y up).
+    pub force: [[f64; 2]; NJ],
+}
+
+/// One step of length `h` with the cuff to the exoskeleton at `exo1` (its state at the end of
+/// the step; `exo0` at the start), linearly implicit in the cuff: with K_q = J_hᵀ K J_h and
+/// B_q = J_hᵀ B J_h, (M + h B_q + h² K_q) q̇⁺ = (M + h B_q) q̇ + h (τ − b + J_hᵀ F), q⁺ = q + h q̇⁺,
+/// so the human's own integration is stable for any strap stiffness and damping.
+pub fn cuff_step(
+    engine: &mut Engine,
+    cuff: &Cuff,
+    s: &JointState,
+    exo: (&JointState, &JointState),
+    tau: &[f64; NJ],
+    h: f64,
+) -> Result<(JointState, CuffRecord), String> {
+    let d = joint_dynamics(engine, &s.q, &s.qd)?;
+    let x = cuff.evaluate(s, exo.1);
+    let (kq, bq) = (cuff.joint_matrix(&x, &cuff.stiffness), cuff.joint_matrix(&x, &cuff.damping));
+    let v = Vector6::from_column_slice(&s.qd);
+    let tau_c = Vector6::from_column_slice(&joint_torques(&x.human, &x.force));
+    let a = d.mass + bq * h + kq * (h * h);
+    let rhs = (d.mass + bq * h) * v + (Vector6::from_column_slice(tau) - d.bias + tau_c) * h;
+    let v1 = solve_spd(&a, &rhs)?;
+    let mut next = *s;
+    let (mut dq, mut dv) = ([0.0; NJ], [0.0; NJ]);
+    for j in 0..NJ {
+        next.qd[j] = v1[j];
+        dq[j] = h * v1[j];
+        dv[j] = v1[j] - s.qd[j];
+        next.q[j] += dq[j];
+    }
+    // The forces the human felt, and the same forces on the exoskeleton's side.
+    let f = cuff.linearized(&x, &dq, &dv);
+    let on_human = joint_torques(&x.human, &f);
+    let through_exo = joint_torques(&x.exo, &f);
+    let rec = CuffRecord {
+        impulse: through_exo.map(|t| t * h),
+        work_human: (0..NJ).map(|j| on_human[j] * dq[j]).sum(),
+        work_exo: -(0..NJ).map(|j| through_exo[j] * (exo.1.q[j] - exo.0.q[j])).sum::<f64>(),
+        force: f.map(|v| [v.x, v.y]),
+    };
+    Ok((next, rec))
+}
+
+/// A communication step in the cuffs: from the human's state `start`, over `h` in internal
+/// steps of at most `dt`, the torques `tau` held, the cuffs to the exoskeleton's `exo` motion.
+#[derive(Clone, Copy, Debug)]
+pub struct CuffStep<'a> {
+    pub cuff: &'a Cuff,
+    pub start: JointState,
+    pub exo: ExoMotion,
+    pub tau: [f64; NJ],
+    pub h: f64,
+    pub dt: f64,
+}
+
+/// Integrates a [`CuffStep`]: the human's state at its end and what the cuff did over it.
+pub fn integrate_cuff(
+    engine: &mut Engine,
+    step_in: &CuffStep,
+) -> Result<(JointState, CuffRecord), String> {
+    let CuffStep { cuff, start: s, exo, tau, h, dt } = *step_in;
+    let (n, step) = internal_steps(h, dt);
+    let mut x = s;
+    let mut total = CuffRecord::default();
+    for i in 0..n {
+        let (e0, e1) = (exo.at(i as f64 * step), exo.at((i + 1) as f64 * step));
+        let (next, rec) = cuff_step(engine, cuff, &x, (&e0, &e1), &tau, step)?;
+        x = next;
+        for j in 0..NJ {
+            total.impulse[j] += rec.impulse[j];
+        }
+        total.work_human += rec.work_human;
+        total.work_exo += rec.work_exo;
+        total.force = rec.force;
+    }
+    if !x.is_finite() || !total.work_exo.is_finite() {
+        return Err(format!(
+            "the human's joint state would not be finite after the step of {h} s: the exoskeleton's \
+             inputs q, qd, qdd or the torques are too large"
+        ));
+    }
+    Ok((x, total))
+}
+
+/// The change of the exoskeleton's acceleration per joint for [`apparent_mass`] (rad/s²).
+const APPARENT_EPS: f64 = 0.1;
+
+/// The human in its cuffs as the exoskeleton feels it over a step: G = ∂τ̄/∂q̈_e, the change of
+/// the step's mean cuff torque (through the exoskeleton's joints) per unit change of the
+/// exoskeleton's extrapolated acceleration, by finite differences of the step from `s` (both
+/// legs at once: they do not couple), symmetrized and without negative eigenvalues. A stiff
+/// cuff drags the human along and G is the human's mass matrix; a soft one passes little of
+/// an acceleration on within the step and G is small. `base` is the unperturbed step's record.
+pub fn apparent_mass(
+    engine: &mut Engine,
+    step: &CuffStep,
+    base: &CuffRecord,
+) -> Result<[[f64; NJ]; NJ], String> {
+    let mut g = [[0.0; NJ]; NJ];
+    for a in 0..3 {
+        let mut e = *step;
+        e.exo.qdd[a] += APPARENT_EPS;
+        e.exo.qdd[a + 3] += APPARENT_EPS;
+        let (_, rec) = integrate_cuff(engine, &e)?;
+        for leg in [0, 3] {
+            for r in 0..3 {
+                g[leg + r][leg + a] =
+                    (rec.impulse[leg + r] - base.impulse[leg + r]) / (step.h * APPARENT_EPS);
+            }
+        }
+    }
+    for leg in [0, 3] {
+        let m =
+            nalgebra::Matrix3::from_fn(|r, c| 0.5 * (g[leg + r][leg + c] + g[leg + c][leg + r]));
+        let mut eig = m.symmetric_eigen();
+        eig.eigenvalues.iter_mut().for_each(|l| *l = l.max(0.0));
+        let m = eig.recompose();
+        for r in 0..3 {
+            for c in 0..3 {
+                g[leg + r][leg + c] = m[(r, c)];
+            }
+        }
+    }
+    Ok(g)
 }
 
 #[cfg(test)]

@@ -2,11 +2,12 @@
 
 use std::path::{Path, PathBuf};
 
-use fmi2_export::{Env, Log, Model, ModelError, ModelResult, ModelSpec, Values};
+use fmi2_export::{Env, Log, Model, ModelError, ModelResult, ModelSpec, Values, Vr};
 use serde::{Deserialize, Serialize};
 
 use crate::active::{ActiveOutputs, ActiveParams, ActiveState};
-use crate::forward::{self, JointState, DT_INTERNAL};
+use crate::cuff::Cuff;
+use crate::forward::{self, CuffRecord, CuffStep, ExoMotion, JointState, DT_INTERNAL};
 use crate::multibody::{MassProps, Parent, Tree, Workspace};
 use crate::osim::{self, Coupler, OsimModel};
 use crate::variables::{self, JOINTS, NJ};
@@ -158,6 +159,18 @@ impl Engine {
         &self.small
     }
 
+    /// The centre of each joint (the origin of the first body its coordinate moves) in the
+    /// ground frame, with every joint at q = 0 and the other coordinates at their defaults.
+    pub fn joint_centres(&self) -> Result<[nalgebra::Vector3<f64>; NJ], String> {
+        let q = zero_q(&self.small_map, &self.small_couplers, &self.small_q0);
+        let poses = self.small.body_poses(&q).map_err(|e| e.to_string())?;
+        let mut out = [nalgebra::Vector3::zeros(); NJ];
+        for j in 0..NJ {
+            out[j] = poses[primary_body(&self.small, &self.small_map, j)?].pos;
+        }
+        Ok(out)
+    }
+
     /// The mapped tree coordinate of each joint.
     pub fn map(&self) -> [usize; NJ] {
         self.map
@@ -251,18 +264,31 @@ impl Engine {
     }
 }
 
+/// The reduced tree's coordinates with the mapped joints at 0 and couplers applied.
+fn zero_q(map: &[usize; NJ], couplers: &[Coupler], q0: &[f64]) -> Vec<f64> {
+    let mut q = q0.to_vec();
+    map.iter().for_each(|c| q[*c] = 0.0);
+    for cp in couplers {
+        q[cp.dependent] = cp.eval(q[cp.independent])[0];
+    }
+    q
+}
+
+/// The first body joint j's coordinate moves: its frame origin is the joint centre.
+fn primary_body(tree: &Tree, map: &[usize; NJ], j: usize) -> Result<usize, String> {
+    tree.bodies()
+        .iter()
+        .position(|b| b.joint.coords().contains(&map[j]))
+        .ok_or_else(|| format!("joint {}: no body moves with its coordinate", JOINTS[j]))
+}
+
 fn segment_props(
     tree: &Tree,
     map: &[usize; NJ],
     couplers: &[Coupler],
     q0: &[f64],
 ) -> Result<[SegmentProps; NJ], String> {
-    let mut q = q0.to_vec();
-    map.iter().for_each(|c| q[*c] = 0.0);
-    for cp in couplers {
-        q[cp.dependent] = cp.eval(q[cp.independent])[0];
-    }
-    let poses = tree.body_poses(&q).map_err(|e| e.to_string())?;
+    let poses = tree.body_poses(&zero_q(map, couplers, q0)).map_err(|e| e.to_string())?;
     let bodies = tree.bodies();
     // The joint whose coordinate moves body b directly, else that of its parent.
     let mut group: Vec<Option<usize>> = Vec::with_capacity(bodies.len());
@@ -276,11 +302,7 @@ fn segment_props(
     }
     let mut out = [SegmentProps::default(); NJ];
     for j in 0..NJ {
-        let primary = bodies
-            .iter()
-            .position(|b| b.joint.coords().contains(&map[j]))
-            .ok_or_else(|| format!("joint {}: no body moves with its coordinate", JOINTS[j]))?;
-        let origin = poses[primary].pos;
+        let origin = poses[primary_body(tree, map, j)?].pos;
         let mut total: Option<MassProps> = None;
         for (i, b) in bodies.iter().enumerate().filter(|(i, _)| group[*i] == Some(j)) {
             let world = b.mass.in_frame(&poses[i].inverse());
@@ -359,26 +381,57 @@ struct ForwardRun {
     state: JointState,
     /// The torque the exoskeleton applied over the last communication step (tau_int).
     tau_applied: [f64; NJ],
+    /// With `dynamics = 2`: the straps, their forces at the end of the last step and their
+    /// work since the start (`impulse` unused).
+    cuff: Option<Cuff>,
+    record: CuffRecord,
+    /// With `dynamics = 2`: the human's state relative to the exoskeleton's extrapolated
+    /// state at the end of the last step (the cuffs' deflection in the joints).
+    deflection: JointState,
+    /// With `dynamics = 2`: the human's apparent mass over the last step, the `M_<j>_<k>`
+    /// outputs (`forward::apparent_mass`); None before the first step.
+    apparent: Option<[[f64; NJ]; NJ]>,
 }
 
 impl ForwardRun {
-    /// `dynamics = 1` from the parameters; the human starts at the inputs (q, q').
-    fn start(values: &Values) -> ModelResult<Option<ForwardRun>> {
+    /// `dynamics` 1 or 2 from the parameters; the human starts at the inputs (q, q').
+    fn start(values: &Values, engine: &Engine) -> ModelResult<Option<ForwardRun>> {
         let v = variables::vars();
-        match values.integer(v.forward.dynamics) {
-            0 => Ok(None),
-            1 => Ok(Some(ForwardRun {
-                dt: DT_INTERNAL.check(values.real(v.forward.dt_internal))?,
-                state: JointState {
-                    q: v.q.map(|vr| values.real(vr)),
-                    qd: v.qd.map(|vr| values.real(vr)),
-                },
-                tau_applied: v.forward.tau_ext.map(|vr| values.real(vr)),
-            })),
-            d => Err(ModelError::error(format!(
-                "parameter dynamics = {d}: must be 0 (inverse dynamics) or 1 (forward dynamics)"
-            ))),
+        let f = &v.forward;
+        let dynamics = values.integer(f.dynamics);
+        if !(0..=2).contains(&dynamics) {
+            return Err(ModelError::error(format!(
+                "parameter dynamics = {dynamics}: must be 0 (inverse dynamics), 1 (forward \
+                 dynamics) or 2 (forward dynamics in compliant cuffs)"
+            )));
         }
+        if dynamics == 0 {
+            return Ok(None);
+        }
+        let state =
+            JointState { q: v.q.map(|vr| values.real(vr)), qd: v.qd.map(|vr| values.real(vr)) };
+        let mut run = ForwardRun {
+            dt: DT_INTERNAL.check(values.real(f.dt_internal))?,
+            state,
+            tau_applied: f.tau_ext.map(|vr| values.real(vr)),
+            cuff: None,
+            record: CuffRecord::default(),
+            deflection: JointState::default(),
+            apparent: None,
+        };
+        if dynamics == 2 {
+            let c = &f.cuff;
+            let read = |vrs: &[Vr; NJ]| vrs.map(|vr| values.real(vr));
+            let mis = c.misalignment.map(|leg| leg.map(|vr| values.real(vr)));
+            let centres = engine.joint_centres().map_err(ModelError::error)?;
+            let cuff = Cuff::new(&centres, mis, read(&c.stiffness), read(&c.damping));
+            // The straps at the start, the exoskeleton where the inputs put it.
+            let x = cuff.evaluate(&state, &state);
+            run.record.force = x.force.map(|v| [v.x, v.y]);
+            run.tau_applied = crate::cuff::joint_torques(&x.exo, &x.force);
+            run.cuff = Some(cuff);
+        }
+        Ok(Some(run))
     }
 }
 
@@ -402,6 +455,17 @@ fn write_active(values: &mut Values, out: &ActiveOutputs) {
         values.set_real(a.intent_rate[s], out.rate[s]);
         values.set_real(a.sensed_phase[s], out.sensed[s]);
     }
+}
+
+/// Writes the straps' outputs.
+fn write_cuff(values: &mut Values, rec: &CuffRecord) {
+    let c = &variables::vars().forward.cuff;
+    for s in 0..NJ {
+        values.set_real(c.fx[s], rec.force[s][0]);
+        values.set_real(c.fy[s], rec.force[s][1]);
+    }
+    values.set_real(c.work_human, rec.work_human);
+    values.set_real(c.work_exo, rec.work_exo);
 }
 
 /// Writes the M_<j>_<k> outputs at q when they are enabled.
@@ -527,7 +591,14 @@ impl HumanModel {
         let f = &v.forward;
         let run = self.forward.clone().expect("forward mode");
         let s = run.state;
-        let tau = self.forward_torque(values, &s)?;
+        let mut tau = self.forward_torque(values, &s)?;
+        if let Some(cuff) = &run.cuff {
+            let on_human = cuff.on_human(&s.q, &run.record.force);
+            for j in 0..NJ {
+                tau[j] += on_human[j];
+            }
+            write_cuff(values, &run.record);
+        }
         let engine = self.engine_mut()?;
         let qdd = forward::accelerations(engine, &s.q, &s.qd, &tau).map_err(ModelError::error)?;
         for j in 0..NJ {
@@ -536,7 +607,15 @@ impl HumanModel {
             values.set_real(f.qdd_h[j], qdd[j]);
             values.set_real(v.tau_int[j], run.tau_applied[j]);
         }
-        write_mass_matrix(engine, values, &s.q)
+        match run.apparent {
+            Some(g) if values.boolean(v.mass_matrix_outputs) => {
+                for &(a, c, vr) in &v.mass_matrix {
+                    values.set_real(vr, g[a][c]);
+                }
+                Ok(())
+            }
+            _ => write_mass_matrix(engine, values, &s.q),
+        }
     }
 
     /// A step of `dynamics = 1`: the torques at t held over the step (the active human's own
@@ -545,13 +624,37 @@ impl HumanModel {
     fn step_forward(&mut self, values: &mut Values, t: f64, h: f64) -> ModelResult {
         let run = self.forward.clone().expect("forward mode");
         DT_INTERNAL.check_steps(run.dt, h)?;
-        let s = run.state;
+        let v = variables::vars();
+        let read = |vrs: &[Vr; NJ]| vrs.map(|vr| values.real(vr));
+        let exo = ExoMotion { q: read(&v.q), qd: read(&v.qd), qdd: read(&v.qdd) };
+        // In the cuffs the human starts from the exoskeleton's state at t plus the cuffs'
+        // deflection: what the extrapolation missed moves both sides (fmu-human/README.md).
+        let s = match run.cuff {
+            Some(_) => exo.at(0.0).plus(&run.deflection),
+            None => run.state,
+        };
         let tau = self.forward_torque(values, &s)?;
         let engine = self.engine_mut()?;
-        let x = forward::integrate(engine, &s, &tau, h, run.dt).map_err(ModelError::error)?;
-        let tau_ext = variables::vars().forward.tau_ext.map(|vr| values.real(vr));
-        let before_forward =
-            self.forward.replace(ForwardRun { state: x, tau_applied: tau_ext, ..run });
+        let mut next = run.clone();
+        if let Some(cuff) = &run.cuff {
+            let step = CuffStep { cuff, start: s, exo, tau, h, dt: run.dt };
+            let (x, rec) = forward::integrate_cuff(engine, &step).map_err(ModelError::error)?;
+            if values.boolean(v.mass_matrix_outputs) {
+                let g = forward::apparent_mass(engine, &step, &rec).map_err(ModelError::error)?;
+                next.apparent = Some(g);
+            }
+            next.state = x;
+            next.deflection = x.minus(&exo.at(h));
+            next.tau_applied = rec.impulse.map(|i| i / h);
+            next.record.work_human += rec.work_human;
+            next.record.work_exo += rec.work_exo;
+            next.record.force = rec.force;
+        } else {
+            next.state =
+                forward::integrate(engine, &s, &tau, h, run.dt).map_err(ModelError::error)?;
+            next.tau_applied = variables::vars().forward.tau_ext.map(|vr| values.real(vr));
+        }
+        let before_forward = self.forward.replace(next);
         let before_active = self.active.clone();
         if let Some(state) = &self.active {
             self.active = Some(state.stepped(t, h, &s.q, &s.qd));
@@ -591,7 +694,7 @@ impl Model for HumanModel {
         } else {
             None
         };
-        self.forward = ForwardRun::start(values)?;
+        self.forward = ForwardRun::start(values, built(&mut self.engine)?)?;
         self.compute(values)
     }
 

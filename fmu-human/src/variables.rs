@@ -49,7 +49,28 @@ pub struct ForwardVars {
     pub q_h: [Vr; NJ],
     pub qd_h: [Vr; NJ],
     pub qdd_h: [Vr; NJ],
+    pub cuff: CuffVars,
 }
+
+/// Value references of the compliant cuffs (`dynamics = 2`, see `crate::cuff`).
+#[derive(Debug)]
+pub struct CuffVars {
+    pub stiffness: [Vr; NJ],
+    pub damping: [Vr; NJ],
+    /// Per leg (r, l): the exoskeleton's knee axis offset, x and y.
+    pub misalignment: [[Vr; 2]; 2],
+    pub fx: [Vr; NJ],
+    pub fy: [Vr; NJ],
+    pub work_human: Vr,
+    pub work_exo: Vr,
+}
+
+/// Default strap stiffness (N/m), every strap: exo-cosim's choice within the range to sweep
+/// (`CUFF_STIFFNESS_RANGE`); see fmu-human/README.md, "Cuffs".
+pub const CUFF_STIFFNESS_DEFAULT: f64 = 5e3;
+/// Default strap damping (N.s/m): exo-cosim's choice, critical damping 2 sqrt(K m) of a
+/// thigh-sized 4.5 kg mass on one default strap; see fmu-human/README.md.
+pub const CUFF_DAMPING_DEFAULT: f64 = 300.0;
 
 /// Value references of the active human (see `crate::active`).
 #[derive(Debug)]
@@ -551,9 +572,11 @@ fn forward_table(b: &mut SpecBuilder) -> ForwardVars {
             Value::Integer(0),
             "0: inverse dynamics at the inputs q, qd, qdd (the rigid coupling, the default); 1: \
              forward dynamics, the six joints are the human's own states driven by tau_ext_<j> \
-             (plus tau_cns_<j> when active), starting from the inputs q, qd at initialization",
+             (plus tau_cns_<j> when active), starting from the inputs q, qd at initialization; 2: \
+             as 1, and the human is strapped to the exoskeleton, whose motion q, qd, qdd it takes \
+             as inputs, by compliant cuffs; tau_int is their torque averaged over the step",
         )
-        .range(0.0, 1.0)
+        .range(0.0, 2.0)
         .vr();
     let dt_internal = b
         .parameter(
@@ -595,7 +618,64 @@ fn forward_table(b: &mut SpecBuilder) -> ForwardVars {
         "The human's joint angular acceleration at its state under the current tau_ext",
         &tau_ext,
     );
-    ForwardVars { dynamics, dt_internal, tau_ext, q_h, qd_h, qdd_h }
+    ForwardVars { dynamics, dt_internal, tau_ext, q_h, qd_h, qdd_h, cuff: cuff_table(b) }
+}
+
+/// The straps' parameters and outputs.
+fn cuff_table(b: &mut SpecBuilder) -> CuffVars {
+    let r = Value::Real;
+    let mut per_strap = |what: &str, default: f64, unit: &str, desc: &str| {
+        LINKS.map(|s| {
+            b.parameter(
+                &format!("cuff_{what}_{s}"),
+                r(default),
+                &format!("{desc} of the {s} strap (dynamics = 2)"),
+            )
+            .unit(unit)
+            .min(0.0)
+            .vr()
+        })
+    };
+    let stiffness = per_strap("stiffness", CUFF_STIFFNESS_DEFAULT, "N/m", "Stiffness");
+    let damping = per_strap("damping", CUFF_DAMPING_DEFAULT, "N.s/m", "Damping");
+    let misalignment = ["r", "l"].map(|leg| {
+        [("x", "anterior"), ("y", "upward")].map(|(axis, dir)| {
+            b.parameter(
+                &format!("knee_misalignment_{axis}_{leg}"),
+                r(0.0),
+                &format!("Offset of the exoskeleton's {leg} knee axis from the human's, {dir} at q = 0 (dynamics = 2)"),
+            )
+            .unit("m")
+            .range(-0.1, 0.1)
+            .vr()
+        })
+    });
+    let mut force = |axis: &str, dir: &str| {
+        LINKS.map(|s| {
+            b.output(&format!("cuff_f{axis}_{s}"), r(0.0), &format!("Force of the {s} strap on the human, {dir}, at the end of the step (0 unless dynamics = 2)"))
+                .unit("N")
+                .vr()
+        })
+    };
+    let fx = force("x", "anterior");
+    let fy = force("y", "upward");
+    let work_human = b
+        .output(
+            "cuff_work_human",
+            r(0.0),
+            "Work the straps did on the human since the start (0 unless dynamics = 2)",
+        )
+        .unit("J")
+        .vr();
+    let work_exo = b
+        .output(
+            "cuff_work_exo",
+            r(0.0),
+            "Work the straps did on the exoskeleton since the start, along its motion as the human FMU extrapolated it (0 unless dynamics = 2)",
+        )
+        .unit("J")
+        .vr();
+    CuffVars { stiffness, damping, misalignment, fx, fy, work_human, work_exo }
 }
 
 static TABLE: LazyLock<(ModelSpec, Vars)> = LazyLock::new(build);

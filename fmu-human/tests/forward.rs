@@ -189,8 +189,19 @@ fn a_passive_leg_swinging_freely_keeps_its_energy() {
 
 #[test]
 fn the_forward_state_restores_bit_identically() {
+    for dynamics in [1, 2] {
+        restores_bit_identically(dynamics);
+    }
+}
+
+fn restores_bit_identically(dynamics: i32) {
     let m = motion(0.0);
-    let mut inst = human(&forward(1e-3), &m[0], &m[1]);
+    let params = [
+        ("dynamics", Value::Integer(dynamics)),
+        ("mass_matrix_outputs", Value::Boolean(true)),
+        ("knee_misalignment_x_l", Value::Real(0.01)),
+    ];
+    let mut inst = human(&params, &m[0], &m[1]);
     for i in 0..5 {
         assert_eq!(inst.do_step(i as f64 * 0.01, 0.01, true), Status::Ok);
     }
@@ -200,7 +211,17 @@ fn the_forward_state_restores_bit_identically() {
         for i in 5..15 {
             assert_eq!(inst.do_step(i as f64 * 0.01, 0.01, true), Status::Ok);
         }
-        get_each(inst, "q_h")
+        let mut out = get_each(inst, "q_h").to_vec();
+        out.extend(get_each(inst, "tau_int"));
+        let mut m = [0.0];
+        let vr = [spec().vr("M_r_hip_r_knee")];
+        let st = inst.get(&vr, &mut m, "Real", |v| match v {
+            Value::Real(x) => Some(*x),
+            _ => None,
+        });
+        assert_eq!(st, Status::Ok);
+        out.push(m[0]);
+        out
     };
     let first = run(&mut inst);
     assert_eq!(inst.restore_state(&saved.0), Status::Ok);
@@ -226,7 +247,7 @@ fn bad_dynamics_and_internal_steps_fail_initialization() {
     let cases = [
         ("dt_internal", Value::Real(0.5)),
         ("dt_internal", Value::Real(0.0)),
-        ("dynamics", Value::Integer(2)),
+        ("dynamics", Value::Integer(3)),
     ];
     for (name, v) in cases {
         let mut inst = common::begin(&[("dynamics", Value::Integer(1))]);
@@ -234,4 +255,61 @@ fn bad_dynamics_and_internal_steps_fail_initialization() {
         // Either the layer refuses the value outright or initialization does.
         assert!(set != Status::Ok || inst.exit_initialization_mode() != Status::Ok, "{name}");
     }
+}
+
+/// The human in cuffs of strap stiffness k (damping 2·sqrt(k·4 kg), a fixed damping ratio),
+/// its exoskeleton's inputs moved along the motion for 1 s at communication step 10 ms:
+/// the largest |tau_int − ID(motion)| and |q_h − q| over the last half second.
+fn strapped(k: f64, misalignment: f64) -> (f64, f64) {
+    let mut e = engine_builtin();
+    let h = 0.01;
+    let mut params: Vec<(String, Value)> =
+        vec![("dynamics".into(), Value::Integer(2)), ("dt_internal".into(), Value::Real(1e-3))];
+    for s in fmu_human::cuff::STRAPS {
+        params.push((format!("cuff_stiffness_{s}"), Value::Real(k)));
+        params.push((format!("cuff_damping_{s}"), Value::Real(2.0 * (k * 4.0).sqrt())));
+    }
+    params.push(("knee_misalignment_x_r".into(), Value::Real(misalignment)));
+    let named: Vec<(&str, Value)> = params.iter().map(|(n, v)| (n.as_str(), v.clone())).collect();
+    let start = motion(0.0);
+    let mut inst = human(&named, &start[0], &start[1]);
+    let (mut tau_err, mut q_err) = (0.0f64, 0.0f64);
+    for i in 0..100 {
+        let m = motion(i as f64 * h);
+        set_each(&mut inst, "qdd", &m[2]);
+        assert_eq!(inst.do_step(i as f64 * h, h, true), Status::Ok);
+        let next = motion((i + 1) as f64 * h);
+        set_each(&mut inst, "q", &next[0]);
+        set_each(&mut inst, "qd", &next[1]);
+        if i >= 50 {
+            // tau_int is the mean over the step: compare with the mean of the rigid torque.
+            let mid = motion((i as f64 + 0.5) * h);
+            let rigid = e.evaluate(&mid[0], &mid[1], &mid[2]).unwrap();
+            let tau = get_each(&mut inst, "tau_int");
+            let q = get_each(&mut inst, "q_h");
+            for j in 0..NJ {
+                tau_err = tau_err.max((tau[j] - rigid[j]).abs());
+                q_err = q_err.max((q[j] - next[0][j]).abs());
+            }
+        }
+    }
+    (tau_err, q_err)
+}
+
+#[test]
+fn stiffer_cuffs_converge_to_the_rigid_coupling() {
+    let errs: Vec<(f64, f64)> = [5e3, 5e4, 5e5].iter().map(|k| strapped(*k, 0.0)).collect();
+    println!("max |tau_int - ID| and |q_h - q| at k = 5e3, 5e4, 5e5 N/m: {errs:?}");
+    for w in errs.windows(2) {
+        assert!(w[1].0 < 0.5 * w[0].0 && w[1].1 < 0.2 * w[0].1, "{errs:?}");
+    }
+    assert!(errs[2].0 < 1.0 && errs[2].1 < 1e-3, "{errs:?}");
+}
+
+#[test]
+fn a_misaligned_knee_loads_the_straps() {
+    let aligned = strapped(5e3, 0.0);
+    let misaligned = strapped(5e3, 0.02);
+    println!("aligned {aligned:?}, 2 cm misaligned {misaligned:?}");
+    assert!(misaligned.1 > 2.0 * aligned.1, "{aligned:?} {misaligned:?}");
 }
