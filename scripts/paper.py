@@ -276,7 +276,8 @@ def summary(out, all_res, all_walls):
               f"adaptation-on run here took {walls['adaptation_on']:.2f} s, "
               f"{PAPER_WALL_S / walls['adaptation_on']:.0f}× less (different machines: the "
               "benchmark section compares peers measured in the same run).", ""]
-    for extra in ["steps.md", "adaptation.md", "coupling.md", "benchmark.md", "active_human.md"]:
+    for extra in ["steps.md", "adaptation.md", "coupling.md", "benchmark.md", "active_human.md",
+                  "compliant.md"]:
         f = ROOT / "docs" / extra if extra == "adaptation.md" else out / extra
         if f.exists():
             lines += [f.read_text().rstrip(), ""]
@@ -294,13 +295,15 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--out", default=str(ROOT / "out" / "paper"))
     ap.add_argument("--skip-studies", action="store_true",
-                    help="do not run the step study, the coupling study and the benchmark")
+                    help="do not run the step, coupling and compliant-interface studies and the "
+                         "benchmark")
     args = ap.parse_args(argv)
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     py = sys.executable
     if not args.skip_studies:
-        for script in ["step_study.py", "coupling_study.py", "bench_paper.py", "active_human.py"]:
+        for script in ["step_study.py", "coupling_study.py", "bench_paper.py", "active_human.py",
+                       "compliant_study.py"]:
             subprocess.run([py, str(ROOT / "scripts" / script), "--out", str(out)], check=True)
     all_res, all_walls = {}, {}
     for sc in SCENARIOS:

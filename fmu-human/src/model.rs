@@ -391,6 +391,17 @@ struct ForwardRun {
     /// With `dynamics = 2`: the human's apparent mass over the last step, the `M_<j>_<k>`
     /// outputs (`forward::apparent_mass`); None before the first step.
     apparent: Option<[[f64; NJ]; NJ]>,
+    /// The length of the last step, and the coming step computed at this communication point.
+    last_h: Option<f64>,
+    preview: Option<Box<Preview>>,
+}
+
+/// A step computed ahead: for these inputs (`input_key`), from `start`, to `next`.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+struct Preview {
+    key: Vec<u64>,
+    start: JointState,
+    next: ForwardRun,
 }
 
 impl ForwardRun {
@@ -418,6 +429,8 @@ impl ForwardRun {
             record: CuffRecord::default(),
             deflection: JointState::default(),
             apparent: None,
+            last_h: None,
+            preview: None,
         };
         if dynamics == 2 {
             let c = &f.cuff;
@@ -621,12 +634,15 @@ impl HumanModel {
     /// A step of `dynamics = 1`: the torques at t held over the step (the active human's own
     /// torque from its state at t), the joints integrated at dt_internal. On an error the state
     /// is left as it was at t.
-    fn step_forward(&mut self, values: &mut Values, t: f64, h: f64) -> ModelResult {
+    /// The next state of `dynamics` 1 or 2 after a step of `h` from the current inputs, and
+    /// the human's state at the start of the step. Pure but for the active human's outputs.
+    fn advance(&mut self, values: &mut Values, h: f64) -> ModelResult<(ForwardRun, JointState)> {
         let run = self.forward.clone().expect("forward mode");
         DT_INTERNAL.check_steps(run.dt, h)?;
         let v = variables::vars();
-        let read = |vrs: &[Vr; NJ]| vrs.map(|vr| values.real(vr));
-        let exo = ExoMotion { q: read(&v.q), qd: read(&v.qd), qdd: read(&v.qdd) };
+        let read = |values: &Values, vrs: &[Vr; NJ]| vrs.map(|vr| values.real(vr));
+        let exo =
+            ExoMotion { q: read(values, &v.q), qd: read(values, &v.qd), qdd: read(values, &v.qdd) };
         // In the cuffs the human starts from the exoskeleton's state at t plus the cuffs'
         // deflection: what the extrapolation missed moves both sides (fmu-human/README.md).
         let s = match run.cuff {
@@ -635,7 +651,7 @@ impl HumanModel {
         };
         let tau = self.forward_torque(values, &s)?;
         let engine = self.engine_mut()?;
-        let mut next = run.clone();
+        let mut next = ForwardRun { preview: None, last_h: Some(h), ..run.clone() };
         if let Some(cuff) = &run.cuff {
             let step = CuffStep { cuff, start: s, exo, tau, h, dt: run.dt };
             let (x, rec) = forward::integrate_cuff(engine, &step).map_err(ModelError::error)?;
@@ -652,8 +668,22 @@ impl HumanModel {
         } else {
             next.state =
                 forward::integrate(engine, &s, &tau, h, run.dt).map_err(ModelError::error)?;
-            next.tau_applied = variables::vars().forward.tau_ext.map(|vr| values.real(vr));
+            next.tau_applied = read(values, &v.forward.tau_ext);
         }
+        Ok((next, s))
+    }
+
+    /// A step of `dynamics` 1 or 2: the torques at t held over the step (the active human's own
+    /// torque from its state at t), the joints integrated at dt_internal; the step previewed
+    /// at this communication point with the same inputs is reused. On an error the state is
+    /// left as it was at t.
+    fn step_forward(&mut self, values: &mut Values, t: f64, h: f64) -> ModelResult {
+        let key = input_key(values, h);
+        let previewed = self.forward.as_mut().and_then(|r| r.preview.take());
+        let (next, s) = match previewed {
+            Some(p) if p.key == key => (p.next, p.start),
+            _ => self.advance(values, h)?,
+        };
         let before_forward = self.forward.replace(next);
         let before_active = self.active.clone();
         if let Some(state) = &self.active {
@@ -666,6 +696,41 @@ impl HumanModel {
         }
         Ok(())
     }
+
+    /// With the cuffs, after the inputs changed at a communication point: the coming step
+    /// (of the last step's length) is computed now, so that tau_int and the apparent mass are
+    /// those of the step the exoskeleton is about to take, and kept for the doStep.
+    fn preview(&mut self, values: &mut Values) -> ModelResult {
+        let Some(h) = self.forward.as_ref().and_then(|r| r.cuff.as_ref().and(r.last_h)) else {
+            return self.compute(values);
+        };
+        let key = input_key(values, h);
+        let kept = self.forward.as_mut().and_then(|r| r.preview.take()).filter(|p| p.key == key);
+        let (next, start) = match kept {
+            Some(p) => (p.next, p.start),
+            None => self.advance(values, h)?,
+        };
+        self.compute(values)?;
+        let v = variables::vars();
+        for j in 0..NJ {
+            values.set_real(v.tau_int[j], next.tau_applied[j]);
+        }
+        if let (Some(g), true) = (next.apparent, values.boolean(v.mass_matrix_outputs)) {
+            for &(a, c, vr) in &v.mass_matrix {
+                values.set_real(vr, g[a][c]);
+            }
+        }
+        let run = self.forward.as_mut().expect("forward mode");
+        run.preview = Some(Box::new(Preview { key, start, next }));
+        Ok(())
+    }
+}
+
+/// The inputs a step depends on, bit for bit, and the step's length.
+fn input_key(values: &Values, h: f64) -> Vec<u64> {
+    let v = variables::vars();
+    let all = v.q.iter().chain(&v.qd).chain(&v.qdd).chain(&v.forward.tau_ext);
+    all.map(|vr| values.real(*vr).to_bits()).chain([h.to_bits()]).collect()
 }
 
 impl Model for HumanModel {
@@ -711,7 +776,7 @@ impl Model for HumanModel {
     fn evaluate(&mut self, values: &mut Values, log: &mut dyn Log) -> ModelResult {
         // In initialization mode an importer may read outputs before fmi2ExitInitializationMode.
         self.ensure_engine(values, log)?;
-        self.compute(values)
+        self.preview(values)
     }
 
     fn do_step(&mut self, values: &mut Values, t: f64, h: f64, _log: &mut dyn Log) -> ModelResult {

@@ -105,6 +105,14 @@ fn motion(t: f64) -> [[f64; NJ]; 3] {
     k
 }
 
+/// The exoskeleton's inputs q, qd, qdd at the motion's time t.
+fn set_motion(inst: &mut Instance<HumanModel>, t: f64) {
+    let m = motion(t);
+    for (k, what) in ["q", "qd", "qdd"].iter().enumerate() {
+        set_each(inst, what, &m[k]);
+    }
+}
+
 fn forward(dt: f64) -> [(&'static str, Value); 2] {
     [("dynamics", Value::Integer(1)), ("dt_internal", Value::Real(dt))]
 }
@@ -275,18 +283,15 @@ fn strapped(k: f64, misalignment: f64) -> (f64, f64) {
     let mut inst = human(&named, &start[0], &start[1]);
     let (mut tau_err, mut q_err) = (0.0f64, 0.0f64);
     for i in 0..100 {
-        let m = motion(i as f64 * h);
-        set_each(&mut inst, "qdd", &m[2]);
+        set_motion(&mut inst, i as f64 * h);
         assert_eq!(inst.do_step(i as f64 * h, h, true), Status::Ok);
-        let next = motion((i + 1) as f64 * h);
-        set_each(&mut inst, "q", &next[0]);
-        set_each(&mut inst, "qd", &next[1]);
         if i >= 50 {
-            // tau_int is the mean over the step: compare with the mean of the rigid torque.
+            // tau_int after the step is its mean: compare with the rigid torque mid-step.
             let mid = motion((i as f64 + 0.5) * h);
             let rigid = e.evaluate(&mid[0], &mid[1], &mid[2]).unwrap();
             let tau = get_each(&mut inst, "tau_int");
             let q = get_each(&mut inst, "q_h");
+            let next = motion((i + 1) as f64 * h);
             for j in 0..NJ {
                 tau_err = tau_err.max((tau[j] - rigid[j]).abs());
                 q_err = q_err.max((q[j] - next[0][j]).abs());
@@ -312,4 +317,28 @@ fn a_misaligned_knee_loads_the_straps() {
     let misaligned = strapped(5e3, 0.02);
     println!("aligned {aligned:?}, 2 cm misaligned {misaligned:?}");
     assert!(misaligned.1 > 2.0 * aligned.1, "{aligned:?} {misaligned:?}");
+}
+
+#[test]
+fn tau_int_at_a_communication_point_is_the_coming_steps_mean() {
+    let m = motion(0.0);
+    let mut inst = human(&[("dynamics", Value::Integer(2))], &m[0], &m[1]);
+    let h = 0.01;
+    for i in 0..5 {
+        set_motion(&mut inst, i as f64 * h);
+        // Read before the step: from the second step on, the step previewed with these inputs.
+        let ahead = get_each(&mut inst, "tau_int");
+        assert_eq!(inst.do_step(i as f64 * h, h, true), Status::Ok);
+        let after = get_each(&mut inst, "tau_int");
+        if i > 0 {
+            assert_eq!(ahead, after, "step {i}");
+        }
+    }
+    // The same steps without reading ahead give the same state bit for bit.
+    let mut plain = human(&[("dynamics", Value::Integer(2))], &m[0], &m[1]);
+    for i in 0..5 {
+        set_motion(&mut plain, i as f64 * h);
+        assert_eq!(plain.do_step(i as f64 * h, h, true), Status::Ok);
+    }
+    assert_eq!(get_each(&mut plain, "q_h"), get_each(&mut inst, "q_h"));
 }

@@ -1,0 +1,61 @@
+"""The compliant human–exoskeleton interface (paper_gait_compliant.ssp) through
+scripts/compliant_study.py: stiffer straps converge to the rigid coupling, every communication
+step from 0.1 s to 1 ms is stable and converges toward the 1 ms run, the interface energy error
+vanishes with the step, and a misaligned knee loads the shank straps. Needs scripts/build."""
+import sys
+
+import pytest
+
+from conftest import ROOT
+
+sys.path.insert(0, str(ROOT / "scripts"))
+import compliant_study as cs  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def study(tmp_path_factory):
+    res, smooth, steps = cs.study(tmp_path_factory.mktemp("compliant"))
+    return cs.metrics(res, smooth, steps)
+
+
+def test_stiffer_straps_converge_to_the_rigid_coupling(study):
+    s = [study["stiffness"][k] for k in cs.STIFFNESSES]
+    rms = [x["vs_added_mass"][1] for x in s]
+    angle = [x["max_angle_difference"] for x in s]
+    print("RMS |tau_int - added mass| per decade of K:", rms, "max angle difference:", angle)
+    assert rms[0] > rms[1] > rms[2] and rms[2] < 0.1 * rms[0], rms
+    assert all(b < 0.2 * a for a, b in zip(angle, angle[1:])), angle
+    # The stiffest straps are as close to the rigid attachment as the added-mass exchange is.
+    assert s[-1]["vs_rigid"][1] < 1.5 * study["added_mass_vs_rigid"][1] + 1e-3
+
+
+def test_every_step_is_stable_and_converges_toward_1_ms(study):
+    for variant, rows in study["steps"].items():
+        for h, r in rows.items():
+            assert r["finite"], (variant, h)
+            # Bounded: the straps carry the leg (about 130 N) and its motion, not a blow-up.
+            assert r["max_force"] < 200.0, (variant, h, r["max_force"])
+    smooth = study["steps"]["smooth"]
+    dq = [smooth[h]["max_dq_vs_1ms"] for h in cs.STEPS[:-1]]
+    assert all(b < a for a, b in zip(dq, dq[1:])), dq
+    assert dq[-1] < 0.1 * dq[0], dq
+
+
+def test_the_interface_energy_error_vanishes_with_the_step(study):
+    for variant, rows in study["steps"].items():
+        err = [abs(rows[h]["energy_error"]) for h in cs.STEPS]
+        print(variant, "energy error (J) per step:", err)
+        assert all(b < a for a, b in zip(err, err[1:])), (variant, err)
+        assert err[-1] < 0.02 * err[0], (variant, err)
+
+
+def test_a_misaligned_knee_loads_the_shank_straps(study):
+    for strap in ["shank_r", "shank_l"]:
+        f = [study["misalignment"][m]["forces"][strap][0] for m in cs.MISALIGNMENTS]
+        assert f[0] < f[1] < f[2] and f[2] > 2.0 * f[0], (strap, f)
+
+
+def test_compliant_and_rigid_interaction_torques_agree_within_a_few_percent(study):
+    r = study["rms_tau"]
+    rigid, compliant = sum(r["rigid"].values()), sum(r["compliant"].values())
+    assert abs(rigid - compliant) < 0.05 * compliant, (rigid, compliant)
