@@ -14,7 +14,7 @@ in compliant cuffs (fmu-human dynamics = 2, fmu-human/README.md "Cuffs"); the ru
   deviation from the 1 ms run and the interface energy error.
 
 Writes --out (default out/paper): compliant.md, compliant.json, compliant_tau_int.png.
-Usage: .venv/bin/python scripts/compliant_study.py [--out out/paper]
+Usage: .venv/bin/python scripts/compliant_study.py [--out out/paper] [--exo-engine 0|1]
 """
 import argparse
 import json
@@ -49,9 +49,14 @@ def cuff_params(k=K_DEFAULT, misalignment=0.0):
     return p
 
 
+# Parameters every run gets on top of its own (main's --exo-engine).
+EXTRA = {}
+
+
 def simulate(workdir, name, ssp, params=None, step=STEP):
     out = pathlib.Path(workdir) / f"{name}.csv"
-    code, wall, err = run(SSP / f"{ssp}.ssp", out, params=params, step=step, record=RECORD)
+    code, wall, err = run(SSP / f"{ssp}.ssp", out, params={**EXTRA, **(params or {})}, step=step,
+                          record=RECORD)
     if code != 0:
         return {"ok": False, "error": err.strip().splitlines()[-1] if err.strip() else "",
                 "wall": wall}
@@ -300,7 +305,11 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--out", default=str(pathlib.Path(__file__).resolve().parents[1] / "out"
                                          / "paper"))
+    ap.add_argument("--exo-engine", choices=["0", "1"],
+                    help="exo.engine for every run (default: the exo FMU's default engine)")
     args = ap.parse_args(argv)
+    if args.exo_engine is not None:
+        EXTRA["exo.engine"] = args.exo_engine
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()

@@ -419,6 +419,15 @@ impl ForwardRun {
         if dynamics == 0 {
             return Ok(None);
         }
+        if dynamics == 2 && values.boolean(v.active.active) {
+            // Measured: the person's own delayed torque on a leg held only by the straps
+            // diverged within two seconds whatever the ankle stiffness (fmu-human/README.md).
+            return Err(ModelError::error(
+                "parameter dynamics = 2 (compliant cuffs) with active = true is not supported: \
+                 the active human's own torque in the straps diverges; use dynamics = 0 or 1, \
+                 or active = false",
+            ));
+        }
         let state =
             JointState { q: v.q.map(|vr| values.real(vr)), qd: v.qd.map(|vr| values.real(vr)) };
         let mut run = ForwardRun {

@@ -198,6 +198,19 @@ pub fn documentation() -> Vec<String> {
            these are OpenSim's accelerations for the same model with those coordinates locked. \
            qdd_h_<j> is the acceleration at the current state and tau_ext; tau_int_<j> is the tau_ext \
            applied over the last step; M_<j>_<k> are taken at q_h."),
+        p("Cuffs (dynamics = 2). As dynamics = 1, and the human hangs in a thigh, a shank and a foot \
+           strap per leg on the exoskeleton, whose q, qd, qdd are the inputs: planar spring-dampers \
+           (cuff_stiffness_<strap>, cuff_damping_<strap>; default 5000 N/m, 300 N.s/m) between the \
+           human's segment and the exoskeleton's link, mapped to joint torques through each side's \
+           Jacobian; the exoskeleton's knee axis may be offset by knee_misalignment_x/y_<leg>. Over a \
+           step the human extrapolates the exoskeleton's motion quadratically and integrates itself \
+           with the straps linearly implicit, starting from the exoskeleton's state plus the straps' \
+           deflection. tau_int_<j> is the straps' torque through the exoskeleton's joints averaged \
+           over the step (computed for the coming step as soon as the inputs change at a \
+           communication point), M_<j>_<k> the human's apparent mass over the step for the \
+           exoskeleton's added-mass coupling (exo coupling 1); cuff_fx/fy_<strap> the strap forces \
+           and cuff_work_human, cuff_work_exo the work on each side. Not with active = true. \
+           Design and limits: fmu-human/README.md, Cuffs."),
         p("Errors (fmi2Error with the reason in the log): a missing or unreadable model file, malformed \
            XML (with the line), an unsupported joint or function type (naming the element and line), an \
            unknown or doubly mapped coordinate, a sign other than +1 or -1, body mass or height out of \
@@ -574,7 +587,8 @@ fn forward_table(b: &mut SpecBuilder) -> ForwardVars {
              forward dynamics, the six joints are the human's own states driven by tau_ext_<j> \
              (plus tau_cns_<j> when active), starting from the inputs q, qd at initialization; 2: \
              as 1, and the human is strapped to the exoskeleton, whose motion q, qd, qdd it takes \
-             as inputs, by compliant cuffs; tau_int is their torque averaged over the step",
+             as inputs, by compliant cuffs; tau_int is their torque averaged over the step (not \
+             with active = true)",
         )
         .range(0.0, 2.0)
         .vr();

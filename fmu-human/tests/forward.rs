@@ -251,7 +251,7 @@ fn inverse_dynamics_is_the_default_and_the_human_state_outputs_stay_zero() {
 }
 
 #[test]
-fn bad_dynamics_and_internal_steps_fail_initialization() {
+fn bad_dynamics_internal_steps_and_an_active_human_in_the_cuffs_fail_initialization() {
     let cases = [
         ("dt_internal", Value::Real(0.5)),
         ("dt_internal", Value::Real(0.0)),
@@ -263,6 +263,9 @@ fn bad_dynamics_and_internal_steps_fail_initialization() {
         // Either the layer refuses the value outright or initialization does.
         assert!(set != Status::Ok || inst.exit_initialization_mode() != Status::Ok, "{name}");
     }
+    let mut inst =
+        common::begin(&[("dynamics", Value::Integer(2)), ("active", Value::Boolean(true))]);
+    assert_ne!(inst.exit_initialization_mode(), Status::Ok, "active human in the cuffs");
 }
 
 /// The human in cuffs of strap stiffness k (damping 2·sqrt(k·4 kg), a fixed damping ratio),
