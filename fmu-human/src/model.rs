@@ -2,10 +2,12 @@
 
 use std::path::{Path, PathBuf};
 
-use fmi2_export::{Env, Log, Model, ModelError, ModelResult, ModelSpec, Values};
+use fmi2_export::{Env, Log, Model, ModelError, ModelResult, ModelSpec, Values, Vr};
 use serde::{Deserialize, Serialize};
 
-use crate::active::{ActiveParams, ActiveState};
+use crate::active::{ActiveOutputs, ActiveParams, ActiveState};
+use crate::cuff::Cuff;
+use crate::forward::{self, CuffRecord, CuffStep, ExoMotion, JointState, DT_INTERNAL};
 use crate::multibody::{MassProps, Parent, Tree, Workspace};
 use crate::osim::{self, Coupler, OsimModel};
 use crate::variables::{self, JOINTS, NJ};
@@ -157,6 +159,18 @@ impl Engine {
         &self.small
     }
 
+    /// The centre of each joint (the origin of the first body its coordinate moves) in the
+    /// ground frame, with every joint at q = 0 and the other coordinates at their defaults.
+    pub fn joint_centres(&self) -> Result<[nalgebra::Vector3<f64>; NJ], String> {
+        let q = zero_q(&self.small_map, &self.small_couplers, &self.small_q0);
+        let poses = self.small.body_poses(&q).map_err(|e| e.to_string())?;
+        let mut out = [nalgebra::Vector3::zeros(); NJ];
+        for j in 0..NJ {
+            out[j] = poses[primary_body(&self.small, &self.small_map, j)?].pos;
+        }
+        Ok(out)
+    }
+
     /// The mapped tree coordinate of each joint.
     pub fn map(&self) -> [usize; NJ] {
         self.map
@@ -250,18 +264,31 @@ impl Engine {
     }
 }
 
+/// The reduced tree's coordinates with the mapped joints at 0 and couplers applied.
+fn zero_q(map: &[usize; NJ], couplers: &[Coupler], q0: &[f64]) -> Vec<f64> {
+    let mut q = q0.to_vec();
+    map.iter().for_each(|c| q[*c] = 0.0);
+    for cp in couplers {
+        q[cp.dependent] = cp.eval(q[cp.independent])[0];
+    }
+    q
+}
+
+/// The first body joint j's coordinate moves: its frame origin is the joint centre.
+fn primary_body(tree: &Tree, map: &[usize; NJ], j: usize) -> Result<usize, String> {
+    tree.bodies()
+        .iter()
+        .position(|b| b.joint.coords().contains(&map[j]))
+        .ok_or_else(|| format!("joint {}: no body moves with its coordinate", JOINTS[j]))
+}
+
 fn segment_props(
     tree: &Tree,
     map: &[usize; NJ],
     couplers: &[Coupler],
     q0: &[f64],
 ) -> Result<[SegmentProps; NJ], String> {
-    let mut q = q0.to_vec();
-    map.iter().for_each(|c| q[*c] = 0.0);
-    for cp in couplers {
-        q[cp.dependent] = cp.eval(q[cp.independent])[0];
-    }
-    let poses = tree.body_poses(&q).map_err(|e| e.to_string())?;
+    let poses = tree.body_poses(&zero_q(map, couplers, q0)).map_err(|e| e.to_string())?;
     let bodies = tree.bodies();
     // The joint whose coordinate moves body b directly, else that of its parent.
     let mut group: Vec<Option<usize>> = Vec::with_capacity(bodies.len());
@@ -275,11 +302,7 @@ fn segment_props(
     }
     let mut out = [SegmentProps::default(); NJ];
     for j in 0..NJ {
-        let primary = bodies
-            .iter()
-            .position(|b| b.joint.coords().contains(&map[j]))
-            .ok_or_else(|| format!("joint {}: no body moves with its coordinate", JOINTS[j]))?;
-        let origin = poses[primary].pos;
+        let origin = poses[primary_body(tree, map, j)?].pos;
         let mut total: Option<MassProps> = None;
         for (i, b) in bodies.iter().enumerate().filter(|(i, _)| group[*i] == Some(j)) {
             let world = b.mass.in_frame(&poses[i].inverse());
@@ -347,6 +370,136 @@ pub struct HumanModel {
     engine: Option<(Params, Engine)>,
     /// The active human's state (intended phases, sensed history); None for the passive human.
     active: Option<ActiveState>,
+    /// The human's own joint state with `dynamics = 1`; None for inverse dynamics.
+    forward: Option<ForwardRun>,
+}
+
+/// The human's own dynamics: its joint state and the torque the last step applied to it.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+struct ForwardRun {
+    dt: f64,
+    state: JointState,
+    /// The torque the exoskeleton applied over the last communication step (tau_int).
+    tau_applied: [f64; NJ],
+    /// With `dynamics = 2`: the straps, their forces at the end of the last step and their
+    /// work since the start (`impulse` unused).
+    cuff: Option<Cuff>,
+    record: CuffRecord,
+    /// With `dynamics = 2`: the human's state relative to the exoskeleton's extrapolated
+    /// state at the end of the last step (the cuffs' deflection in the joints).
+    deflection: JointState,
+    /// With `dynamics = 2`: the human's apparent mass over the last step, the `M_<j>_<k>`
+    /// outputs (`forward::apparent_mass`); None before the first step.
+    apparent: Option<[[f64; NJ]; NJ]>,
+    /// The length of the last step, and the coming step computed at this communication point.
+    last_h: Option<f64>,
+    preview: Option<Box<Preview>>,
+}
+
+/// A step computed ahead: for these inputs (`input_key`), from `start`, to `next`.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+struct Preview {
+    key: Vec<u64>,
+    start: JointState,
+    next: ForwardRun,
+}
+
+impl ForwardRun {
+    /// `dynamics` 1 or 2 from the parameters; the human starts at the inputs (q, q').
+    fn start(values: &Values, engine: &Engine) -> ModelResult<Option<ForwardRun>> {
+        let v = variables::vars();
+        let f = &v.forward;
+        let dynamics = values.integer(f.dynamics);
+        if !(0..=2).contains(&dynamics) {
+            return Err(ModelError::error(format!(
+                "parameter dynamics = {dynamics}: must be 0 (inverse dynamics), 1 (forward \
+                 dynamics) or 2 (forward dynamics in compliant cuffs)"
+            )));
+        }
+        if dynamics == 0 {
+            return Ok(None);
+        }
+        if dynamics == 2 && values.boolean(v.active.active) {
+            // Measured: the person's own delayed torque on a leg held only by the straps
+            // diverged within two seconds whatever the ankle stiffness (fmu-human/README.md).
+            return Err(ModelError::error(
+                "parameter dynamics = 2 (compliant cuffs) with active = true is not supported: \
+                 the active human's own torque in the straps diverges; use dynamics = 0 or 1, \
+                 or active = false",
+            ));
+        }
+        let state =
+            JointState { q: v.q.map(|vr| values.real(vr)), qd: v.qd.map(|vr| values.real(vr)) };
+        let mut run = ForwardRun {
+            dt: DT_INTERNAL.check(values.real(f.dt_internal))?,
+            state,
+            tau_applied: f.tau_ext.map(|vr| values.real(vr)),
+            cuff: None,
+            record: CuffRecord::default(),
+            deflection: JointState::default(),
+            apparent: None,
+            last_h: None,
+            preview: None,
+        };
+        if dynamics == 2 {
+            let c = &f.cuff;
+            let read = |vrs: &[Vr; NJ]| vrs.map(|vr| values.real(vr));
+            let mis = c.misalignment.map(|leg| leg.map(|vr| values.real(vr)));
+            let centres = engine.joint_centres().map_err(ModelError::error)?;
+            let cuff = Cuff::new(&centres, mis, read(&c.stiffness), read(&c.damping));
+            // The straps at the start, the exoskeleton where the inputs put it.
+            let x = cuff.evaluate(&state, &state);
+            run.record.force = x.force.map(|v| [v.x, v.y]);
+            run.tau_applied = crate::cuff::joint_torques(&x.exo, &x.force);
+            run.cuff = Some(cuff);
+        }
+        Ok(Some(run))
+    }
+}
+
+/// The engine, once built.
+fn built(engine: &mut Option<(Params, Engine)>) -> ModelResult<&mut Engine> {
+    engine
+        .as_mut()
+        .map(|(_, e)| e)
+        .ok_or_else(|| ModelError::error("human: the model is not initialized"))
+}
+
+/// Writes the active human's outputs.
+fn write_active(values: &mut Values, out: &ActiveOutputs) {
+    let a = &variables::vars().active.out;
+    for j in 0..NJ {
+        values.set_real(a.tau_cns[j], out.tau_cns[j]);
+        values.set_real(a.intent_q[j], out.intent_q[j]);
+    }
+    for s in 0..crate::active::LEGS {
+        values.set_real(a.intent_phase[s], out.theta[s]);
+        values.set_real(a.intent_rate[s], out.rate[s]);
+        values.set_real(a.sensed_phase[s], out.sensed[s]);
+    }
+}
+
+/// Writes the straps' outputs.
+fn write_cuff(values: &mut Values, rec: &CuffRecord) {
+    let c = &variables::vars().forward.cuff;
+    for s in 0..NJ {
+        values.set_real(c.fx[s], rec.force[s][0]);
+        values.set_real(c.fy[s], rec.force[s][1]);
+    }
+    values.set_real(c.work_human, rec.work_human);
+    values.set_real(c.work_exo, rec.work_exo);
+}
+
+/// Writes the M_<j>_<k> outputs at q when they are enabled.
+fn write_mass_matrix(engine: &mut Engine, values: &mut Values, q: &[f64; NJ]) -> ModelResult {
+    let v = variables::vars();
+    if values.boolean(v.mass_matrix_outputs) {
+        let m = engine.mass_matrix(q).map_err(ModelError::error)?;
+        for &(a, c, vr) in &v.mass_matrix {
+            values.set_real(vr, m[a][c]);
+        }
+    }
+    Ok(())
 }
 
 /// Where `model_file` points: absolute as given, relative against the FMU's resources.
@@ -414,40 +567,179 @@ impl HumanModel {
     }
 
     fn compute(&mut self, values: &mut Values) -> ModelResult {
+        if self.forward.is_some() {
+            return self.compute_forward(values);
+        }
         let v = variables::vars();
-        let (_, engine) = self
-            .engine
-            .as_mut()
-            .ok_or_else(|| ModelError::error("human: the model is not initialized"))?;
+        let engine = self.engine_mut()?;
         let q = v.q.map(|vr| values.real(vr));
         let qd = v.qd.map(|vr| values.real(vr));
         let qdd = v.qdd.map(|vr| values.real(vr));
         let mut tau = engine.evaluate(&q, &qd, &qdd).map_err(ModelError::error)?;
         if let Some(state) = &self.active {
-            let out = state.outputs(engine, &q, &qd)?;
-            let a = &v.active.out;
+            let out = state.outputs(built(&mut self.engine)?, &q, &qd)?;
             for j in 0..NJ {
                 tau[j] -= out.tau_cns[j];
-                values.set_real(a.tau_cns[j], out.tau_cns[j]);
-                values.set_real(a.intent_q[j], out.intent_q[j]);
             }
-            for s in 0..crate::active::LEGS {
-                values.set_real(a.intent_phase[s], out.theta[s]);
-                values.set_real(a.intent_rate[s], out.rate[s]);
-                values.set_real(a.sensed_phase[s], out.sensed[s]);
-            }
+            write_active(values, &out);
         }
         for j in 0..NJ {
             values.set_real(v.tau_int[j], tau[j]);
         }
-        if values.boolean(v.mass_matrix_outputs) {
-            let m = engine.mass_matrix(&q).map_err(ModelError::error)?;
-            for &(a, c, vr) in &v.mass_matrix {
-                values.set_real(vr, m[a][c]);
+        write_mass_matrix(self.engine_mut()?, values, &q)
+    }
+
+    fn engine_mut(&mut self) -> ModelResult<&mut Engine> {
+        built(&mut self.engine)
+    }
+
+    /// The torque on the human's joints at its state: tau_ext plus the active human's own.
+    fn forward_torque(&mut self, values: &mut Values, s: &JointState) -> ModelResult<[f64; NJ]> {
+        let mut tau = variables::vars().forward.tau_ext.map(|vr| values.real(vr));
+        if let Some(state) = &self.active {
+            let out = state.outputs(built(&mut self.engine)?, &s.q, &s.qd)?;
+            for j in 0..NJ {
+                tau[j] += out.tau_cns[j];
             }
+            write_active(values, &out);
+        }
+        Ok(tau)
+    }
+
+    /// The outputs of `dynamics = 1`: the human's state, its acceleration under the current
+    /// torques, the torque applied over the last step, the mass matrix at the human's q.
+    fn compute_forward(&mut self, values: &mut Values) -> ModelResult {
+        let v = variables::vars();
+        let f = &v.forward;
+        let run = self.forward.clone().expect("forward mode");
+        let s = run.state;
+        let mut tau = self.forward_torque(values, &s)?;
+        if let Some(cuff) = &run.cuff {
+            let on_human = cuff.on_human(&s.q, &run.record.force);
+            for j in 0..NJ {
+                tau[j] += on_human[j];
+            }
+            write_cuff(values, &run.record);
+        }
+        let engine = self.engine_mut()?;
+        let qdd = forward::accelerations(engine, &s.q, &s.qd, &tau).map_err(ModelError::error)?;
+        for j in 0..NJ {
+            values.set_real(f.q_h[j], s.q[j]);
+            values.set_real(f.qd_h[j], s.qd[j]);
+            values.set_real(f.qdd_h[j], qdd[j]);
+            values.set_real(v.tau_int[j], run.tau_applied[j]);
+        }
+        match run.apparent {
+            Some(g) if values.boolean(v.mass_matrix_outputs) => {
+                for &(a, c, vr) in &v.mass_matrix {
+                    values.set_real(vr, g[a][c]);
+                }
+                Ok(())
+            }
+            _ => write_mass_matrix(engine, values, &s.q),
+        }
+    }
+
+    /// A step of `dynamics = 1`: the torques at t held over the step (the active human's own
+    /// torque from its state at t), the joints integrated at dt_internal. On an error the state
+    /// is left as it was at t.
+    /// The next state of `dynamics` 1 or 2 after a step of `h` from the current inputs, and
+    /// the human's state at the start of the step. Pure but for the active human's outputs.
+    fn advance(&mut self, values: &mut Values, h: f64) -> ModelResult<(ForwardRun, JointState)> {
+        let run = self.forward.clone().expect("forward mode");
+        DT_INTERNAL.check_steps(run.dt, h)?;
+        let v = variables::vars();
+        let read = |values: &Values, vrs: &[Vr; NJ]| vrs.map(|vr| values.real(vr));
+        let exo =
+            ExoMotion { q: read(values, &v.q), qd: read(values, &v.qd), qdd: read(values, &v.qdd) };
+        // In the cuffs the human starts from the exoskeleton's state at t plus the cuffs'
+        // deflection: what the extrapolation missed moves both sides (fmu-human/README.md).
+        let s = match run.cuff {
+            Some(_) => exo.at(0.0).plus(&run.deflection),
+            None => run.state,
+        };
+        let tau = self.forward_torque(values, &s)?;
+        let engine = self.engine_mut()?;
+        let mut next = ForwardRun { preview: None, last_h: Some(h), ..run.clone() };
+        if let Some(cuff) = &run.cuff {
+            let step = CuffStep { cuff, start: s, exo, tau, h, dt: run.dt };
+            let (x, rec) = forward::integrate_cuff(engine, &step).map_err(ModelError::error)?;
+            if values.boolean(v.mass_matrix_outputs) {
+                let g = forward::apparent_mass(engine, &step, &rec).map_err(ModelError::error)?;
+                next.apparent = Some(g);
+            }
+            next.state = x;
+            next.deflection = x.minus(&exo.at(h));
+            next.tau_applied = rec.impulse.map(|i| i / h);
+            next.record.work_human += rec.work_human;
+            next.record.work_exo += rec.work_exo;
+            next.record.force = rec.force;
+        } else {
+            next.state =
+                forward::integrate(engine, &s, &tau, h, run.dt).map_err(ModelError::error)?;
+            next.tau_applied = read(values, &v.forward.tau_ext);
+        }
+        Ok((next, s))
+    }
+
+    /// A step of `dynamics` 1 or 2: the torques at t held over the step (the active human's own
+    /// torque from its state at t), the joints integrated at dt_internal; the step previewed
+    /// at this communication point with the same inputs is reused. On an error the state is
+    /// left as it was at t.
+    fn step_forward(&mut self, values: &mut Values, t: f64, h: f64) -> ModelResult {
+        let key = input_key(values, h);
+        let previewed = self.forward.as_mut().and_then(|r| r.preview.take());
+        let (next, s) = match previewed {
+            Some(p) if p.key == key => (p.next, p.start),
+            _ => self.advance(values, h)?,
+        };
+        let before_forward = self.forward.replace(next);
+        let before_active = self.active.clone();
+        if let Some(state) = &self.active {
+            self.active = Some(state.stepped(t, h, &s.q, &s.qd));
+        }
+        if let Err(e) = self.compute(values) {
+            self.forward = before_forward;
+            self.active = before_active;
+            return Err(e);
         }
         Ok(())
     }
+
+    /// With the cuffs, after the inputs changed at a communication point: the coming step
+    /// (of the last step's length) is computed now, so that tau_int and the apparent mass are
+    /// those of the step the exoskeleton is about to take, and kept for the doStep.
+    fn preview(&mut self, values: &mut Values) -> ModelResult {
+        let Some(h) = self.forward.as_ref().and_then(|r| r.cuff.as_ref().and(r.last_h)) else {
+            return self.compute(values);
+        };
+        let key = input_key(values, h);
+        let kept = self.forward.as_mut().and_then(|r| r.preview.take()).filter(|p| p.key == key);
+        let (next, start) = match kept {
+            Some(p) => (p.next, p.start),
+            None => self.advance(values, h)?,
+        };
+        self.compute(values)?;
+        let v = variables::vars();
+        for j in 0..NJ {
+            values.set_real(v.tau_int[j], next.tau_applied[j]);
+        }
+        if let (Some(g), true) = (next.apparent, values.boolean(v.mass_matrix_outputs)) {
+            for &(a, c, vr) in &v.mass_matrix {
+                values.set_real(vr, g[a][c]);
+            }
+        }
+        let run = self.forward.as_mut().expect("forward mode");
+        run.preview = Some(Box::new(Preview { key, start, next }));
+        Ok(())
+    }
+}
+
+/// The inputs a step depends on, bit for bit, and the step's length.
+fn input_key(values: &Values, h: f64) -> Vec<u64> {
+    let v = variables::vars();
+    let all = v.q.iter().chain(&v.qd).chain(&v.qdd).chain(&v.forward.tau_ext);
+    all.map(|vr| values.real(*vr).to_bits()).chain([h.to_bits()]).collect()
 }
 
 impl Model for HumanModel {
@@ -456,7 +748,12 @@ impl Model for HumanModel {
     }
 
     fn new(env: &Env) -> ModelResult<Self> {
-        Ok(HumanModel { resources: env.resources.clone(), engine: None, active: None })
+        Ok(HumanModel {
+            resources: env.resources.clone(),
+            engine: None,
+            active: None,
+            forward: None,
+        })
     }
 
     fn initialize(&mut self, values: &mut Values, env: &Env, log: &mut dyn Log) -> ModelResult {
@@ -471,19 +768,33 @@ impl Model for HumanModel {
         } else {
             None
         };
+        self.forward = ForwardRun::start(values, built(&mut self.engine)?)?;
         self.compute(values)
+    }
+
+    fn check_state(&self, _values: &Values) -> Result<(), String> {
+        match &self.forward {
+            Some(run) if !run.state.is_finite() => {
+                Err("the human's joint state (dynamics = 1) is not finite".to_string())
+            }
+            Some(run) => DT_INTERNAL.check(run.dt).map(|_| ()).map_err(|e| e.message),
+            None => Ok(()),
+        }
     }
 
     fn evaluate(&mut self, values: &mut Values, log: &mut dyn Log) -> ModelResult {
         // In initialization mode an importer may read outputs before fmi2ExitInitializationMode.
         self.ensure_engine(values, log)?;
-        self.compute(values)
+        self.preview(values)
     }
 
     fn do_step(&mut self, values: &mut Values, t: f64, h: f64, _log: &mut dyn Log) -> ModelResult {
         // Inputs are held over the step; the outputs belong to them. The active human's
         // intention advances and the inputs at t join its sensed history; on an error the
         // state is left as it was at t.
+        if self.forward.is_some() {
+            return self.step_forward(values, t, h);
+        }
         if let Some(state) = &self.active {
             let v = variables::vars();
             let q = v.q.map(|vr| values.real(vr));

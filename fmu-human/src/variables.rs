@@ -37,7 +37,40 @@ pub struct Vars {
     pub seg_com_y: [Vr; NJ],
     pub seg_inertia: [Vr; NJ],
     pub active: ActiveVars,
+    pub forward: ForwardVars,
 }
+
+/// Value references of the human's own dynamics (`dynamics` >= 1, see `crate::forward`).
+#[derive(Debug)]
+pub struct ForwardVars {
+    pub dynamics: Vr,
+    pub dt_internal: Vr,
+    pub tau_ext: [Vr; NJ],
+    pub q_h: [Vr; NJ],
+    pub qd_h: [Vr; NJ],
+    pub qdd_h: [Vr; NJ],
+    pub cuff: CuffVars,
+}
+
+/// Value references of the compliant cuffs (`dynamics = 2`, see `crate::cuff`).
+#[derive(Debug)]
+pub struct CuffVars {
+    pub stiffness: [Vr; NJ],
+    pub damping: [Vr; NJ],
+    /// Per leg (r, l): the exoskeleton's knee axis offset, x and y.
+    pub misalignment: [[Vr; 2]; 2],
+    pub fx: [Vr; NJ],
+    pub fy: [Vr; NJ],
+    pub work_human: Vr,
+    pub work_exo: Vr,
+}
+
+/// Default strap stiffness (N/m), every strap: exo-cosim's choice within the range to sweep
+/// (`CUFF_STIFFNESS_RANGE`); see fmu-human/README.md, "Cuffs".
+pub const CUFF_STIFFNESS_DEFAULT: f64 = 5e3;
+/// Default strap damping (N.s/m): exo-cosim's choice, critical damping 2 sqrt(K m) of a
+/// thigh-sized 4.5 kg mass on one default strap; see fmu-human/README.md.
+pub const CUFF_DAMPING_DEFAULT: f64 = 300.0;
 
 /// Value references of the active human (see `crate::active`).
 #[derive(Debug)]
@@ -153,6 +186,31 @@ pub fn documentation() -> Vec<String> {
            - spasticity_gain_<j> dz(qd_<j>, spasticity_threshold_<j>), with e = q_int - q and the \
            feedback and reflex read neural_delay earlier (linear interpolation between the samples \
            received). Equations, defaults and their sources: fmu-human/README.md."),
+        p("Forward dynamics (dynamics = 1; default 0, inverse dynamics as above, bit for bit). The six \
+           joints become the human's own states q_h_<j>, qd_h_<j>, started from the inputs q_<j>, qd_<j> \
+           at initialization and integrated inside each doStep by semi-implicit Euler at internal steps \
+           of at most dt_internal (default 1 ms, 1 us ..= 10 ms; the step is split into equal internal \
+           steps) on the same reduced tree as the inverse dynamics: M(q_h) qdd_h + C qd_h + G = \
+           tau_ext + tau_cns, with tau_ext_<j> the torque applied to the human (held over the step) and \
+           tau_cns_<j> the active human's own torque (active = true; sensed from the human's own joint \
+           state and held over the step; 0 for the passive human). Unmapped coordinates stay locked at \
+           their defaults and coupled coordinates follow their coupler (a holonomic constraint), so \
+           these are OpenSim's accelerations for the same model with those coordinates locked. \
+           qdd_h_<j> is the acceleration at the current state and tau_ext; tau_int_<j> is the tau_ext \
+           applied over the last step; M_<j>_<k> are taken at q_h."),
+        p("Cuffs (dynamics = 2). As dynamics = 1, and the human hangs in a thigh, a shank and a foot \
+           strap per leg on the exoskeleton, whose q, qd, qdd are the inputs: planar spring-dampers \
+           (cuff_stiffness_<strap>, cuff_damping_<strap>; default 5000 N/m, 300 N.s/m) between the \
+           human's segment and the exoskeleton's link, mapped to joint torques through each side's \
+           Jacobian; the exoskeleton's knee axis may be offset by knee_misalignment_x/y_<leg>. Over a \
+           step the human extrapolates the exoskeleton's motion quadratically and integrates itself \
+           with the straps linearly implicit, starting from the exoskeleton's state plus the straps' \
+           deflection. tau_int_<j> is the straps' torque through the exoskeleton's joints averaged \
+           over the step (computed for the coming step as soon as the inputs change at a \
+           communication point), M_<j>_<k> the human's apparent mass over the step for the \
+           exoskeleton's added-mass coupling (exo coupling 1); cuff_fx/fy_<strap> the strap forces \
+           and cuff_work_human, cuff_work_exo the work on each side. Not with active = true. \
+           Design and limits: fmu-human/README.md, Cuffs."),
         p("Errors (fmi2Error with the reason in the log): a missing or unreadable model file, malformed \
            XML (with the line), an unsupported joint or function type (naming the element and line), an \
            unknown or doubly mapped coordinate, a sign other than +1 or -1, body mass or height out of \
@@ -208,7 +266,8 @@ fn kinematics(b: &mut SpecBuilder) -> Kinematics {
             r(0.0),
             &format!(
                 "Torque the exoskeleton applies to the human at {j}: the inverse-dynamics \
-                 generalized force of the mapped coordinate"
+                 generalized force of the mapped coordinate (dynamics = 0); with dynamics = 1 the \
+                 torque tau_ext_{j} applied over the last communication step"
             ),
         )
         .unit("N.m")
@@ -369,11 +428,12 @@ fn build() -> (ModelSpec, Vars) {
     let Segments { seg_mass, seg_com_x, seg_com_y, seg_inertia } = segments(&mut b);
     let kin: Vec<Vr> = q.iter().chain(&qd).copied().collect();
     let active = active_table(&mut b, &kin);
+    let forward = forward_table(&mut b);
     #[rustfmt::skip]
     let vars = Vars {
         q, qd, qdd, tau_int, model_file, body_mass, body_height, coord, sign,
         exact_kinematics, mass_matrix_outputs, mass_matrix,
-        seg_mass, seg_com_x, seg_com_y, seg_inertia, active,
+        seg_mass, seg_com_x, seg_com_y, seg_inertia, active, forward,
     };
     (b.build(), vars)
 }
@@ -513,6 +573,123 @@ fn active_outputs(b: &mut SpecBuilder, kin: &[Vr]) -> ActiveOutputVars {
             )
         }),
     }
+}
+
+/// The human's own dynamics: the mode switch, its internal step, the applied torques and the
+/// joint state (appended, so the earlier table keeps its value references).
+fn forward_table(b: &mut SpecBuilder) -> ForwardVars {
+    let r = Value::Real;
+    let dynamics = b
+        .parameter(
+            "dynamics",
+            Value::Integer(0),
+            "0: inverse dynamics at the inputs q, qd, qdd (the rigid coupling, the default); 1: \
+             forward dynamics, the six joints are the human's own states driven by tau_ext_<j> \
+             (plus tau_cns_<j> when active), starting from the inputs q, qd at initialization; 2: \
+             as 1, and the human is strapped to the exoskeleton, whose motion q, qd, qdd it takes \
+             as inputs, by compliant cuffs; tau_int is their torque averaged over the step (not \
+             with active = true)",
+        )
+        .range(0.0, 2.0)
+        .vr();
+    let dt_internal = b
+        .parameter(
+            "dt_internal",
+            r(1e-3),
+            "Internal step of the human's forward dynamics (semi-implicit Euler; dynamics >= 1)",
+        )
+        .unit("s")
+        .range(crate::forward::DT_INTERNAL.min, crate::forward::DT_INTERNAL.max)
+        .vr();
+    let tau_ext = JOINTS.map(|j| {
+        b.input(
+            &format!("tau_ext_{j}"),
+            r(0.0),
+            &format!(
+                "Generalized torque applied to the human at {j} (dynamics = 1), held over the step"
+            ),
+        )
+        .unit("N.m")
+        .vr()
+    });
+    let mut state = |what: &str, unit: &str, desc: &str, deps: &[Vr]| {
+        JOINTS.map(|j| {
+            b.output(
+                &format!("{what}_{j}"),
+                r(0.0),
+                &format!("{desc} at {j} (0 unless dynamics >= 1)"),
+            )
+            .unit(unit)
+            .depends_on(deps)
+            .vr()
+        })
+    };
+    let q_h = state("q_h", "rad", "The human's own joint angle", &[]);
+    let qd_h = state("qd_h", "rad/s", "The human's own joint angular velocity", &[]);
+    let qdd_h = state(
+        "qdd_h",
+        "rad/s2",
+        "The human's joint angular acceleration at its state under the current tau_ext",
+        &tau_ext,
+    );
+    ForwardVars { dynamics, dt_internal, tau_ext, q_h, qd_h, qdd_h, cuff: cuff_table(b) }
+}
+
+/// The straps' parameters and outputs.
+fn cuff_table(b: &mut SpecBuilder) -> CuffVars {
+    let r = Value::Real;
+    let mut per_strap = |what: &str, default: f64, unit: &str, desc: &str| {
+        LINKS.map(|s| {
+            b.parameter(
+                &format!("cuff_{what}_{s}"),
+                r(default),
+                &format!("{desc} of the {s} strap (dynamics = 2)"),
+            )
+            .unit(unit)
+            .min(0.0)
+            .vr()
+        })
+    };
+    let stiffness = per_strap("stiffness", CUFF_STIFFNESS_DEFAULT, "N/m", "Stiffness");
+    let damping = per_strap("damping", CUFF_DAMPING_DEFAULT, "N.s/m", "Damping");
+    let misalignment = ["r", "l"].map(|leg| {
+        [("x", "anterior"), ("y", "upward")].map(|(axis, dir)| {
+            b.parameter(
+                &format!("knee_misalignment_{axis}_{leg}"),
+                r(0.0),
+                &format!("Offset of the exoskeleton's {leg} knee axis from the human's, {dir} at q = 0 (dynamics = 2)"),
+            )
+            .unit("m")
+            .range(-0.1, 0.1)
+            .vr()
+        })
+    });
+    let mut force = |axis: &str, dir: &str| {
+        LINKS.map(|s| {
+            b.output(&format!("cuff_f{axis}_{s}"), r(0.0), &format!("Force of the {s} strap on the human, {dir}, at the end of the step (0 unless dynamics = 2)"))
+                .unit("N")
+                .vr()
+        })
+    };
+    let fx = force("x", "anterior");
+    let fy = force("y", "upward");
+    let work_human = b
+        .output(
+            "cuff_work_human",
+            r(0.0),
+            "Work the straps did on the human since the start (0 unless dynamics = 2)",
+        )
+        .unit("J")
+        .vr();
+    let work_exo = b
+        .output(
+            "cuff_work_exo",
+            r(0.0),
+            "Work the straps did on the exoskeleton since the start, along its motion as the human FMU extrapolated it (0 unless dynamics = 2)",
+        )
+        .unit("J")
+        .vr();
+    CuffVars { stiffness, damping, misalignment, fx, fy, work_human, work_exo }
 }
 
 static TABLE: LazyLock<(ModelSpec, Vars)> = LazyLock::new(build);
