@@ -10,10 +10,14 @@ use crate::api::Session;
 use crate::error::Error;
 use crate::execution::RunOptions;
 use crate::metrics::Plan;
-use std::io::{IsTerminal, Write};
+use crate::modeldesc::VarType;
+use std::io::IsTerminal;
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
+
+pub mod output;
+pub use output::{Format, Results};
 
 /// The parameter table: column names (`component.variable`) and one row of texts per run.
 #[derive(Clone, Debug, PartialEq)]
@@ -192,42 +196,11 @@ pub fn run_all(
         .collect()
 }
 
-fn csv_text(s: &str) -> String {
-    if s.contains([',', '"', '\n', '\r']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
-    } else {
-        s.to_string()
-    }
-}
-
-/// Writes the results table: `run`, the parameters, `status`, `exit_code`, `error`,
-/// `end_time`, `steps`, then the metrics (Reals in shortest round-trip form).
-pub fn write_csv(
-    path: &Path,
-    table: &Table,
-    plan: &Plan,
-    outcomes: &[Outcome],
-) -> Result<(), Error> {
-    let io = |e| Error::io(path, e);
-    let mut w = std::io::BufWriter::new(std::fs::File::create(path).map_err(io)?);
-    let mut header = vec!["run".to_string()];
-    header.extend(table.names.iter().map(|n| csv_text(n)));
-    header.extend(["status", "exit_code", "error", "end_time", "steps"].map(String::from));
-    header.extend(plan.names());
-    writeln!(w, "{}", header.join(",")).map_err(io)?;
-    for (i, o) in outcomes.iter().enumerate() {
-        let mut f = vec![i.to_string()];
-        f.extend(table.rows[i].1.iter().map(|v| csv_text(v)));
-        let (status, code, msg) = match &o.error {
-            None => ("ok", 0, String::new()),
-            Some((m, c)) => ("failed", *c, csv_text(m)),
-        };
-        f.extend([status.to_string(), code.to_string(), msg]);
-        f.extend([format!("{:?}", o.end_time), o.steps.to_string()]);
-        f.extend(o.metrics.iter().map(|x| format!("{x:?}")));
-        writeln!(w, "{}", f.join(",")).map_err(io)?;
-    }
-    w.flush().map_err(io)
+/// The declared types of the table's columns (checked to exist by [`plan_runs`]).
+pub fn column_types(session: &Session, table: &Table) -> Vec<VarType> {
+    let sys = &session.loaded().system;
+    let ty = |n: &String| sys.lookup(n).map_or(VarType::String, |r| sys.var(r).ty);
+    table.names.iter().map(ty).collect()
 }
 
 /// `cosim-master sweep` options.
@@ -241,7 +214,8 @@ pub struct SweepArgs {
     /// Runs at once, on threads sharing the loaded FMUs [default: the number of cores].
     #[arg(long, short)]
     pub jobs: Option<usize>,
-    /// Results table (CSV: run, parameters, status, exit_code, error, end_time, steps, metrics).
+    /// Results table: run, parameters, status, exit_code, error, end_time, steps, metrics; CSV
+    /// or Parquet by the extension (.csv, .parquet).
     #[arg(long, short, default_value = "sweep.csv")]
     pub output: std::path::PathBuf,
     #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
@@ -268,13 +242,7 @@ pub struct SweepArgs {
 /// Runs `cosim-master sweep`.
 pub fn execute(a: SweepArgs) -> Result<(), Error> {
     crate::fmu::QUIET.store(true, Ordering::Relaxed);
-    if a.output.extension().and_then(|e| e.to_str()) != Some("csv") {
-        return Err(Error::Usage(format!(
-            "--output {}: cosim-master sweep writes CSV (name the file .csv); Parquet is written by \
-             the Python package (exo_cosim.sweep)",
-            a.output.display()
-        )));
-    }
+    Format::of(&a.output)?;
     let table = Table::read(&a.table)?;
     let base = RunOptions {
         start: a.start_time,
@@ -296,7 +264,8 @@ pub fn execute(a: SweepArgs) -> Result<(), Error> {
         )));
     }
     let outcomes = run_all(&session, &runs, &plan, a.settle, jobs, !a.quiet);
-    write_csv(&a.output, &table, &plan, &outcomes)?;
+    let results = Results::new(&column_types(&session, &table), &table, &plan, &outcomes);
+    output::write(&a.output, &results)?;
     if !a.quiet {
         let failed = outcomes.iter().filter(|o| o.error.is_some()).count();
         let wall = t0.elapsed().as_secs_f64();

@@ -119,3 +119,87 @@ fn sweep_refuses_a_bad_column_before_running() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("runs.csv:3: --param fixture.u=fast"), "{}", stderr(&o));
 }
+
+/// A field of a Parquet row as the CSV writes it (missing: an empty field).
+fn as_csv_text(f: &parquet::record::Field) -> String {
+    use parquet::record::Field;
+    match f {
+        Field::Null => String::new(),
+        Field::Long(i) => i.to_string(),
+        Field::Double(x) => format!("{x:?}"),
+        Field::Bool(b) => b.to_string(),
+        Field::Str(s) => s.clone(),
+        other => panic!("unexpected Parquet field {other:?}"),
+    }
+}
+
+#[test]
+fn sweep_writes_parquet_with_the_csv_columns_and_values() {
+    use parquet::file::reader::{FileReader, SerializedFileReader};
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = fixture_fmu(dir.path());
+    let table = dir.path().join("runs.csv");
+    let mut text =
+        String::from("fixture.u,fixture.count_in,fixture.flag_in,fixture.tag,fixture.nan_at\n");
+    for i in 0..5 {
+        let nan_at = if i == 2 { "0.5" } else { "" };
+        let tag = if i == 1 { "\"a, \"\"quoted\"\" tag\"" } else { "" };
+        text += &format!("{:?},{i},{},{tag},{nan_at}\n", 0.3 * i as f64, i % 2 == 0);
+    }
+    std::fs::write(&table, text).unwrap();
+    let (csv, pq) = (dir.path().join("r.csv"), dir.path().join("r.parquet"));
+    for out in [&csv, &pq] {
+        let o = sweep(&fmu, &table, out, "2");
+        assert!(o.status.success(), "{}", stderr(&o));
+    }
+    let expected =
+        cosim_master::sweep::Table::parse(&std::fs::read_to_string(&csv).unwrap(), "r.csv")
+            .unwrap();
+    let reader = SerializedFileReader::new(std::fs::File::open(&pq).unwrap()).unwrap();
+    let schema = reader.metadata().file_metadata().schema_descr();
+    let names: Vec<String> = schema.columns().iter().map(|c| c.name().to_string()).collect();
+    assert_eq!(names, expected.names);
+    assert_eq!(
+        names[..6],
+        [
+            "run",
+            "fixture.u",
+            "fixture.count_in",
+            "fixture.flag_in",
+            "fixture.tag",
+            "fixture.nan_at"
+        ]
+    );
+    let rows: Vec<Vec<String>> = reader
+        .get_row_iter(None)
+        .unwrap()
+        .map(|r| r.unwrap().get_column_iter().map(|(_, f)| as_csv_text(f)).collect())
+        .collect();
+    let want: Vec<Vec<String>> = expected.rows.iter().map(|(_, r)| r.clone()).collect();
+    assert_eq!(rows, want);
+    assert_eq!(rows.len(), 5);
+    assert_eq!(rows[1][4], "a, \"quoted\" tag");
+    assert_eq!((rows[2][6].as_str(), rows[2][7].as_str()), ("failed", "1"));
+    // Typed columns: the table's Integer input is INT64, its Boolean BOOLEAN, the metrics DOUBLE.
+    use parquet::basic::Type as Physical;
+    let ty = |i: usize| schema.column(i).physical_type();
+    assert_eq!(
+        [ty(0), ty(1), ty(2), ty(3), ty(4)],
+        [
+            Physical::INT64,
+            Physical::DOUBLE,
+            Physical::INT64,
+            Physical::BOOLEAN,
+            Physical::BYTE_ARRAY
+        ]
+    );
+    assert_eq!(ty(names.len() - 1), Physical::DOUBLE);
+    // Anything but .csv and .parquet is refused before running.
+    let o = sweep(&fmu, &table, &dir.path().join("r.xlsx"), "1");
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("r.xlsx: name the results file .csv or .parquet"),
+        "{}",
+        stderr(&o)
+    );
+}
