@@ -1,6 +1,7 @@
-//! Memory checks for the model crates' tests: a counting global allocator and a driver that
-//! runs instantiate / initialize / doStep / FMU-state get, set and free / free cycles of a model
-//! and fails if the memory held after a cycle grows.
+//! Checks for the model crates' tests: a counting global allocator and a driver that runs
+//! instantiate / initialize / doStep / FMU-state get, set and free / free cycles of a model and
+//! fails if the memory held after a cycle grows; and [`check_reset`], which checks that
+//! fmi2Reset brings a used instance back to its start values and to a fresh instance's runs.
 //!
 //! A test binary registers the allocator with
 //! `#[global_allocator] static A: fmi2_export::testing::CountingAlloc = fmi2_export::testing::CountingAlloc;`
@@ -10,8 +11,8 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
 use crate::instance::{Instance, Status};
-use crate::model::{Env, Model};
-use crate::spec::{Value, Vr};
+use crate::model::{Env, Model, Values};
+use crate::spec::{ModelSpec, Value, Vr};
 
 thread_local! {
     static BLOCKS: Cell<i64> = const { Cell::new(0) };
@@ -118,4 +119,93 @@ pub fn instance_cycle<M: Model>(env: &Env, params: &[(Vr, Value)], h: f64, steps
     ok("fmi2SetFMUstate", inst.restore_state(&saved.0));
     drop(saved);
     ok("fmi2Terminate", inst.terminate());
+}
+
+/// Equal values, Reals bit for bit (a NaN equals the same NaN).
+fn same_value(a: &Value, b: &Value) -> bool {
+    match (a, b) {
+        (Value::Real(x), Value::Real(y)) => x.to_bits() == y.to_bits(),
+        _ => a == b,
+    }
+}
+
+/// The first variable whose value in `got` is not the one in `want`, as "name is x, not y".
+fn difference(spec: &ModelSpec, got: &Values, want: impl Fn(Vr) -> Value) -> Option<String> {
+    spec.variables.iter().find_map(|v| {
+        let (x, y) = (got.get(v.vr), want(v.vr));
+        match x {
+            Some(x) if same_value(x, &y) => None,
+            x => Some(format!("{} is {x:?}, not {y:?}", v.name)),
+        }
+    })
+}
+
+fn ok(what: &str, s: Status) -> Result<(), String> {
+    match s {
+        Status::Ok => Ok(()),
+        s => Err(format!("{what} returned {s:?}")),
+    }
+}
+
+/// Sets `params` (by name) in initialization mode, initializes and takes `steps` doSteps of
+/// `h`, calling `after` after initialization and after each step with the steps done.
+fn run<M: Model>(
+    inst: &mut Instance<M>,
+    params: &[(&str, Value)],
+    h: f64,
+    steps: u32,
+    mut after: impl FnMut(&Instance<M>, u32) -> Result<(), String>,
+) -> Result<(), String> {
+    ok("fmi2SetupExperiment", inst.setup_experiment(0.0, None))?;
+    ok("fmi2EnterInitializationMode", inst.enter_initialization_mode())?;
+    for (name, v) in params {
+        let vr = M::spec().by_name(name).ok_or_else(|| format!("no variable {name}"))?.vr;
+        ok(&format!("fmi2Set* of {name}"), inst.set(&[vr], vec![v.clone()]))?;
+    }
+    ok("fmi2ExitInitializationMode", inst.exit_initialization_mode())?;
+    after(inst, 0)?;
+    for k in 0..steps {
+        ok("fmi2DoStep", inst.do_step(f64::from(k) * h, h, true))?;
+        after(inst, k + 1)?;
+    }
+    Ok(())
+}
+
+/// fmi2Reset of a used instance. The instance runs with `params` (set by name in
+/// initialization mode) for `steps` doSteps of `h` and is reset; then every variable must be
+/// at its start value, and a run at the start values (initialization, `steps` doSteps of `h`)
+/// must read every variable, after initialization and after each step, bit for bit as the
+/// same run on a fresh instance. The error names the model, the point and the variable.
+pub fn check_reset<M: Model>(
+    env: &Env,
+    params: &[(&str, Value)],
+    h: f64,
+    steps: u32,
+) -> Result<(), String> {
+    let spec = M::spec();
+    let model = &spec.info.model_name;
+    let new = |name: &str| Instance::<M>::instantiate(name, &spec.guid, env.clone(), None, false);
+    let mut fresh = new("fresh")?;
+    let mut trace = Vec::new();
+    run(&mut fresh, &[], h, steps, |i, _| {
+        trace.push(i.values().clone());
+        Ok(())
+    })?;
+    let mut used = new("used")?;
+    run(&mut used, params, h, steps, |_, _| Ok(()))?;
+    ok("fmi2Reset", used.reset())?;
+    if used.state() != crate::State::Instantiated {
+        return Err(format!("{model}: after fmi2Reset the instance is {:?}", used.state()));
+    }
+    let start = |vr: Vr| spec.variables[vr as usize].start.clone();
+    if let Some(d) = difference(spec, used.values(), start) {
+        return Err(format!("{model}: after fmi2Reset {d} (its start value)"));
+    }
+    run(&mut used, &[], h, steps, |i, k| {
+        let want = |vr: Vr| trace[k as usize].get(vr).cloned().unwrap_or(Value::Real(f64::NAN));
+        match difference(spec, i.values(), want) {
+            None => Ok(()),
+            Some(d) => Err(format!("{model}: {k} steps into the run after fmi2Reset, {d} (fresh)")),
+        }
+    })
 }

@@ -163,6 +163,13 @@ impl Slave for Trivial {
     fn get_string(&mut self, _: &[u32], _: &mut [String]) -> Status {
         Status::Ok
     }
+    fn reset(&mut self) -> Status {
+        (self.real, self.int, self.boolean) = ([0.0; 16], [0; 16], [false; 16]);
+        Status::Ok
+    }
+    fn into_inner(self: Box<Self>) -> Box<dyn Slave> {
+        self
+    }
     fn do_step(&mut self, _t: f64, h: f64) -> Status {
         self.real[3] += self.real[0] * h;
         self.int[5] += 1;

@@ -344,6 +344,12 @@ impl Slave for Timed {
     fn terminate(&mut self) -> Status {
         timed!(self, self.inner.terminate())
     }
+    fn reset(&mut self) -> Status {
+        timed!(self, self.inner.reset())
+    }
+    fn into_inner(self: Box<Self>) -> Box<dyn Slave> {
+        self.inner
+    }
     fn last_message(&self) -> Option<String> {
         self.inner.last_message()
     }
@@ -535,15 +541,34 @@ fn simulate(
 
 /// Runs a loaded system with the given slaves (one per component, in order).
 pub fn run_system(
-    mut system: System,
+    system: System,
     slaves: Vec<Box<dyn Slave>>,
     loaded_single: bool,
     times: (f64, f64, f64),
     opts: &RunOptions,
     observers: &mut [&mut dyn Observer],
 ) -> Result<RunSummary, Error> {
-    apply_cli_parameters(&mut system, opts)?;
-    let vars = select_recorded(&system, &opts.record, loaded_single)?;
+    run_reusable(system, slaves, loaded_single, times, opts, observers).0
+}
+
+/// [`run_system`], also giving the slaves back after the run, whatever its outcome, for a
+/// caller to reset and run again; none when the run failed before the master was built (bad
+/// options, an algebraic loop): those slaves are freed.
+pub fn run_reusable(
+    mut system: System,
+    slaves: Vec<Box<dyn Slave>>,
+    loaded_single: bool,
+    times: (f64, f64, f64),
+    opts: &RunOptions,
+    observers: &mut [&mut dyn Observer],
+) -> (Result<RunSummary, Error>, Vec<Box<dyn Slave>>) {
+    if let Err(e) = apply_cli_parameters(&mut system, opts) {
+        return (Err(e), slaves);
+    }
+    let vars = match select_recorded(&system, &opts.record, loaded_single) {
+        Ok(v) => v,
+        Err(e) => return (Err(e), slaves),
+    };
     let spent = Arc::new(AtomicU64::new(0));
     let calls = Arc::new(AtomicU64::new(0));
     let timer = if opts.timing { timer_cost() } else { (Duration::ZERO, Duration::ZERO) };
@@ -558,10 +583,35 @@ pub fn run_system(
     } else {
         slaves
     };
-    let exchanged = system.connections.len();
-    let fmus = system.components.len();
+    let (exchanged, fmus) = (system.connections.len(), system.components.len());
     let (start, stop, h) = times;
-    let mut master = Master::new(system, slaves, opts.method, start, stop, h)?;
+    let mut master = match Master::new(system, slaves, opts.method, start, stop, h) {
+        Ok(m) => m,
+        Err(e) => return (Err(e), Vec::new()),
+    };
+    let result = drive(&mut master, &vars, opts, observers).map(|(total, summary)| {
+        let timing = opts.timing.then(|| Timing {
+            steps: master.steps_done(),
+            fmus,
+            exchanged,
+            recorded: vars.len(),
+            total,
+            in_fmus: Duration::from_nanos(spent.load(Ordering::Relaxed)),
+            calls: calls.load(Ordering::Relaxed),
+            timer_cost: timer,
+        });
+        RunSummary { timing, ..summary }
+    });
+    (result, master.into_slaves().into_iter().map(|s| s.into_inner()).collect())
+}
+
+/// Initializes, steps to the end and terminates, feeding the observers; the time it took.
+fn drive(
+    master: &mut Master,
+    vars: &[VarRef],
+    opts: &RunOptions,
+    observers: &mut [&mut dyn Observer],
+) -> Result<(Duration, RunSummary), Error> {
     master.set_parallel(opts.parallel)?;
     let columns: Vec<String> = vars.iter().map(|&r| master.system.var_name(r)).collect();
     for o in observers.iter_mut() {
@@ -570,7 +620,7 @@ pub fn run_system(
     let t0 = Instant::now();
     let mut progress =
         Progress { on: opts.progress && std::io::stderr().is_terminal(), last: Instant::now() };
-    let result = simulate(&mut master, &vars, observers, &mut progress);
+    let result = simulate(master, vars, observers, &mut progress);
     let total = t0.elapsed();
     for o in observers.iter_mut() {
         o.finish()?;
@@ -580,22 +630,13 @@ pub fn run_system(
     }
     result?;
     master.terminate();
-    let timing = opts.timing.then(|| Timing {
-        steps: master.steps_done(),
-        fmus,
-        exchanged,
-        recorded: vars.len(),
-        total,
-        in_fmus: Duration::from_nanos(spent.load(Ordering::Relaxed)),
-        calls: calls.load(Ordering::Relaxed),
-        timer_cost: timer,
-    });
-    Ok(RunSummary {
+    let summary = RunSummary {
         steps: master.steps_done(),
         end_time: master.time(),
         warnings: master.warnings.clone(),
-        timing,
-    })
+        timing: None,
+    };
+    Ok((total, summary))
 }
 
 /// Loads and runs `path` (`.ssp`, `.ssd` or `.fmu`).

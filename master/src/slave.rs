@@ -55,6 +55,11 @@ pub trait Slave: Send {
     fn get_string(&mut self, vr: &[u32], values: &mut [String]) -> Status;
     fn do_step(&mut self, t: f64, h: f64) -> Status;
     fn terminate(&mut self) -> Status;
+    /// fmi2Reset: back to the state right after fmi2Instantiate, every variable at its start
+    /// value, for another run of the same instance.
+    fn reset(&mut self) -> Status;
+    /// The slave a wrapper wraps (for reuse after a run); any other slave itself.
+    fn into_inner(self: Box<Self>) -> Box<dyn Slave>;
     /// The last Warning/Error/Fatal message the FMU logged, for error reports.
     fn last_message(&self) -> Option<String> {
         None
@@ -79,6 +84,9 @@ type EvalFn = Box<dyn FnMut(&mut MockState) + Send>;
 pub struct MockSlave {
     pub name: String,
     pub state: MockState,
+    /// The state `reset` restores, and the status it returns.
+    initial: MockState,
+    pub reset_status: Status,
     step: StepFn,
     eval: EvalFn,
     pub calls: Arc<Mutex<Vec<String>>>,
@@ -95,6 +103,8 @@ impl MockSlave {
     ) -> Self {
         MockSlave {
             name: name.to_string(),
+            initial: state.clone(),
+            reset_status: Status::Ok,
             state,
             step: Box::new(step),
             eval: Box::new(eval),
@@ -182,6 +192,16 @@ impl Slave for MockSlave {
     fn terminate(&mut self) -> Status {
         self.log("terminate".into());
         Status::Ok
+    }
+    fn reset(&mut self) -> Status {
+        self.log("reset".into());
+        if self.reset_status == Status::Ok {
+            self.state = self.initial.clone();
+        }
+        self.reset_status
+    }
+    fn into_inner(self: Box<Self>) -> Box<dyn Slave> {
+        self
     }
     fn last_message(&self) -> Option<String> {
         self.message.clone()

@@ -3,8 +3,9 @@
 //!
 //! Every row is checked (parameter names, types, record patterns) before any run starts. A run
 //! that fails is a row with its error and exit code; the sweep goes on. Rows are written in
-//! table order whatever the number of threads, and each run has fresh FMU instances, so the
-//! table is the same for any `--jobs`.
+//! table order whatever the number of threads, and each run starts from instances reset
+//! after an earlier run (fmi2Reset, see [`crate::api`]) or fresh ones, which give the same
+//! values, so the table is the same for any `--jobs`.
 
 use crate::api::Session;
 use crate::error::Error;
@@ -234,6 +235,10 @@ pub struct SweepArgs {
     /// Start of the window of the RMS metrics, in s.
     #[arg(long, value_name = "SECONDS", default_value_t = crate::metrics::DEFAULT_SETTLE_S)]
     pub settle: f64,
+    /// Instantiate the FMUs afresh for every run instead of resetting (fmi2Reset) and reusing
+    /// the instances of an earlier run.
+    #[arg(long)]
+    pub fresh_instances: bool,
     /// No FMU log messages, warnings, progress or summary.
     #[arg(long, short)]
     pub quiet: bool,
@@ -253,7 +258,8 @@ pub fn execute(a: SweepArgs) -> Result<(), Error> {
         ..RunOptions::default()
     };
     let t0 = std::time::Instant::now();
-    let session = Session::open(&a.file)?;
+    let mut session = Session::open(&a.file)?;
+    session.set_reuse(!a.fresh_instances);
     let (runs, plan) = plan_runs(&session, &table, &base, &a.table.display().to_string())?;
     let cores = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
     let jobs = a.jobs.unwrap_or(cores).max(1);
@@ -275,6 +281,7 @@ pub fn execute(a: SweepArgs) -> Result<(), Error> {
             runs.len() as f64 / wall.max(1e-9),
             a.output.display()
         );
+        session.notes().iter().for_each(|n| eprintln!("note: {n}"));
     }
     Ok(())
 }

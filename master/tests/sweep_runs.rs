@@ -17,35 +17,78 @@ fn opts(params: &[&str]) -> RunOptions {
     }
 }
 
-#[test]
-fn session_runs_equal_fresh_runs_also_after_a_failure() {
-    let dir = tempfile::tempdir().unwrap();
-    let fmu = fixture_fmu(dir.path());
-    let good = opts(&["fixture.u=0.75", "fixture.k=3"]);
-    let mut fresh = MemoryObserver::default();
-    run(&fmu, &good, &mut [&mut fresh]).unwrap();
-    let s = Session::open(&fmu).unwrap();
-    let (first, r) = s.run_columns(&good);
-    r.unwrap();
-    // A run that fails (x becomes NaN at 0.5 s) keeps its columns up to the failure...
-    let (failed, r) = s.run_columns(&opts(&["fixture.u=0.75", "fixture.nan_at=0.5"]));
-    assert_eq!(r.unwrap_err().exit_code(), 1);
-    assert_eq!(failed.time.last(), Some(&0.5));
-    // ...and the next run starts from fresh instances.
-    let (again, r) = s.run_columns(&good);
-    r.unwrap();
-    assert_eq!(first, again);
-    assert_eq!(first.names, fresh.columns);
-    for (i, name) in fresh.columns.iter().enumerate() {
-        let want: Vec<Value> = fresh.rows.iter().map(|(_, v)| v[i].clone()).collect();
-        let got: Vec<Value> = match &first.data[i] {
+/// `cols` as the rows a `MemoryObserver` of `cosim-master run` holds.
+fn values(cols: &cosim_master::api::Columns) -> Vec<Vec<Value>> {
+    let as_values = |c: &Column| -> Vec<Value> {
+        match c {
             Column::Real(v) => v.iter().map(|&x| Value::Real(x)).collect(),
             Column::Integer(v) => v.iter().map(|&x| Value::Integer(x)).collect(),
             Column::Boolean(v) => v.iter().map(|&x| Value::Boolean(x)).collect(),
             Column::String(v) => v.iter().map(|x| Value::String(x.clone())).collect(),
-        };
-        assert_eq!(got, want, "{name}");
+        }
+    };
+    cols.data.iter().map(as_values).collect()
+}
+
+fn fresh_run(fmu: &std::path::Path, o: &RunOptions) -> (Vec<String>, Vec<Vec<Value>>) {
+    let mut fresh = MemoryObserver::default();
+    run(fmu, o, &mut [&mut fresh]).unwrap();
+    let by_column = (0..fresh.columns.len())
+        .map(|i| fresh.rows.iter().map(|(_, v)| v[i].clone()).collect())
+        .collect();
+    (fresh.columns, by_column)
+}
+
+#[test]
+fn session_runs_on_reset_instances_equal_fresh_runs_also_after_failures() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = fixture_fmu(dir.path());
+    // Parameters, an Integer and a Boolean input and a String parameter away from their starts.
+    let good = opts(&[
+        "fixture.u=0.75",
+        "fixture.k=3",
+        "fixture.x0=0.5",
+        "fixture.count_in=4",
+        "fixture.flag_in=true",
+        "fixture.tag=changed",
+    ]);
+    let default = opts(&[]);
+    let s = Session::open(&fmu).unwrap();
+    let (first, r) = s.run_columns(&good);
+    r.unwrap();
+    assert_eq!(s.idle_instance_sets(), 1, "the instances are kept after the run");
+    // Nothing of the first run leaks into a run that sets nothing: it equals a fresh default run.
+    let (plain, r) = s.run_columns(&default);
+    r.unwrap();
+    assert_eq!((plain.names.clone(), values(&plain)), fresh_run(&fmu, &default));
+    assert_ne!(values(&plain), values(&first));
+    // Runs that fail (NaN output, fmi2Error, fmi2Discard, a panic in model code) are followed
+    // by runs on the reset instances that equal fresh runs.
+    for bad in [
+        "fixture.nan_at=0.5",
+        "fixture.fail_at=0.5",
+        "fixture.discard_at=0.5",
+        "fixture.panic_at=0.5",
+    ] {
+        let (failed, r) = s.run_columns(&opts(&["fixture.u=0.75", bad]));
+        assert_eq!(r.unwrap_err().exit_code(), 1, "{bad}");
+        assert!(failed.time.last().is_some_and(|&t| t <= 0.5), "{bad}");
+        let (again, r) = s.run_columns(&good);
+        r.unwrap();
+        assert_eq!(again, first, "after {bad}");
+        assert_eq!((again.names.clone(), values(&again)), fresh_run(&fmu, &good), "after {bad}");
+        let (plain, r) = s.run_columns(&default);
+        r.unwrap();
+        assert_eq!(values(&plain), fresh_run(&fmu, &default).1, "after {bad}");
     }
+    assert_eq!(s.idle_instance_sets(), 1);
+    assert!(s.notes().is_empty(), "{:?}", s.notes());
+    // Without reuse nothing is kept, and the values are the same.
+    let mut s = Session::open(&fmu).unwrap();
+    s.set_reuse(false);
+    let (no_reuse, r) = s.run_columns(&good);
+    r.unwrap();
+    assert_eq!((no_reuse, s.idle_instance_sets()), (first, 0));
     assert!(s.check(&opts(&["fixture.nope=1"])).unwrap_err().to_string().contains("fixture.nope"));
 }
 

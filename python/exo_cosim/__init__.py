@@ -5,7 +5,7 @@
   or, with ``as_arrow=True``, a pyarrow Table. The values are those of ``cosim-master run``,
   bit for bit.
 - ``Session(ssp)`` loads a scenario once (SSP unpacked, FMU binaries loaded) for many runs;
-  every run has fresh FMU instances.
+  its FMU instances are reset (fmi2Reset) and reused from run to run.
 - ``inspect(ssp)`` describes the scenario: experiment, variables, connections, parameters.
 - ``sweep(ssp, table, ...)`` runs a table of parameter sets on dask.distributed (see
   ``exo_cosim.sweep``).
@@ -56,21 +56,30 @@ def _table(columns: dict[str, Any], as_arrow: bool):
 class Session:
     """A scenario (``.ssp``, ``.ssd`` or a lone ``.fmu``) loaded once for many runs.
 
-    Opening unpacks the archive and loads the FMU binaries; each ``run`` instantiates the FMUs
-    afresh and frees them at the end, so every run gives the values a new ``cosim-master run``
-    process gives. ``quiet`` suppresses the FMUs' log messages and the master's warnings on
-    stderr (a process-wide setting). ``load=False`` reads only the scenario and the model
-    descriptions, for ``check``.
+    Opening unpacks the archive and loads the FMU binaries; the first ``run`` instantiates the
+    FMUs, and after every run, whatever its outcome, they are reset (fmi2Reset: every variable
+    back at its start value) for the next, which sets its parameters and initializes again.
+    Every run so gives the values a new ``cosim-master run`` process gives, bit for bit. An FMU
+    whose fmi2Reset fails is instantiated afresh for every later run (``notes`` says which);
+    ``reuse=False`` does that for every FMU. ``quiet`` suppresses the FMUs' log messages and
+    the master's warnings on stderr (a process-wide setting). ``load=False`` reads only the
+    scenario and the model descriptions, for ``check``.
     """
 
-    def __init__(self, ssp: str | os.PathLike, quiet: bool = True, load: bool = True):
-        self._native = _native.Session(os.fspath(ssp), quiet, load)
+    def __init__(self, ssp: str | os.PathLike, quiet: bool = True, load: bool = True,
+                 reuse: bool = True):
+        self._native = _native.Session(os.fspath(ssp), quiet, load, reuse)
         self.path = os.fspath(ssp)
 
     @property
     def warnings(self) -> list[str]:
         """Warnings found while reading the scenario."""
         return self._native.warnings
+
+    @property
+    def notes(self) -> list[str]:
+        """One line per FMU whose fmi2Reset failed (instantiated afresh for every later run)."""
+        return self._native.notes
 
     def check(self, params: Mapping[str, Any] | None = None, *, start_time: float | None = None,
               stop_time: float | None = None, step: float | None = None,

@@ -43,9 +43,12 @@ class RunResult:
 class Session:
     """A scenario loaded once (archive unpacked, FMU binaries loaded) for many runs."""
     def __init__(self, path: str | PathLike[str], quiet: bool = True,
-                 load: bool = True) -> None: ...
+                 load: bool = True, reuse: bool = True) -> None: ...
     @property
     def path(self) -> str: ...
+    @property
+    def notes(self) -> list[str]:
+        """One line per FMU whose fmi2Reset failed (instantiated afresh for every later run)."""
     @property
     def warnings(self) -> list[str]: ...
     def check(self, params: dict[str, bool | int | float | str] | None = None,
@@ -57,7 +60,8 @@ class Session:
             start_time: float | None = None, stop_time: float | None = None,
             step: float | None = None, record: list[str] | None = None,
             algorithm: str = "jacobi", settle: float = 2.0) -> RunResult:
-        """One run with fresh FMU instances, the GIL released."""
+        """One run, the GIL released, on the instances of the previous run after fmi2Reset
+        (or fresh ones)."""
 
 def inspect(path: str | PathLike[str]) -> dict[str, Any]:
     """The scenario's experiment, variables, connections and parameter bindings."""

@@ -116,17 +116,25 @@ struct Session {
 #[pymethods]
 impl Session {
     /// `load=False` reads only the descriptions: enough for `check`, not for `run`.
+    /// `reuse=False` instantiates the FMUs afresh for every run instead of resetting them.
     #[new]
-    #[pyo3(signature = (path, quiet = true, load = true))]
-    fn new(py: Python<'_>, path: PathBuf, quiet: bool, load: bool) -> PyResult<Self> {
+    #[pyo3(signature = (path, quiet = true, load = true, reuse = true))]
+    fn new(py: Python<'_>, path: PathBuf, quiet: bool, load: bool, reuse: bool) -> PyResult<Self> {
         cosim_master::fmu::QUIET.store(quiet, Ordering::Relaxed);
         let p = path.clone();
         let open = move || match load {
             true => api::Session::open(&p),
             false => api::Session::describe(&p),
         };
-        let inner = py.detach(open).map_err(|e| to_py(py, &e))?;
+        let mut inner = py.detach(open).map_err(|e| to_py(py, &e))?;
+        inner.set_reuse(reuse);
         Ok(Session { inner: Arc::new(inner), path })
+    }
+
+    /// One line per FMU whose fmi2Reset failed (instantiated afresh for every later run).
+    #[getter]
+    fn notes(&self) -> Vec<String> {
+        self.inner.notes()
     }
 
     #[getter]
@@ -156,8 +164,9 @@ impl Session {
         Ok(self.inner.check(&opts).map_err(|e| to_py(py, &e))?.columns)
     }
 
-    /// Runs once with fresh instances, the GIL released. Options that fail before the run
-    /// raise; a run that fails is returned with its error (see `RunResult.error`).
+    /// Runs once, the GIL released, on the instances of the previous run after fmi2Reset (or
+    /// fresh ones). Options that fail before the run raise; a run that fails is returned with
+    /// its error (see `RunResult.error`).
     #[pyo3(signature = (params = None, start_time = None, stop_time = None, step = None, record = None, algorithm = "jacobi", settle = cosim_master::metrics::DEFAULT_SETTLE_S))]
     #[allow(clippy::too_many_arguments)]
     fn run(

@@ -514,6 +514,11 @@ impl Master {
         self.exchange(Phase::Step, None)
     }
 
+    /// The slaves, for another run after fmi2Reset.
+    pub fn into_slaves(self) -> Vec<Box<dyn Slave>> {
+        self.slaves
+    }
+
     /// fmi2Terminate on every slave; failures become warnings (the results are complete).
     pub fn terminate(&mut self) {
         let t = self.time();

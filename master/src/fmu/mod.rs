@@ -57,6 +57,7 @@ struct Functions {
     enter_initialization_mode: fmi2ComponentCallTYPE,
     exit_initialization_mode: fmi2ComponentCallTYPE,
     terminate: fmi2ComponentCallTYPE,
+    reset: fmi2ComponentCallTYPE,
     get_real: fmi2GetRealTYPE,
     get_integer: fmi2GetIntegerTYPE,
     get_boolean: fmi2GetBooleanTYPE,
@@ -147,6 +148,7 @@ impl Fmu {
             enter_initialization_mode: sym!("fmi2EnterInitializationMode", fmi2ComponentCallTYPE),
             exit_initialization_mode: sym!("fmi2ExitInitializationMode", fmi2ComponentCallTYPE),
             terminate: sym!("fmi2Terminate", fmi2ComponentCallTYPE),
+            reset: sym!("fmi2Reset", fmi2ComponentCallTYPE),
             get_real: sym!("fmi2GetReal", fmi2GetRealTYPE),
             get_integer: sym!("fmi2GetInteger", fmi2GetIntegerTYPE),
             get_boolean: sym!("fmi2GetBoolean", fmi2GetBooleanTYPE),
@@ -439,6 +441,14 @@ impl Slave for FmuSlave {
         self.begin();
         // SAFETY: valid instance.
         Status::from_raw(unsafe { (self.fmu.fns.terminate)(self.component) })
+    }
+    fn reset(&mut self) -> Status {
+        self.begin();
+        // SAFETY: valid instance.
+        Status::from_raw(unsafe { (self.fmu.fns.reset)(self.component) })
+    }
+    fn into_inner(self: Box<Self>) -> Box<dyn Slave> {
+        self
     }
     fn last_message(&self) -> Option<String> {
         // Only a message logged during the latest call belongs to its status.
