@@ -3,6 +3,7 @@ runs against the cosim-master CLI, sweeps on a 2-worker LocalCluster against seq
 and against `cosim-master sweep`, a failing run inside a sweep, and bad parameter names."""
 import math
 import os
+import re
 import pathlib
 import subprocess
 
@@ -205,3 +206,79 @@ def test_grid_is_the_product_of_named_ranges():
     g = exo_cosim.grid({"cpg.lambda_r_hip": [0.0, 0.01]}, **{"exo.tau_max": [30, 40, 50]})
     assert len(g) == 6 and list(g.iloc[1]) == [0.0, 40]
     assert np.array_equal(g["cpg.lambda_r_hip"].to_numpy(), [0, 0, 0, 0.01, 0.01, 0.01])
+
+
+def test_cli_sweep_parquet_equals_its_csv_value_for_value(ssp, tmp_path):
+    pq = pytest.importorskip("pyarrow.parquet")
+    rows = [dict(TABLE[0], **{"cpg.adaptation": True}),
+            dict(TABLE[1], **{"cpg.adaptation": False}),
+            # A failed run: its error message and NaN metrics go in both files.
+            dict(TABLE[2], **{"cpg.adaptation": True, "human.model_file": "missing.osim"})]
+    common = {k: v for k, v in COMMON.items() if v != ""}
+    csv = tmp_path / "runs.csv"
+    frame = pd.DataFrame([{**common, **p} for p in rows])
+    frame.loc[1, "exo.disturbance_torque"] = None  # an empty field: as the scenario sets it
+    frame["cpg.adaptation"] = frame["cpg.adaptation"].map({True: "true", False: "false"})
+    frame.to_csv(csv, index=False)
+    outs = {}
+    for ext in ("csv", "parquet"):
+        outs[ext] = tmp_path / f"results.{ext}"
+        p = subprocess.run([str(MASTER), "sweep", str(ssp), "--table", str(csv), "--jobs", "2",
+                            "-o", str(outs[ext]), "--stop-time", str(STOP), "--quiet",
+                            "--param", "human.model_file="], capture_output=True, text=True)
+        assert p.returncode == 0, p.stderr
+    table = pq.read_table(outs["parquet"])
+    types = dict(zip(table.schema.names, map(str, table.schema.types)))
+    assert types["run"] == "int64" and types["cpg.adaptation"] == "bool"
+    assert types["exo.disturbance_joint"] == "int64" and types["human.body_mass"] == "double"
+    assert types["status"] == types["error"] == "string"
+    from_parquet, from_csv = table.to_pandas(), pd.read_csv(outs["csv"])
+    assert list(from_parquet.columns) == list(from_csv.columns)
+    assert list(from_parquet["status"]) == ["ok", "ok", "failed"]
+    assert "missing.osim" in from_parquet.loc[2, "error"]
+    assert pd.isna(from_parquet.loc[0, "error"]) and pd.isna(from_csv.loc[0, "error"])
+    assert math.isnan(from_parquet.loc[1, "exo.disturbance_torque"])
+    # The two runs unpacked the FMUs into different temporary folders, which messages name.
+    for f in (from_parquet, from_csv):
+        f["error"] = f["error"].str.replace(r"/tmp/cosim-master-[^/]+/", "TMP/", regex=True)
+    for name in from_csv.columns:
+        a, b = from_parquet[name].to_numpy(), from_csv[name].to_numpy()
+        if from_csv[name].dtype.kind == "f":
+            assert np.array_equal(a.astype("f8").view("u8"), b.view("u8")), name
+        else:
+            assert [None if pd.isna(x) else x for x in a] == \
+                   [None if pd.isna(x) else x for x in b], name
+
+
+SHIPPED = sorted((ROOT / "target" / "ssp").glob("*.ssp"))
+# Runs that leave the instances in another state: parameters away from their defaults, a run
+# that fails in initialization, one whose outputs stop being finite.
+USED = {"cpg.lambda_r_hip": 0.02, "cpg.adaptation": False, "exo.disturbance_torque": -30.0,
+        "exo.kp_r_knee": 250.0, "human.body_mass": 90.0, "human.model_file": ""}
+FAILS = {"human.model_file": "missing.osim"}
+DIVERGES = {"exo.gravity": 1e300}
+
+
+def bitwise(a, b):
+    assert list(a.columns) == list(b.columns)
+    return bit_mismatches({k: a[k].to_numpy() for k in a.columns},
+                          {k: b[k].to_numpy() for k in b.columns}, list(b.columns))
+
+
+@pytest.mark.parametrize("scenario", SHIPPED, ids=lambda p: p.stem)
+def test_reset_runs_equal_fresh_runs_after_other_failed_and_diverged_runs(scenario):
+    def fresh(params):
+        return exo_cosim.Session(scenario, reuse=False).run(params, stop_time=STOP)
+    default, used = fresh({}), fresh(USED)
+    s = exo_cosim.Session(scenario)
+    assert bitwise(s.run(USED, stop_time=STOP), used) == []
+    # Nothing set in the first run leaks into a run that sets nothing.
+    assert bitwise(s.run({}, stop_time=STOP), default) == []
+    for bad, kind in ((FAILS, "fails"), (DIVERGES, "diverges")):
+        with pytest.raises(exo_cosim.SimulationError) as e:
+            s.run(bad, stop_time=STOP)
+        if kind == "diverges":  # an output went NaN (a component may refuse it as an input)
+            assert re.search(r"\b(nan|inf)\b", str(e.value), re.I), e.value
+        assert bitwise(s.run({}, stop_time=STOP), default) == [], kind
+        assert bitwise(s.run(USED, stop_time=STOP), used) == [], kind
+    assert s.notes == []
