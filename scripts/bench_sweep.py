@@ -2,7 +2,8 @@
 """Benchmark of exo_cosim.sweep, all in one run of this script on the same machine:
 
 - bare: the runs one after the other in this process with one exo_cosim.Session
-  (`Session.run_raw`: fresh FMU instances, in-memory results, built-in metrics);
+  (`Session.run_raw`: FMU instances reset between runs, in-memory results, built-in metrics),
+  and the same with `Session(reuse=False)` (fresh instances every run);
 - `cosim-master sweep --jobs 1` and `--jobs 2` (threads) over the same table;
 - sweep on the LocalCluster `exo_cosim.sweep` starts by default (`exo_cosim._sweep.
   local_cluster`: one thread a worker, no worker profiler), of 1 worker process, then of 2;
@@ -10,12 +11,15 @@
   which covers the whole `exo_cosim.sweep` call (table check, task submission, runs, metrics,
   gathering).
 
-Reports the throughput of 2 workers over 1 (target ≥ 1.8×) and the per-run overhead of the
-1-worker sweep over a bare run (target ≤ 5 %), wall and CPU time (this process and the
-workers), and the load average (the machine is shared). The sweep results are checked to be
-identical to the bare runs'.
+The configurations run in rounds, each round every configuration once, in an order that
+rotates from round to round (other work on a shared machine then hits all of them alike).
+Reports medians over the rounds of the throughput of 2 workers over 1 (target ≥ 1.8×) and of
+the per-run overhead of the 1-worker sweep over a bare run (target ≤ 5 %), each ratio taken
+within a round; wall and CPU time (this process, which holds the LocalCluster's scheduler and
+nannies, the worker processes, the cosim-master child); how many rounds met each target; and
+the load average (the machine is shared). The sweep results are checked to be identical to the bare runs' in every round.
 
-Usage: .venv/bin/python scripts/bench_sweep.py [--runs 24] [--rounds 3] [--stop-time 20]
+Usage: .venv/bin/python scripts/bench_sweep.py [--runs 12] [--rounds 7] [--stop-time 20]
        [--out out/sweep]
 """
 import argparse
@@ -112,93 +116,153 @@ def identical(df, metrics):
     return True
 
 
+CONFIGS = ("bare", "bare_fresh", "sweep_1", "sweep_2", "cli_1", "cli_2")
+
+
+def one_round(order, ssp, rows, stop, sessions, clusters, tmp):
+    """Every configuration once, in `order`: {config: (wall, CPU, frame or metrics)} and the
+    1-worker sweep's time outside its tasks."""
+    got, outside = {}, None
+    for key in order:
+        if key.startswith("bare"):
+            got[key] = bare(sessions[key], rows, stop)
+        elif key.startswith("sweep_"):
+            client, pids = clusters[key]
+            w, c, df, compute = timed_sweep(ssp, rows, stop, client, pids)
+            got[key] = (w, c, df)
+            if key == "sweep_1":
+                outside = w - compute
+        else:
+            got[key] = cli_sweep(ssp, rows, stop, int(key[-1]), tmp)
+    return got, outside
+
+
+def paired(rounds_, f):
+    """f(round) for every round, with their median, smallest and largest."""
+    v = [f(r) for r in rounds_]
+    return dict(median=statistics.median(v), min=min(v), max=max(v), all=v)
+
+
 def measure(ssp, runs, stop, rounds):
-    """Rounds of (bare, 1 worker, 2 workers) over the same runs, interleaved so that load
-    from other processes hits all three alike; the best time of each over the rounds."""
+    """Rounds of every configuration over the same runs. The order of the configurations
+    rotates from round to round, so that no configuration always gets the same slot while
+    other processes load the machine; figures are medians over the rounds, and the ratios
+    are taken within each round (paired) before the median."""
     import exo_cosim
+    import pandas as pd
     rows = bench_table(runs)
     load0 = os.getloadavg()
-    session = exo_cosim.Session(ssp)
-    session.run_raw(rows[0], stop_time=stop)  # warm-up, as the workers get
-    res = {"bare": [], "sweep_1": [], "sweep_2": [], "cli_1": [], "cli_2": []}
-    same, outside = True, []
+    sessions = {"bare": exo_cosim.Session(ssp), "bare_fresh": exo_cosim.Session(ssp, reuse=False)}
+    for session in sessions.values():
+        session.run_raw(rows[0], stop_time=stop)  # warm-up, as the workers get
+    per_round, outside, loads, same = [], [], [], True
     with contextlib.ExitStack() as stack:
         tmp = pathlib.Path(stack.enter_context(tempfile.TemporaryDirectory()))
-        c1 = started(stack, ssp, 1, rows[0], stop)
-        c2 = started(stack, ssp, 2, rows[0], stop)
-        for _ in range(rounds):
-            w, c, metrics = bare(session, rows, stop)
-            res["bare"].append((w, c))
-            for key, (client, pids) in (("sweep_1", c1), ("sweep_2", c2)):
-                w, c, df, compute = timed_sweep(ssp, rows, stop, client, pids)
-                res[key].append((w, c))
-                if key == "sweep_1":
-                    outside.append(w - compute)
+        clusters = {f"sweep_{n}": started(stack, ssp, n, rows[0], stop) for n in (1, 2)}
+        for k in range(rounds):
+            order = CONFIGS[k % len(CONFIGS):] + CONFIGS[:k % len(CONFIGS)]
+            got, out1 = one_round(order, ssp, rows, stop, sessions, clusters, tmp)
+            metrics = got["bare"][2]
+            same = same and identical(pd.DataFrame(got["bare_fresh"][2]), metrics)
+            for key in CONFIGS[2:]:
+                df = got[key][2]
                 same = same and identical(df, metrics) and set(df["status"]) == {"ok"}
-            for jobs in (1, 2):
-                w, c, df = cli_sweep(ssp, rows, stop, jobs, tmp)
-                res[f"cli_{jobs}"].append((w, c))
-                same = same and identical(df, metrics) and set(df["status"]) == {"ok"}
-    # The best of the rounds: other processes on a shared machine only ever add time.
-    out = {k: dict(wall=min(w for w, _ in v), cpu=min(c for _, c in v),
-                   wall_median=statistics.median(w for w, _ in v),
-                   wall_all=[w for w, _ in v], cpu_all=[c for _, c in v]) for k, v in res.items()}
-    for v in out.values():
-        v.update(per_run=v["wall"] / runs, runs_per_s=runs / v["wall"])
-    return dict(runs=runs, rounds=rounds, stop_time=stop, cores=os.cpu_count(),
-                load_average_start=load0, load_average_end=os.getloadavg(), **out,
-                speedup_2_over_1=out["sweep_1"]["wall"] / out["sweep_2"]["wall"],
-                overhead_1_over_bare=out["sweep_1"]["wall"] / out["bare"]["wall"] - 1,
-                cpu_overhead_1_over_bare=out["sweep_1"]["cpu"] / out["bare"]["cpu"] - 1,
-                cli_speedup_2_over_1=out["cli_1"]["wall"] / out["cli_2"]["wall"],
-                outside_runs_per_run=statistics.median(outside) / runs,
-                identical=same)
+            per_round.append({key: (w, c) for key, (w, c, _) in got.items()})
+            outside.append(out1)
+            loads.append(os.getloadavg()[0])
+    out = {}
+    for key in CONFIGS:
+        walls, cpus = [r[key][0] for r in per_round], [r[key][1] for r in per_round]
+        wall, cpu = statistics.median(walls), statistics.median(cpus)
+        out[key] = dict(wall=wall, cpu=cpu, wall_min=min(walls), wall_max=max(walls),
+                        wall_all=walls, cpu_all=cpus, per_run=wall / runs,
+                        cpu_per_run=cpu / runs, runs_per_s=runs / wall)
+    wall = lambda key: lambda r: r[key][0]  # noqa: E731
+    cpu = lambda key: lambda r: r[key][1]  # noqa: E731
+    return dict(
+        runs=runs, rounds=rounds, stop_time=stop, cores=os.cpu_count(),
+        load_average_start=load0, load_average_rounds=loads, **out,
+        speedup_2_over_1=paired(per_round, lambda r: wall("sweep_1")(r) / wall("sweep_2")(r)),
+        cli_speedup_2_over_1=paired(per_round, lambda r: wall("cli_1")(r) / wall("cli_2")(r)),
+        overhead_1_over_bare=paired(per_round, lambda r: wall("sweep_1")(r) / wall("bare")(r) - 1),
+        cpu_overhead_1_over_bare=paired(per_round,
+                                        lambda r: cpu("sweep_1")(r) / cpu("bare")(r) - 1),
+        cpu_2_over_1=paired(per_round, lambda r: cpu("sweep_2")(r) / cpu("sweep_1")(r)),
+        cores_2=paired(per_round, lambda r: cpu("sweep_2")(r) / wall("sweep_2")(r)),
+        fresh_over_reuse=paired(per_round, lambda r: wall("bare_fresh")(r) / wall("bare")(r) - 1),
+        outside_runs_per_run=statistics.median(outside) / runs,
+        identical=same)
+
+
+def spread(p, fmt):
+    return f"{fmt(p['median'])} (rounds: {fmt(p['min'])} … {fmt(p['max'])})"
 
 
 def markdown(r):
-    ok2, ok5 = r["speedup_2_over_1"] >= 1.8, r["overhead_1_over_bare"] <= 0.05
-    la, lb = r["load_average_start"][0], r["load_average_end"][0]
+    sp, ov = r["speedup_2_over_1"], r["overhead_1_over_bare"]
+    ok2, ok5 = sp["median"] >= 1.8, ov["median"] <= 0.05
+    n2 = sum(x >= 1.8 for x in sp["all"])
+    n5 = sum(x <= 0.05 for x in ov["all"])
+    la = r["load_average_start"][0]
+    lr = r["load_average_rounds"]
+    pct = lambda x: f"{100 * x:+.1f} %"  # noqa: E731
+    times = lambda x: f"{x:.2f}×"  # noqa: E731
+    row = lambda name, k: (  # noqa: E731
+        f"| {name} | {r[k]['wall']:.2f} ({r[k]['wall_min']:.2f} … {r[k]['wall_max']:.2f}) | "
+        f"{r[k]['cpu']:.2f} | {r[k]['per_run']:.3f} | {r[k]['cpu_per_run']:.3f} | "
+        f"{r[k]['runs_per_s']:.2f} |")
     return "\n".join([
         "## Sweep benchmark", "",
         f"`.venv/bin/python scripts/bench_sweep.py --runs {r['runs']} --rounds {r['rounds']} "
         f"--stop-time {r['stop_time']:g}`: {r['rounds']} rounds of {r['runs']} runs of "
-        f"`paper_gait.ssp` ({r['stop_time']:g} s simulated each), in one run of the script; "
-        "each round runs them bare in-process with one `exo_cosim.Session`, then with "
-        "`exo_cosim.sweep` on a LocalCluster of 1 and of 2 worker processes (started and "
-        "warmed up by one run before the rounds). Times are the best of the rounds (other "
-        "processes on a shared machine only add time; every round's times are in "
-        f"`benchmark.json`). Machine: {r['cores']} cores, shared (load average "
-        f"{la:.1f} at the start, {lb:.1f} at the end).", "",
-        "| | wall (s) | CPU (s) | per run (s) | runs/s |", "|---|---|---|---|---|",
-        f"| bare runs, one Session | {r['bare']['wall']:.2f} | {r['bare']['cpu']:.2f} | "
-        f"{r['bare']['per_run']:.3f} | {1 / r['bare']['per_run']:.2f} |",
-        f"| sweep, 1 worker | {r['sweep_1']['wall']:.2f} | {r['sweep_1']['cpu']:.2f} | "
-        f"{r['sweep_1']['per_run']:.3f} | {r['sweep_1']['runs_per_s']:.2f} |",
-        f"| sweep, 2 workers | {r['sweep_2']['wall']:.2f} | {r['sweep_2']['cpu']:.2f} | "
-        f"{r['sweep_2']['per_run']:.3f} | {r['sweep_2']['runs_per_s']:.2f} |",
-        *[f"| `cosim-master sweep --jobs {j}` (threads; process start, unpacking, CSV "
-          f"included) | {r[k]['wall']:.2f} | {r[k]['cpu']:.2f} | {r[k]['per_run']:.3f} | "
-          f"{r[k]['runs_per_s']:.2f} |" for j, k in ((1, "cli_1"), (2, "cli_2"))], "",
-        f"- throughput, 2 workers over 1: **{r['speedup_2_over_1']:.2f}×** (target ≥ 1.8×: "
-        f"{'met' if ok2 else 'not met'})",
-        f"- `cosim-master sweep`, 2 threads over 1: {r['cli_speedup_2_over_1']:.2f}×",
+        f"`paper_gait.ssp` ({r['stop_time']:g} s simulated each), in one run of the script. "
+        "Each round runs every configuration once, in an order that rotates from round to "
+        "round: bare in-process runs with one `exo_cosim.Session` (also with `reuse=False`: "
+        "fresh FMU instances every run), `exo_cosim.sweep` on a "
+        "LocalCluster of 1 and of 2 worker processes (started and warmed up by one run before "
+        "the rounds), and `cosim-master sweep --jobs 1` and `--jobs 2`. All but the `reuse=False` "
+        "one reuse their FMU instances (fmi2Reset between runs). Times are medians over the rounds "
+        "(smallest … largest in brackets); ratios are taken within each round, then the "
+        "median. CPU time is user + system of every process involved (this one, which holds "
+        "the LocalCluster's scheduler and nannies; the workers; the `cosim-master` child). "
+        f"Machine: {r['cores']} cores, shared "
+        f"with other work: load average {la:.1f} at the start, "
+        f"{min(lr):.1f} … {max(lr):.1f} after the rounds.", "",
+        "| | wall (s) | CPU (s) | wall per run (s) | CPU per run (s) | runs/s |",
+        "|---|---|---|---|---|---|",
+        row("bare runs, one Session", "bare"),
+        row("bare runs, one Session, fresh instances every run", "bare_fresh"),
+        row("sweep, 1 worker", "sweep_1"),
+        row("sweep, 2 workers", "sweep_2"),
+        row("`cosim-master sweep --jobs 1` (process start, unpacking, CSV included)", "cli_1"),
+        row("`cosim-master sweep --jobs 2` (threads)", "cli_2"), "",
+        f"- throughput, 2 workers over 1: **{spread(sp, times)}**; target ≥ 1.8×: "
+        f"{'met' if ok2 else 'NOT met'} by the median, in {n2} of {r['rounds']} rounds",
+        f"- CPU per run, 2 workers over 1: {spread(r['cpu_2_over_1'], times)} (1.00× is "
+        "perfect scaling); cores the 2-worker sweep obtained (its CPU time over its wall "
+        f"time): {spread(r['cores_2'], lambda x: f'{x:.2f}')} of {r['cores']}: on a shared "
+        "machine the rest went to other work",
+        f"- `cosim-master sweep`, 2 threads over 1: {spread(r['cli_speedup_2_over_1'], times)}",
+        f"- per-run overhead of the 1-worker sweep over a bare run: **{spread(ov, pct)}** by "
+        f"wall time; target ≤ 5 %: {'met' if ok5 else 'NOT met'} by the median, in {n5} of "
+        f"{r['rounds']} rounds; by CPU time {spread(r['cpu_overhead_1_over_bare'], pct)} "
+        "(worker and caller against the caller alone)",
+        f"- bare runs re-instantiating the FMUs every run over bare runs on reset instances: "
+        f"{spread(r['fresh_over_reuse'], pct)} by wall time",
         f"- time of the 1-worker sweep outside the runs themselves (its wall time minus the "
         "worker's task compute time: checking the table, shipping the SSP, scheduling, "
         f"gathering): {1e3 * r['outside_runs_per_run']:.1f} ms per run, "
         f"{100 * r['outside_runs_per_run'] / r['bare']['per_run']:.1f} % of a bare run "
         "(median of the rounds)",
-        f"- per-run overhead of the 1-worker sweep over a bare run: "
-        f"**{100 * r['overhead_1_over_bare']:+.1f} %** by wall time (target ≤ 5 %: "
-        f"{'met' if ok5 else 'not met'}), {100 * r['cpu_overhead_1_over_bare']:+.1f} % by CPU "
-        "time (workers and caller)",
         f"- results: {'identical to the bare runs' if r['identical'] else 'DIFFER from the bare runs'}"
-        " (every built-in metric of every run, bit for bit, also `cosim-master sweep`'s)", ""])
+        " (every built-in metric of every run in every round, bit for bit, also "
+        "`cosim-master sweep`'s)", ""])
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--runs", type=int, default=24, help="runs per round")
-    ap.add_argument("--rounds", type=int, default=3)
+    ap.add_argument("--runs", type=int, default=12, help="runs per round")
+    ap.add_argument("--rounds", type=int, default=7)
     ap.add_argument("--stop-time", type=float, default=20.0)
     ap.add_argument("--out", default=str(ROOT / "out" / "sweep"))
     a = ap.parse_args(argv)

@@ -39,3 +39,23 @@ def test_cosim_master_and_fmpy_loop_agree_exactly(tmp_path):
         assert set(r["fmpy"]["do_step_median"]) == {"exo", "human", "cpg"}
     md = (tmp_path / "benchmark.md").read_text()
     assert md.startswith("## Benchmark") and "1407" in md
+
+
+def test_sweep_benchmark_runs_every_configuration_with_identical_results(tmp_path):
+    pytest.importorskip("exo_cosim")
+    pytest.importorskip("distributed")
+    spec = importlib.util.spec_from_file_location("bench_sweep",
+                                                  ROOT / "scripts" / "bench_sweep.py")
+    sweep_bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(sweep_bench)
+    assert sweep_bench.main(["--runs", "2", "--rounds", "2", "--stop-time", "1",
+                             "--out", str(tmp_path)]) == 0
+    res = json.loads((tmp_path / "benchmark.json").read_text())
+    assert res["identical"] and res["rounds"] == 2
+    for key in sweep_bench.CONFIGS:
+        assert len(res[key]["wall_all"]) == 2 and res[key]["cpu"] > 0, key
+    # Paired ratios: one a round, and the median is theirs.
+    sp = res["speedup_2_over_1"]
+    assert len(sp["all"]) == 2 and sp["min"] <= sp["median"] <= sp["max"]
+    md = (tmp_path / "benchmark.md").read_text()
+    assert md.startswith("## Sweep benchmark") and "medians over the rounds" in md
