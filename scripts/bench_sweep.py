@@ -119,11 +119,21 @@ def identical(df, metrics):
 CONFIGS = ("bare", "bare_fresh", "sweep_1", "sweep_2", "cli_1", "cli_2")
 
 
+def machine_busy():
+    """CPU seconds the whole machine has been busy (every process, from /proc/stat)."""
+    with open("/proc/stat") as f:
+        ticks = [int(x) for x in f.readline().split()[1:]]
+    idle = ticks[3] + ticks[4]  # idle, iowait
+    return (sum(ticks[:8]) - idle) / os.sysconf("SC_CLK_TCK")
+
+
 def one_round(order, ssp, rows, stop, sessions, clusters, tmp):
-    """Every configuration once, in `order`: {config: (wall, CPU, frame or metrics)} and the
-    1-worker sweep's time outside its tasks."""
-    got, outside = {}, None
+    """Every configuration once, in `order`: {config: (wall, CPU, frame or metrics)}, the CPU
+    seconds other processes used meanwhile {config: seconds}, and the 1-worker sweep's time
+    outside its tasks."""
+    got, other, outside = {}, {}, None
     for key in order:
+        busy0 = machine_busy()
         if key.startswith("bare"):
             got[key] = bare(sessions[key], rows, stop)
         elif key.startswith("sweep_"):
@@ -134,7 +144,8 @@ def one_round(order, ssp, rows, stop, sessions, clusters, tmp):
                 outside = w - compute
         else:
             got[key] = cli_sweep(ssp, rows, stop, int(key[-1]), tmp)
-    return got, outside
+        other[key] = max(machine_busy() - busy0 - got[key][1], 0.0)
+    return got, other, outside
 
 
 def paired(rounds_, f):
@@ -161,21 +172,23 @@ def measure(ssp, runs, stop, rounds):
         clusters = {f"sweep_{n}": started(stack, ssp, n, rows[0], stop) for n in (1, 2)}
         for k in range(rounds):
             order = CONFIGS[k % len(CONFIGS):] + CONFIGS[:k % len(CONFIGS)]
-            got, out1 = one_round(order, ssp, rows, stop, sessions, clusters, tmp)
+            got, other, out1 = one_round(order, ssp, rows, stop, sessions, clusters, tmp)
             metrics = got["bare"][2]
             same = same and identical(pd.DataFrame(got["bare_fresh"][2]), metrics)
             for key in CONFIGS[2:]:
                 df = got[key][2]
                 same = same and identical(df, metrics) and set(df["status"]) == {"ok"}
-            per_round.append({key: (w, c) for key, (w, c, _) in got.items()})
+            per_round.append({key: (w, c, other[key] / w) for key, (w, c, _) in got.items()})
             outside.append(out1)
             loads.append(os.getloadavg()[0])
     out = {}
     for key in CONFIGS:
         walls, cpus = [r[key][0] for r in per_round], [r[key][1] for r in per_round]
+        others = [r[key][2] for r in per_round]
         wall, cpu = statistics.median(walls), statistics.median(cpus)
         out[key] = dict(wall=wall, cpu=cpu, wall_min=min(walls), wall_max=max(walls),
-                        wall_all=walls, cpu_all=cpus, per_run=wall / runs,
+                        wall_all=walls, cpu_all=cpus, other_cores_all=others,
+                        per_run=wall / runs,
                         cpu_per_run=cpu / runs, runs_per_s=runs / wall)
     wall = lambda key: lambda r: r[key][0]  # noqa: E731
     cpu = lambda key: lambda r: r[key][1]  # noqa: E731
@@ -189,9 +202,23 @@ def measure(ssp, runs, stop, rounds):
                                         lambda r: cpu("sweep_1")(r) / cpu("bare")(r) - 1),
         cpu_2_over_1=paired(per_round, lambda r: cpu("sweep_2")(r) / cpu("sweep_1")(r)),
         cores_2=paired(per_round, lambda r: cpu("sweep_2")(r) / wall("sweep_2")(r)),
+        others_2=paired(per_round, lambda r: r["sweep_2"][2]),
+        quiet=quiet_rounds(per_round),
         fresh_over_reuse=paired(per_round, lambda r: wall("bare_fresh")(r) / wall("bare")(r) - 1),
         outside_runs_per_run=statistics.median(outside) / runs,
         identical=same)
+
+
+#: Other processes' CPU, in cores, below which a round counts as quiet for the scaling.
+QUIET_CORES = 0.2
+
+
+def quiet_rounds(per_round):
+    """The 2-over-1 throughput of the rounds in which other processes used less than
+    QUIET_CORES during both sweeps."""
+    q = [r["sweep_1"][0] / r["sweep_2"][0] for r in per_round
+         if max(r["sweep_1"][2], r["sweep_2"][2]) < QUIET_CORES]
+    return dict(rounds=len(q), all=q, median=statistics.median(q) if q else None)
 
 
 def spread(p, fmt):
@@ -240,8 +267,14 @@ def markdown(r):
         f"{'met' if ok2 else 'NOT met'} by the median, in {n2} of {r['rounds']} rounds",
         f"- CPU per run, 2 workers over 1: {spread(r['cpu_2_over_1'], times)} (1.00× is "
         "perfect scaling); cores the 2-worker sweep obtained (its CPU time over its wall "
-        f"time): {spread(r['cores_2'], lambda x: f'{x:.2f}')} of {r['cores']}: on a shared "
-        "machine the rest went to other work",
+        f"time): {spread(r['cores_2'], lambda x: f'{x:.2f}')} of {r['cores']}, while other "
+        f"processes on the machine used {spread(r['others_2'], lambda x: f'{x:.2f}')} cores "
+        "(from /proc/stat)",
+        f"- rounds in which other processes used under {QUIET_CORES:g} core during both "
+        f"sweeps: {r['quiet']['rounds']} of {r['rounds']}"
+        + (f"; their 2-over-1 throughput: median {r['quiet']['median']:.2f}× ("
+           + ", ".join(f"{x:.2f}×" for x in r['quiet']['all']) + ")"
+           if r['quiet']['rounds'] else ""),
         f"- `cosim-master sweep`, 2 threads over 1: {spread(r['cli_speedup_2_over_1'], times)}",
         f"- per-run overhead of the 1-worker sweep over a bare run: **{spread(ov, pct)}** by "
         f"wall time; target ≤ 5 %: {'met' if ok5 else 'NOT met'} by the median, in {n5} of "
