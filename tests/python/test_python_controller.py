@@ -140,3 +140,26 @@ def test_fmpy_gives_the_same_values(built, run, tmp_path):
     diff = np.abs(expected - data)
     worst = np.unravel_index(int(np.argmax(diff)), diff.shape)
     assert diff.max() <= 1e-12, f"{header[worst[1]]} at t = {data[worst[0], 0]}: {diff.max()}"
+
+
+def test_a_sweep_resets_the_pythonfmu_controller_between_runs(built, tmp_path):
+    """cosim-master sweep reuses the instances (fmi2Reset between runs) of an FMU exported by
+    another tool too: the table equals the one from fresh instances for every run, and the
+    third run, a repeat of the first, equals it."""
+    _, ssp = built
+    table = tmp_path / "runs.csv"
+    table.write_text("exo.kp_r_hip,exo.disturbance_torque\n400,-20\n250,-35\n400,-20\n")
+    outs = {}
+    for mode in ("reuse", "fresh"):
+        outs[mode] = tmp_path / f"{mode}.csv"
+        args = [str(master_binary()), "sweep", str(ssp), "--table", str(table), "--jobs", "1",
+                "-o", str(outs[mode]), "--stop-time", "3"]
+        p = subprocess.run(args + (["--fresh-instances"] if mode == "fresh" else []),
+                           capture_output=True, text=True, env=venv_env())
+        assert p.returncode == 0, p.stderr
+        assert "note:" not in p.stderr, p.stderr  # no fmi2Reset failed
+    reuse, fresh = outs["reuse"].read_text(), outs["fresh"].read_text()
+    assert reuse == fresh
+    rows = [r.split(",", 1)[1] for r in reuse.splitlines()[1:]]
+    assert len(rows) == 3 and rows[0] == rows[2] != rows[1]
+    assert ",ok," in rows[0]
