@@ -116,6 +116,29 @@ def identical(df, metrics):
     return True
 
 
+def idle_cpu(tuned, seconds=3.0):
+    """Cores an idle 1-worker LocalCluster takes (this process, which holds its scheduler and
+    nanny, plus the worker), with exo_cosim's settings (`tuned`) or dask's defaults but for the
+    profiler."""
+    import dask
+    from distributed import Client, LocalCluster
+    from exo_cosim._sweep import local_cluster
+    with contextlib.ExitStack() as stack:
+        if tuned:
+            cluster = stack.enter_context(local_cluster(1))
+        else:
+            with dask.config.set({"distributed.worker.profile.enabled": False}):
+                cluster = stack.enter_context(LocalCluster(
+                    n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None))
+        client = stack.enter_context(Client(cluster))
+        pids = list(client.run(os.getpid).values())
+        time.sleep(1.0)
+        c0, p0, w0 = cpu_of(pids), time.process_time(), time.perf_counter()
+        time.sleep(seconds)
+        cpu = cpu_of(pids) - c0 + time.process_time() - p0
+        return cpu / (time.perf_counter() - w0)
+
+
 CONFIGS = ("bare", "bare_fresh", "sweep_1", "sweep_2", "cli_1", "cli_2")
 
 
@@ -206,6 +229,7 @@ def measure(ssp, runs, stop, rounds):
         quiet=quiet_rounds(per_round),
         fresh_over_reuse=paired(per_round, lambda r: wall("bare_fresh")(r) / wall("bare")(r) - 1),
         outside_runs_per_run=statistics.median(outside) / runs,
+        idle_cores=dict(tuned=idle_cpu(True), defaults=idle_cpu(False)),
         identical=same)
 
 
@@ -287,6 +311,10 @@ def markdown(r):
         f"gathering): {1e3 * r['outside_runs_per_run']:.1f} ms per run, "
         f"{100 * r['outside_runs_per_run'] / r['bare']['per_run']:.1f} % of a bare run "
         "(median of the rounds)",
+        f"- an idle 1-worker LocalCluster (caller and worker) takes "
+        f"{100 * r['idle_cores']['tuned']:.1f} % of a core with the settings "
+        "`exo_cosim.sweep` starts it with (`exo_cosim._sweep.LOCAL_CLUSTER_CONFIG`), "
+        f"{100 * r['idle_cores']['defaults']:.1f} % with dask's defaults (profiler off in both)",
         f"- results: {'identical to the bare runs' if r['identical'] else 'DIFFER from the bare runs'}"
         " (every built-in metric of every run in every round, bit for bit, also "
         "`cosim-master sweep`'s)", ""])

@@ -168,14 +168,26 @@ class _Progress:
         sys.stderr.flush()
 
 
+#: Settings of the LocalCluster ``sweep`` starts: no statistical profiler (it samples every
+#: thread's stack every 10 ms: several per cent of a run's time, measured by
+#: scripts/bench_sweep.py), and the event-loop watchdog, system monitor and memory monitors
+#: polling every second or more instead of every 20 to 500 ms (the idle cluster's own CPU time,
+#: which scripts/bench_sweep.py measures against dask's defaults).
+LOCAL_CLUSTER_CONFIG = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.worker.memory.monitor-interval": "1s",
+    "distributed.nanny.memory.monitor-interval": "1s",
+}
+
+
 def local_cluster(n_workers: int | None = None):
     """The LocalCluster ``sweep`` starts: ``n_workers`` processes (default one per core) of
-    one thread each, without the dashboard and without the workers' statistical profiler
-    (which samples every thread's stack every 10 ms: several per cent of a run's time, measured
-    by scripts/bench_sweep.py)."""
+    one thread each, without the dashboard, with ``LOCAL_CLUSTER_CONFIG``."""
     import dask
     from distributed import LocalCluster
-    with dask.config.set({"distributed.worker.profile.enabled": False}):
+    with dask.config.set(LOCAL_CLUSTER_CONFIG):
         return LocalCluster(n_workers=n_workers or os.cpu_count() or 1, threads_per_worker=1,
                             processes=True, dashboard_address=None)
 

@@ -57,5 +57,7 @@ def test_sweep_benchmark_runs_every_configuration_with_identical_results(tmp_pat
     # Paired ratios: one a round, and the median is theirs.
     sp = res["speedup_2_over_1"]
     assert len(sp["all"]) == 2 and sp["min"] <= sp["median"] <= sp["max"]
+    # The cluster exo_cosim.sweep starts polls less than dask's defaults (CPU time, not wall).
+    assert res["idle_cores"]["tuned"] < res["idle_cores"]["defaults"]
     md = (tmp_path / "benchmark.md").read_text()
     assert md.startswith("## Sweep benchmark") and "medians over the rounds" in md
