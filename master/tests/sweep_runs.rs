@@ -164,6 +164,7 @@ fn sweep_refuses_a_bad_column_before_running() {
 }
 
 /// A field of a Parquet row as the CSV writes it (missing: an empty field).
+#[cfg(feature = "parquet")]
 fn as_csv_text(f: &parquet::record::Field) -> String {
     use parquet::record::Field;
     match f {
@@ -176,6 +177,7 @@ fn as_csv_text(f: &parquet::record::Field) -> String {
     }
 }
 
+#[cfg(feature = "parquet")]
 #[test]
 fn sweep_writes_parquet_with_the_csv_columns_and_values() {
     use parquet::file::reader::{FileReader, SerializedFileReader};

@@ -252,7 +252,10 @@ mod tests {
     #[test]
     fn formats_by_extension_and_typed_parameter_columns() {
         assert_eq!(Format::of(Path::new("a/results.csv")).unwrap(), Format::Csv);
-        assert_eq!(Format::of(Path::new("R.PARQUET")).unwrap(), Format::Parquet);
+        match Format::of(Path::new("R.PARQUET")) {
+            Ok(f) => assert!(cfg!(feature = "parquet") && f == Format::Parquet),
+            Err(e) => assert!(!cfg!(feature = "parquet") && e.to_string().contains("without")),
+        }
         let e = Format::of(Path::new("results.xlsx")).unwrap_err();
         assert_eq!(e.exit_code(), crate::error::exit_code::USAGE);
         assert!(e.to_string().contains("results.xlsx"), "{e}");
