@@ -1,9 +1,10 @@
 """Parameter studies on dask.distributed: ``exo_cosim.sweep`` and ``exo_cosim.grid``.
 
 Every run is one task. A worker loads the scenario once (the SSP's bytes are shipped to the
-workers, so they need not share a file system with the caller) and gives every run fresh FMU
-instances; a run that fails is a row with its error, and the tasks of a worker that dies are
-rerun on another worker (dask's ``allowed-failures``, then ``retries``). Rows come back in table
+workers, so they need not share a file system with the caller) and resets its FMU instances
+(fmi2Reset) between runs rather than instantiating them again, each run giving the values of
+fresh instances; a run that fails is a row with its error, and the tasks of a worker that dies
+are rerun on another worker (dask's ``allowed-failures``, then ``retries``). Rows come back in table
 order and every run is independent and deterministic, so the table is the same for any number
 of workers and any order of completion.
 """
@@ -167,14 +168,26 @@ class _Progress:
         sys.stderr.flush()
 
 
+#: Settings of the LocalCluster ``sweep`` starts: no statistical profiler (it samples every
+#: thread's stack every 10 ms: several per cent of a run's time, measured by
+#: scripts/bench_sweep.py), and the event-loop watchdog, system monitor and memory monitors
+#: polling every second or more instead of every 20 to 500 ms (the idle cluster's own CPU time,
+#: which scripts/bench_sweep.py measures against dask's defaults).
+LOCAL_CLUSTER_CONFIG = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.worker.memory.monitor-interval": "1s",
+    "distributed.nanny.memory.monitor-interval": "1s",
+}
+
+
 def local_cluster(n_workers: int | None = None):
     """The LocalCluster ``sweep`` starts: ``n_workers`` processes (default one per core) of
-    one thread each, without the dashboard and without the workers' statistical profiler
-    (which samples every thread's stack every 10 ms: several per cent of a run's time, measured
-    by scripts/bench_sweep.py)."""
+    one thread each, without the dashboard, with ``LOCAL_CLUSTER_CONFIG``."""
     import dask
     from distributed import LocalCluster
-    with dask.config.set({"distributed.worker.profile.enabled": False}):
+    with dask.config.set(LOCAL_CLUSTER_CONFIG):
         return LocalCluster(n_workers=n_workers or os.cpu_count() or 1, threads_per_worker=1,
                             processes=True, dashboard_address=None)
 
