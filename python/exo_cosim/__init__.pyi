@@ -46,4 +46,5 @@ def sweep(ssp: str | PathLike[str], table: Any,
           step: float | None = None, record: Sequence[str] | None = None,
           algorithm: str = "jacobi", settle: float = 2.0,
           timeseries: str | PathLike[str] | None = None, n_workers: int | None = None,
-          retries: int = 2, progress: bool = True) -> pd.DataFrame: ...
+          retries: int = 2, progress: bool = True,
+          batch_size: int | None = None) -> pd.DataFrame: ...

@@ -129,6 +129,18 @@ def _run_task(scenario: tuple[str, str], data: bytes, run: int, params: dict[str
     return row
 
 
+def _run_batch(scenario: tuple[str, str], data: bytes, batch: list[tuple[int, dict[str, Any]]],
+               options: dict[str, Any], functions: dict[str, Metric],
+               timeseries: str | None) -> list[dict[str, Any]]:
+    """The runs of one batch on a worker, one after the other: their result rows."""
+    return [_run_task(scenario, data, run, params, options, functions, timeseries)
+            for run, params in batch]
+
+
+def _identity(x: Any) -> Any:
+    return x
+
+
 def _write_timeseries(folder: str, run: int, cols: dict[str, Any]) -> None:
     """The run's time series as FOLDER/run=N/part-0.parquet (a Hive-partitioned data set)."""
     import pyarrow.parquet as pq
@@ -224,7 +236,8 @@ def sweep(ssp: str | os.PathLike, table: Any, metrics: Any = None, client: Any =
           stop_time: float | None = None, step: float | None = None,
           record: Sequence[str] | None = None, algorithm: str = "jacobi",
           settle: float = DEFAULT_SETTLE_S, timeseries: str | os.PathLike | None = None,
-          n_workers: int | None = None, retries: int = 2, progress: bool = True):
+          n_workers: int | None = None, retries: int = 2, progress: bool = True,
+          batch_size: int | None = None):
     """Runs ``ssp`` once per row of ``table`` on dask.distributed; returns a DataFrame with one
     row per run: ``run`` (the row's index), the parameters, ``status`` ("ok" / "failed"),
     ``exit_code`` and ``error`` (the master's), ``end_time``, ``steps``, the built-in metrics
@@ -246,6 +259,10 @@ def sweep(ssp: str | os.PathLike, table: Any, metrics: Any = None, client: Any =
       ``FOLDER/run=N/part-0.parquet`` (read back with ``pandas.read_parquet(FOLDER)``). The
       workers write it, so on a cluster it must be a path they share.
 
+    - ``batch_size``: runs per dask task (default: about eight tasks per worker thread, at
+      most 64 runs a task, so that dask's cost per task stays a small share of the runs'
+      time while the workers stay evenly loaded).
+
     Every row is checked (names, types, record patterns) before anything runs: a bad name
     raises ``UsageError`` naming the row and the variable.
     """
@@ -257,6 +274,8 @@ def sweep(ssp: str | os.PathLike, table: Any, metrics: Any = None, client: Any =
                    record=list(record) if record is not None else None, algorithm=algorithm,
                    settle=settle)
     _check(ssp, rows, common, options)
+    if batch_size is not None and (not isinstance(batch_size, int) or batch_size < 1):
+        raise UsageError(f"batch_size = {batch_size!r}: must be a positive integer")
     with open(ssp, "rb") as f:
         data = f.read()
     digest = hashlib.sha256(data).hexdigest()
@@ -264,13 +283,15 @@ def sweep(ssp: str | os.PathLike, table: Any, metrics: Any = None, client: Any =
     folder = os.path.abspath(os.fspath(timeseries)) if timeseries is not None else None
     c, cluster = _client(client, n_workers)
     try:
-        blob = c.scatter(data, broadcast=True, hash=False)
-        scenario = (digest, os.path.splitext(ssp)[1])
-        futures = [c.submit(_run_task, scenario, blob, i, {**common, **p}, options, functions, folder,
-                            key=f"exo_cosim-run-{digest[:12]}-{i}-{time.time_ns()}",
-                            retries=retries)
-                   for i, p in enumerate(rows)]
-        out = _gather(futures, rows, common, _Progress(len(rows), progress))
+        # The scenario's bytes as a task of their own (not scattered data): if the workers
+        # holding them die, the scheduler recomputes them from the task instead of losing
+        # every run that depends on them.
+        blob = c.submit(_identity, data, key=f"exo_cosim-ssp-{digest[:12]}-{time.time_ns()}")
+        task = _Tasks(c, (digest, os.path.splitext(ssp)[1]), blob, options, functions, folder,
+                      retries)
+        runs = [(i, {**common, **p}) for i, p in enumerate(rows)]
+        size = batch_size or _auto_batch(len(runs), _threads(c))
+        out = _gather(task, _batches(runs, size), _Progress(len(rows), progress))
     finally:
         if cluster is not None:
             c.close()
@@ -281,20 +302,67 @@ def sweep(ssp: str | os.PathLike, table: Any, metrics: Any = None, client: Any =
     return frame[first + rest]
 
 
-def _gather(futures: list, rows: list[dict[str, Any]], common: dict[str, Any],
-            bar: _Progress) -> list[dict[str, Any]]:
-    """The rows in table order; a task that could not be run at all (its workers kept dying)
-    is a failed row."""
+class _Tasks:
+    """Submits batches of runs to the client with the sweep's fixed arguments."""
+
+    def __init__(self, client, scenario, blob, options, functions, folder, retries):
+        self.client, self.scenario, self.blob = client, scenario, blob
+        self.options, self.functions, self.folder, self.retries = (options, functions, folder,
+                                                                   retries)
+
+    def submit(self, batch: list[tuple[int, dict[str, Any]]]):
+        first, last = batch[0][0], batch[-1][0]
+        return self.client.submit(
+            _run_batch, self.scenario, self.blob, batch, self.options, self.functions,
+            self.folder, retries=self.retries,
+            key=f"exo_cosim-runs-{self.scenario[0][:12]}-{first}-{last}-{time.time_ns()}")
+
+
+def _threads(client: Any) -> int:
+    """The worker threads the client's cluster has now (at least 1)."""
+    try:
+        workers = client.scheduler_info().get("workers", {})
+        return max(sum(int(w.get("nthreads", 1)) for w in workers.values()), 1)
+    except Exception:  # an unreachable scheduler shows in the first submit
+        return 1
+
+
+def _auto_batch(n: int, threads: int) -> int:
+    """Runs per task: about eight tasks per worker thread, at most 64 runs a task."""
+    return max(1, min(64, math.ceil(n / (8 * threads))))
+
+
+def _batches(runs: list, size: int) -> list[list]:
+    return [runs[k:k + size] for k in range(0, len(runs), size)]
+
+
+def _failed_row(run: int, params: dict[str, Any], e: Exception) -> dict[str, Any]:
+    return {"run": run, **params, "status": "failed", "exit_code": 1,
+            "error": f"task failed: {type(e).__name__}: {e}", "end_time": math.nan, "steps": 0}
+
+
+def _gather(task: _Tasks, batches: list[list], bar: _Progress) -> list[dict[str, Any]]:
+    """The rows in table order. A batch whose task could not be run at all (its workers kept
+    dying) is run again one run a task; a single run that still cannot be run is a failed
+    row."""
     from distributed import as_completed
-    index = {f.key: i for i, f in enumerate(futures)}
-    out: list[dict[str, Any] | None] = [None] * len(futures)
-    for fut in as_completed(futures):
-        i = index[fut.key]
+    futures = [task.submit(b) for b in batches]
+    pending = {f.key: b for f, b in zip(futures, batches)}
+    out: dict[int, dict[str, Any]] = {}
+    done = as_completed(futures)
+    for fut in done:
+        batch = pending.pop(fut.key)
         try:
-            out[i] = fut.result()
+            rows = fut.result()
         except Exception as e:
-            out[i] = {"run": i, **common, **rows[i], "status": "failed", "exit_code": 1,
-                      "error": f"task failed: {type(e).__name__}: {e}",
-                      "end_time": math.nan, "steps": 0}
-        bar.update(out[i]["status"] != "ok")
-    return [r for r in out if r is not None]
+            if len(batch) > 1:
+                for run in batch:
+                    f = task.submit([run])
+                    pending[f.key] = [run]
+                    done.add(f)
+                continue
+            rows = [_failed_row(*batch[0], e)]
+        for row in rows:
+            out[row["run"]] = row
+            bar.update(row["status"] != "ok")
+    return [out[i] for i in sorted(out)]

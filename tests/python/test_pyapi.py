@@ -181,6 +181,38 @@ def test_the_runs_of_a_worker_that_dies_are_retried(ssp, cluster, tmp_path):
     assert_same_metrics(df, sequential(ssp)[:2])
 
 
+@pytest.mark.parametrize("batch_size", [1, 3])
+def test_batches_of_any_size_give_the_same_table(ssp, cluster, batch_size):
+    df = exo_cosim.sweep(ssp, TABLE, client=cluster, params=COMMON, stop_time=STOP,
+                         progress=False, batch_size=batch_size)
+    assert list(df["run"]) == [0, 1, 2, 3] and set(df["status"]) == {"ok"}
+    assert_same_metrics(df, sequential(ssp))
+
+
+def kill_on(peak):
+    """A metric that kills its worker process for the run whose right-hip peak is `peak`."""
+    def metric(frame):
+        if float(frame["human.tau_int_r_hip"].abs().max()) == peak:
+            os._exit(1)
+        return 0.0
+    return metric
+
+
+def test_a_run_that_kills_its_worker_fails_alone_in_its_batch(ssp, cluster):
+    """The batch of all four runs dies with its worker every time; run again one run a task,
+    only the run that kills its worker is a failed row."""
+    peak = {"peak": lambda d: float(d["human.tau_int_r_hip"].abs().max())}
+    first = exo_cosim.sweep(ssp, TABLE, metrics=peak, client=cluster, params=COMMON,
+                            stop_time=STOP, progress=False)
+    df = exo_cosim.sweep(ssp, TABLE, metrics={"m": kill_on(first.loc[1, "peak"])},
+                         client=cluster, params=COMMON, stop_time=STOP, progress=False,
+                         batch_size=4, retries=0)
+    assert list(df["status"]) == ["ok", "failed", "ok", "ok"], list(df["error"])
+    assert "task failed" in df.loc[1, "error"]
+    ok = [0, 2, 3]
+    assert_same_metrics(df.loc[ok].reset_index(drop=True), [sequential(ssp)[i] for i in ok])
+
+
 class NoCluster:
     """A client that must not be used: any attribute access fails the test."""
 
