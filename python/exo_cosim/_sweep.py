@@ -1,12 +1,15 @@
 """Parameter studies on dask.distributed: ``exo_cosim.sweep`` and ``exo_cosim.grid``.
 
-Every run is one task. A worker loads the scenario once (the SSP's bytes are shipped to the
+The runs go to the workers in batches, one task a batch (FMPy's parameter-variation example
+maps over the partitions of a bag the same way), so that dask's own cost per task is shared by
+the runs of a batch. A worker loads the scenario once (the SSP's bytes are shipped to the
 workers, so they need not share a file system with the caller) and resets its FMU instances
 (fmi2Reset) between runs rather than instantiating them again, each run giving the values of
 fresh instances; a run that fails is a row with its error, and the tasks of a worker that dies
-are rerun on another worker (dask's ``allowed-failures``, then ``retries``). Rows come back in table
-order and every run is independent and deterministic, so the table is the same for any number
-of workers and any order of completion.
+are rerun on another worker (dask's ``allowed-failures``, then ``retries``); a batch that still
+fails is run again one run a task, so that only the run that kills its worker is lost. Rows
+come back in table order and every run is independent and deterministic, so the table is the
+same for any number of workers, any batch size and any order of completion.
 """
 from __future__ import annotations
 
