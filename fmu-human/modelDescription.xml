@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="human" guid="{a417db37-af9d-98a6-42b4-20627bb569c5}" description="Inverse dynamics of the lower limbs of an OpenSim musculoskeletal model (or a built-in 7-segment model): joint torques from joint kinematics" author="exo-cosim" version="0.1.0" generationTool="exo-cosim fmi2-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="human" guid="{82cc23b7-65e1-6d2d-ffad-737018bdc386}" description="Inverse dynamics of the lower limbs of an OpenSim musculoskeletal model (or a built-in 7-segment model): joint torques from joint kinematics" author="exo-cosim" version="0.1.0" generationTool="exo-cosim fmi2-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="human" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -275,352 +275,355 @@
     <ScalarVariable name="neural_delay" valueReference="82" description="Delay of the impedance feedback, the reflex and the sensed phase" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1" start="0.04"/>
     </ScalarVariable>
-    <ScalarVariable name="intent_amplitude_r_hip" valueReference="83" description="r_hip: intended amplitude scale of the nominal gait" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="impedance_intrinsic_fraction" valueReference="83" description="Share of the impedance (stiffness_&lt;j&gt;, damping_&lt;j&gt;) that acts on the current error without delay (intrinsic muscle stiffness and damping); the rest acts neural_delay late (reflex)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="intent_amplitude_r_hip" valueReference="84" description="r_hip: intended amplitude scale of the nominal gait" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="intent_amplitude_r_knee" valueReference="84" description="r_knee: intended amplitude scale of the nominal gait" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="intent_amplitude_r_knee" valueReference="85" description="r_knee: intended amplitude scale of the nominal gait" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="intent_amplitude_r_ankle" valueReference="85" description="r_ankle: intended amplitude scale of the nominal gait" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="intent_amplitude_r_ankle" valueReference="86" description="r_ankle: intended amplitude scale of the nominal gait" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="intent_amplitude_l_hip" valueReference="86" description="l_hip: intended amplitude scale of the nominal gait" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="intent_amplitude_l_hip" valueReference="87" description="l_hip: intended amplitude scale of the nominal gait" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="intent_amplitude_l_knee" valueReference="87" description="l_knee: intended amplitude scale of the nominal gait" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="intent_amplitude_l_knee" valueReference="88" description="l_knee: intended amplitude scale of the nominal gait" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="intent_amplitude_l_ankle" valueReference="88" description="l_ankle: intended amplitude scale of the nominal gait" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="intent_amplitude_l_ankle" valueReference="89" description="l_ankle: intended amplitude scale of the nominal gait" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="intent_offset_r_hip" valueReference="89" description="r_hip: intended offset added to the nominal mean angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="intent_offset_r_hip" valueReference="90" description="r_hip: intended offset added to the nominal mean angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="intent_offset_r_knee" valueReference="90" description="r_knee: intended offset added to the nominal mean angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="intent_offset_r_knee" valueReference="91" description="r_knee: intended offset added to the nominal mean angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="intent_offset_r_ankle" valueReference="91" description="r_ankle: intended offset added to the nominal mean angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="intent_offset_r_ankle" valueReference="92" description="r_ankle: intended offset added to the nominal mean angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="intent_offset_l_hip" valueReference="92" description="l_hip: intended offset added to the nominal mean angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="intent_offset_l_hip" valueReference="93" description="l_hip: intended offset added to the nominal mean angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="intent_offset_l_knee" valueReference="93" description="l_knee: intended offset added to the nominal mean angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="intent_offset_l_knee" valueReference="94" description="l_knee: intended offset added to the nominal mean angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="intent_offset_l_ankle" valueReference="94" description="l_ankle: intended offset added to the nominal mean angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="intent_offset_l_ankle" valueReference="95" description="l_ankle: intended offset added to the nominal mean angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="stiffness_r_hip" valueReference="95" description="r_hip: joint stiffness around the intention" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stiffness_r_hip" valueReference="96" description="r_hip: joint stiffness around the intention" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="stiffness_r_knee" valueReference="96" description="r_knee: joint stiffness around the intention" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stiffness_r_knee" valueReference="97" description="r_knee: joint stiffness around the intention" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="stiffness_r_ankle" valueReference="97" description="r_ankle: joint stiffness around the intention" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stiffness_r_ankle" valueReference="98" description="r_ankle: joint stiffness around the intention" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="85"/>
     </ScalarVariable>
-    <ScalarVariable name="stiffness_l_hip" valueReference="98" description="l_hip: joint stiffness around the intention" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stiffness_l_hip" valueReference="99" description="l_hip: joint stiffness around the intention" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="stiffness_l_knee" valueReference="99" description="l_knee: joint stiffness around the intention" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stiffness_l_knee" valueReference="100" description="l_knee: joint stiffness around the intention" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="stiffness_l_ankle" valueReference="100" description="l_ankle: joint stiffness around the intention" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stiffness_l_ankle" valueReference="101" description="l_ankle: joint stiffness around the intention" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="85"/>
     </ScalarVariable>
-    <ScalarVariable name="damping_r_hip" valueReference="101" description="r_hip: joint damping around the intention" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="damping_r_hip" valueReference="102" description="r_hip: joint damping around the intention" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="damping_r_knee" valueReference="102" description="r_knee: joint damping around the intention" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="damping_r_knee" valueReference="103" description="r_knee: joint damping around the intention" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="damping_r_ankle" valueReference="103" description="r_ankle: joint damping around the intention" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="damping_r_ankle" valueReference="104" description="r_ankle: joint damping around the intention" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="1.2"/>
     </ScalarVariable>
-    <ScalarVariable name="damping_l_hip" valueReference="104" description="l_hip: joint damping around the intention" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="damping_l_hip" valueReference="105" description="l_hip: joint damping around the intention" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="damping_l_knee" valueReference="105" description="l_knee: joint damping around the intention" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="damping_l_knee" valueReference="106" description="l_knee: joint damping around the intention" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="damping_l_ankle" valueReference="106" description="l_ankle: joint damping around the intention" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="damping_l_ankle" valueReference="107" description="l_ankle: joint damping around the intention" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="1.2"/>
     </ScalarVariable>
-    <ScalarVariable name="strength_r_hip" valueReference="107" description="r_hip: strength factor of the own torque (1 healthy, 0.3 hemiparetic)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="strength_r_hip" valueReference="108" description="r_hip: strength factor of the own torque (1 healthy, 0.3 hemiparetic)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="strength_r_knee" valueReference="108" description="r_knee: strength factor of the own torque (1 healthy, 0.3 hemiparetic)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="strength_r_knee" valueReference="109" description="r_knee: strength factor of the own torque (1 healthy, 0.3 hemiparetic)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="strength_r_ankle" valueReference="109" description="r_ankle: strength factor of the own torque (1 healthy, 0.3 hemiparetic)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="strength_r_ankle" valueReference="110" description="r_ankle: strength factor of the own torque (1 healthy, 0.3 hemiparetic)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="strength_l_hip" valueReference="110" description="l_hip: strength factor of the own torque (1 healthy, 0.3 hemiparetic)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="strength_l_hip" valueReference="111" description="l_hip: strength factor of the own torque (1 healthy, 0.3 hemiparetic)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="strength_l_knee" valueReference="111" description="l_knee: strength factor of the own torque (1 healthy, 0.3 hemiparetic)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="strength_l_knee" valueReference="112" description="l_knee: strength factor of the own torque (1 healthy, 0.3 hemiparetic)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="strength_l_ankle" valueReference="112" description="l_ankle: strength factor of the own torque (1 healthy, 0.3 hemiparetic)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="strength_l_ankle" valueReference="113" description="l_ankle: strength factor of the own torque (1 healthy, 0.3 hemiparetic)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="spasticity_gain_r_hip" valueReference="113" description="r_hip: gain of the velocity-dependent stretch reflex (0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spasticity_gain_r_hip" valueReference="114" description="r_hip: gain of the velocity-dependent stretch reflex (0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="spasticity_gain_r_knee" valueReference="114" description="r_knee: gain of the velocity-dependent stretch reflex (0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spasticity_gain_r_knee" valueReference="115" description="r_knee: gain of the velocity-dependent stretch reflex (0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="spasticity_gain_r_ankle" valueReference="115" description="r_ankle: gain of the velocity-dependent stretch reflex (0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spasticity_gain_r_ankle" valueReference="116" description="r_ankle: gain of the velocity-dependent stretch reflex (0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="spasticity_gain_l_hip" valueReference="116" description="l_hip: gain of the velocity-dependent stretch reflex (0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spasticity_gain_l_hip" valueReference="117" description="l_hip: gain of the velocity-dependent stretch reflex (0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="spasticity_gain_l_knee" valueReference="117" description="l_knee: gain of the velocity-dependent stretch reflex (0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spasticity_gain_l_knee" valueReference="118" description="l_knee: gain of the velocity-dependent stretch reflex (0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="spasticity_gain_l_ankle" valueReference="118" description="l_ankle: gain of the velocity-dependent stretch reflex (0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spasticity_gain_l_ankle" valueReference="119" description="l_ankle: gain of the velocity-dependent stretch reflex (0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="spasticity_threshold_r_hip" valueReference="119" description="r_hip: velocity threshold of the stretch reflex" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spasticity_threshold_r_hip" valueReference="120" description="r_hip: velocity threshold of the stretch reflex" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="spasticity_threshold_r_knee" valueReference="120" description="r_knee: velocity threshold of the stretch reflex" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spasticity_threshold_r_knee" valueReference="121" description="r_knee: velocity threshold of the stretch reflex" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="spasticity_threshold_r_ankle" valueReference="121" description="r_ankle: velocity threshold of the stretch reflex" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spasticity_threshold_r_ankle" valueReference="122" description="r_ankle: velocity threshold of the stretch reflex" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="spasticity_threshold_l_hip" valueReference="122" description="l_hip: velocity threshold of the stretch reflex" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spasticity_threshold_l_hip" valueReference="123" description="l_hip: velocity threshold of the stretch reflex" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="spasticity_threshold_l_knee" valueReference="123" description="l_knee: velocity threshold of the stretch reflex" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spasticity_threshold_l_knee" valueReference="124" description="l_knee: velocity threshold of the stretch reflex" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="spasticity_threshold_l_ankle" valueReference="124" description="l_ankle: velocity threshold of the stretch reflex" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spasticity_threshold_l_ankle" valueReference="125" description="l_ankle: velocity threshold of the stretch reflex" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_cns_r_hip" valueReference="125" description="The person's own joint torque at r_hip (0 unless active)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_cns_r_hip" valueReference="126" description="The person's own joint torque at r_hip (0 unless active)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_cns_r_knee" valueReference="126" description="The person's own joint torque at r_knee (0 unless active)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_cns_r_knee" valueReference="127" description="The person's own joint torque at r_knee (0 unless active)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_cns_r_ankle" valueReference="127" description="The person's own joint torque at r_ankle (0 unless active)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_cns_r_ankle" valueReference="128" description="The person's own joint torque at r_ankle (0 unless active)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_cns_l_hip" valueReference="128" description="The person's own joint torque at l_hip (0 unless active)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_cns_l_hip" valueReference="129" description="The person's own joint torque at l_hip (0 unless active)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_cns_l_knee" valueReference="129" description="The person's own joint torque at l_knee (0 unless active)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_cns_l_knee" valueReference="130" description="The person's own joint torque at l_knee (0 unless active)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_cns_l_ankle" valueReference="130" description="The person's own joint torque at l_ankle (0 unless active)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_cns_l_ankle" valueReference="131" description="The person's own joint torque at l_ankle (0 unless active)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="intent_q_r_hip" valueReference="131" description="The person's intended angle at r_hip (0 unless active)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="intent_q_r_hip" valueReference="132" description="The person's intended angle at r_hip (0 unless active)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="intent_q_r_knee" valueReference="132" description="The person's intended angle at r_knee (0 unless active)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="intent_q_r_knee" valueReference="133" description="The person's intended angle at r_knee (0 unless active)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="intent_q_r_ankle" valueReference="133" description="The person's intended angle at r_ankle (0 unless active)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="intent_q_r_ankle" valueReference="134" description="The person's intended angle at r_ankle (0 unless active)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="intent_q_l_hip" valueReference="134" description="The person's intended angle at l_hip (0 unless active)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="intent_q_l_hip" valueReference="135" description="The person's intended angle at l_hip (0 unless active)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="intent_q_l_knee" valueReference="135" description="The person's intended angle at l_knee (0 unless active)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="intent_q_l_knee" valueReference="136" description="The person's intended angle at l_knee (0 unless active)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="intent_q_l_ankle" valueReference="136" description="The person's intended angle at l_ankle (0 unless active)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="intent_q_l_ankle" valueReference="137" description="The person's intended angle at l_ankle (0 unless active)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="intent_phase_r" valueReference="137" description="Intended phase of leg r, unwrapped (0 unless active)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="intent_phase_r" valueReference="138" description="Intended phase of leg r, unwrapped (0 unless active)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="intent_phase_l" valueReference="138" description="Intended phase of leg l, unwrapped (0 unless active)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="intent_phase_l" valueReference="139" description="Intended phase of leg l, unwrapped (0 unless active)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="intent_rate_r" valueReference="139" description="Rate of the intended phase of leg r: own frequency plus entrainment (0 unless active)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="intent_rate_r" valueReference="140" description="Rate of the intended phase of leg r: own frequency plus entrainment (0 unless active)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="intent_rate_l" valueReference="140" description="Rate of the intended phase of leg l: own frequency plus entrainment (0 unless active)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="intent_rate_l" valueReference="141" description="Rate of the intended phase of leg l: own frequency plus entrainment (0 unless active)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="sensed_phase_r" valueReference="141" description="Phase of the actual motion of leg r as the person senses it (0 unless active)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sensed_phase_r" valueReference="142" description="Phase of the actual motion of leg r as the person senses it (0 unless active)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="sensed_phase_l" valueReference="142" description="Phase of the actual motion of leg l as the person senses it (0 unless active)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sensed_phase_l" valueReference="143" description="Phase of the actual motion of leg l as the person senses it (0 unless active)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="dynamics" valueReference="143" description="0: inverse dynamics at the inputs q, qd, qdd (the rigid coupling, the default); 1: forward dynamics, the six joints are the human's own states driven by tau_ext_&lt;j&gt; (plus tau_cns_&lt;j&gt; when active), starting from the inputs q, qd at initialization; 2: as 1, and the human is strapped to the exoskeleton, whose motion q, qd, qdd it takes as inputs, by compliant cuffs; tau_int is their torque averaged over the step (not with active = true)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dynamics" valueReference="144" description="0: inverse dynamics at the inputs q, qd, qdd (the rigid coupling, the default); 1: forward dynamics, the six joints are the human's own states driven by tau_ext_&lt;j&gt; (plus tau_cns_&lt;j&gt; when active), starting from the inputs q, qd at initialization; 2: as 1, and the human is strapped to the exoskeleton, whose motion q, qd, qdd it takes as inputs, by compliant cuffs; tau_int is their torque averaged over the step (not with active = true)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="dt_internal" valueReference="144" description="Internal step of the human's forward dynamics (semi-implicit Euler; dynamics &gt;= 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dt_internal" valueReference="145" description="Internal step of the human's forward dynamics (semi-implicit Euler; dynamics &gt;= 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.000001" max="0.01" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_ext_r_hip" valueReference="145" description="Generalized torque applied to the human at r_hip (dynamics = 1), held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="tau_ext_r_hip" valueReference="146" description="Generalized torque applied to the human at r_hip (dynamics = 1), held over the step" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_ext_r_knee" valueReference="146" description="Generalized torque applied to the human at r_knee (dynamics = 1), held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="tau_ext_r_knee" valueReference="147" description="Generalized torque applied to the human at r_knee (dynamics = 1), held over the step" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_ext_r_ankle" valueReference="147" description="Generalized torque applied to the human at r_ankle (dynamics = 1), held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="tau_ext_r_ankle" valueReference="148" description="Generalized torque applied to the human at r_ankle (dynamics = 1), held over the step" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_ext_l_hip" valueReference="148" description="Generalized torque applied to the human at l_hip (dynamics = 1), held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="tau_ext_l_hip" valueReference="149" description="Generalized torque applied to the human at l_hip (dynamics = 1), held over the step" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_ext_l_knee" valueReference="149" description="Generalized torque applied to the human at l_knee (dynamics = 1), held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="tau_ext_l_knee" valueReference="150" description="Generalized torque applied to the human at l_knee (dynamics = 1), held over the step" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_ext_l_ankle" valueReference="150" description="Generalized torque applied to the human at l_ankle (dynamics = 1), held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="tau_ext_l_ankle" valueReference="151" description="Generalized torque applied to the human at l_ankle (dynamics = 1), held over the step" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q_h_r_hip" valueReference="151" description="The human's own joint angle at r_hip (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_h_r_hip" valueReference="152" description="The human's own joint angle at r_hip (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="q_h_r_knee" valueReference="152" description="The human's own joint angle at r_knee (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_h_r_knee" valueReference="153" description="The human's own joint angle at r_knee (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="q_h_r_ankle" valueReference="153" description="The human's own joint angle at r_ankle (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_h_r_ankle" valueReference="154" description="The human's own joint angle at r_ankle (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="q_h_l_hip" valueReference="154" description="The human's own joint angle at l_hip (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_h_l_hip" valueReference="155" description="The human's own joint angle at l_hip (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="q_h_l_knee" valueReference="155" description="The human's own joint angle at l_knee (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_h_l_knee" valueReference="156" description="The human's own joint angle at l_knee (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="q_h_l_ankle" valueReference="156" description="The human's own joint angle at l_ankle (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_h_l_ankle" valueReference="157" description="The human's own joint angle at l_ankle (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_h_r_hip" valueReference="157" description="The human's own joint angular velocity at r_hip (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd_h_r_hip" valueReference="158" description="The human's own joint angular velocity at r_hip (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_h_r_knee" valueReference="158" description="The human's own joint angular velocity at r_knee (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd_h_r_knee" valueReference="159" description="The human's own joint angular velocity at r_knee (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_h_r_ankle" valueReference="159" description="The human's own joint angular velocity at r_ankle (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd_h_r_ankle" valueReference="160" description="The human's own joint angular velocity at r_ankle (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_h_l_hip" valueReference="160" description="The human's own joint angular velocity at l_hip (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd_h_l_hip" valueReference="161" description="The human's own joint angular velocity at l_hip (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_h_l_knee" valueReference="161" description="The human's own joint angular velocity at l_knee (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd_h_l_knee" valueReference="162" description="The human's own joint angular velocity at l_knee (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_h_l_ankle" valueReference="162" description="The human's own joint angular velocity at l_ankle (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd_h_l_ankle" valueReference="163" description="The human's own joint angular velocity at l_ankle (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_h_r_hip" valueReference="163" description="The human's joint angular acceleration at its state under the current tau_ext at r_hip (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qdd_h_r_hip" valueReference="164" description="The human's joint angular acceleration at its state under the current tau_ext at r_hip (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_h_r_knee" valueReference="164" description="The human's joint angular acceleration at its state under the current tau_ext at r_knee (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qdd_h_r_knee" valueReference="165" description="The human's joint angular acceleration at its state under the current tau_ext at r_knee (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_h_r_ankle" valueReference="165" description="The human's joint angular acceleration at its state under the current tau_ext at r_ankle (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qdd_h_r_ankle" valueReference="166" description="The human's joint angular acceleration at its state under the current tau_ext at r_ankle (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_h_l_hip" valueReference="166" description="The human's joint angular acceleration at its state under the current tau_ext at l_hip (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qdd_h_l_hip" valueReference="167" description="The human's joint angular acceleration at its state under the current tau_ext at l_hip (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_h_l_knee" valueReference="167" description="The human's joint angular acceleration at its state under the current tau_ext at l_knee (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qdd_h_l_knee" valueReference="168" description="The human's joint angular acceleration at its state under the current tau_ext at l_knee (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_h_l_ankle" valueReference="168" description="The human's joint angular acceleration at its state under the current tau_ext at l_ankle (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qdd_h_l_ankle" valueReference="169" description="The human's joint angular acceleration at its state under the current tau_ext at l_ankle (0 unless dynamics &gt;= 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_stiffness_thigh_r" valueReference="169" description="Stiffness of the thigh_r strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="cuff_stiffness_thigh_r" valueReference="170" description="Stiffness of the thigh_r strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" start="5000"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_stiffness_shank_r" valueReference="170" description="Stiffness of the shank_r strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="cuff_stiffness_shank_r" valueReference="171" description="Stiffness of the shank_r strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" start="5000"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_stiffness_foot_r" valueReference="171" description="Stiffness of the foot_r strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="cuff_stiffness_foot_r" valueReference="172" description="Stiffness of the foot_r strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" start="5000"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_stiffness_thigh_l" valueReference="172" description="Stiffness of the thigh_l strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="cuff_stiffness_thigh_l" valueReference="173" description="Stiffness of the thigh_l strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" start="5000"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_stiffness_shank_l" valueReference="173" description="Stiffness of the shank_l strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="cuff_stiffness_shank_l" valueReference="174" description="Stiffness of the shank_l strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" start="5000"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_stiffness_foot_l" valueReference="174" description="Stiffness of the foot_l strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="cuff_stiffness_foot_l" valueReference="175" description="Stiffness of the foot_l strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" start="5000"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_damping_thigh_r" valueReference="175" description="Damping of the thigh_r strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="cuff_damping_thigh_r" valueReference="176" description="Damping of the thigh_r strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" start="300"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_damping_shank_r" valueReference="176" description="Damping of the shank_r strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="cuff_damping_shank_r" valueReference="177" description="Damping of the shank_r strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" start="300"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_damping_foot_r" valueReference="177" description="Damping of the foot_r strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="cuff_damping_foot_r" valueReference="178" description="Damping of the foot_r strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" start="300"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_damping_thigh_l" valueReference="178" description="Damping of the thigh_l strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="cuff_damping_thigh_l" valueReference="179" description="Damping of the thigh_l strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" start="300"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_damping_shank_l" valueReference="179" description="Damping of the shank_l strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="cuff_damping_shank_l" valueReference="180" description="Damping of the shank_l strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" start="300"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_damping_foot_l" valueReference="180" description="Damping of the foot_l strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="cuff_damping_foot_l" valueReference="181" description="Damping of the foot_l strap (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" start="300"/>
     </ScalarVariable>
-    <ScalarVariable name="knee_misalignment_x_r" valueReference="181" description="Offset of the exoskeleton's r knee axis from the human's, anterior at q = 0 (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="knee_misalignment_x_r" valueReference="182" description="Offset of the exoskeleton's r knee axis from the human's, anterior at q = 0 (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-0.1" max="0.1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="knee_misalignment_y_r" valueReference="182" description="Offset of the exoskeleton's r knee axis from the human's, upward at q = 0 (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="knee_misalignment_y_r" valueReference="183" description="Offset of the exoskeleton's r knee axis from the human's, upward at q = 0 (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-0.1" max="0.1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="knee_misalignment_x_l" valueReference="183" description="Offset of the exoskeleton's l knee axis from the human's, anterior at q = 0 (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="knee_misalignment_x_l" valueReference="184" description="Offset of the exoskeleton's l knee axis from the human's, anterior at q = 0 (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-0.1" max="0.1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="knee_misalignment_y_l" valueReference="184" description="Offset of the exoskeleton's l knee axis from the human's, upward at q = 0 (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="knee_misalignment_y_l" valueReference="185" description="Offset of the exoskeleton's l knee axis from the human's, upward at q = 0 (dynamics = 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-0.1" max="0.1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_fx_thigh_r" valueReference="185" description="Force of the thigh_r strap on the human, anterior, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cuff_fx_thigh_r" valueReference="186" description="Force of the thigh_r strap on the human, anterior, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_fx_shank_r" valueReference="186" description="Force of the shank_r strap on the human, anterior, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cuff_fx_shank_r" valueReference="187" description="Force of the shank_r strap on the human, anterior, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_fx_foot_r" valueReference="187" description="Force of the foot_r strap on the human, anterior, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cuff_fx_foot_r" valueReference="188" description="Force of the foot_r strap on the human, anterior, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_fx_thigh_l" valueReference="188" description="Force of the thigh_l strap on the human, anterior, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cuff_fx_thigh_l" valueReference="189" description="Force of the thigh_l strap on the human, anterior, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_fx_shank_l" valueReference="189" description="Force of the shank_l strap on the human, anterior, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cuff_fx_shank_l" valueReference="190" description="Force of the shank_l strap on the human, anterior, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_fx_foot_l" valueReference="190" description="Force of the foot_l strap on the human, anterior, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cuff_fx_foot_l" valueReference="191" description="Force of the foot_l strap on the human, anterior, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_fy_thigh_r" valueReference="191" description="Force of the thigh_r strap on the human, upward, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cuff_fy_thigh_r" valueReference="192" description="Force of the thigh_r strap on the human, upward, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_fy_shank_r" valueReference="192" description="Force of the shank_r strap on the human, upward, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cuff_fy_shank_r" valueReference="193" description="Force of the shank_r strap on the human, upward, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_fy_foot_r" valueReference="193" description="Force of the foot_r strap on the human, upward, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cuff_fy_foot_r" valueReference="194" description="Force of the foot_r strap on the human, upward, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_fy_thigh_l" valueReference="194" description="Force of the thigh_l strap on the human, upward, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cuff_fy_thigh_l" valueReference="195" description="Force of the thigh_l strap on the human, upward, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_fy_shank_l" valueReference="195" description="Force of the shank_l strap on the human, upward, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cuff_fy_shank_l" valueReference="196" description="Force of the shank_l strap on the human, upward, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_fy_foot_l" valueReference="196" description="Force of the foot_l strap on the human, upward, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cuff_fy_foot_l" valueReference="197" description="Force of the foot_l strap on the human, upward, at the end of the step (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_work_human" valueReference="197" description="Work the straps did on the human since the start (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cuff_work_human" valueReference="198" description="Work the straps did on the human since the start (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="cuff_work_exo" valueReference="198" description="Work the straps did on the exoskeleton since the start, along its motion as the human FMU extrapolated it (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cuff_work_exo" valueReference="199" description="Work the straps did on the exoskeleton since the start, along its motion as the human FMU extrapolated it (0 unless dynamics = 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
   </ModelVariables>
@@ -644,13 +647,12 @@
       <Unknown index="51" dependencies="1 2 3 4 5 6"/>
       <Unknown index="52" dependencies="1 2 3 4 5 6"/>
       <Unknown index="53" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
       <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
       <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
       <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
       <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
       <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="132" dependencies=""/>
+      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
       <Unknown index="133" dependencies=""/>
       <Unknown index="134" dependencies=""/>
       <Unknown index="135" dependencies=""/>
@@ -658,11 +660,11 @@
       <Unknown index="137" dependencies=""/>
       <Unknown index="138" dependencies=""/>
       <Unknown index="139" dependencies=""/>
-      <Unknown index="140" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="140" dependencies=""/>
       <Unknown index="141" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
       <Unknown index="142" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
       <Unknown index="143" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="152" dependencies=""/>
+      <Unknown index="144" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
       <Unknown index="153" dependencies=""/>
       <Unknown index="154" dependencies=""/>
       <Unknown index="155" dependencies=""/>
@@ -674,13 +676,13 @@
       <Unknown index="161" dependencies=""/>
       <Unknown index="162" dependencies=""/>
       <Unknown index="163" dependencies=""/>
-      <Unknown index="164" dependencies="146 147 148 149 150 151"/>
-      <Unknown index="165" dependencies="146 147 148 149 150 151"/>
-      <Unknown index="166" dependencies="146 147 148 149 150 151"/>
-      <Unknown index="167" dependencies="146 147 148 149 150 151"/>
-      <Unknown index="168" dependencies="146 147 148 149 150 151"/>
-      <Unknown index="169" dependencies="146 147 148 149 150 151"/>
-      <Unknown index="186" dependencies=""/>
+      <Unknown index="164" dependencies=""/>
+      <Unknown index="165" dependencies="147 148 149 150 151 152"/>
+      <Unknown index="166" dependencies="147 148 149 150 151 152"/>
+      <Unknown index="167" dependencies="147 148 149 150 151 152"/>
+      <Unknown index="168" dependencies="147 148 149 150 151 152"/>
+      <Unknown index="169" dependencies="147 148 149 150 151 152"/>
+      <Unknown index="170" dependencies="147 148 149 150 151 152"/>
       <Unknown index="187" dependencies=""/>
       <Unknown index="188" dependencies=""/>
       <Unknown index="189" dependencies=""/>
@@ -694,100 +696,101 @@
       <Unknown index="197" dependencies=""/>
       <Unknown index="198" dependencies=""/>
       <Unknown index="199" dependencies=""/>
+      <Unknown index="200" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="54" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="55" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="56" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="57" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="58" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="59" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="60" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="61" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="62" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="63" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="64" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="65" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="66" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="67" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="68" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="69" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="70" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="71" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="72" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="73" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="74" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="75" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="76" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="77" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="132" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="133" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="134" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="135" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="136" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="137" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="138" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="139" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="140" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="141" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="142" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="143" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="152" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="153" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="154" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="155" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="156" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="157" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="158" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="159" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="160" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="161" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="162" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="163" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="164" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 146 147 148 149 150 151 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="165" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 146 147 148 149 150 151 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="166" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 146 147 148 149 150 151 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="167" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 146 147 148 149 150 151 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="168" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 146 147 148 149 150 151 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="169" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 146 147 148 149 150 151 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="186" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="187" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="188" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="189" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="190" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="191" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="192" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="193" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="194" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="195" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="196" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="197" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="198" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
-      <Unknown index="199" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 144 145 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185"/>
+      <Unknown index="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="54" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="55" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="56" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="57" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="58" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="59" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="60" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="61" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="62" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="63" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="64" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="65" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="66" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="67" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="68" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="69" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="70" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="71" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="72" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="73" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="74" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="75" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="76" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="77" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="133" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="134" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="135" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="136" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="137" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="138" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="139" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="140" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="141" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="142" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="143" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="144" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="153" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="154" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="155" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="156" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="157" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="158" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="159" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="160" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="161" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="162" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="163" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="164" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="165" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 147 148 149 150 151 152 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="166" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 147 148 149 150 151 152 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="167" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 147 148 149 150 151 152 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="168" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 147 148 149 150 151 152 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="169" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 147 148 149 150 151 152 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="170" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 147 148 149 150 151 152 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="187" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="188" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="189" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="190" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="191" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="192" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="193" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="194" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="195" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="196" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="197" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="198" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="199" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
+      <Unknown index="200" dependencies="25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 145 146 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -132,11 +132,31 @@ ACTIVE_SCENARIOS = {
 }
 
 
+# The compliant counterparts <name>_compliant: the same person and gains in the straps of
+# paper_gait_compliant (human dynamics 2, exo coupling 1); the person's own torque then acts
+# on the human's own joints, and the exoskeleton feels it only through the straps. There 70 %
+# of the person's impedance acts without the neural delay (intrinsic muscle stiffness and
+# damping; the reflex share of ankle stiffness measured 1-55 %): with all of it 40 ms late the
+# light foot in its strap oscillates and diverges within 0.4 s at every step (docs/compliant.md,
+# "The active human in the straps").
+COMPLIANT_BASE = "paper_gait_compliant"
+COMPLIANT_ACTIVE = ["active_cadence", "active_amplitude", "active_offset", "hemiparetic"]
+INTRINSIC_FRACTION = 0.7
+COMPLIANT_PERSON = [f"human.impedance_intrinsic_fraction={INTRINSIC_FRACTION}"]
+
+
 def active_scenarios():
-    """name -> (connections, parameters) of the active-human scenarios, on ACTIVE_BASE."""
-    connections, params = SCENARIOS[ACTIVE_BASE]
-    return {name: (connections, params + ACTIVE_COMMON + extra)
-            for name, extra in ACTIVE_SCENARIOS.items()}
+    """name -> (connections, parameters) of the active-human scenarios, on ACTIVE_BASE, and
+    their compliant counterparts on COMPLIANT_BASE."""
+    out = {}
+    for suffix, base, names, person in [("", ACTIVE_BASE, ACTIVE_SCENARIOS, []),
+                                        ("_compliant", COMPLIANT_BASE, COMPLIANT_ACTIVE,
+                                         COMPLIANT_PERSON)]:
+        connections, params = SCENARIOS[base]
+        for name in names:
+            out[name + suffix] = (connections,
+                                  params + ACTIVE_COMMON + person + ACTIVE_SCENARIOS[name])
+    return out
 
 
 def main():

@@ -39,6 +39,9 @@ pub struct ActiveParams {
     pub strength: [f64; NJ],
     /// Neural delay of the feedback and of the sensed phase (s).
     pub delay: f64,
+    /// The share of the impedance that acts without delay (intrinsic: muscle short-range
+    /// stiffness and damping); the rest acts on the error `delay` late (reflex).
+    pub intrinsic: f64,
     pub spasticity_gain: [f64; NJ],
     pub spasticity_threshold: [f64; NJ],
 }
@@ -79,6 +82,7 @@ impl ActiveParams {
             damping: each(&v.damping, 0.0, 1e4)?,
             strength: each(&v.strength, 0.0, 2.0)?,
             delay: check(v.neural_delay, 0.0, 1.0)?,
+            intrinsic: check(v.impedance_intrinsic_fraction, 0.0, 1.0)?,
             spasticity_gain: each(&v.spasticity_gain, 0.0, 1e4)?,
             spasticity_threshold: each(&v.spasticity_threshold, 0.0, 100.0)?,
         })
@@ -100,6 +104,19 @@ impl ActiveParams {
         let a = self.amplitude[j];
         let w = self.omega;
         [self.offset[j] + a * f, a * f1 * w, a * f2 * w * w]
+    }
+
+    /// The impedance torque of joint j around the intention: on the delayed error (sample
+    /// `d`), the intrinsic share on the current one (`now`).
+    fn impedance(&self, j: usize, d: &Sample, now: &Sample) -> f64 {
+        let at = |x: &Sample| {
+            let i = self.intended(j, x.theta[j / 3]);
+            self.stiffness[j] * (i[0] - x.q[j]) + self.damping[j] * (i[1] - x.qd[j])
+        };
+        if self.intrinsic == 0.0 {
+            return at(d);
+        }
+        (1.0 - self.intrinsic) * at(d) + self.intrinsic * at(now)
     }
 
     /// Phase of the actual motion of `leg` as the person reads it from the hip and knee angles
@@ -253,8 +270,7 @@ impl ActiveState {
             .evaluate(&ff_kin[0], &ff_kin[1], &ff_kin[2])
             .map_err(|e| ModelError::error(format!("active human, feed-forward: {e}")))?;
         for j in 0..NJ {
-            let i = p.intended(j, d.theta[j / 3]);
-            let fb = p.stiffness[j] * (i[0] - d.q[j]) + p.damping[j] * (i[1] - d.qd[j]);
+            let fb = p.impedance(j, &d, &now);
             let reflex = -p.spasticity_gain[j] * dead_zone(d.qd[j], p.spasticity_threshold[j]);
             out.tau_cns[j] = p.strength[j] * (ff[j] + fb) + reflex;
         }
@@ -268,27 +284,33 @@ impl ActiveState {
     /// The state after a step from t to t + h with the inputs (q, q') held: the sample at t
     /// joins the history and the intended phases advance. Pure: the caller commits.
     pub fn stepped(&self, t: f64, h: f64, q: &[f64; NJ], qd: &[f64; NJ]) -> ActiveState {
-        let p = &self.params;
         let mut next = self.clone();
-        next.t_now = Some(t);
-        let now = next.current(q, qd);
-        let sensed = next.sensed(&next.delayed(&now));
+        next.step(t, h, q, qd);
+        next
+    }
+
+    /// [`ActiveState::stepped`] in place.
+    pub fn step(&mut self, t: f64, h: f64, q: &[f64; NJ], qd: &[f64; NJ]) {
+        let theta = self.theta;
+        self.t_now = Some(t);
+        let now = self.current(q, qd);
+        let sensed = self.sensed(&self.delayed(&now));
+        let p = &self.params;
         // Between sensory updates the person predicts the actual phase to advance at the own
         // frequency, so the phase error e = theta - sensed obeys e' = -k sin(e), solved exactly.
         let decay = (-p.entrainment * h).exp();
         for s in 0..LEGS {
-            let e0 = wrap(self.theta[s] - sensed[s]);
+            let e0 = wrap(theta[s] - sensed[s]);
             let e1 = 2.0 * ((0.5 * e0).tan() * decay).atan();
-            next.theta[s] = self.theta[s] + p.omega * h + (e1 - e0);
+            self.theta[s] = theta[s] + p.omega * h + (e1 - e0);
         }
-        next.history.push_back(now);
+        self.history.push_back(now);
         // Keep the newest sample at or before the earliest time a later evaluation can read.
         let horizon = t + h - p.delay;
-        while next.history.len() > 1 && next.history[1].t <= horizon {
-            next.history.pop_front();
+        while self.history.len() > 1 && self.history[1].t <= horizon {
+            self.history.pop_front();
         }
-        next.t_now = Some(t + h);
-        next
+        self.t_now = Some(t + h);
     }
 }
 
@@ -307,6 +329,7 @@ mod tests {
             damping: [3.0; NJ],
             strength: [1.0; NJ],
             delay: 0.04,
+            intrinsic: 0.0,
             spasticity_gain: [0.0; NJ],
             spasticity_threshold: [0.5; NJ],
         }
@@ -377,6 +400,21 @@ mod tests {
         let d = s.delayed(&s.current(&[0.5; NJ], &[0.0; NJ]));
         assert!((d.q[0] - 0.46).abs() < 1e-12, "{}", d.q[0]);
         assert!(s.history.len() <= 6, "history of {} samples", s.history.len());
+    }
+
+    #[test]
+    fn the_intrinsic_share_of_the_impedance_acts_on_the_current_error() {
+        let mut p = params();
+        let (j, theta) = (1, [0.7, 0.7 + PI]);
+        let d = Sample { t: 0.0, q: [0.1; NJ], qd: [0.5; NJ], theta };
+        let now = Sample { t: 0.04, q: [0.3; NJ], qd: [-0.2; NJ], theta };
+        let i = p.intended(j, theta[0]);
+        let at = |x: &Sample| 50.0 * (i[0] - x.q[j]) + 3.0 * (i[1] - x.qd[j]);
+        assert_eq!(p.impedance(j, &d, &now), at(&d));
+        p.intrinsic = 1.0;
+        assert!((p.impedance(j, &d, &now) - at(&now)).abs() < 1e-12);
+        p.intrinsic = 0.7;
+        assert!((p.impedance(j, &d, &now) - (0.3 * at(&d) + 0.7 * at(&now))).abs() < 1e-12);
     }
 
     #[test]

@@ -13,6 +13,7 @@ use fmi2_export::InternalStep;
 use nalgebra::{Matrix6, Vector6};
 use serde::{Deserialize, Serialize};
 
+use crate::active::ActiveState;
 use crate::cuff::{joint_torques, Cuff};
 use crate::model::Engine;
 use crate::variables::{JOINTS, NJ};
@@ -121,18 +122,51 @@ pub fn internal_steps(h: f64, dt: f64) -> (u64, f64) {
     (n as u64, h / n)
 }
 
-/// Integrates from `s` over `h` in internal steps of at most `dt` with the torques held.
+/// The torque on the human's own joints over a communication step: `tau_ext` held, plus the
+/// active human's tau_CNS evaluated at every internal step from the human's state there.
+#[derive(Clone, Debug)]
+pub struct TorqueLaw {
+    pub tau_ext: [f64; NJ],
+    /// The active human's state at the start of the step (its time is the step's start); None
+    /// for the passive human.
+    pub active: Option<ActiveState>,
+}
+
+impl TorqueLaw {
+    /// The torque at the human's state `s` at the start of an internal step of length `step`;
+    /// the active human then takes `s` as its sensory sample and advances over the step.
+    pub fn at(
+        &mut self,
+        engine: &mut Engine,
+        s: &JointState,
+        step: f64,
+    ) -> Result<[f64; NJ], String> {
+        let mut tau = self.tau_ext;
+        if let Some(a) = self.active.as_mut() {
+            let out = a.outputs(engine, &s.q, &s.qd).map_err(|e| e.message)?;
+            for j in 0..NJ {
+                tau[j] += out.tau_cns[j];
+            }
+            a.step(a.t_now.unwrap_or(0.0), step, &s.q, &s.qd);
+        }
+        Ok(tau)
+    }
+}
+
+/// Integrates from `s` over `h` in internal steps of at most `dt` under the torque law, which
+/// it advances.
 pub fn integrate(
     engine: &mut Engine,
     s: &JointState,
-    tau: &[f64; NJ],
+    torque: &mut TorqueLaw,
     h: f64,
     dt: f64,
 ) -> Result<JointState, String> {
     let (n, step) = internal_steps(h, dt);
     let mut x = *s;
     for _ in 0..n {
-        x = euler_step(engine, &x, tau, step)?;
+        let tau = torque.at(engine, &x, step)?;
+        x = euler_step(engine, &x, &tau, step)?;
     }
     if !x.is_finite() {
         return Err(format!(
@@ -217,28 +251,32 @@ pub fn cuff_step(
 }
 
 /// A communication step in the cuffs: from the human's state `start`, over `h` in internal
-/// steps of at most `dt`, the torques `tau` held, the cuffs to the exoskeleton's `exo` motion.
-#[derive(Clone, Copy, Debug)]
+/// steps of at most `dt`, under the torque law from its state at the start, the cuffs to the
+/// exoskeleton's `exo` motion.
+#[derive(Clone, Debug)]
 pub struct CuffStep<'a> {
     pub cuff: &'a Cuff,
     pub start: JointState,
     pub exo: ExoMotion,
-    pub tau: [f64; NJ],
+    pub torque: TorqueLaw,
     pub h: f64,
     pub dt: f64,
 }
 
-/// Integrates a [`CuffStep`]: the human's state at its end and what the cuff did over it.
+/// Integrates a [`CuffStep`]: the human's state at its end, what the cuff did over it and the
+/// torque law advanced to its end.
 pub fn integrate_cuff(
     engine: &mut Engine,
     step_in: &CuffStep,
-) -> Result<(JointState, CuffRecord), String> {
-    let CuffStep { cuff, start: s, exo, tau, h, dt } = *step_in;
+) -> Result<(JointState, CuffRecord, TorqueLaw), String> {
+    let CuffStep { cuff, start: s, exo, h, dt, .. } = *step_in;
+    let mut torque = step_in.torque.clone();
     let (n, step) = internal_steps(h, dt);
     let mut x = s;
     let mut total = CuffRecord::default();
     for i in 0..n {
         let (e0, e1) = (exo.at(i as f64 * step), exo.at((i + 1) as f64 * step));
+        let tau = torque.at(engine, &x, step)?;
         let (next, rec) = cuff_step(engine, cuff, &x, (&e0, &e1), &tau, step)?;
         x = next;
         for j in 0..NJ {
@@ -254,7 +292,7 @@ pub fn integrate_cuff(
              inputs q, qd, qdd or the torques are too large"
         ));
     }
-    Ok((x, total))
+    Ok((x, total, torque))
 }
 
 /// The change of the exoskeleton's acceleration per joint for [`apparent_mass`] (rad/s²).
@@ -273,10 +311,10 @@ pub fn apparent_mass(
 ) -> Result<[[f64; NJ]; NJ], String> {
     let mut g = [[0.0; NJ]; NJ];
     for a in 0..3 {
-        let mut e = *step;
+        let mut e = step.clone();
         e.exo.qdd[a] += APPARENT_EPS;
         e.exo.qdd[a + 3] += APPARENT_EPS;
-        let (_, rec) = integrate_cuff(engine, &e)?;
+        let (_, rec, _) = integrate_cuff(engine, &e)?;
         for leg in [0, 3] {
             for r in 0..3 {
                 g[leg + r][leg + a] =

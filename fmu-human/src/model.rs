@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::active::{ActiveOutputs, ActiveParams, ActiveState};
 use crate::cuff::Cuff;
-use crate::forward::{self, CuffRecord, CuffStep, ExoMotion, JointState, DT_INTERNAL};
+use crate::forward::{self, CuffRecord, CuffStep, ExoMotion, JointState, TorqueLaw, DT_INTERNAL};
 use crate::multibody::{MassProps, Parent, Tree, Workspace};
 use crate::osim::{self, Coupler, OsimModel};
 use crate::variables::{self, JOINTS, NJ};
@@ -396,13 +396,18 @@ struct ForwardRun {
     preview: Option<Box<Preview>>,
 }
 
-/// A step computed ahead: for these inputs (`input_key`), from `start`, to `next`.
+/// A step computed ahead: for these inputs (`input_key`), to `next` (and the active human's
+/// state at its end).
 #[derive(Clone, Debug, Serialize, Deserialize)]
 struct Preview {
     key: Vec<u64>,
-    start: JointState,
     next: ForwardRun,
+    active: Option<ActiveState>,
 }
+
+/// A step of `dynamics` 1 or 2 computed: the human's run after it and the active human's state
+/// at its end.
+type Advanced = (ForwardRun, Option<ActiveState>);
 
 impl ForwardRun {
     /// `dynamics` 1 or 2 from the parameters; the human starts at the inputs (q, q').
@@ -418,15 +423,6 @@ impl ForwardRun {
         }
         if dynamics == 0 {
             return Ok(None);
-        }
-        if dynamics == 2 && values.boolean(v.active.active) {
-            // Measured: the person's own delayed torque on a leg held only by the straps
-            // diverged within two seconds whatever the ankle stiffness (fmu-human/README.md).
-            return Err(ModelError::error(
-                "parameter dynamics = 2 (compliant cuffs) with active = true is not supported: \
-                 the active human's own torque in the straps diverges; use dynamics = 0 or 1, \
-                 or active = false",
-            ));
         }
         let state =
             JointState { q: v.q.map(|vr| values.real(vr)), qd: v.qd.map(|vr| values.real(vr)) };
@@ -640,12 +636,11 @@ impl HumanModel {
         }
     }
 
-    /// A step of `dynamics = 1`: the torques at t held over the step (the active human's own
-    /// torque from its state at t), the joints integrated at dt_internal. On an error the state
-    /// is left as it was at t.
-    /// The next state of `dynamics` 1 or 2 after a step of `h` from the current inputs, and
-    /// the human's state at the start of the step. Pure but for the active human's outputs.
-    fn advance(&mut self, values: &mut Values, h: f64) -> ModelResult<(ForwardRun, JointState)> {
+    /// The next state of `dynamics` 1 or 2 after a step of `h` from the current inputs and the
+    /// active human's at its end (tau_CNS at
+    /// every internal step from the human's state there; its clock starts at `t` at the first
+    /// step). Pure.
+    fn advance(&mut self, values: &Values, t: f64, h: f64) -> ModelResult<Advanced> {
         let run = self.forward.clone().expect("forward mode");
         DT_INTERNAL.check_steps(run.dt, h)?;
         let v = variables::vars();
@@ -658,12 +653,18 @@ impl HumanModel {
             Some(_) => exo.at(0.0).plus(&run.deflection),
             None => run.state,
         };
-        let tau = self.forward_torque(values, &s)?;
+        let active = self.active.clone().map(|mut a| {
+            a.t_now.get_or_insert(t);
+            a
+        });
+        let mut torque = TorqueLaw { tau_ext: read(values, &v.forward.tau_ext), active };
         let engine = self.engine_mut()?;
         let mut next = ForwardRun { preview: None, last_h: Some(h), ..run.clone() };
         if let Some(cuff) = &run.cuff {
-            let step = CuffStep { cuff, start: s, exo, tau, h, dt: run.dt };
-            let (x, rec) = forward::integrate_cuff(engine, &step).map_err(ModelError::error)?;
+            let step = CuffStep { cuff, start: s, exo, torque, h, dt: run.dt };
+            let (x, rec, end) =
+                forward::integrate_cuff(engine, &step).map_err(ModelError::error)?;
+            torque = end;
             if values.boolean(v.mass_matrix_outputs) {
                 let g = forward::apparent_mass(engine, &step, &rec).map_err(ModelError::error)?;
                 next.apparent = Some(g);
@@ -675,29 +676,26 @@ impl HumanModel {
             next.record.work_exo += rec.work_exo;
             next.record.force = rec.force;
         } else {
-            next.state =
-                forward::integrate(engine, &s, &tau, h, run.dt).map_err(ModelError::error)?;
+            next.state = forward::integrate(engine, &s, &mut torque, h, run.dt)
+                .map_err(ModelError::error)?;
             next.tau_applied = read(values, &v.forward.tau_ext);
         }
-        Ok((next, s))
+        Ok((next, torque.active))
     }
 
-    /// A step of `dynamics` 1 or 2: the torques at t held over the step (the active human's own
-    /// torque from its state at t), the joints integrated at dt_internal; the step previewed
-    /// at this communication point with the same inputs is reused. On an error the state is
-    /// left as it was at t.
+    /// A step of `dynamics` 1 or 2: tau_ext held over the step, the active human's own torque
+    /// at every internal step, the joints integrated at dt_internal; the step previewed at
+    /// this communication point with the same inputs is reused. On an error the state is left
+    /// as it was at t.
     fn step_forward(&mut self, values: &mut Values, t: f64, h: f64) -> ModelResult {
         let key = input_key(values, h);
         let previewed = self.forward.as_mut().and_then(|r| r.preview.take());
-        let (next, s) = match previewed {
-            Some(p) if p.key == key => (p.next, p.start),
-            _ => self.advance(values, h)?,
+        let (next, active) = match previewed {
+            Some(p) if p.key == key => (p.next, p.active),
+            _ => self.advance(values, t, h)?,
         };
         let before_forward = self.forward.replace(next);
-        let before_active = self.active.clone();
-        if let Some(state) = &self.active {
-            self.active = Some(state.stepped(t, h, &s.q, &s.qd));
-        }
+        let before_active = std::mem::replace(&mut self.active, active);
         if let Err(e) = self.compute(values) {
             self.forward = before_forward;
             self.active = before_active;
@@ -715,9 +713,10 @@ impl HumanModel {
         };
         let key = input_key(values, h);
         let kept = self.forward.as_mut().and_then(|r| r.preview.take()).filter(|p| p.key == key);
-        let (next, start) = match kept {
-            Some(p) => (p.next, p.start),
-            None => self.advance(values, h)?,
+        let (next, active) = match kept {
+            Some(p) => (p.next, p.active),
+            // After a step: the active human's clock runs (`t` unused).
+            None => self.advance(values, 0.0, h)?,
         };
         self.compute(values)?;
         let v = variables::vars();
@@ -730,7 +729,7 @@ impl HumanModel {
             }
         }
         let run = self.forward.as_mut().expect("forward mode");
-        run.preview = Some(Box::new(Preview { key, start, next }));
+        run.preview = Some(Box::new(Preview { key, next, active }));
         Ok(())
     }
 }

@@ -85,6 +85,7 @@ pub struct ActiveVars {
     pub damping: [Vr; NJ],
     pub strength: [Vr; NJ],
     pub neural_delay: Vr,
+    pub impedance_intrinsic_fraction: Vr,
     pub spasticity_gain: [Vr; NJ],
     pub spasticity_threshold: [Vr; NJ],
     pub out: ActiveOutputVars,
@@ -185,15 +186,17 @@ pub fn documentation() -> Vec<String> {
            tau_cns_<j> = strength_<j> (ID(q_int, qd_int, qdd_int)_<j> + stiffness_<j> e + damping_<j> e') \
            - spasticity_gain_<j> dz(qd_<j>, spasticity_threshold_<j>), with e = q_int - q and the \
            feedback and reflex read neural_delay earlier (linear interpolation between the samples \
-           received). Equations, defaults and their sources: fmu-human/README.md."),
+           received), but for the share impedance_intrinsic_fraction of the impedance (default 0), \
+           which acts on the current error. Equations, defaults and their sources: fmu-human/README.md."),
         p("Forward dynamics (dynamics = 1; default 0, inverse dynamics as above, bit for bit). The six \
            joints become the human's own states q_h_<j>, qd_h_<j>, started from the inputs q_<j>, qd_<j> \
            at initialization and integrated inside each doStep by semi-implicit Euler at internal steps \
            of at most dt_internal (default 1 ms, 1 us ..= 10 ms; the step is split into equal internal \
            steps) on the same reduced tree as the inverse dynamics: M(q_h) qdd_h + C qd_h + G = \
            tau_ext + tau_cns, with tau_ext_<j> the torque applied to the human (held over the step) and \
-           tau_cns_<j> the active human's own torque (active = true; sensed from the human's own joint \
-           state and held over the step; 0 for the passive human). Unmapped coordinates stay locked at \
+           tau_cns_<j> the active human's own torque (active = true; evaluated at every internal step \
+           from the human's own joint state there, whose samples also feed the delay; 0 for the \
+           passive human). Unmapped coordinates stay locked at \
            their defaults and coupled coordinates follow their coupler (a holonomic constraint), so \
            these are OpenSim's accelerations for the same model with those coordinates locked. \
            qdd_h_<j> is the acceleration at the current state and tau_ext; tau_int_<j> is the tau_ext \
@@ -509,6 +512,16 @@ fn active_table(b: &mut SpecBuilder, kin: &[Vr]) -> ActiveVars {
         .unit("s")
         .range(0.0, 1.0)
         .vr();
+    let impedance_intrinsic_fraction = b
+        .parameter(
+            "impedance_intrinsic_fraction",
+            r(0.0),
+            "Share of the impedance (stiffness_<j>, damping_<j>) that acts on the current error \
+             without delay (intrinsic muscle stiffness and damping); the rest acts neural_delay \
+             late (reflex)",
+        )
+        .range(0.0, 1.0)
+        .vr();
     let [amplitude, offset, stiffness, damping, strength, spasticity_gain, spasticity_threshold] =
         PER_JOINT.map(|spec| per_joint(b, &spec));
     ActiveVars {
@@ -522,6 +535,7 @@ fn active_table(b: &mut SpecBuilder, kin: &[Vr]) -> ActiveVars {
         damping,
         strength,
         neural_delay,
+        impedance_intrinsic_fraction,
         spasticity_gain,
         spasticity_threshold,
         out: active_outputs(b, kin),

@@ -197,17 +197,19 @@ fn a_passive_leg_swinging_freely_keeps_its_energy() {
 
 #[test]
 fn the_forward_state_restores_bit_identically() {
-    for dynamics in [1, 2] {
-        restores_bit_identically(dynamics);
+    for (dynamics, active) in [(1, false), (2, false), (1, true), (2, true)] {
+        restores_bit_identically(dynamics, active);
     }
 }
 
-fn restores_bit_identically(dynamics: i32) {
+fn restores_bit_identically(dynamics: i32, active: bool) {
     let m = motion(0.0);
     let params = [
         ("dynamics", Value::Integer(dynamics)),
         ("mass_matrix_outputs", Value::Boolean(true)),
         ("knee_misalignment_x_l", Value::Real(0.01)),
+        ("active", Value::Boolean(active)),
+        ("impedance_intrinsic_fraction", Value::Real(0.7)),
     ];
     let mut inst = human(&params, &m[0], &m[1]);
     for i in 0..5 {
@@ -251,7 +253,7 @@ fn inverse_dynamics_is_the_default_and_the_human_state_outputs_stay_zero() {
 }
 
 #[test]
-fn bad_dynamics_internal_steps_and_an_active_human_in_the_cuffs_fail_initialization() {
+fn bad_dynamics_and_internal_steps_fail_initialization() {
     let cases = [
         ("dt_internal", Value::Real(0.5)),
         ("dt_internal", Value::Real(0.0)),
@@ -263,9 +265,93 @@ fn bad_dynamics_internal_steps_and_an_active_human_in_the_cuffs_fail_initializat
         // Either the layer refuses the value outright or initialization does.
         assert!(set != Status::Ok || inst.exit_initialization_mode() != Status::Ok, "{name}");
     }
-    let mut inst =
-        common::begin(&[("dynamics", Value::Integer(2)), ("active", Value::Boolean(true))]);
-    assert_ne!(inst.exit_initialization_mode(), Status::Ok, "active human in the cuffs");
+}
+
+/// The active human with its own dynamics (70 % of its impedance intrinsic), no torque from
+/// outside, from rest at the motion's start: its state after `total` s at communication step h (dt_internal 1 ms).
+fn active_free(h: f64, total: f64) -> [f64; NJ] {
+    let m = motion(0.0);
+    let params = [
+        ("dynamics", Value::Integer(1)),
+        ("active", Value::Boolean(true)),
+        ("impedance_intrinsic_fraction", Value::Real(0.7)),
+        ("dt_internal", Value::Real(1e-3)),
+    ];
+    let mut inst = human(&params, &m[0], &[0.0; NJ]);
+    let n = (total / h).round() as usize;
+    for i in 0..n {
+        assert_eq!(inst.do_step(i as f64 * h, h, true), Status::Ok);
+    }
+    get_each(&mut inst, "q_h")
+}
+
+#[test]
+fn the_persons_torque_is_evaluated_at_every_internal_step() {
+    // tau_CNS from the human's state at each internal step, its delay history sampled there:
+    // one 0.1 s step of 100 internal steps is the same motion as 100 steps of 1 ms.
+    let coarse = active_free(0.1, 0.5);
+    let fine = active_free(1e-3, 0.5);
+    let diff = (0..NJ).map(|j| (coarse[j] - fine[j]).abs()).fold(0.0, f64::max);
+    let moved = (0..NJ).map(|j| (fine[j] - motion(0.0)[0][j]).abs()).fold(0.0, f64::max);
+    println!("max |q_h(0.1 s steps) - q_h(1 ms steps)| after 0.5 s: {diff:e}; moved {moved}");
+    assert!(moved > 0.05, "the person moves the leg: {moved} rad");
+    assert!(diff < 1e-9, "{diff:e} rad");
+}
+
+/// The active human in the default straps with 70 % of its impedance intrinsic, the
+/// exoskeleton's inputs moved along the motion at communication step h for 3 s: the largest
+/// strap force.
+fn active_in_cuffs(h: f64, intrinsic: f64) -> f64 {
+    let m = motion(0.0);
+    let params = [
+        ("dynamics", Value::Integer(2)),
+        ("active", Value::Boolean(true)),
+        ("impedance_intrinsic_fraction", Value::Real(intrinsic)),
+    ];
+    let mut inst = human(&params, &m[0], &m[1]);
+    let n = (3.0 / h).round() as usize;
+    let mut largest = 0.0f64;
+    for i in 0..n {
+        set_motion(&mut inst, i as f64 * h);
+        if inst.do_step(i as f64 * h, h, true) != Status::Ok {
+            return f64::INFINITY;
+        }
+        for s in fmu_human::cuff::STRAPS {
+            let f = [
+                get_one(&mut inst, &format!("cuff_fx_{s}")),
+                get_one(&mut inst, &format!("cuff_fy_{s}")),
+            ];
+            largest = largest.max(f[0].hypot(f[1]));
+        }
+    }
+    if largest.is_finite() {
+        largest
+    } else {
+        f64::INFINITY
+    }
+}
+
+fn get_one(inst: &mut Instance<HumanModel>, name: &str) -> f64 {
+    let mut out = [0.0];
+    let st = inst.get(&[spec().vr(name)], &mut out, "Real", |v| match v {
+        Value::Real(x) => Some(*x),
+        _ => None,
+    });
+    assert_eq!(st, Status::Ok);
+    out[0]
+}
+
+#[test]
+fn the_active_human_stays_in_its_straps_when_its_impedance_is_partly_intrinsic() {
+    for h in [0.1, 0.01] {
+        let f = active_in_cuffs(h, 0.7);
+        println!("largest strap force at {h} s: {f:.1} N");
+        // The leg weighs about 130 N over three straps; a blow-up reaches thousands.
+        assert!(f < 300.0, "{h} s: {f} N");
+    }
+    // All of it 40 ms late, the light foot in its strap oscillates and the run blows up.
+    let delayed = active_in_cuffs(0.01, 0.0);
+    assert!(delayed > 1000.0, "fully delayed impedance: {delayed} N");
 }
 
 /// The human in cuffs of strap stiffness k (damping 2·sqrt(k·4 kg), a fixed damping ratio),
