@@ -11,7 +11,9 @@ in compliant cuffs (fmu-human dynamics = 2, fmu-human/README.md "Cuffs"); the ru
 - a knee misalignment of 1 cm and 2 cm (both knees, exoskeleton axis anterior of the human's);
 - three strap stiffnesses a decade apart (damping ∝ √K), converging to the rigid coupling;
 - the communication steps 0.1 … 0.001 s: stability (no NaN, bounded strap force), the
-  deviation from the 1 ms run and the interface energy error.
+  deviation from the 1 ms run and the interface energy error;
+- the active human (active_cadence, hemiparetic) rigid vs in the straps, adaptation off and on,
+  and active_cadence_compliant over the communication steps.
 
 Writes --out (default out/paper): compliant.md, compliant.json, compliant_tau_int.png.
 Usage: .venv/bin/python scripts/compliant_study.py [--out out/paper] [--exo-engine 0|1]
@@ -27,6 +29,8 @@ import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from paper import JOINTS, LABELS, SETTLE_S, SSP, load_csv, run  # noqa: E402
+import active_human  # noqa: E402
+import scenarios  # noqa: E402
 
 STRAPS = ["thigh_r", "shank_r", "foot_r", "thigh_l", "shank_l", "foot_l"]
 STEP = 0.01  # the comparisons' communication step (s)
@@ -53,10 +57,10 @@ def cuff_params(k=K_DEFAULT, misalignment=0.0):
 EXTRA = {}
 
 
-def simulate(workdir, name, ssp, params=None, step=STEP):
+def simulate(workdir, name, ssp, params=None, step=STEP, record=RECORD):
     out = pathlib.Path(workdir) / f"{name}.csv"
     code, wall, err = run(SSP / f"{ssp}.ssp", out, params={**EXTRA, **(params or {})}, step=step,
-                          record=RECORD)
+                          record=record)
     if code != 0:
         return {"ok": False, "error": err.strip().splitlines()[-1] if err.strip() else "",
                 "wall": wall}
@@ -175,6 +179,98 @@ def study(workdir, log=print):
     return res, smooth, steps
 
 
+# --- The active human in the straps -------------------------------------------------------
+ACTIVE = ["active_cadence", "hemiparetic"]
+ACTIVE_STEP = 0.1  # the active scenarios' own communication step (s)
+ACTIVE_RECORD = RECORD + ["human.tau_cns_*", "cpg.omega"]
+# The rigid runs get the compliant scenarios' person (the same intrinsic share of the
+# impedance), so that rigid and compliant differ only in the coupling.
+SAME_PERSON = {"human.impedance_intrinsic_fraction": repr(scenarios.INTRINSIC_FRACTION)}
+
+
+def adaptation(on):
+    return {"cpg.adaptation": "true" if on else "false"}
+
+
+def active_study(workdir, log=print):
+    """{scenario: {"rigid"/"compliant": {"off"/"on": run}}} at the scenarios' step, and
+    {step: run} of active_cadence_compliant, adaptation on, over STEPS."""
+    t0 = time.perf_counter()
+
+    def sim(name, ssp, params, step=ACTIVE_STEP):
+        return simulate(workdir, name, ssp, params, step, ACTIVE_RECORD)
+
+    res = {}
+    for name in ACTIVE:
+        res[name] = {}
+        for coupling, ssp, person in [("rigid", name, SAME_PERSON),
+                                      ("compliant", f"{name}_compliant", {})]:
+            res[name][coupling] = {case: sim(f"a_{name}_{coupling}_{case}", ssp,
+                                             {**person, **adaptation(case == "on")})
+                                   for case in ["off", "on"]}
+    cadence = res["active_cadence"]["compliant"]["on"]
+    steps = {h: cadence if h == ACTIVE_STEP else
+             sim(f"a_step_{h:g}", "active_cadence_compliant", adaptation(True), h)
+             for h in STEPS}
+    runs = [d for by in res.values() for c in by.values() for d in c.values()]
+    for d in runs + list(steps.values()):
+        if not d["ok"]:
+            raise SystemExit(f"compliant study, active human: a run failed: {d['error']}")
+    log(f"compliant study, active human: {len(runs) + len(STEPS) - 1} runs in "
+        f"{time.perf_counter() - t0:.1f} s")
+    return res, steps
+
+
+def active_row(d):
+    """Totals of RMS tau_int and tau_CNS after the active study's T0, omega at the end, the
+    largest RMS and the largest strap force over the straps, and whether the run is finite."""
+    t = active_human.table(d)
+    m = d["time"] >= active_human.T0 - 1e-9
+    f = [strap_force(d, s) for s in STRAPS]
+    return {"total_int": t["total_int"], "total_cns": t["total_cns"],
+            "int": t["tau_int"], "cns": t["tau_cns"], "omega_end": float(d["cpg.omega"][-1]),
+            "strap_rms": max(rms(x[m]) for x in f), "strap_max": max(float(np.max(x)) for x in f),
+            "finite": all(np.all(np.isfinite(v)) for v in d.values()
+                          if isinstance(v, np.ndarray)),
+            "wall": d["wall"]}
+
+
+def active_metrics(res, steps):
+    return {"table": {n: {c: {case: active_row(d) for case, d in by.items()}
+                          for c, by in cs.items()} for n, cs in res.items()},
+            "steps": {h: active_row(d) for h, d in steps.items()}}
+
+
+def md_active(a):
+    L = ["", "### The active human in the straps", "",
+         f"`active_cadence` and `hemiparetic` (the person and gains of `scripts/scenarios.py`) "
+         f"at their {ACTIVE_STEP:g} s step: `rigid` the scenario itself (the human's segments "
+         f"carried), `compliant` its counterpart `<name>_compliant` (human dynamics 2 in the "
+         f"default straps, exo coupling 1). Both with {scenarios.INTRINSIC_FRACTION:g} of the "
+         "person's impedance acting without the neural delay (`impedance_intrinsic_fraction`; "
+         f"docs/compliant.md). Totals over the six joints of the RMS after "
+         f"{active_human.T0:g} s, adaptation off → on.", "",
+         "| scenario | coupling | τ_int (N·m) | τ_CNS (N·m) | ω at 20 s (rad/s) | strap |F|, "
+         "largest RMS / max, on (N) |", "|---|---|---|---|---|---|"]
+    for name, by in a["table"].items():
+        for c, r in by.items():
+            off, on = r["off"], r["on"]
+            straps = (f"{on['strap_rms']:.1f} / {on['strap_max']:.1f}" if c == "compliant"
+                      else "—")
+            L.append(f"| {name} | {c} | {off['total_int']:.2f} → {on['total_int']:.2f} "
+                     f"({pct(on['total_int'], off['total_int']):+.1f} %) | "
+                     f"{off['total_cns']:.2f} → {on['total_cns']:.2f} | "
+                     f"{off['omega_end']:.3f} → {on['omega_end']:.3f} | {straps} |")
+    L += ["", "`active_cadence_compliant`, adaptation on, over the communication step:", "",
+          "| step (s) | finite | max strap |F| (N) | τ_int (N·m) | τ_CNS (N·m) | ω at 20 s "
+          "(rad/s) | wall (s) |", "|---|---|---|---|---|---|---|"]
+    for h, r in a["steps"].items():
+        L.append(f"| {h:g} | {'yes' if r['finite'] else 'NO'} | {r['strap_max']:.1f} | "
+                 f"{r['total_int']:.2f} | {r['total_cns']:.2f} | {r['omega_end']:.3f} | "
+                 f"{r['wall']:.2f} |")
+    return L
+
+
 def metrics(res, smooth, steps):
     comp = res["compliant"]
     out = {"step": STEP, "rms_tau": {n: rms_tau(res[n]) for n in ["rigid", "added_mass",
@@ -200,7 +296,10 @@ def pct(a, b):
 
 
 def markdown(m):
-    return "\n".join(md_rigid(m) + md_straps(m) + md_stiffness(m) + md_steps(m)) + "\n"
+    lines = md_rigid(m) + md_straps(m) + md_stiffness(m) + md_steps(m)
+    if "active" in m:
+        lines += md_active(m["active"])
+    return "\n".join(lines) + "\n"
 
 
 def md_rigid(m):
@@ -332,6 +431,7 @@ def main(argv=None):
     with tempfile.TemporaryDirectory() as work:
         res, smooth, steps = study(work)
         m = metrics(res, smooth, steps)
+        m["active"] = active_metrics(*active_study(work))
         plot(out / "compliant_tau_int.png", res)
     (out / "compliant.md").write_text(markdown(m))
     (out / "compliant.json").write_text(json.dumps(to_json(m), indent=2))

@@ -1,7 +1,8 @@
 """The compliant human–exoskeleton interface (paper_gait_compliant.ssp) through
 scripts/compliant_study.py: stiffer straps converge to the rigid coupling, every communication
 step from 0.1 s to 1 ms is stable and converges toward the 1 ms run, the interface energy error
-vanishes with the step, and a misaligned knee loads the shank straps. Needs scripts/build."""
+vanishes with the step, and a misaligned knee loads the shank straps; the active human
+stays in its straps at every step, and the CPG still follows its cadence. Needs scripts/build."""
 import sys
 
 import pytest
@@ -59,3 +60,42 @@ def test_compliant_and_rigid_interaction_torques_agree_within_a_few_percent(stud
     r = study["rms_tau"]
     rigid, compliant = sum(r["rigid"].values()), sum(r["compliant"].values())
     assert abs(rigid - compliant) < 0.05 * compliant, (rigid, compliant)
+
+
+@pytest.fixture(scope="module")
+def active(tmp_path_factory):
+    return cs.active_metrics(*cs.active_study(tmp_path_factory.mktemp("compliant_active")))
+
+
+def test_the_active_human_stays_in_its_straps_at_every_step(active):
+    rows = [r for by in active["table"].values() for c in by.values() for r in c.values()]
+    for r in rows + list(active["steps"].values()):
+        assert r["finite"], r
+        # The straps carry the leg (about 130 N) and the person's push, not a blow-up.
+        assert r["strap_max"] < 200.0, r["strap_max"]
+    # The interaction torque converges toward the 1 ms run as the step shrinks.
+    tau = [active["steps"][h]["total_int"] for h in cs.STEPS]
+    dev = [abs(t - tau[-1]) for t in tau[:-1]]
+    print("active_cadence_compliant total RMS tau_int per step:", tau)
+    assert all(b < a for a, b in zip(dev, dev[1:])), dev
+
+
+def test_through_the_straps_the_cpg_still_follows_the_persons_cadence(active):
+    r = active["table"]["active_cadence"]["compliant"]
+    wanted = cs.active_human.intention("active_cadence")["omega"]
+    off, on = r["off"], r["on"]
+    print("compliant active_cadence: tau_int", off["total_int"], "->", on["total_int"],
+          "omega", off["omega_end"], "->", on["omega_end"], "wanted", wanted)
+    assert on["total_int"] < 0.5 * off["total_int"], (off["total_int"], on["total_int"])
+    assert abs(on["omega_end"] - wanted) < 0.4 * abs(off["omega_end"] - wanted)
+
+
+def test_the_exoskeleton_carries_the_weak_leg_in_the_straps_too(active):
+    for coupling in ["rigid", "compliant"]:
+        r = active["table"]["hemiparetic"][coupling]["on"]
+        side = lambda what, joints: sum(r[what][j] for j in joints)
+        right, left = side("int", cs.JOINTS[:3]), side("int", cs.JOINTS[3:])
+        print(coupling, "RMS tau_int right", right, "left", left, "tau_cns right",
+              side("cns", cs.JOINTS[:3]), "left", side("cns", cs.JOINTS[3:]))
+        # The right leg at 30 % strength: the exoskeleton supplies what the person does not.
+        assert right > 1.5 * left, (coupling, right, left)
