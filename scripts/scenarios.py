@@ -21,6 +21,8 @@ connections and parameter bindings are written, so any SSP 1.0 tool can load the
   exoskeleton's extrapolated motion and returns their torque averaged over the step, the
   exoskeleton takes it with the human's mass matrix (exo coupling 1), as in
   paper_gait_added_mass (fmu-human/README.md, "Cuffs").
+- active_*.ssp, hemiparetic.ssp and their <name>_compliant.ssp counterparts: the active human
+  (below).
 """
 import math
 import pathlib
