@@ -11,7 +11,7 @@ Writes results.parquet and results.csv (parameters, status, built-in and study m
 run), heatmap.png, and summary.md (the tables, wall time, runs per second, and the scaling from
 1 worker to all cores measured by scripts/bench_sweep.py in the same run).
 
-Usage: .venv/bin/python scripts/sweep_study.py [--out out/sweep] [--bench-runs 48]
+Usage: .venv/bin/python scripts/sweep_study.py [--out out/sweep] [--bench-runs 96]
        [--bench-rounds 5]
 """
 import argparse
@@ -171,7 +171,7 @@ def summary(df, wall, pivots, bench, out):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", default=str(ROOT / "out" / "sweep"))
-    ap.add_argument("--bench-runs", type=int, default=48)
+    ap.add_argument("--bench-runs", type=int, default=96)
     ap.add_argument("--bench-rounds", type=int, default=5)
     ap.add_argument("--bench-stop-time", type=float, default=20.0)
     ap.add_argument("--bench-only", action="store_true",

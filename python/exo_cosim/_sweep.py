@@ -286,17 +286,16 @@ def sweep(ssp: str | os.PathLike, table: Any, metrics: Any = None, client: Any =
     folder = os.path.abspath(os.fspath(timeseries)) if timeseries is not None else None
     c, cluster = _client(client, n_workers)
     try:
-        # The scenario's bytes as a task of their own (not scattered data): if the workers
-        # holding them die, the scheduler recomputes them from the task instead of losing
-        # every run that depends on them.
-        blob = c.submit(_identity, data, key=f"exo_cosim-ssp-{digest[:12]}-{time.time_ns()}")
+        blob = _scenario_blob(c, digest, data)
         task = _Tasks(c, (digest, os.path.splitext(ssp)[1]), blob, options, functions, folder,
                       retries)
         runs = [(i, {**common, **p}) for i, p in enumerate(rows)]
-        size = batch_size or _auto_batch(len(runs), _threads(c))
+        threads = (n_workers or os.cpu_count() or 1) if cluster is not None else _threads(c)
+        size = batch_size or _auto_batch(len(runs), threads)
         out = _gather(task, _batches(runs, size), _Progress(len(rows), progress))
     finally:
         if cluster is not None:
+            _BLOBS.pop((id(c), digest), None)
             c.close()
             cluster.close()
     frame = pd.DataFrame(out)
@@ -319,6 +318,22 @@ class _Tasks:
             _run_batch, self.scenario, self.blob, batch, self.options, self.functions,
             self.folder, retries=self.retries,
             key=f"exo_cosim-runs-{self.scenario[0][:12]}-{first}-{last}-{time.time_ns()}")
+
+
+#: The scenario's bytes on each client's cluster, by (client, digest), kept for later sweeps.
+_BLOBS: dict[tuple[int, str], Any] = {}
+
+
+def _scenario_blob(client: Any, digest: str, data: bytes):
+    """The scenario's bytes as a task of their own (not scattered data: if the workers holding
+    them die, the scheduler recomputes them from the task instead of losing every run that
+    depends on them), submitted once per client and reused by its later sweeps."""
+    key = (id(client), digest)
+    f = _BLOBS.get(key)
+    if f is None or f.client is not client or f.status in ("error", "cancelled", "lost"):
+        f = client.submit(_identity, data, key=f"exo_cosim-ssp-{digest[:12]}-{time.time_ns()}")
+        _BLOBS[key] = f
+    return f
 
 
 def _threads(client: Any) -> int:
