@@ -28,8 +28,15 @@ const OK: c_int = 0;
 const DISCARD: c_int = 2;
 const ERROR: c_int = 3;
 
-// The C logger keeps global "last message" state, so tests that read it take this lock.
+// The C logger keeps global "last message" state (see `log_lock`).
 static LOG_LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+/// Every test holds the log lock: the C logger's buffer is shared by all instances, so a test
+/// that reads the last message must not see another test's. A failed test does not poison it
+/// for the others.
+fn log_lock() -> std::sync::MutexGuard<'static, ()> {
+    LOG_LOCK.lock().unwrap_or_else(|e| e.into_inner())
+}
 
 fn last_message() -> String {
     // SAFETY: the C logger returns a pointer to its static NUL-terminated buffer.
@@ -101,6 +108,7 @@ fn step(f: &Fmu, t: f64, h: f64) -> c_int {
 
 #[test]
 fn version_and_platform() {
+    let _g = log_lock();
     // SAFETY: static strings.
     unsafe {
         assert_eq!(CStr::from_ptr(fmi2GetVersion()).to_str().unwrap(), "2.0");
@@ -110,7 +118,7 @@ fn version_and_platform() {
 
 #[test]
 fn wrong_guid_is_refused_with_a_reason() {
-    let _g = LOG_LOCK.lock().unwrap();
+    let _g = log_lock();
     let bad = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
     assert!(instantiate_named("g", &bad).is_none());
     assert!(last_message().contains("GUID mismatch"), "{}", last_message());
@@ -120,6 +128,7 @@ fn wrong_guid_is_refused_with_a_reason() {
 
 #[test]
 fn model_exchange_and_null_arguments_are_refused() {
+    let _g = log_lock();
     let cb = callbacks();
     let g = guid();
     // SAFETY: exercising the null checks with otherwise valid arguments.
@@ -138,7 +147,7 @@ fn model_exchange_and_null_arguments_are_refused() {
 
 #[test]
 fn instance_name_is_copied_and_messages_carry_it() {
-    let _g = LOG_LOCK.lock().unwrap();
+    let _g = log_lock();
     let f = instantiate_named("left_leg", &guid()).unwrap();
     // An illegal call makes the FMU log through the callback.
     assert_eq!(step(&f, 0.0, 0.1), ERROR);
@@ -160,7 +169,7 @@ fn instance_name_is_copied_and_messages_carry_it() {
 
 #[test]
 fn illegal_call_sequences_return_error() {
-    let _g = LOG_LOCK.lock().unwrap();
+    let _g = log_lock();
     let f = instantiate_named("seq", &guid()).unwrap();
     let vars = &SPEC.1;
     // SAFETY: valid instance and arrays.
@@ -187,7 +196,7 @@ fn illegal_call_sequences_return_error() {
 
 #[test]
 fn bad_value_references_types_and_null_arrays_are_rejected() {
-    let _g = LOG_LOCK.lock().unwrap();
+    let _g = log_lock();
     let f = ready();
     let vars = &SPEC.1;
     assert_eq!(get_real(&f, 9999).0, ERROR);
@@ -209,6 +218,7 @@ fn bad_value_references_types_and_null_arrays_are_rejected() {
 
 #[test]
 fn all_four_types_round_trip() {
+    let _g = log_lock();
     let f = ready();
     let v = &SPEC.1;
     // SAFETY: valid instance, one-element arrays; returned strings read before the next call.
@@ -233,6 +243,7 @@ fn all_four_types_round_trip() {
 
 #[test]
 fn strings_can_be_set_before_initialization() {
+    let _g = log_lock();
     let f = instantiate_named("s", &guid()).unwrap();
     let v = &SPEC.1;
     let text = CString::new("abc").unwrap();
@@ -251,6 +262,7 @@ fn strings_can_be_set_before_initialization() {
 
 #[test]
 fn direct_feedthrough_is_visible_before_the_step() {
+    let _g = log_lock();
     let f = ready();
     let v = &SPEC.1;
     assert_eq!(set_real(&f, v.u, 1.5), OK);
@@ -259,7 +271,7 @@ fn direct_feedthrough_is_visible_before_the_step() {
 
 #[test]
 fn a_panic_in_model_code_becomes_fmi2error_not_an_abort() {
-    let _g = LOG_LOCK.lock().unwrap();
+    let _g = log_lock();
     let f = instantiate_named("p", &guid()).unwrap();
     let v = &SPEC.1;
     // SAFETY: valid instance.
@@ -284,6 +296,7 @@ fn a_panic_in_model_code_becomes_fmi2error_not_an_abort() {
 
 #[test]
 fn model_errors_and_discards_map_to_their_status() {
+    let _g = log_lock();
     let f = instantiate_named("e", &guid()).unwrap();
     let v = &SPEC.1;
     // SAFETY: valid instance.
@@ -312,7 +325,7 @@ fn model_errors_and_discards_map_to_their_status() {
 
 #[test]
 fn do_step_checks_the_communication_point() {
-    let _g = LOG_LOCK.lock().unwrap();
+    let _g = log_lock();
     let f = ready();
     assert_eq!(step(&f, 0.0, 0.1), OK);
     assert_eq!(step(&f, 0.3, 0.1), ERROR);
@@ -324,6 +337,7 @@ fn do_step_checks_the_communication_point() {
 
 #[test]
 fn time_is_start_plus_n_h_without_drift() {
+    let _g = log_lock();
     let f = ready();
     let h = 0.001;
     let mut summed = 0.0f64;
@@ -354,6 +368,7 @@ fn run_steps(f: &Fmu, from: u32, n: u32, h: f64) -> Vec<u64> {
 
 #[test]
 fn get_set_fmu_state_continues_bit_identically() {
+    let _g = log_lock();
     let f = ready();
     let h = 0.01;
     run_steps(&f, 0, 30, h);
@@ -377,6 +392,7 @@ fn get_set_fmu_state_continues_bit_identically() {
 
 #[test]
 fn serialized_state_restores_into_another_instance() {
+    let _g = log_lock();
     let a = ready();
     let h = 0.02;
     run_steps(&a, 0, 20, h);
@@ -415,7 +431,7 @@ fn serialized_state_restores_into_another_instance() {
 
 #[test]
 fn unsupported_optional_functions_say_so() {
-    let _g = LOG_LOCK.lock().unwrap();
+    let _g = log_lock();
     let f = ready();
     // SAFETY: valid instance; the arrays are never read by these functions.
     unsafe {
@@ -432,6 +448,7 @@ fn unsupported_optional_functions_say_so() {
 
 #[test]
 fn debug_logging_rejects_unknown_categories() {
+    let _g = log_lock();
     let f = ready();
     let good = c"logEvents".as_ptr();
     let bad = c"noSuchCategory".as_ptr();
@@ -446,6 +463,7 @@ fn debug_logging_rejects_unknown_categories() {
 
 #[test]
 fn outputs_read_in_initialization_mode_are_computed_not_start_values() {
+    let _g = log_lock();
     let f = instantiate_named("init", &guid()).unwrap();
     let v = &SPEC.1;
     // SAFETY: valid instance and arrays.
@@ -468,6 +486,7 @@ fn outputs_read_in_initialization_mode_are_computed_not_start_values() {
 
 #[test]
 fn a_master_that_adds_up_its_time_is_accepted() {
+    let _g = log_lock();
     let f = ready();
     let h = 1e-3;
     let mut t = 0.0f64;
@@ -490,7 +509,7 @@ fn last_successful_time(f: &Fmu) -> f64 {
 
 #[test]
 fn non_finite_communication_points_and_steps_are_refused() {
-    let _g = LOG_LOCK.lock().unwrap();
+    let _g = log_lock();
     let f = ready();
     assert_eq!(step(&f, 0.0, 0.1), OK);
     for t in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
@@ -509,7 +528,7 @@ fn non_finite_communication_points_and_steps_are_refused() {
 
 #[test]
 fn setup_experiment_refuses_non_finite_times_and_bad_tolerances() {
-    let _g = LOG_LOCK.lock().unwrap();
+    let _g = log_lock();
     let f = instantiate_named("setup", &guid()).unwrap();
     // SAFETY: valid instance.
     unsafe {
@@ -530,7 +549,7 @@ fn setup_experiment_refuses_non_finite_times_and_bad_tolerances() {
 
 #[test]
 fn a_deserialized_state_is_checked_against_the_variable_table() {
-    let _g = LOG_LOCK.lock().unwrap();
+    let _g = log_lock();
     let f = ready();
     let v = &SPEC.1;
     let marker = 1234.5678f64;
