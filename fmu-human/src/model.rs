@@ -607,15 +607,17 @@ impl HumanModel {
     fn compute_forward(&mut self, values: &mut Values) -> ModelResult {
         let v = variables::vars();
         let f = &v.forward;
-        let run = self.forward.clone().expect("forward mode");
+        // The few values read here, not a copy of the whole run (with its previewed step).
+        let run = self.forward.as_ref().ok_or_else(|| ModelError::error("forward mode not set"))?;
         let s = run.state;
+        let (tau_applied, apparent) = (run.tau_applied, run.apparent);
+        let on_human = run.cuff.as_ref().map(|c| (c.on_human(&s.q, &run.record.force), run.record));
         let mut tau = self.forward_torque(values, &s)?;
-        if let Some(cuff) = &run.cuff {
-            let on_human = cuff.on_human(&s.q, &run.record.force);
+        if let Some((on_human, record)) = on_human {
             for j in 0..NJ {
                 tau[j] += on_human[j];
             }
-            write_cuff(values, &run.record);
+            write_cuff(values, &record);
         }
         let engine = self.engine_mut()?;
         let qdd = forward::accelerations(engine, &s.q, &s.qd, &tau).map_err(ModelError::error)?;
@@ -623,9 +625,9 @@ impl HumanModel {
             values.set_real(f.q_h[j], s.q[j]);
             values.set_real(f.qd_h[j], s.qd[j]);
             values.set_real(f.qdd_h[j], qdd[j]);
-            values.set_real(v.tau_int[j], run.tau_applied[j]);
+            values.set_real(v.tau_int[j], tau_applied[j]);
         }
-        match run.apparent {
+        match apparent {
             Some(g) if values.boolean(v.mass_matrix_outputs) => {
                 for &(a, c, vr) in &v.mass_matrix {
                     values.set_real(vr, g[a][c]);
