@@ -7,7 +7,7 @@ workers, so they need not share a file system with the caller) and resets its FM
 (fmi2Reset) between runs rather than instantiating them again, each run giving the values of
 fresh instances; a run that fails is a row with its error, and the tasks of a worker that dies
 are rerun on another worker (dask's ``allowed-failures``, then ``retries``); a batch that still
-fails is run again one run a task, so that only the run that kills its worker is lost. Rows
+fails is run again one run at a time, so that only the run that kills its worker is lost. Rows
 come back in table order and every run is independent and deterministic, so the table is the
 same for any number of workers, any batch size and any order of completion.
 """
@@ -361,26 +361,34 @@ def _failed_row(run: int, params: dict[str, Any], e: Exception) -> dict[str, Any
 
 def _gather(task: _Tasks, batches: list[list], bar: _Progress) -> list[dict[str, Any]]:
     """The rows in table order. A batch whose task could not be run at all (its workers kept
-    dying) is run again one run a task; a single run that still cannot be run is a failed
-    row."""
+    dying) is run again one run at a time, each alone on the cluster, so that no other run is
+    blamed for a worker's death; a single run that still cannot be run is a failed row."""
     from distributed import as_completed
     futures = [task.submit(b) for b in batches]
     pending = {f.key: b for f, b in zip(futures, batches)}
     out: dict[int, dict[str, Any]] = {}
-    done = as_completed(futures)
-    for fut in done:
+    failed: list[tuple[list, Exception]] = []
+    for fut in as_completed(futures):
         batch = pending.pop(fut.key)
         try:
             rows = fut.result()
         except Exception as e:
-            if len(batch) > 1:
-                for run in batch:
-                    f = task.submit([run])
-                    pending[f.key] = [run]
-                    done.add(f)
-                continue
-            rows = [_failed_row(*batch[0], e)]
-        for row in rows:
-            out[row["run"]] = row
-            bar.update(row["status"] != "ok")
+            failed.append((batch, e))
+            continue
+        _take(out, rows, bar)
+    for batch, e in failed:
+        for run in batch if len(batch) > 1 else []:
+            try:
+                rows = task.submit([run]).result()
+            except Exception as e1:
+                rows = [_failed_row(*run, e1)]
+            _take(out, rows, bar)
+        if len(batch) == 1:
+            _take(out, [_failed_row(*batch[0], e)], bar)
     return [out[i] for i in sorted(out)]
+
+
+def _take(out: dict[int, dict[str, Any]], rows: list[dict[str, Any]], bar: _Progress) -> None:
+    for row in rows:
+        out[row["run"]] = row
+        bar.update(row["status"] != "ok")

@@ -199,7 +199,7 @@ def kill_on(peak):
 
 
 def test_a_run_that_kills_its_worker_fails_alone_in_its_batch(ssp, cluster):
-    """The batch of all four runs dies with its worker every time; run again one run a task,
+    """The batch of all four runs dies with its worker every time; run again one run at a time,
     only the run that kills its worker is a failed row."""
     peak = {"peak": lambda d: float(d["human.tau_int_r_hip"].abs().max())}
     first = exo_cosim.sweep(ssp, TABLE, metrics=peak, client=cluster, params=COMMON,
