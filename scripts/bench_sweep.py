@@ -6,17 +6,18 @@
   and the same with `Session(reuse=False)` (fresh instances every run);
 - `cosim-master sweep --jobs 1` and `--jobs 2` (threads) over the same table;
 - sweep on the LocalCluster `exo_cosim.sweep` starts by default (`exo_cosim._sweep.
-  local_cluster`: one thread a worker, no worker profiler), of 1 worker process, then of 2;
-  each cluster is started and given one warm-up run (the worker loads the scenario once) before the timing,
-  which covers the whole `exo_cosim.sweep` call (table check, task submission, runs, metrics,
-  gathering).
+  local_cluster`: one thread a worker, no worker profiler), of 1 worker process, then of 2,
+  each hosted by a process of its own (its scheduler and nannies there, as in a user's
+  sweep); each cluster is started and given one warm-up run (the worker loads the scenario
+  once) before the timing, which covers the whole `exo_cosim.sweep` call (table check, task
+  submission, runs, metrics, gathering).
 
 The configurations run in rounds, each round every configuration once, in an order that
 rotates from round to round (other work on a shared machine then hits all of them alike).
 Reports medians over the rounds of the throughput of 2 workers over 1 (target ≥ 1.8×) and of
 the per-run overhead of the 1-worker sweep over a bare run (target ≤ 5 %), each ratio taken
-within a round; wall and CPU time (this process, which holds the LocalCluster's scheduler and
-nannies, the worker processes, the cosim-master child); how many rounds met each target; and
+within a round; wall and CPU time (the process hosting the LocalCluster's scheduler and nannies, the
+worker processes, the cosim-master child); how many rounds met each target; and
 the load average (the machine is shared). The sweep results are checked to be identical to the bare runs' in every round.
 
 Usage: .venv/bin/python scripts/bench_sweep.py [--runs 12] [--rounds 7] [--stop-time 20]
@@ -81,17 +82,56 @@ def timed_sweep(ssp, rows, stop, client, pids):
     return wall, cpu, df, compute
 
 
-def started(stack, ssp, workers, row, stop):
-    """A client of a warmed-up local cluster (every worker has loaded the scenario) and the
-    workers' pids."""
+#: Seconds a started cluster is left idle before its timed sweep (the workers' start-up work
+#: ends), and after its close before the next configuration.
+SETTLE_S = 1.0
+
+
+def host(conn, ssp, workers, row, stop):
+    """A process of its own for one cluster, as a user's sweep has: it starts the LocalCluster
+    `exo_cosim.sweep` starts by default (its scheduler and nannies in this process), warms it
+    up with two runs per worker (each loads the scenario once), then runs the sweep it is sent
+    and returns its timings."""
     import exo_cosim
     from distributed import Client
     from exo_cosim._sweep import local_cluster
-    cluster = stack.enter_context(local_cluster(workers))
-    client = stack.enter_context(Client(cluster))
-    client.wait_for_workers(workers)
-    exo_cosim.sweep(ssp, [row] * workers, client=client, stop_time=stop, progress=False)
-    return client, list(client.run(os.getpid).values())
+    with local_cluster(workers) as cluster, Client(cluster) as client:
+        client.wait_for_workers(workers)
+        exo_cosim.sweep(ssp, [row] * (2 * workers), client=client, stop_time=stop,
+                        progress=False)
+        time.sleep(SETTLE_S)
+        conn.send(list(client.run(os.getpid).values()))
+        while (rows := conn.recv()) is not None:
+            conn.send(timed_sweep(ssp, rows, stop, client, []))
+
+
+class Host:
+    """A `host` process with a warmed-up cluster of `workers`, for one sweep and closed after
+    it: only one cluster is alive at a time, so no idle cluster's event loops take CPU from the
+    timed one (on 2 cores they show), and no two clusters share an interpreter. `sweep`
+    returns what `timed_sweep` does, the CPU time of the workers added to the host's."""
+
+    def __init__(self, ssp, workers, row, stop):
+        import multiprocessing
+        ctx = multiprocessing.get_context("spawn")
+        self.conn, child = ctx.Pipe()
+        self.proc = ctx.Process(target=host, args=(child, str(ssp), workers, row, stop))
+        self.proc.start()
+        self.pids = self.conn.recv()
+
+    def sweep(self, rows):
+        c0 = cpu_of(self.pids)
+        self.conn.send(rows)
+        wall, cpu, df, compute = self.conn.recv()
+        return wall, cpu + cpu_of(self.pids) - c0, df, compute
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.conn.send(None)
+        self.proc.join(60)
+        time.sleep(SETTLE_S)
 
 
 def cli_sweep(ssp, rows, stop, jobs, tmp):
@@ -150,24 +190,28 @@ def machine_busy():
     return (sum(ticks[:8]) - idle) / os.sysconf("SC_CLK_TCK")
 
 
-def one_round(order, ssp, rows, stop, sessions, clusters, tmp):
+def one_round(order, ssp, rows, stop, sessions, tmp):
     """Every configuration once, in `order`: {config: (wall, CPU, frame or metrics)}, the CPU
     seconds other processes used meanwhile {config: seconds}, and the 1-worker sweep's time
     outside its tasks."""
     got, other, outside = {}, {}, None
     for key in order:
-        busy0 = machine_busy()
-        if key.startswith("bare"):
-            got[key] = bare(sessions[key], rows, stop)
-        elif key.startswith("sweep_"):
-            client, pids = clusters[key]
-            w, c, df, compute = timed_sweep(ssp, rows, stop, client, pids)
+        if key.startswith("sweep_"):  # started before the timing, closed after it
+            with Host(ssp, int(key[-1]), rows[0], stop) as h:
+                busy0 = machine_busy()
+                w, c, df, compute = h.sweep(rows)
+                busy = machine_busy() - busy0
             got[key] = (w, c, df)
             if key == "sweep_1":
                 outside = w - compute
         else:
-            got[key] = cli_sweep(ssp, rows, stop, int(key[-1]), tmp)
-        other[key] = max(machine_busy() - busy0 - got[key][1], 0.0)
+            busy0 = machine_busy()
+            if key.startswith("bare"):
+                got[key] = bare(sessions[key], rows, stop)
+            else:
+                got[key] = cli_sweep(ssp, rows, stop, int(key[-1]), tmp)
+            busy = machine_busy() - busy0
+        other[key] = max(busy - got[key][1], 0.0)
     return got, other, outside
 
 
@@ -190,12 +234,11 @@ def measure(ssp, runs, stop, rounds):
     for session in sessions.values():
         session.run_raw(rows[0], stop_time=stop)  # warm-up, as the workers get
     per_round, outside, loads, same = [], [], [], True
-    with contextlib.ExitStack() as stack:
-        tmp = pathlib.Path(stack.enter_context(tempfile.TemporaryDirectory()))
-        clusters = {f"sweep_{n}": started(stack, ssp, n, rows[0], stop) for n in (1, 2)}
+    with tempfile.TemporaryDirectory() as folder:
+        tmp = pathlib.Path(folder)
         for k in range(rounds):
             order = CONFIGS[k % len(CONFIGS):] + CONFIGS[:k % len(CONFIGS)]
-            got, other, out1 = one_round(order, ssp, rows, stop, sessions, clusters, tmp)
+            got, other, out1 = one_round(order, ssp, rows, stop, sessions, tmp)
             metrics = got["bare"][2]
             same = same and identical(pd.DataFrame(got["bare_fresh"][2]), metrics)
             for key in CONFIGS[2:]:
@@ -270,12 +313,13 @@ def markdown(r):
         "Each round runs every configuration once, in an order that rotates from round to "
         "round: bare in-process runs with one `exo_cosim.Session` (also with `reuse=False`: "
         "fresh FMU instances every run), `exo_cosim.sweep` on a "
-        "LocalCluster of 1 and of 2 worker processes (started and warmed up by one run before "
-        "the rounds), and `cosim-master sweep --jobs 1` and `--jobs 2`. All but the `reuse=False` "
+        "LocalCluster of 1 and of 2 worker processes (each hosted by a process of its own, as "
+        "a user's sweep is; started and warmed up by one run before the rounds), and `cosim-master sweep --jobs 1` and `--jobs 2`. All but the `reuse=False` "
         "one reuse their FMU instances (fmi2Reset between runs). Times are medians over the rounds "
         "(smallest … largest in brackets); ratios are taken within each round, then the "
-        "median. CPU time is user + system of every process involved (this one, which holds "
-        "the LocalCluster's scheduler and nannies; the workers; the `cosim-master` child). "
+        "median. CPU time is user + system of every process involved (the bare runs' process; "
+        "the process hosting a LocalCluster's scheduler and nannies, and its workers; the "
+        "`cosim-master` child). "
         f"Machine: {r['cores']} cores, shared "
         f"with other work: load average {la:.1f} at the start, "
         f"{min(lr):.1f} … {max(lr):.1f} after the rounds.", "",

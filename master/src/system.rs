@@ -5,6 +5,7 @@ use crate::error::Error;
 use crate::modeldesc::{Causality, ModelInfo, Value, VarType, Variability};
 use crate::ssp::{ConnectionDecl, LinearTransformation, Scenario};
 use std::path::PathBuf;
+use std::sync::Arc;
 
 /// `file:line`, or just `file` for declarations made without a document (line 0).
 fn at(file: &str, line: usize) -> String {
@@ -26,7 +27,8 @@ pub struct VarRef {
 pub struct Component {
     pub name: String,
     pub path: PathBuf,
-    pub model: ModelInfo,
+    /// Shared: a run's copy of the system (its parameters applied) does not copy the models.
+    pub model: Arc<ModelInfo>,
 }
 
 #[derive(Clone, Debug)]
@@ -151,7 +153,11 @@ impl System {
                 .components
                 .iter()
                 .zip(models)
-                .map(|(c, m)| Component { name: c.name.clone(), path: c.path.clone(), model: m })
+                .map(|(c, m)| Component {
+                    name: c.name.clone(),
+                    path: c.path.clone(),
+                    model: Arc::new(m),
+                })
                 .collect(),
             ..Default::default()
         };

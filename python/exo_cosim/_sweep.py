@@ -2,7 +2,10 @@
 
 The runs go to the workers in batches, one task a batch (FMPy's parameter-variation example
 maps over the partitions of a bag the same way), so that dask's own cost per task is shared by
-the runs of a batch. A worker loads the scenario once (the SSP's bytes are shipped to the
+the runs of a batch. The batches shrink as the sweep goes (guided: long ones first, single runs
+last, so the workers finish together), and the caller keeps two tasks per worker thread in
+flight, submitting the next as one ends, so that the order does not depend on the scheduler's
+placement and a worker never waits for a task. A worker loads the scenario once (the SSP's bytes are shipped to the
 workers, so they need not share a file system with the caller) and resets its FMU instances
 (fmi2Reset) between runs rather than instantiating them again, each run giving the values of
 fresh instances; a run that fails is a row with its error, and the tasks of a worker that dies
@@ -187,7 +190,8 @@ class _Progress:
 #: thread's stack every 10 ms: several per cent of a run's time, measured by
 #: scripts/bench_sweep.py), and the event-loop watchdog, system monitor and memory monitors
 #: polling every second or more instead of every 20 to 500 ms (the idle cluster's own CPU time,
-#: which scripts/bench_sweep.py measures against dask's defaults).
+#: which scripts/bench_sweep.py measures against dask's defaults; on a machine with as many
+#: workers as cores it is taken from the runs).
 LOCAL_CLUSTER_CONFIG = {
     "distributed.worker.profile.enabled": False,
     "distributed.admin.tick.interval": "1s",
@@ -219,11 +223,34 @@ def _client(client: Any, n_workers: int | None):
     return client, None
 
 
-def _check(ssp: str, rows: list[dict[str, Any]], common: dict[str, Any],
+#: The scenarios' descriptions (``Session(load=False)``) by path and digest of the bytes, read
+#: once per process: later sweeps of the same file check their tables without reading it again.
+_CHECKERS: dict[tuple[str, str], Session] = {}
+
+
+def _checker(ssp: str, digest: str) -> Session:
+    key = (os.path.abspath(ssp), digest)
+    s = _CHECKERS.get(key)
+    if s is None:
+        s = _CHECKERS[key] = Session(ssp, load=False)
+    return s
+
+
+def _read(ssp: str) -> bytes:
+    """The scenario's bytes; a file that cannot be read raises the master's ``FileError``."""
+    try:
+        with open(ssp, "rb") as f:
+            return f.read()
+    except OSError:
+        Session(ssp, load=False)  # raises FileError naming the file and the reason
+        raise
+
+
+def _check(ssp: str, digest: str, rows: list[dict[str, Any]], common: dict[str, Any],
            options: dict[str, Any]) -> None:
     """Every row's parameters (names, types, causalities) checked against the scenario before
     anything runs; a bad one raises UsageError naming the row and the variable."""
-    s = Session(ssp, load=False)
+    s = _checker(ssp, digest)
     opts = {k: options[k] for k in ("start_time", "stop_time", "step", "record")}
     for i, params in enumerate(rows):
         try:
@@ -262,9 +289,10 @@ def sweep(ssp: str | os.PathLike, table: Any, metrics: Any = None, client: Any =
       ``FOLDER/run=N/part-0.parquet`` (read back with ``pandas.read_parquet(FOLDER)``). The
       workers write it, so on a cluster it must be a path they share.
 
-    - ``batch_size``: runs per dask task (default: about eight tasks per worker thread, at
-      most 64 runs a task, so that dask's cost per task stays a small share of the runs'
-      time while the workers stay evenly loaded).
+    - ``batch_size``: runs per dask task. By default the batches are guided: each takes the
+      remaining runs over twice the worker threads (1 to 64 runs), so that there are few tasks
+      (dask's cost per task stays a small share of the runs' time) and the last ones are
+      single runs (the workers finish together).
 
     Every row is checked (names, types, record patterns) before anything runs: a bad name
     raises ``UsageError`` naming the row and the variable.
@@ -276,12 +304,11 @@ def sweep(ssp: str | os.PathLike, table: Any, metrics: Any = None, client: Any =
     options = dict(start_time=start_time, stop_time=stop_time, step=step,
                    record=list(record) if record is not None else None, algorithm=algorithm,
                    settle=settle)
-    _check(ssp, rows, common, options)
     if batch_size is not None and (not isinstance(batch_size, int) or batch_size < 1):
         raise UsageError(f"batch_size = {batch_size!r}: must be a positive integer")
-    with open(ssp, "rb") as f:
-        data = f.read()
+    data = _read(ssp)
     digest = hashlib.sha256(data).hexdigest()
+    _check(ssp, digest, rows, common, options)
     functions = _metric_functions(metrics)
     folder = os.path.abspath(os.fspath(timeseries)) if timeseries is not None else None
     c, cluster = _client(client, n_workers)
@@ -290,9 +317,9 @@ def sweep(ssp: str | os.PathLike, table: Any, metrics: Any = None, client: Any =
         task = _Tasks(c, (digest, os.path.splitext(ssp)[1]), blob, options, functions, folder,
                       retries)
         runs = [(i, {**common, **p}) for i, p in enumerate(rows)]
-        threads = (n_workers or os.cpu_count() or 1) if cluster is not None else _threads(c)
-        size = batch_size or _auto_batch(len(runs), threads)
-        out = _gather(task, _batches(runs, size), _Progress(len(rows), progress))
+        threads = (n_workers or os.cpu_count() or 1) if cluster is not None else None
+        feed = _Feed(runs, c, threads, batch_size)
+        out = _gather(task, feed, _Progress(len(rows), progress))
     finally:
         if cluster is not None:
             _BLOBS.pop((id(c), digest), None)
@@ -333,6 +360,10 @@ def _scenario_blob(client: Any, digest: str, data: bytes):
     if f is None or f.client is not client or f.status in ("error", "cancelled", "lost"):
         f = client.submit(_identity, data, key=f"exo_cosim-ssp-{digest[:12]}-{time.time_ns()}")
         _BLOBS[key] = f
+        try:  # on every worker now: else the scheduler keeps the first runs where the bytes are
+            client.replicate([f])
+        except Exception:  # a replica that cannot be made is fetched by the run that needs it
+            pass
     return f
 
 
@@ -345,13 +376,43 @@ def _threads(client: Any) -> int:
         return 1
 
 
-def _auto_batch(n: int, threads: int) -> int:
-    """Runs per task: about eight tasks per worker thread, at most 64 runs a task."""
-    return max(1, min(64, math.ceil(n / (8 * threads))))
+#: Most runs in one task of the default (guided) batching.
+MAX_BATCH = 64
+
+#: Seconds between two readings of the cluster's thread count during a sweep.
+THREADS_EVERY_S = 1.0
 
 
-def _batches(runs: list, size: int) -> list[list]:
-    return [runs[k:k + size] for k in range(0, len(runs), size)]
+class _Feed:
+    """The runs not yet submitted, handed out in table order in batches: of `size` runs, or
+    by default guided (each batch takes the remaining runs over twice the worker threads,
+    1 to MAX_BATCH runs), so that the first tasks are long (few tasks: little of dask's cost
+    per task) and the last are single runs (the workers finish together). The sweep keeps
+    two tasks per worker thread in flight (one running, one waiting), so the order is the
+    sweep's own whatever the scheduler's placement, and a cluster that grows is used."""
+
+    def __init__(self, runs: list, client: Any, threads: int | None, size: int | None):
+        self.runs, self.k, self.client, self.size = runs, 0, client, size
+        self.fixed = threads
+        self.threads, self.read_at = threads or _threads(client), time.perf_counter()
+
+    def _now_threads(self) -> int:
+        if self.fixed is None and time.perf_counter() - self.read_at > THREADS_EVERY_S:
+            self.threads, self.read_at = _threads(self.client), time.perf_counter()
+        return self.threads
+
+    def in_flight(self) -> int:
+        return 2 * self._now_threads()
+
+    def __bool__(self) -> bool:
+        return self.k < len(self.runs)
+
+    def next(self) -> list:
+        left = len(self.runs) - self.k
+        n = self.size or max(1, min(MAX_BATCH, math.ceil(left / (2 * self._now_threads()))))
+        batch = self.runs[self.k:self.k + n]
+        self.k += len(batch)
+        return batch
 
 
 def _failed_row(run: int, params: dict[str, Any], e: Exception) -> dict[str, Any]:
@@ -359,22 +420,36 @@ def _failed_row(run: int, params: dict[str, Any], e: Exception) -> dict[str, Any
             "error": f"task failed: {type(e).__name__}: {e}", "end_time": math.nan, "steps": 0}
 
 
-def _gather(task: _Tasks, batches: list[list], bar: _Progress) -> list[dict[str, Any]]:
+def _gather(task: _Tasks, feed: _Feed, bar: _Progress) -> list[dict[str, Any]]:
     """The rows in table order. A batch whose task could not be run at all (its workers kept
     dying) is run again one run at a time, each alone on the cluster, so that no other run is
     blamed for a worker's death; a single run that still cannot be run is a failed row."""
     from distributed import as_completed
-    futures = [task.submit(b) for b in batches]
-    pending = {f.key: b for f, b in zip(futures, batches)}
+    pending: dict[str, list] = {}
+
+    def submit():
+        batch = feed.next()
+        fut = task.submit(batch)
+        pending[fut.key] = batch
+        return fut
+
     out: dict[int, dict[str, Any]] = {}
     failed: list[tuple[list, Exception]] = []
-    for fut in as_completed(futures):
+    # On the client's own event loop: as_completed defaults to the latest client's, and on
+    # another client's loop a finished task is seen only when that loop next wakes up.
+    done = as_completed([submit() for _ in range(feed.in_flight()) if feed],
+                        loop=task.client.loop)
+    for fut in done:
         batch = pending.pop(fut.key)
+        while feed and len(pending) < feed.in_flight():
+            done.add(submit())
         try:
             rows = fut.result()
         except Exception as e:
             failed.append((batch, e))
             continue
+        finally:
+            fut.release()  # the worker frees the batch's rows now, not at the sweep's end
         _take(out, rows, bar)
     for batch, e in failed:
         for run in batch if len(batch) > 1 else []:

@@ -92,6 +92,9 @@ def test_errors_carry_the_masters_message_and_exit_category(ssp, tmp_path):
     with pytest.raises(exo_cosim.FileError) as e:
         exo_cosim.run(tmp_path / "nothing.ssp")
     assert e.value.exit_code == 4
+    with pytest.raises(exo_cosim.FileError, match="nothing.ssp") as e:
+        exo_cosim.sweep(tmp_path / "nothing.ssp", [{}], client="tcp://127.0.0.1:1")
+    assert e.value.exit_code == 4
     bad = tmp_path / "bad.ssp"
     bad.write_text("not a zip")
     with pytest.raises(exo_cosim.InvalidInputError):
@@ -238,6 +241,21 @@ def test_grid_is_the_product_of_named_ranges():
     g = exo_cosim.grid({"cpg.lambda_r_hip": [0.0, 0.01]}, **{"exo.tau_max": [30, 40, 50]})
     assert len(g) == 6 and list(g.iloc[1]) == [0.0, 40]
     assert np.array_equal(g["cpg.lambda_r_hip"].to_numpy(), [0, 0, 0, 0.01, 0.01, 0.01])
+
+
+@pytest.mark.parametrize("n,threads", [(96, 2), (1000, 2), (7, 4), (1, 1)])
+def test_guided_batches_cover_the_table_in_order_and_end_in_single_runs(n, threads):
+    from exo_cosim._sweep import MAX_BATCH, _Feed
+    feed, batches = _Feed(list(range(n)), None, threads, None), []
+    while feed:
+        batches.append(feed.next())
+    sizes = [len(b) for b in batches]
+    assert [r for b in batches for r in b] == list(range(n))
+    assert max(sizes) <= MAX_BATCH and sizes == sorted(sizes, reverse=True)
+    assert sizes[-min(threads, len(sizes)):] == [1] * min(threads, len(sizes))
+    assert len(batches) <= 2 * threads * (1 + math.log(max(n, 2))) + n // MAX_BATCH
+    fixed = _Feed(list(range(n)), None, threads, 5)
+    assert len(fixed.next()) == min(5, n)
 
 
 def test_cli_sweep_parquet_equals_its_csv_value_for_value(ssp, tmp_path):

@@ -58,7 +58,11 @@ fn model(name: &str, vars: &[(&str, Causality)], feed: &[(usize, Vec<usize>)]) -
 }
 
 fn comp(name: &str, m: ModelInfo) -> Component {
-    Component { name: name.into(), path: format!("{name}.fmu").into(), model: m }
+    Component {
+        name: name.into(),
+        path: format!("{name}.fmu").into(),
+        model: std::sync::Arc::new(m),
+    }
 }
 
 fn conn(from: (usize, usize), to: (usize, usize), t: Option<LinearTransformation>) -> Connection {

@@ -283,7 +283,7 @@ pub fn pack(out: &Path, spec: &PackSpec) -> Result<(), Error> {
         pack_parameter(&mut s, &mut sys, name, text)?;
     }
     // The connections must form a valid system (types, directions, no double drivers).
-    System::resolve(&s, sys.components.iter().map(|c| c.model.clone()).collect())?;
+    System::resolve(&s, sys.components.iter().map(|c| (*c.model).clone()).collect())?;
     write_ssp(out, &s, &files)
 }
 
