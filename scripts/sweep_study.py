@@ -12,7 +12,7 @@ run), heatmap.png, and summary.md (the tables, wall time, runs per second, and t
 1 worker to all cores measured by scripts/bench_sweep.py in the same run).
 
 Usage: .venv/bin/python scripts/sweep_study.py [--out out/sweep] [--bench-runs 96]
-       [--bench-rounds 5]
+       [--bench-rounds 7]
 """
 import argparse
 import itertools
@@ -172,7 +172,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", default=str(ROOT / "out" / "sweep"))
     ap.add_argument("--bench-runs", type=int, default=96)
-    ap.add_argument("--bench-rounds", type=int, default=5)
+    ap.add_argument("--bench-rounds", type=int, default=7)
     ap.add_argument("--bench-stop-time", type=float, default=20.0)
     ap.add_argument("--bench-only", action="store_true",
                     help="keep the study's results in OUT (results.parquet, study.json), rerun "

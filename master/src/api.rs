@@ -185,7 +185,7 @@ impl Session {
 /// The component whose FMU returned fmi2Fatal in the run, if any.
 fn fatal_component(result: &Result<RunSummary, Error>) -> Option<&str> {
     match result {
-        Err(Error::Simulation { component, status, .. }) if status == "Fatal" => Some(component),
+        Err(Error::Simulation { component, status: Status::Fatal, .. }) => Some(component),
         _ => None,
     }
 }

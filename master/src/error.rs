@@ -36,7 +36,7 @@ pub enum Error {
     Simulation {
         component: String,
         call: String,
-        status: String,
+        status: crate::slave::Status,
         time: f64,
         message: Option<String>,
     },

@@ -39,6 +39,12 @@ impl Status {
     }
 }
 
+impl std::fmt::Display for Status {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// One FMU instance in Co-Simulation, as the algorithm sees it. `Send`: with `--parallel`,
 /// Jacobi steps each instance on a thread of its own (one call at a time per instance).
 pub trait Slave: Send {

@@ -317,9 +317,7 @@ def sweep(ssp: str | os.PathLike, table: Any, metrics: Any = None, client: Any =
         task = _Tasks(c, (digest, os.path.splitext(ssp)[1]), blob, options, functions, folder,
                       retries)
         runs = [(i, {**common, **p}) for i, p in enumerate(rows)]
-        threads = (n_workers or os.cpu_count() or 1) if cluster is not None else None
-        feed = _Feed(runs, c, threads, batch_size)
-        out = _gather(task, feed, _Progress(len(rows), progress))
+        out = _gather(task, _Feed(runs, batch_size), _Progress(len(rows), progress))
     finally:
         if cluster is not None:
             _BLOBS.pop((id(c), digest), None)
@@ -339,11 +337,13 @@ class _Tasks:
         self.options, self.functions, self.folder, self.retries = (options, functions, folder,
                                                                    retries)
 
-    def submit(self, batch: list[tuple[int, dict[str, Any]]]):
+    def submit(self, batch: list[tuple[int, dict[str, Any]]], worker: str | None = None):
+        """The batch's task, on `worker` while it lives (then on any other)."""
         first, last = batch[0][0], batch[-1][0]
         return self.client.submit(
             _run_batch, self.scenario, self.blob, batch, self.options, self.functions,
-            self.folder, retries=self.retries,
+            self.folder, retries=self.retries, workers=[worker] if worker else None,
+            allow_other_workers=worker is not None,
             key=f"exo_cosim-runs-{self.scenario[0][:12]}-{first}-{last}-{time.time_ns()}")
 
 
@@ -367,52 +367,76 @@ def _scenario_blob(client: Any, digest: str, data: bytes):
     return f
 
 
-def _threads(client: Any) -> int:
-    """The worker threads the client's cluster has now (at least 1)."""
+def _workers(client: Any) -> dict[str, int]:
+    """The cluster's workers now, address → threads ({} if the scheduler cannot tell)."""
     try:
         workers = client.scheduler_info().get("workers", {})
-        return max(sum(int(w.get("nthreads", 1)) for w in workers.values()), 1)
+        return {addr: max(int(w.get("nthreads", 1)), 1) for addr, w in workers.items()}
     except Exception:  # an unreachable scheduler shows in the first submit
-        return 1
+        return {}
 
 
 #: Most runs in one task of the default (guided) batching.
 MAX_BATCH = 64
 
-#: Seconds between two readings of the cluster's thread count during a sweep.
-THREADS_EVERY_S = 1.0
+#: Seconds between two readings of the cluster's workers during a sweep.
+WORKERS_EVERY_S = 1.0
 
 
 class _Feed:
     """The runs not yet submitted, handed out in table order in batches: of `size` runs, or
     by default guided (each batch takes the remaining runs over twice the worker threads,
     1 to MAX_BATCH runs), so that the first tasks are long (few tasks: little of dask's cost
-    per task) and the last are single runs (the workers finish together). The sweep keeps
-    two tasks per worker thread in flight (one running, one waiting), so the order is the
-    sweep's own whatever the scheduler's placement, and a cluster that grows is used."""
+    per task) and the last are single runs (the workers finish together)."""
 
-    def __init__(self, runs: list, client: Any, threads: int | None, size: int | None):
-        self.runs, self.k, self.client, self.size = runs, 0, client, size
-        self.fixed = threads
-        self.threads, self.read_at = threads or _threads(client), time.perf_counter()
-
-    def _now_threads(self) -> int:
-        if self.fixed is None and time.perf_counter() - self.read_at > THREADS_EVERY_S:
-            self.threads, self.read_at = _threads(self.client), time.perf_counter()
-        return self.threads
-
-    def in_flight(self) -> int:
-        return 2 * self._now_threads()
+    def __init__(self, runs: list, size: int | None):
+        self.runs, self.k, self.size = runs, 0, size
 
     def __bool__(self) -> bool:
         return self.k < len(self.runs)
 
-    def next(self) -> list:
+    def next(self, threads: int) -> list:
         left = len(self.runs) - self.k
-        n = self.size or max(1, min(MAX_BATCH, math.ceil(left / (2 * self._now_threads()))))
+        n = self.size or max(1, min(MAX_BATCH, math.ceil(left / (2 * max(threads, 1)))))
         batch = self.runs[self.k:self.k + n]
         self.k += len(batch)
         return batch
+
+
+class _Slots:
+    """Two tasks in flight per worker thread (one running, one waiting), each placed on a
+    worker by the sweep itself: the scheduler's own placement, which estimates a task's
+    time from the average of its name's earlier tasks, put the first tasks of a sweep on one
+    worker while the other idled (the guided batches differ in length). The workers are read
+    again every WORKERS_EVERY_S, so a cluster that grows is used; the tasks of a worker that
+    dies go to the others (the placement is a preference)."""
+
+    def __init__(self, client: Any):
+        self.client, self.busy = client, {}
+        self._read()
+
+    def _read(self) -> None:
+        self.workers, self.read_at = _workers(self.client), time.perf_counter()
+
+    def threads(self) -> int:
+        if time.perf_counter() - self.read_at > WORKERS_EVERY_S:
+            self._read()
+        return sum(self.workers.values()) or 1
+
+    def free(self) -> str | None | bool:
+        """A worker with a free slot, None for any worker (none is known: the scheduler
+        places the task), False when every slot is taken."""
+        if not self.workers:
+            return None if sum(self.busy.values()) < 2 else False
+        spare = {a: 2 * n - self.busy.get(a, 0) for a, n in self.workers.items()}
+        best = max(spare, key=lambda a: (spare[a], a))
+        return best if spare[best] > 0 else False
+
+    def take(self, worker: str | None) -> None:
+        self.busy[worker] = self.busy.get(worker, 0) + 1
+
+    def give(self, worker: str | None) -> None:
+        self.busy[worker] -= 1
 
 
 def _failed_row(run: int, params: dict[str, Any], e: Exception) -> dict[str, Any]:
@@ -425,24 +449,26 @@ def _gather(task: _Tasks, feed: _Feed, bar: _Progress) -> list[dict[str, Any]]:
     dying) is run again one run at a time, each alone on the cluster, so that no other run is
     blamed for a worker's death; a single run that still cannot be run is a failed row."""
     from distributed import as_completed
-    pending: dict[str, list] = {}
+    slots, pending = _Slots(task.client), {}
+    # On the client's own event loop: as_completed defaults to the latest client's, and on
+    # another client's loop a finished task is seen only when that loop next wakes up.
+    done = as_completed(loop=task.client.loop)
 
-    def submit():
-        batch = feed.next()
-        fut = task.submit(batch)
-        pending[fut.key] = batch
-        return fut
+    def top_up():
+        while feed and (worker := slots.free()) is not False:
+            batch = feed.next(slots.threads())
+            fut = task.submit(batch, worker)
+            slots.take(worker)
+            pending[fut.key] = (worker, batch)
+            done.add(fut)
 
     out: dict[int, dict[str, Any]] = {}
     failed: list[tuple[list, Exception]] = []
-    # On the client's own event loop: as_completed defaults to the latest client's, and on
-    # another client's loop a finished task is seen only when that loop next wakes up.
-    done = as_completed([submit() for _ in range(feed.in_flight()) if feed],
-                        loop=task.client.loop)
+    top_up()
     for fut in done:
-        batch = pending.pop(fut.key)
-        while feed and len(pending) < feed.in_flight():
-            done.add(submit())
+        worker, batch = pending.pop(fut.key)
+        slots.give(worker)
+        top_up()
         try:
             rows = fut.result()
         except Exception as e:

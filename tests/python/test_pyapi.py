@@ -246,16 +246,15 @@ def test_grid_is_the_product_of_named_ranges():
 @pytest.mark.parametrize("n,threads", [(96, 2), (1000, 2), (7, 4), (1, 1)])
 def test_guided_batches_cover_the_table_in_order_and_end_in_single_runs(n, threads):
     from exo_cosim._sweep import MAX_BATCH, _Feed
-    feed, batches = _Feed(list(range(n)), None, threads, None), []
+    feed, batches = _Feed(list(range(n)), None), []
     while feed:
-        batches.append(feed.next())
+        batches.append(feed.next(threads))
     sizes = [len(b) for b in batches]
     assert [r for b in batches for r in b] == list(range(n))
     assert max(sizes) <= MAX_BATCH and sizes == sorted(sizes, reverse=True)
     assert sizes[-min(threads, len(sizes)):] == [1] * min(threads, len(sizes))
     assert len(batches) <= 2 * threads * (1 + math.log(max(n, 2))) + n // MAX_BATCH
-    fixed = _Feed(list(range(n)), None, threads, 5)
-    assert len(fixed.next()) == min(5, n)
+    assert len(_Feed(list(range(n)), 5).next(threads)) == min(5, n)
 
 
 def test_cli_sweep_parquet_equals_its_csv_value_for_value(ssp, tmp_path):

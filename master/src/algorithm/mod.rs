@@ -293,7 +293,7 @@ impl Master {
             s => Err(Error::Simulation {
                 component: name.clone(),
                 call: call.to_string(),
-                status: s.name().to_string(),
+                status: s,
                 time: t,
                 message: self.slaves[comp].last_message(),
             }),

@@ -459,7 +459,7 @@ fn fatal_and_pending_stop_like_error() {
         let (r, mem) = run(vec![("exo", m, s)], vec![], Method::GaussSeidel, (0.0, 1.0, 0.1));
         match r {
             Err(Error::Simulation { status: st, time, .. }) => {
-                assert_eq!((st.as_str(), time), (status.name(), 0.0));
+                assert_eq!((st, time), (status, 0.0));
             }
             other => panic!("{status:?}: {other:?}"),
         }
