@@ -3,14 +3,18 @@
 
 - bare: the runs one after the other in this process with one exo_cosim.Session
   (`Session.run_raw`: FMU instances reset between runs, in-memory results, built-in metrics),
-  and the same with `Session(reuse=False)` (fresh instances every run);
+  the same with `Session(reuse=False)` (fresh instances every run), and the runs split
+  between 2 plain processes started together (the machine's own scaling, the peer of the
+  2-worker sweep);
 - `cosim-master sweep --jobs 1` and `--jobs 2` (threads) over the same table;
 - sweep on the LocalCluster `exo_cosim.sweep` starts by default (`exo_cosim._sweep.
   local_cluster`: one thread a worker, no worker profiler), of 1 worker process, then of 2,
   each hosted by a process of its own (its scheduler and nannies there, as in a user's
-  sweep); each cluster is started and given one warm-up run (the worker loads the scenario
-  once) before the timing, which covers the whole `exo_cosim.sweep` call (table check, task
-  submission, runs, metrics, gathering).
+  sweep) and kept for every round, as a client kept for many sweeps; each cluster is started
+  and given two warm-up runs per worker (each loads the scenario once) before the rounds
+  (that start is timed and reported apart: a sweep without a client pays it once), and the
+  timing covers the whole `exo_cosim.sweep` call (table check, task submission, runs,
+  metrics, gathering).
 
 The configurations run in rounds, each round every configuration once, in an order that
 rotates from round to round (other work on a shared machine then hits all of them alike).
@@ -67,6 +71,57 @@ def bare(session, rows, stop):
     return time.perf_counter() - w0, time.process_time() - c0, metrics
 
 
+def peer(conn, ssp, row, stop):
+    """One of the plain processes of the "bare, 2 processes" configuration: a Session loaded
+    and warmed up once, then the runs it is sent, started at the time it is sent."""
+    import exo_cosim
+    session = exo_cosim.Session(ssp)
+    for _ in range(2):
+        session.run_raw(row, stop_time=stop)
+    conn.send(os.getpid())
+    while (msg := conn.recv()) is not None:
+        rows, start = msg
+        while time.time() < start:
+            time.sleep(0.0005)
+        conn.send(bare(session, rows, stop))
+
+
+class Peers:
+    """Plain processes, one per core, for the machine's own scaling: the runs split between
+    them in table order, no dask, the peer the sweep on as many workers is measured against.
+    They wait idle (blocked on their pipe) while the other configurations run."""
+
+    def __init__(self, ssp, n, row, stop):
+        import multiprocessing
+        ctx = multiprocessing.get_context("spawn")
+        self.ends, self.procs = [], []
+        for _ in range(n):
+            conn, child = ctx.Pipe()
+            proc = ctx.Process(target=peer, args=(child, str(ssp), row, stop))
+            proc.start()
+            self.ends.append(conn)
+            self.procs.append(proc)
+        for conn in self.ends:
+            conn.recv()
+
+    def run(self, rows):
+        """(wall from the common start to the last peer's end, CPU of all, metrics)."""
+        n = len(self.ends)
+        parts = [rows[len(rows) * i // n:len(rows) * (i + 1) // n] for i in range(n)]
+        start = time.time() + 0.05
+        for conn, part in zip(self.ends, parts):
+            conn.send((part, start))
+        got = [conn.recv() for conn in self.ends]
+        return (max(w for w, _, _ in got), sum(c for _, c, _ in got),
+                [m for _, _, ms in got for m in ms])
+
+    def close(self):
+        for conn in self.ends:
+            conn.send(None)
+        for proc in self.procs:
+            proc.join(60)
+
+
 def timed_sweep(ssp, rows, stop, client, pids):
     """(wall, CPU of the workers and this process, result frame, seconds the workers spent
     computing tasks) of one sweep."""
@@ -82,34 +137,36 @@ def timed_sweep(ssp, rows, stop, client, pids):
     return wall, cpu, df, compute
 
 
-#: Seconds a started cluster is left idle before its timed sweep (the workers' start-up work
-#: ends), and after its close before the next configuration.
+#: Seconds a started cluster is left idle after its warm-up (the workers' start-up work ends).
 SETTLE_S = 1.0
 
 
 def host(conn, ssp, workers, row, stop):
     """A process of its own for one cluster, as a user's sweep has: it starts the LocalCluster
     `exo_cosim.sweep` starts by default (its scheduler and nannies in this process), warms it
-    up with two runs per worker (each loads the scenario once), then runs the sweep it is sent
-    and returns its timings."""
+    up with two runs per worker (each loads the scenario once), reports how long that took,
+    then runs the sweeps it is sent and returns their timings."""
     import exo_cosim
     from distributed import Client
     from exo_cosim._sweep import local_cluster
+    t0 = time.perf_counter()
     with local_cluster(workers) as cluster, Client(cluster) as client:
         client.wait_for_workers(workers)
         exo_cosim.sweep(ssp, [row] * (2 * workers), client=client, stop_time=stop,
                         progress=False)
+        start = time.perf_counter() - t0
         time.sleep(SETTLE_S)
-        conn.send(list(client.run(os.getpid).values()))
+        conn.send((list(client.run(os.getpid).values()), start))
         while (rows := conn.recv()) is not None:
             conn.send(timed_sweep(ssp, rows, stop, client, []))
 
 
 class Host:
-    """A `host` process with a warmed-up cluster of `workers`, for one sweep and closed after
-    it: only one cluster is alive at a time, so no idle cluster's event loops take CPU from the
-    timed one (on 2 cores they show), and no two clusters share an interpreter. `sweep`
-    returns what `timed_sweep` does, the CPU time of the workers added to the host's."""
+    """A `host` process with a warmed-up cluster of `workers`, kept for every round (as a
+    client kept for many sweeps); between its sweeps it idles, its event loops taking about
+    1 % of a core (the idle figure in the report). `sweep` returns what `timed_sweep` does,
+    the CPU time of the workers added to the host's; `start` is the seconds from starting the
+    cluster to its end of warm-up (what a sweep without a client pays once)."""
 
     def __init__(self, ssp, workers, row, stop):
         import multiprocessing
@@ -117,7 +174,7 @@ class Host:
         self.conn, child = ctx.Pipe()
         self.proc = ctx.Process(target=host, args=(child, str(ssp), workers, row, stop))
         self.proc.start()
-        self.pids = self.conn.recv()
+        self.pids, self.start = self.conn.recv()
 
     def sweep(self, rows):
         c0 = cpu_of(self.pids)
@@ -125,13 +182,9 @@ class Host:
         wall, cpu, df, compute = self.conn.recv()
         return wall, cpu + cpu_of(self.pids) - c0, df, compute
 
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
+    def close(self):
         self.conn.send(None)
         self.proc.join(60)
-        time.sleep(SETTLE_S)
 
 
 def cli_sweep(ssp, rows, stop, jobs, tmp):
@@ -179,7 +232,7 @@ def idle_cpu(tuned, seconds=3.0):
         return cpu / (time.perf_counter() - w0)
 
 
-CONFIGS = ("bare", "bare_fresh", "sweep_1", "sweep_2", "cli_1", "cli_2")
+CONFIGS = ("bare", "bare_fresh", "bare_2", "sweep_1", "sweep_2", "cli_1", "cli_2")
 
 
 def machine_busy():
@@ -196,17 +249,18 @@ def one_round(order, ssp, rows, stop, sessions, tmp):
     outside its tasks."""
     got, other, outside = {}, {}, None
     for key in order:
-        if key.startswith("sweep_"):  # started before the timing, closed after it
-            with Host(ssp, int(key[-1]), rows[0], stop) as h:
-                busy0 = machine_busy()
-                w, c, df, compute = h.sweep(rows)
-                busy = machine_busy() - busy0
+        if key.startswith("sweep_"):
+            busy0 = machine_busy()
+            w, c, df, compute = sessions[key].sweep(rows)
+            busy = machine_busy() - busy0
             got[key] = (w, c, df)
             if key == "sweep_1":
                 outside = w - compute
         else:
             busy0 = machine_busy()
-            if key.startswith("bare"):
+            if key == "bare_2":
+                got[key] = sessions[key].run(rows)
+            elif key.startswith("bare"):
                 got[key] = bare(sessions[key], rows, stop)
             else:
                 got[key] = cli_sweep(ssp, rows, stop, int(key[-1]), tmp)
@@ -234,14 +288,20 @@ def measure(ssp, runs, stop, rounds):
     for session in sessions.values():
         session.run_raw(rows[0], stop_time=stop)  # warm-up, as the workers get
     per_round, outside, loads, same = [], [], [], True
-    with tempfile.TemporaryDirectory() as folder:
-        tmp = pathlib.Path(folder)
+    with contextlib.ExitStack() as stack:
+        tmp = pathlib.Path(stack.enter_context(tempfile.TemporaryDirectory()))
+        sessions["bare_2"] = stack.enter_context(contextlib.closing(Peers(ssp, 2, rows[0], stop)))
+        for n in (1, 2):
+            sessions[f"sweep_{n}"] = stack.enter_context(
+                contextlib.closing(Host(ssp, n, rows[0], stop)))
+        starts = {n: sessions[f"sweep_{n}"].start for n in (1, 2)}
         for k in range(rounds):
             order = CONFIGS[k % len(CONFIGS):] + CONFIGS[:k % len(CONFIGS)]
             got, other, out1 = one_round(order, ssp, rows, stop, sessions, tmp)
             metrics = got["bare"][2]
             same = same and identical(pd.DataFrame(got["bare_fresh"][2]), metrics)
-            for key in CONFIGS[2:]:
+            same = same and identical(pd.DataFrame(got["bare_2"][2]), metrics)
+            for key in CONFIGS[3:]:
                 df = got[key][2]
                 same = same and identical(df, metrics) and set(df["status"]) == {"ok"}
             per_round.append({key: (w, c, other[key] / w) for key, (w, c, _) in got.items()})
@@ -262,6 +322,8 @@ def measure(ssp, runs, stop, rounds):
         runs=runs, rounds=rounds, stop_time=stop, cores=os.cpu_count(),
         load_average_start=load0, load_average_rounds=loads, **out,
         speedup_2_over_1=paired(per_round, lambda r: wall("sweep_1")(r) / wall("sweep_2")(r)),
+        bare_speedup_2_over_1=paired(per_round, lambda r: wall("bare")(r) / wall("bare_2")(r)),
+        sweep_2_over_bare_2=paired(per_round, lambda r: wall("sweep_2")(r) / wall("bare_2")(r) - 1),
         cli_speedup_2_over_1=paired(per_round, lambda r: wall("cli_1")(r) / wall("cli_2")(r)),
         overhead_1_over_bare=paired(per_round, lambda r: wall("sweep_1")(r) / wall("bare")(r) - 1),
         cpu_overhead_1_over_bare=paired(per_round,
@@ -273,6 +335,7 @@ def measure(ssp, runs, stop, rounds):
         fresh_over_reuse=paired(per_round, lambda r: wall("bare_fresh")(r) / wall("bare")(r) - 1),
         outside_runs_per_run=statistics.median(outside) / runs,
         idle_cores=dict(tuned=idle_cpu(True), defaults=idle_cpu(False)),
+        cluster_start_s=starts,
         identical=same)
 
 
@@ -314,9 +377,10 @@ def markdown(r):
         "round: bare in-process runs with one `exo_cosim.Session` (also with `reuse=False`: "
         "fresh FMU instances every run), `exo_cosim.sweep` on a "
         "LocalCluster of 1 and of 2 worker processes (each hosted by a process of its own, as "
-        "a user's sweep is, one alive at a time: started for its configuration in every round, "
-        "warmed up by two runs per worker and left idle 1 s before the timing, closed after "
-        "it), and `cosim-master sweep --jobs 1` and `--jobs 2`. All but the `reuse=False` "
+        "a user's sweep is; started and warmed up by two runs per worker before the rounds and "
+        "kept for all of them, as a client kept for many sweeps), the runs split between 2 "
+        "plain processes (no dask: the machine's own scaling), and `cosim-master sweep "
+        "--jobs 1` and `--jobs 2`. All but the `reuse=False` "
         "one reuse their FMU instances (fmi2Reset between runs). Times are medians over the rounds "
         "(smallest … largest in brackets); ratios are taken within each round, then the "
         "median. CPU time is user + system of every process involved (the bare runs' process; "
@@ -329,6 +393,7 @@ def markdown(r):
         "|---|---|---|---|---|---|",
         row("bare runs, one Session", "bare"),
         row("bare runs, one Session, fresh instances every run", "bare_fresh"),
+        row("bare runs, 2 plain processes (half the runs each, no dask)", "bare_2"),
         row("sweep, 1 worker", "sweep_1"),
         row("sweep, 2 workers", "sweep_2"),
         row("`cosim-master sweep --jobs 1` (process start, unpacking, CSV included)", "cli_1"),
@@ -345,6 +410,9 @@ def markdown(r):
         + (f"; their 2-over-1 throughput: median {r['quiet']['median']:.2f}× ("
            + ", ".join(f"{x:.2f}×" for x in r['quiet']['all']) + ")"
            if r['quiet']['rounds'] else ""),
+        f"- the machine's own scaling, 2 plain processes over 1: "
+        f"{spread(r['bare_speedup_2_over_1'], times)}; the 2-worker sweep's wall time over "
+        f"theirs: {spread(r['sweep_2_over_bare_2'], pct)}",
         f"- `cosim-master sweep`, 2 threads over 1: {spread(r['cli_speedup_2_over_1'], times)}",
         f"- per-run overhead of the 1-worker sweep over a bare run: **{spread(ov, pct)}** by "
         f"wall time; target ≤ 5 %: {'met' if ok5 else 'NOT met'} by the median, in {n5} of "
@@ -361,6 +429,9 @@ def markdown(r):
         f"{100 * r['idle_cores']['tuned']:.1f} % of a core with the settings "
         "`exo_cosim.sweep` starts it with (`exo_cosim._sweep.LOCAL_CLUSTER_CONFIG`), "
         f"{100 * r['idle_cores']['defaults']:.1f} % with dask's defaults (profiler off in both)",
+        f"- starting a LocalCluster and loading the scenario on its workers (what "
+        "`exo_cosim.sweep` without a client pays once per call, before its first run): "
+        f"{r['cluster_start_s'][1]:.1f} s for 1 worker, {r['cluster_start_s'][2]:.1f} s for 2",
         f"- results: {'identical to the bare runs' if r['identical'] else 'DIFFER from the bare runs'}"
         " (every built-in metric of every run in every round, bit for bit, also "
         "`cosim-master sweep`'s)", ""])
