@@ -41,13 +41,13 @@ def test_cosim_master_and_fmpy_loop_agree_exactly(tmp_path):
     assert md.startswith("## Benchmark") and "1407" in md
 
 
-def test_sweep_benchmark_runs_every_configuration_with_identical_results(tmp_path):
+def test_sweep_benchmark_runs_every_configuration_with_identical_results(tmp_path, monkeypatch):
     pytest.importorskip("exo_cosim")
     pytest.importorskip("distributed")
-    spec = importlib.util.spec_from_file_location("bench_sweep",
-                                                  ROOT / "scripts" / "bench_sweep.py")
-    sweep_bench = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(sweep_bench)
+    # Imported by name: its cluster hosts and plain-process peers are spawned processes,
+    # which import the module's functions by name.
+    monkeypatch.syspath_prepend(str(ROOT / "scripts"))
+    sweep_bench = importlib.import_module("bench_sweep")
     assert sweep_bench.main(["--runs", "2", "--rounds", "2", "--stop-time", "1",
                              "--out", str(tmp_path)]) == 0
     res = json.loads((tmp_path / "benchmark.json").read_text())
@@ -59,5 +59,7 @@ def test_sweep_benchmark_runs_every_configuration_with_identical_results(tmp_pat
     assert len(sp["all"]) == 2 and sp["min"] <= sp["median"] <= sp["max"]
     # The cluster exo_cosim.sweep starts polls less than dask's defaults (CPU time, not wall).
     assert res["idle_cores"]["tuned"] < res["idle_cores"]["defaults"]
+    assert all(res["cluster_start_s"][n] > 0 for n in ("1", "2"))
+    assert len(res["bare_speedup_2_over_1"]["all"]) == 2
     md = (tmp_path / "benchmark.md").read_text()
     assert md.startswith("## Sweep benchmark") and "medians over the rounds" in md
