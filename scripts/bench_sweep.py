@@ -122,16 +122,15 @@ class Peers:
             proc.join(60)
 
 
-def timed_sweep(ssp, rows, stop, client, pids):
-    """(wall, CPU of the workers and this process, result frame, seconds the workers spent
-    computing tasks) of one sweep."""
+def timed_sweep(ssp, rows, stop, client):
+    """(wall, CPU of this process, result frame, seconds the workers spent computing tasks)
+    of one sweep; the caller adds the workers' CPU time."""
     import exo_cosim
     from distributed import get_task_stream
     with get_task_stream(client=client) as stream:
-        c0, p0, w0 = cpu_of(pids), time.process_time(), time.perf_counter()
+        p0, w0 = time.process_time(), time.perf_counter()
         df = exo_cosim.sweep(ssp, rows, client=client, stop_time=stop, progress=False)
-        wall = time.perf_counter() - w0
-        cpu = cpu_of(pids) - c0 + time.process_time() - p0
+        wall, cpu = time.perf_counter() - w0, time.process_time() - p0
     compute = sum(x["stop"] - x["start"] for d in stream.data for x in d["startstops"]
                   if x["action"] == "compute")
     return wall, cpu, df, compute
@@ -158,7 +157,7 @@ def host(conn, ssp, workers, row, stop):
         time.sleep(SETTLE_S)
         conn.send((list(client.run(os.getpid).values()), start))
         while (rows := conn.recv()) is not None:
-            conn.send(timed_sweep(ssp, rows, stop, client, []))
+            conn.send(timed_sweep(ssp, rows, stop, client))
 
 
 class Host:
@@ -243,15 +242,17 @@ def machine_busy():
     return (sum(ticks[:8]) - idle) / os.sysconf("SC_CLK_TCK")
 
 
-def one_round(order, ssp, rows, stop, sessions, tmp):
-    """Every configuration once, in `order`: {config: (wall, CPU, frame or metrics)}, the CPU
+def one_round(order, ssp, rows, stop, runners, tmp):
+    """Every configuration once, in `order`, each on its runner (`runners`: a Session, the
+    plain-process Peers or a cluster Host by configuration; the CLI runs start a process):
+    {config: (wall, CPU, frame or metrics)}, the CPU
     seconds other processes used meanwhile {config: seconds}, and the 1-worker sweep's time
     outside its tasks."""
     got, other, outside = {}, {}, None
     for key in order:
         if key.startswith("sweep_"):
             busy0 = machine_busy()
-            w, c, df, compute = sessions[key].sweep(rows)
+            w, c, df, compute = runners[key].sweep(rows)
             busy = machine_busy() - busy0
             got[key] = (w, c, df)
             if key == "sweep_1":
@@ -259,9 +260,9 @@ def one_round(order, ssp, rows, stop, sessions, tmp):
         else:
             busy0 = machine_busy()
             if key == "bare_2":
-                got[key] = sessions[key].run(rows)
+                got[key] = runners[key].run(rows)
             elif key.startswith("bare"):
-                got[key] = bare(sessions[key], rows, stop)
+                got[key] = bare(runners[key], rows, stop)
             else:
                 got[key] = cli_sweep(ssp, rows, stop, int(key[-1]), tmp)
             busy = machine_busy() - busy0
@@ -284,20 +285,20 @@ def measure(ssp, runs, stop, rounds):
     import pandas as pd
     rows = bench_table(runs)
     load0 = os.getloadavg()
-    sessions = {"bare": exo_cosim.Session(ssp), "bare_fresh": exo_cosim.Session(ssp, reuse=False)}
-    for session in sessions.values():
+    runners = {"bare": exo_cosim.Session(ssp), "bare_fresh": exo_cosim.Session(ssp, reuse=False)}
+    for session in runners.values():
         session.run_raw(rows[0], stop_time=stop)  # warm-up, as the workers get
     per_round, outside, loads, same = [], [], [], True
     with contextlib.ExitStack() as stack:
         tmp = pathlib.Path(stack.enter_context(tempfile.TemporaryDirectory()))
-        sessions["bare_2"] = stack.enter_context(contextlib.closing(Peers(ssp, 2, rows[0], stop)))
+        runners["bare_2"] = stack.enter_context(contextlib.closing(Peers(ssp, 2, rows[0], stop)))
         for n in (1, 2):
-            sessions[f"sweep_{n}"] = stack.enter_context(
+            runners[f"sweep_{n}"] = stack.enter_context(
                 contextlib.closing(Host(ssp, n, rows[0], stop)))
-        starts = {n: sessions[f"sweep_{n}"].start for n in (1, 2)}
+        starts = {n: runners[f"sweep_{n}"].start for n in (1, 2)}
         for k in range(rounds):
             order = CONFIGS[k % len(CONFIGS):] + CONFIGS[:k % len(CONFIGS)]
-            got, other, out1 = one_round(order, ssp, rows, stop, sessions, tmp)
+            got, other, out1 = one_round(order, ssp, rows, stop, runners, tmp)
             metrics = got["bare"][2]
             same = same and identical(pd.DataFrame(got["bare_fresh"][2]), metrics)
             same = same and identical(pd.DataFrame(got["bare_2"][2]), metrics)
