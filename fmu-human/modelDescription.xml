@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="human" guid="{82cc23b7-65e1-6d2d-ffad-737018bdc386}" description="Inverse dynamics of the lower limbs of an OpenSim musculoskeletal model (or a built-in 7-segment model): joint torques from joint kinematics" author="exo-cosim" version="0.1.0" generationTool="exo-cosim fmi2-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="human" guid="{f4cd1087-82ea-ca74-a60a-b40f660df69d}" description="Inverse dynamics of the lower limbs of an OpenSim musculoskeletal model (or a built-in 7-segment model): joint torques from joint kinematics" author="exo-cosim" version="0.1.0" generationTool="exo-cosim fmi2-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="human" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -458,7 +458,7 @@
     <ScalarVariable name="sensed_phase_l" valueReference="143" description="Phase of the actual motion of leg l as the person senses it (0 unless active)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="dynamics" valueReference="144" description="0: inverse dynamics at the inputs q, qd, qdd (the rigid coupling, the default); 1: forward dynamics, the six joints are the human's own states driven by tau_ext_&lt;j&gt; (plus tau_cns_&lt;j&gt; when active), starting from the inputs q, qd at initialization; 2: as 1, and the human is strapped to the exoskeleton, whose motion q, qd, qdd it takes as inputs, by compliant cuffs; tau_int is their torque averaged over the step (not with active = true)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dynamics" valueReference="144" description="0: inverse dynamics at the inputs q, qd, qdd (the rigid coupling, the default); 1: forward dynamics, the six joints are the human's own states driven by tau_ext_&lt;j&gt; (plus tau_cns_&lt;j&gt; when active), starting from the inputs q, qd at initialization; 2: as 1, and the human is strapped to the exoskeleton, whose motion q, qd, qdd it takes as inputs, by compliant cuffs; tau_int is their torque averaged over the step" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="dt_internal" valueReference="145" description="Internal step of the human's forward dynamics (semi-implicit Euler; dynamics &gt;= 1)" causality="parameter" variability="fixed" initial="exact">

@@ -46,6 +46,13 @@ impl InternalStep {
             self.parameter, self.max_per_do_step, self.parameter
         )))
     }
+
+    /// A communication step `h` cut into equal internal steps of at most `dt`: their number
+    /// (at least 1) and length; a step that is a multiple of `dt` to 1e-9 is not rounded up.
+    pub fn split(h: f64, dt: f64) -> (u64, f64) {
+        let n = ((h / dt) * (1.0 - 1e-9)).ceil().max(1.0);
+        (n as u64, h / n)
+    }
 }
 
 #[cfg(test)]

@@ -169,9 +169,7 @@ impl Cuff {
         }
         m
     }
-}
 
-impl Cuff {
     /// The joint torques on the human at q_h of the strap forces `f` (N, x and y per strap).
     pub fn on_human(&self, q_h: &[f64; NJ], f: &[[f64; 2]; NJ]) -> [f64; NJ] {
         let side = [0, 1].map(|l| self.human[l].points(&q_h[3 * l..3 * l + 3]));
@@ -193,19 +191,19 @@ pub fn joint_torques(side: &[LegPoints; 2], f: &[V2; NJ]) -> [f64; NJ] {
     })
 }
 
-/// The elastic energy Σ ½ K |p_e − p_h|² of the straps.
-pub fn elastic_energy(cuff: &Cuff, x: &Exchange) -> f64 {
-    (0..NJ)
-        .map(|s| {
-            let (l, k) = (s / 3, s % 3);
-            0.5 * cuff.stiffness[s] * (x.exo[l].p[k] - x.human[l].p[k]).norm_squared()
-        })
-        .sum()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The elastic energy Σ ½ K |p_e − p_h|² of the straps.
+    fn elastic_energy(cuff: &Cuff, x: &Exchange) -> f64 {
+        (0..NJ)
+            .map(|s| {
+                let (l, k) = (s / 3, s % 3);
+                0.5 * cuff.stiffness[s] * (x.exo[l].p[k] - x.human[l].p[k]).norm_squared()
+            })
+            .sum()
+    }
 
     fn centres() -> [Vector3<f64>; NJ] {
         let leg = |z: f64| {

@@ -115,13 +115,6 @@ pub fn euler_step(
     Ok(next)
 }
 
-/// The equal internal steps, none longer than `dt`, that make up a communication step `h`
-/// (the small tolerance keeps h = k·dt from rounding up to k + 1 steps).
-pub fn internal_steps(h: f64, dt: f64) -> (u64, f64) {
-    let n = ((h / dt) * (1.0 - 1e-9)).ceil().max(1.0);
-    (n as u64, h / n)
-}
-
 /// The torque on the human's own joints over a communication step: `tau_ext` held, plus the
 /// active human's tau_CNS evaluated at every internal step from the human's state there.
 #[derive(Clone, Debug)]
@@ -162,7 +155,7 @@ pub fn integrate(
     h: f64,
     dt: f64,
 ) -> Result<JointState, String> {
-    let (n, step) = internal_steps(h, dt);
+    let (n, step) = InternalStep::split(h, dt);
     let mut x = *s;
     for _ in 0..n {
         let tau = torque.at(engine, &x, step)?;
@@ -271,7 +264,7 @@ pub fn integrate_cuff(
 ) -> Result<(JointState, CuffRecord, TorqueLaw), String> {
     let CuffStep { cuff, start: s, exo, h, dt, .. } = *step_in;
     let mut torque = step_in.torque.clone();
-    let (n, step) = internal_steps(h, dt);
+    let (n, step) = InternalStep::split(h, dt);
     let mut x = s;
     let mut total = CuffRecord::default();
     for i in 0..n {
@@ -349,9 +342,9 @@ mod tests {
 
     #[test]
     fn internal_steps_split_evenly_and_a_multiple_does_not_round_up() {
-        assert_eq!(internal_steps(0.1, 1e-3).0, 100);
-        assert_eq!(internal_steps(1e-3, 1e-3), (1, 1e-3));
-        let (n, step) = internal_steps(0.0105, 1e-3);
+        assert_eq!(InternalStep::split(0.1, 1e-3).0, 100);
+        assert_eq!(InternalStep::split(1e-3, 1e-3), (1, 1e-3));
+        let (n, step) = InternalStep::split(0.0105, 1e-3);
         assert_eq!(n, 11);
         assert!((step * 11.0 - 0.0105).abs() < 1e-15);
     }

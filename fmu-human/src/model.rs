@@ -488,14 +488,17 @@ fn write_cuff(values: &mut Values, rec: &CuffRecord) {
 
 /// Writes the M_<j>_<k> outputs at q when they are enabled.
 fn write_mass_matrix(engine: &mut Engine, values: &mut Values, q: &[f64; NJ]) -> ModelResult {
-    let v = variables::vars();
-    if values.boolean(v.mass_matrix_outputs) {
-        let m = engine.mass_matrix(q).map_err(ModelError::error)?;
-        for &(a, c, vr) in &v.mass_matrix {
-            values.set_real(vr, m[a][c]);
-        }
+    if values.boolean(variables::vars().mass_matrix_outputs) {
+        write_matrix(values, &engine.mass_matrix(q).map_err(ModelError::error)?);
     }
     Ok(())
+}
+
+/// Writes `m` to the M_<j>_<k> outputs.
+fn write_matrix(values: &mut Values, m: &[[f64; NJ]; NJ]) {
+    for &(a, c, vr) in &variables::vars().mass_matrix {
+        values.set_real(vr, m[a][c]);
+    }
 }
 
 /// Where `model_file` points: absolute as given, relative against the FMU's resources.
@@ -567,13 +570,13 @@ impl HumanModel {
             return self.compute_forward(values);
         }
         let v = variables::vars();
-        let engine = self.engine_mut()?;
+        let engine = built(&mut self.engine)?;
         let q = v.q.map(|vr| values.real(vr));
         let qd = v.qd.map(|vr| values.real(vr));
         let qdd = v.qdd.map(|vr| values.real(vr));
         let mut tau = engine.evaluate(&q, &qd, &qdd).map_err(ModelError::error)?;
         if let Some(state) = &self.active {
-            let out = state.outputs(built(&mut self.engine)?, &q, &qd)?;
+            let out = state.outputs(engine, &q, &qd)?;
             for j in 0..NJ {
                 tau[j] -= out.tau_cns[j];
             }
@@ -582,11 +585,7 @@ impl HumanModel {
         for j in 0..NJ {
             values.set_real(v.tau_int[j], tau[j]);
         }
-        write_mass_matrix(self.engine_mut()?, values, &q)
-    }
-
-    fn engine_mut(&mut self) -> ModelResult<&mut Engine> {
-        built(&mut self.engine)
+        write_mass_matrix(engine, values, &q)
     }
 
     /// The torque on the human's joints at its state: tau_ext plus the active human's own.
@@ -619,7 +618,7 @@ impl HumanModel {
             }
             write_cuff(values, &record);
         }
-        let engine = self.engine_mut()?;
+        let engine = built(&mut self.engine)?;
         let qdd = forward::accelerations(engine, &s.q, &s.qd, &tau).map_err(ModelError::error)?;
         for j in 0..NJ {
             values.set_real(f.q_h[j], s.q[j]);
@@ -629,9 +628,7 @@ impl HumanModel {
         }
         match apparent {
             Some(g) if values.boolean(v.mass_matrix_outputs) => {
-                for &(a, c, vr) in &v.mass_matrix {
-                    values.set_real(vr, g[a][c]);
-                }
+                write_matrix(values, &g);
                 Ok(())
             }
             _ => write_mass_matrix(engine, values, &s.q),
@@ -643,7 +640,7 @@ impl HumanModel {
     /// every internal step from the human's state there; its clock starts at `t` at the first
     /// step). Pure.
     fn advance(&mut self, values: &Values, t: f64, h: f64) -> ModelResult<Advanced> {
-        let run = self.forward.clone().expect("forward mode");
+        let run = self.forward.as_ref().ok_or_else(|| ModelError::error("forward mode not set"))?;
         DT_INTERNAL.check_steps(run.dt, h)?;
         let v = variables::vars();
         let read = |values: &Values, vrs: &[Vr; NJ]| vrs.map(|vr| values.real(vr));
@@ -660,7 +657,7 @@ impl HumanModel {
             a
         });
         let mut torque = TorqueLaw { tau_ext: read(values, &v.forward.tau_ext), active };
-        let engine = self.engine_mut()?;
+        let engine = built(&mut self.engine)?;
         let mut next = ForwardRun { preview: None, last_h: Some(h), ..run.clone() };
         if let Some(cuff) = &run.cuff {
             let step = CuffStep { cuff, start: s, exo, torque, h, dt: run.dt };
@@ -726,12 +723,11 @@ impl HumanModel {
             values.set_real(v.tau_int[j], next.tau_applied[j]);
         }
         if let (Some(g), true) = (next.apparent, values.boolean(v.mass_matrix_outputs)) {
-            for &(a, c, vr) in &v.mass_matrix {
-                values.set_real(vr, g[a][c]);
-            }
+            write_matrix(values, &g);
         }
-        let run = self.forward.as_mut().expect("forward mode");
-        run.preview = Some(Box::new(Preview { key, next, active }));
+        if let Some(run) = self.forward.as_mut() {
+            run.preview = Some(Box::new(Preview { key, next, active }));
+        }
         Ok(())
     }
 }

@@ -212,7 +212,7 @@ pub fn documentation() -> Vec<String> {
            over the step (computed for the coming step as soon as the inputs change at a \
            communication point), M_<j>_<k> the human's apparent mass over the step for the \
            exoskeleton's added-mass coupling (exo coupling 1); cuff_fx/fy_<strap> the strap forces \
-           and cuff_work_human, cuff_work_exo the work on each side. Not with active = true. \
+           and cuff_work_human, cuff_work_exo the work on each side. \
            Design and limits: fmu-human/README.md, Cuffs."),
         p("Errors (fmi2Error with the reason in the log): a missing or unreadable model file, malformed \
            XML (with the line), an unsupported joint or function type (naming the element and line), an \
@@ -601,8 +601,7 @@ fn forward_table(b: &mut SpecBuilder) -> ForwardVars {
              forward dynamics, the six joints are the human's own states driven by tau_ext_<j> \
              (plus tau_cns_<j> when active), starting from the inputs q, qd at initialization; 2: \
              as 1, and the human is strapped to the exoskeleton, whose motion q, qd, qdd it takes \
-             as inputs, by compliant cuffs; tau_int is their torque averaged over the step (not \
-             with active = true)",
+             as inputs, by compliant cuffs; tau_int is their torque averaged over the step",
         )
         .range(0.0, 2.0)
         .vr();

@@ -3,7 +3,7 @@
 //! the delay's history restore bit-identically from a saved FMU state.
 
 use fmi2_export::{Env, Instance, Status, Value};
-use fmu_human::variables::{spec, DEFAULT_COORDS, JOINTS};
+use fmu_human::variables::{spec, DEFAULT_COORDS};
 use fmu_human::{osim, Engine, HumanModel};
 
 mod common;
@@ -13,21 +13,6 @@ fn human(params: &[(&str, Value)]) -> Instance<HumanModel> {
     let mut inst = common::begin(params);
     assert_eq!(inst.exit_initialization_mode(), Status::Ok);
     inst
-}
-
-fn reals(inst: &mut Instance<HumanModel>, names: &[String]) -> Vec<f64> {
-    let vrs: Vec<u32> = names.iter().map(|n| spec().vr(n)).collect();
-    let mut out = vec![0.0; vrs.len()];
-    let st = inst.get(&vrs, &mut out, "Real", |v| match v {
-        Value::Real(x) => Some(*x),
-        _ => None,
-    });
-    assert_eq!(st, Status::Ok);
-    out
-}
-
-fn each(prefix: &str) -> Vec<String> {
-    JOINTS.iter().map(|j| format!("{prefix}_{j}")).collect()
 }
 
 /// A smooth test motion at time t: every joint swinging, legs half a period apart.
@@ -48,8 +33,7 @@ fn motion(t: f64) -> [[f64; 6]; 3] {
 fn set_motion(inst: &mut Instance<HumanModel>, t: f64) {
     let k = motion(t);
     for (i, what) in ["q", "qd", "qdd"].iter().enumerate() {
-        let vrs: Vec<u32> = each(what).iter().map(|n| spec().vr(n)).collect();
-        assert_eq!(inst.set(&vrs, k[i].iter().map(|x| Value::Real(*x)).collect()), Status::Ok);
+        common::set_each(inst, what, &k[i]);
     }
 }
 
@@ -61,7 +45,10 @@ fn run(inst: &mut Instance<HumanModel>, t0: f64, n: usize, h: f64) -> Vec<(Vec<f
         set_motion(inst, t);
         assert_eq!(inst.do_step(t, h, true), Status::Ok);
         set_motion(inst, t + h);
-        out.push((reals(inst, &each("tau_int")), reals(inst, &each("tau_cns"))));
+        out.push((
+            common::reals(inst, &common::each("tau_int")),
+            common::reals(inst, &common::each("tau_cns")),
+        ));
     }
     out
 }
@@ -108,7 +95,7 @@ fn the_interaction_torque_is_the_inverse_dynamics_minus_the_persons_torque() {
 #[test]
 fn a_person_without_strength_or_reflexes_is_the_passive_human() {
     let zero: Vec<(String, Value)> =
-        each("strength").into_iter().map(|n| (n, Value::Real(0.0))).collect();
+        common::each("strength").into_iter().map(|n| (n, Value::Real(0.0))).collect();
     let mut params: Vec<(&str, Value)> =
         zero.iter().map(|(n, v)| (n.as_str(), v.clone())).collect();
     params.push(("active", Value::Boolean(true)));
@@ -155,10 +142,10 @@ fn the_intention_and_its_delay_restore_bit_identically_from_a_saved_state() {
     run(&mut inst, 0.0, 17, 0.1);
     let saved = inst.save_state().expect("save");
     let first = run(&mut inst, 1.7, 15, 0.1);
-    let phase_first = reals(&mut inst, &["intent_phase_r".into(), "intent_phase_l".into()]);
+    let phase_first = common::reals(&mut inst, &["intent_phase_r".into(), "intent_phase_l".into()]);
     assert_eq!(inst.restore_state(&saved.0), Status::Ok);
     let again = run(&mut inst, 1.7, 15, 0.1);
-    let phase_again = reals(&mut inst, &["intent_phase_r".into(), "intent_phase_l".into()]);
+    let phase_again = common::reals(&mut inst, &["intent_phase_r".into(), "intent_phase_l".into()]);
     for (x, y) in first.iter().zip(&again) {
         assert_eq!(bits(&x.0), bits(&y.0));
         assert_eq!(bits(&x.1), bits(&y.1));

@@ -70,20 +70,10 @@ fn human(params: &[(&str, Value)], q0: &[f64; NJ], qd0: &[f64; NJ]) -> Instance<
     inst
 }
 
-fn set_each(inst: &mut Instance<HumanModel>, prefix: &str, x: &[f64; NJ]) {
-    let vrs: Vec<u32> = JOINTS.iter().map(|j| spec().vr(&format!("{prefix}_{j}"))).collect();
-    assert_eq!(inst.set(&vrs, x.iter().map(|v| Value::Real(*v)).collect()), Status::Ok);
-}
+use common::set_each;
 
 fn get_each(inst: &mut Instance<HumanModel>, prefix: &str) -> [f64; NJ] {
-    let vrs: Vec<u32> = JOINTS.iter().map(|j| spec().vr(&format!("{prefix}_{j}"))).collect();
-    let mut out = [0.0; NJ];
-    let st = inst.get(&vrs, &mut out, "Real", |v| match v {
-        Value::Real(x) => Some(*x),
-        _ => None,
-    });
-    assert_eq!(st, Status::Ok);
-    out
+    common::reals(inst, &common::each(prefix)).try_into().expect("one value a joint")
 }
 
 fn engine_builtin() -> Engine {
@@ -223,14 +213,7 @@ fn restores_bit_identically(dynamics: i32, active: bool) {
         }
         let mut out = get_each(inst, "q_h").to_vec();
         out.extend(get_each(inst, "tau_int"));
-        let mut m = [0.0];
-        let vr = [spec().vr("M_r_hip_r_knee")];
-        let st = inst.get(&vr, &mut m, "Real", |v| match v {
-            Value::Real(x) => Some(*x),
-            _ => None,
-        });
-        assert_eq!(st, Status::Ok);
-        out.push(m[0]);
+        out.push(get_one(inst, "M_r_hip_r_knee"));
         out
     };
     let first = run(&mut inst);
@@ -332,13 +315,7 @@ fn active_in_cuffs(h: f64, intrinsic: f64) -> f64 {
 }
 
 fn get_one(inst: &mut Instance<HumanModel>, name: &str) -> f64 {
-    let mut out = [0.0];
-    let st = inst.get(&[spec().vr(name)], &mut out, "Real", |v| match v {
-        Value::Real(x) => Some(*x),
-        _ => None,
-    });
-    assert_eq!(st, Status::Ok);
-    out[0]
+    common::reals(inst, &[name.to_string()])[0]
 }
 
 #[test]
