@@ -15,7 +15,8 @@ pub trait Observer {
     fn finish(&mut self) -> Result<(), Error>;
 }
 
-fn csv_field(s: &str) -> String {
+/// A CSV field: quoted (quotes doubled) when it holds a comma, quote or line break.
+pub(crate) fn csv_field(s: &str) -> String {
     if s.contains([',', '"', '\n', '\r']) {
         format!("\"{}\"", s.replace('"', "\"\""))
     } else {

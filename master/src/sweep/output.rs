@@ -10,6 +10,7 @@
 
 use super::{Outcome, Table};
 use crate::error::Error;
+use crate::observer::csv_field;
 use crate::metrics::Plan;
 use crate::modeldesc::{Value, VarType};
 use std::io::Write;
@@ -132,20 +133,12 @@ pub fn write(path: &Path, results: &Results) -> Result<(), Error> {
     }
 }
 
-fn csv_text(s: &str) -> String {
-    if s.contains([',', '"', '\n', '\r']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
-    } else {
-        s.to_string()
-    }
-}
-
 fn csv_cell(c: &Cells, i: usize) -> String {
     match c {
         Cells::Int(v) => v[i].map(|x| x.to_string()),
         Cells::Real(v) => v[i].map(|x| format!("{x:?}")),
         Cells::Bool(v) => v[i].map(|b| b.to_string()),
-        Cells::Text(v) => v[i].as_deref().map(csv_text),
+        Cells::Text(v) => v[i].as_deref().map(csv_field),
     }
     .unwrap_or_default()
 }
@@ -153,7 +146,7 @@ fn csv_cell(c: &Cells, i: usize) -> String {
 fn write_csv(path: &Path, r: &Results) -> Result<(), Error> {
     let io = |e| Error::io(path, e);
     let mut w = std::io::BufWriter::new(std::fs::File::create(path).map_err(io)?);
-    let header: Vec<String> = r.names.iter().map(|n| csv_text(n)).collect();
+    let header: Vec<String> = r.names.iter().map(|n| csv_field(n)).collect();
     writeln!(w, "{}", header.join(",")).map_err(io)?;
     for i in 0..r.rows() {
         let fields: Vec<String> = r.columns.iter().map(|c| csv_cell(c, i)).collect();
