@@ -131,14 +131,18 @@ fn main() {
         if !t.cpu.is_finite() {
             continue;
         }
+        // "–" where rapier did not run (EXO_BENCH_ENGINE=0): there is no ratio.
+        let vs_rapier = match timing[1].cpu.is_finite() {
+            true => format!("{:.1}× faster", timing[1].cpu / t.cpu),
+            false => "–".to_string(),
+        };
         println!(
-            "| {} | {:.4} | {:.4} | {:.3} | {:.0}× | {:.1}× faster | {:.1} | {:.2} |",
+            "| {} | {:.4} | {:.4} | {:.3} | {:.0}× | {vs_rapier} | {:.1} | {:.2} |",
             ["0 native", "1 rapier"][engine],
             t.wall,
             t.cpu,
             t.cpu / steps * 1e6,
             t_end / t.cpu,
-            timing[1].cpu / t.cpu,
             t.grf_peak,
             t.pen_peak * 1e3
         );

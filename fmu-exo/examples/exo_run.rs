@@ -133,23 +133,10 @@ impl Run {
     }
 }
 
-/// `val` as a value of the type of `start`; Booleans as true/false/1/0.
+/// `val` as a value of the type of `start` (Booleans as true/false/1/0).
 fn parse_value(name: &str, val: &str, start: &Value) -> Result<Value, String> {
-    let bad = |e: String| format!("{name} = {val}: {e}");
-    Ok(match start {
-        Value::Real(_) => {
-            Value::Real(val.parse().map_err(|e: std::num::ParseFloatError| bad(e.to_string()))?)
-        }
-        Value::Integer(_) => {
-            Value::Integer(val.parse().map_err(|e: std::num::ParseIntError| bad(e.to_string()))?)
-        }
-        Value::Boolean(_) => Value::Boolean(match val {
-            "1" | "true" => true,
-            "0" | "false" => false,
-            _ => return Err(bad("expected true/false/1/0".into())),
-        }),
-        Value::String(_) => Value::String(val.to_string()),
-    })
+    Value::parse_as(start.var_type(), val)
+        .ok_or_else(|| format!("{name} = {val}: not a valid {}", start.type_name()))
 }
 
 /// The CSV header: time and every output.

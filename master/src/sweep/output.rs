@@ -10,9 +10,9 @@
 
 use super::{Outcome, Table};
 use crate::error::Error;
-use crate::observer::csv_field;
 use crate::metrics::Plan;
 use crate::modeldesc::{Value, VarType};
+use crate::observer::csv_field;
 use std::io::Write;
 use std::path::Path;
 
