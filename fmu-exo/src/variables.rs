@@ -684,69 +684,51 @@ fn segment_parameters(b: &mut SpecBuilder, p: &mut ParamVars) {
 }
 
 /// mass, com_x, com_y, inertia of one of the exoskeleton's segments.
-fn own_segment(b: &mut SpecBuilder, n: &str, [m, cx, cy, i]: [f64; 4], what: &str) -> [Vr; 4] {
-    let r = Value::Real;
-    [
-        b.parameter(&format!("mass_{n}"), r(m), &format!("{what}: mass (unverified)"))
-            .unit("kg")
-            .min(0.0)
-            .vr(),
-        b.parameter(&format!("com_x_{n}"), r(cx), &format!("{what}: centre of mass, anterior"))
-            .unit("m")
-            .vr(),
-        b.parameter(
-            &format!("com_y_{n}"),
-            r(cy),
-            &format!("{what}: centre of mass, along the segment (up)"),
-        )
-        .unit("m")
-        .vr(),
-        b.parameter(
-            &format!("inertia_{n}"),
-            r(i),
-            &format!("{what}: sagittal moment of inertia about the centre of mass"),
-        )
-        .unit("kg.m2")
-        .min(0.0)
-        .vr(),
-    ]
+fn own_segment(b: &mut SpecBuilder, n: &str, start: [f64; 4], what: &str) -> [Vr; 4] {
+    let about = [
+        "mass (unverified)",
+        "centre of mass, anterior",
+        "centre of mass, along the segment (up)",
+        "sagittal moment of inertia about the centre of mass",
+    ];
+    segment(b, "", n, start, about.map(|a| format!("{what}: {a}")))
 }
 
 /// add_mass, add_com_x, add_com_y, add_inertia of link `n`, starting at `start`.
 fn attached_segment(b: &mut SpecBuilder, n: &str, start: [f64; 4]) -> [Vr; 4] {
-    let r = Value::Real;
-    [
-        b.parameter(
-            &format!("add_mass_{n}"),
-            r(start[0]),
-            &format!("{n}: attached mass (e.g. a strapped human segment)"),
-        )
-        .unit("kg")
-        .min(0.0)
-        .vr(),
-        b.parameter(
-            &format!("add_com_x_{n}"),
-            r(start[1]),
-            &format!("{n}: attached centre of mass, anterior, in the link frame"),
-        )
-        .unit("m")
-        .vr(),
-        b.parameter(
-            &format!("add_com_y_{n}"),
-            r(start[2]),
-            &format!("{n}: attached centre of mass, along the segment, in the link frame"),
-        )
-        .unit("m")
-        .vr(),
-        b.parameter(
-            &format!("add_inertia_{n}"),
-            r(start[3]),
-            &format!("{n}: attached sagittal moment of inertia about its own centre of mass"),
-        )
-        .unit("kg.m2")
-        .min(0.0)
-        .vr(),
-    ]
+    let about = [
+        "attached mass (e.g. a strapped human segment)",
+        "attached centre of mass, anterior, in the link frame",
+        "attached centre of mass, along the segment, in the link frame",
+        "attached sagittal moment of inertia about its own centre of mass",
+    ];
+    segment(b, "add_", n, start, about.map(|a| format!("{n}: {a}")))
+}
+
+/// The four parameters of a segment: `<prefix>mass_<n>` (kg, ≥ 0), `<prefix>com_x_<n>`,
+/// `<prefix>com_y_<n>` (m), `<prefix>inertia_<n>` (kg.m2, ≥ 0).
+fn segment(
+    b: &mut SpecBuilder,
+    prefix: &str,
+    n: &str,
+    start: [f64; 4],
+    about: [String; 4],
+) -> [Vr; 4] {
+    const FIELDS: [(&str, &str, bool); 4] = [
+        ("mass", "kg", true),
+        ("com_x", "m", false),
+        ("com_y", "m", false),
+        ("inertia", "kg.m2", true),
+    ];
+    std::array::from_fn(|k| {
+        let (field, unit, non_negative) = FIELDS[k];
+        let name = format!("{prefix}{field}_{n}");
+        let var = b.parameter(&name, Value::Real(start[k]), &about[k]).unit(unit);
+        match non_negative {
+            true => var.min(0.0).vr(),
+            false => var.vr(),
+        }
+    })
 }
 
 /// The choice of physics engine and the parameters of engine 0's compliant contact and
