@@ -113,6 +113,8 @@ impl ActiveParams {
             let i = self.intended(j, x.theta[j / 3]);
             self.stiffness[j] * (i[0] - x.q[j]) + self.damping[j] * (i[1] - x.qd[j])
         };
+        // The default (no intrinsic share) is the delayed law alone, bit for bit: the blend
+        // would turn a -0.0 into 0.0 and carry a non-finite current sample into the result.
         if self.intrinsic == 0.0 {
             return at(d);
         }
