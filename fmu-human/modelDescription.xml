@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="human" guid="{28019068-bab1-a43b-5a53-1909dc50fd8a}" description="Inverse dynamics of the lower limbs of an OpenSim musculoskeletal model (or a built-in 7-segment model): joint torques from joint kinematics" author="exo-cosim" version="0.1.0" generationTool="exo-cosim fmi2-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="human" guid="{ceb0bc8a-2bb3-44d6-1492-b28b4d8ec46d}" description="Inverse dynamics of the lower limbs of an OpenSim musculoskeletal model (or a built-in 7-segment model): joint torques from joint kinematics" author="exo-cosim" version="0.1.0" generationTool="exo-cosim fmi2-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="human" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -276,16 +276,16 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="intent_omega" valueReference="78" description="The person's own stride frequency" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="1.2566370614359172"/>
+      <Real unit="rad/s" min="0.001" max="20" start="1.2566370614359172"/>
     </ScalarVariable>
     <ScalarVariable name="intent_phi0_r" valueReference="79" description="Initial intended phase of leg r (0 = its heel strike)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0"/>
+      <Real unit="rad" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="intent_phi0_l" valueReference="80" description="Initial intended phase of leg l (0 = its heel strike)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="3.141592653589793"/>
+      <Real unit="rad" min="-1000000" max="1000000" start="3.141592653589793"/>
     </ScalarVariable>
     <ScalarVariable name="entrainment" valueReference="81" description="Rate at which the intended phase entrains to the sensed phase of the actual motion" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="0" start="0.5"/>
+      <Real unit="rad/s" min="0" max="100" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="neural_delay" valueReference="82" description="Delay of the impedance feedback, the reflex and the sensed phase" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1" start="0.04"/>
@@ -294,130 +294,130 @@
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="intent_amplitude_r_hip" valueReference="84" description="r_hip: intended amplitude scale of the nominal gait" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
+      <Real unit="1" min="0" max="3" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="intent_amplitude_r_knee" valueReference="85" description="r_knee: intended amplitude scale of the nominal gait" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
+      <Real unit="1" min="0" max="3" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="intent_amplitude_r_ankle" valueReference="86" description="r_ankle: intended amplitude scale of the nominal gait" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
+      <Real unit="1" min="0" max="3" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="intent_amplitude_l_hip" valueReference="87" description="l_hip: intended amplitude scale of the nominal gait" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
+      <Real unit="1" min="0" max="3" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="intent_amplitude_l_knee" valueReference="88" description="l_knee: intended amplitude scale of the nominal gait" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
+      <Real unit="1" min="0" max="3" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="intent_amplitude_l_ankle" valueReference="89" description="l_ankle: intended amplitude scale of the nominal gait" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
+      <Real unit="1" min="0" max="3" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="intent_offset_r_hip" valueReference="90" description="r_hip: intended offset added to the nominal mean angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0"/>
+      <Real unit="rad" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="intent_offset_r_knee" valueReference="91" description="r_knee: intended offset added to the nominal mean angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0"/>
+      <Real unit="rad" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="intent_offset_r_ankle" valueReference="92" description="r_ankle: intended offset added to the nominal mean angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0"/>
+      <Real unit="rad" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="intent_offset_l_hip" valueReference="93" description="l_hip: intended offset added to the nominal mean angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0"/>
+      <Real unit="rad" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="intent_offset_l_knee" valueReference="94" description="l_knee: intended offset added to the nominal mean angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0"/>
+      <Real unit="rad" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="intent_offset_l_ankle" valueReference="95" description="l_ankle: intended offset added to the nominal mean angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0"/>
+      <Real unit="rad" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="stiffness_r_hip" valueReference="96" description="r_hip: joint stiffness around the intention" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="50"/>
+      <Real unit="N.m/rad" min="0" max="100000" start="50"/>
     </ScalarVariable>
     <ScalarVariable name="stiffness_r_knee" valueReference="97" description="r_knee: joint stiffness around the intention" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="2"/>
+      <Real unit="N.m/rad" min="0" max="100000" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="stiffness_r_ankle" valueReference="98" description="r_ankle: joint stiffness around the intention" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="85"/>
+      <Real unit="N.m/rad" min="0" max="100000" start="85"/>
     </ScalarVariable>
     <ScalarVariable name="stiffness_l_hip" valueReference="99" description="l_hip: joint stiffness around the intention" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="50"/>
+      <Real unit="N.m/rad" min="0" max="100000" start="50"/>
     </ScalarVariable>
     <ScalarVariable name="stiffness_l_knee" valueReference="100" description="l_knee: joint stiffness around the intention" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="2"/>
+      <Real unit="N.m/rad" min="0" max="100000" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="stiffness_l_ankle" valueReference="101" description="l_ankle: joint stiffness around the intention" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="85"/>
+      <Real unit="N.m/rad" min="0" max="100000" start="85"/>
     </ScalarVariable>
     <ScalarVariable name="damping_r_hip" valueReference="102" description="r_hip: joint damping around the intention" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="3"/>
+      <Real unit="N.m.s/rad" min="0" max="10000" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="damping_r_knee" valueReference="103" description="r_knee: joint damping around the intention" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="0.1"/>
+      <Real unit="N.m.s/rad" min="0" max="10000" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="damping_r_ankle" valueReference="104" description="r_ankle: joint damping around the intention" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="1.2"/>
+      <Real unit="N.m.s/rad" min="0" max="10000" start="1.2"/>
     </ScalarVariable>
     <ScalarVariable name="damping_l_hip" valueReference="105" description="l_hip: joint damping around the intention" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="3"/>
+      <Real unit="N.m.s/rad" min="0" max="10000" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="damping_l_knee" valueReference="106" description="l_knee: joint damping around the intention" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="0.1"/>
+      <Real unit="N.m.s/rad" min="0" max="10000" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="damping_l_ankle" valueReference="107" description="l_ankle: joint damping around the intention" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="1.2"/>
+      <Real unit="N.m.s/rad" min="0" max="10000" start="1.2"/>
     </ScalarVariable>
     <ScalarVariable name="strength_r_hip" valueReference="108" description="r_hip: strength factor of the own torque (1 healthy, 0.3 hemiparetic)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
+      <Real unit="1" min="0" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="strength_r_knee" valueReference="109" description="r_knee: strength factor of the own torque (1 healthy, 0.3 hemiparetic)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
+      <Real unit="1" min="0" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="strength_r_ankle" valueReference="110" description="r_ankle: strength factor of the own torque (1 healthy, 0.3 hemiparetic)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
+      <Real unit="1" min="0" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="strength_l_hip" valueReference="111" description="l_hip: strength factor of the own torque (1 healthy, 0.3 hemiparetic)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
+      <Real unit="1" min="0" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="strength_l_knee" valueReference="112" description="l_knee: strength factor of the own torque (1 healthy, 0.3 hemiparetic)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
+      <Real unit="1" min="0" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="strength_l_ankle" valueReference="113" description="l_ankle: strength factor of the own torque (1 healthy, 0.3 hemiparetic)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
+      <Real unit="1" min="0" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="spasticity_gain_r_hip" valueReference="114" description="r_hip: gain of the velocity-dependent stretch reflex (0 = none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="0"/>
+      <Real unit="N.m.s/rad" min="0" max="10000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="spasticity_gain_r_knee" valueReference="115" description="r_knee: gain of the velocity-dependent stretch reflex (0 = none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="0"/>
+      <Real unit="N.m.s/rad" min="0" max="10000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="spasticity_gain_r_ankle" valueReference="116" description="r_ankle: gain of the velocity-dependent stretch reflex (0 = none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="0"/>
+      <Real unit="N.m.s/rad" min="0" max="10000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="spasticity_gain_l_hip" valueReference="117" description="l_hip: gain of the velocity-dependent stretch reflex (0 = none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="0"/>
+      <Real unit="N.m.s/rad" min="0" max="10000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="spasticity_gain_l_knee" valueReference="118" description="l_knee: gain of the velocity-dependent stretch reflex (0 = none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="0"/>
+      <Real unit="N.m.s/rad" min="0" max="10000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="spasticity_gain_l_ankle" valueReference="119" description="l_ankle: gain of the velocity-dependent stretch reflex (0 = none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="0"/>
+      <Real unit="N.m.s/rad" min="0" max="10000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="spasticity_threshold_r_hip" valueReference="120" description="r_hip: velocity threshold of the stretch reflex" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0.5"/>
+      <Real unit="rad/s" min="0" max="100" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="spasticity_threshold_r_knee" valueReference="121" description="r_knee: velocity threshold of the stretch reflex" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0.5"/>
+      <Real unit="rad/s" min="0" max="100" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="spasticity_threshold_r_ankle" valueReference="122" description="r_ankle: velocity threshold of the stretch reflex" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0.5"/>
+      <Real unit="rad/s" min="0" max="100" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="spasticity_threshold_l_hip" valueReference="123" description="l_hip: velocity threshold of the stretch reflex" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0.5"/>
+      <Real unit="rad/s" min="0" max="100" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="spasticity_threshold_l_knee" valueReference="124" description="l_knee: velocity threshold of the stretch reflex" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0.5"/>
+      <Real unit="rad/s" min="0" max="100" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="spasticity_threshold_l_ankle" valueReference="125" description="l_ankle: velocity threshold of the stretch reflex" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0.5"/>
+      <Real unit="rad/s" min="0" max="100" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="tau_cns_r_hip" valueReference="126" description="The person's own joint torque at r_hip (0 unless active)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>

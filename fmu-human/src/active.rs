@@ -10,7 +10,7 @@
 use std::collections::VecDeque;
 use std::f64::consts::PI;
 
-use fmi2_export::{ModelError, ModelResult, ModelSpec, Values};
+use fmi2_export::{ModelError, ModelResult, Values};
 use serde::{Deserialize, Serialize};
 
 use crate::gait_fourier as fourier;
@@ -47,45 +47,28 @@ pub struct ActiveParams {
 }
 
 impl ActiveParams {
-    /// Reads the parameters; an invalid one is an error naming it.
-    pub fn read(values: &Values, v: &ActiveVars, spec: &ModelSpec) -> ModelResult<ActiveParams> {
-        let check = |vr: u32, lo: f64, hi: f64| -> ModelResult<f64> {
-            let x = values.real(vr);
-            if x.is_finite() && x >= lo && x <= hi {
-                Ok(x)
-            } else {
-                Err(ModelError::error(format!(
-                    "parameter {} = {x} must be a finite number in [{lo}, {hi}]",
-                    spec.variables[vr as usize].name
-                )))
-            }
-        };
-        let each = |vrs: &[u32; NJ], lo: f64, hi: f64| -> ModelResult<[f64; NJ]> {
-            let mut out = [0.0; NJ];
-            for j in 0..NJ {
-                out[j] = check(vrs[j], lo, hi)?;
-            }
-            Ok(out)
-        };
-        let omega = check(v.omega, 1e-3, 20.0)?;
-        let mut offset = each(&v.offset, -1.0, 1.0)?;
+    /// Reads the parameters. Their ranges are declared in the variable table
+    /// (`crate::variables`) and enforced by the FMI layer before any value is written.
+    pub fn read(values: &Values, v: &ActiveVars) -> ActiveParams {
+        let each = |vrs: &[u32; NJ]| vrs.map(|vr| values.real(vr));
+        let mut offset = each(&v.offset);
         for (j, o) in offset.iter_mut().enumerate() {
             *o += fourier::XI0[j % 3];
         }
-        Ok(ActiveParams {
-            omega,
-            amplitude: each(&v.amplitude, 0.0, 3.0)?,
+        ActiveParams {
+            omega: values.real(v.omega),
+            amplitude: each(&v.amplitude),
             offset,
-            phi0: [check(v.phi0[0], -1e6, 1e6)?, check(v.phi0[1], -1e6, 1e6)?],
-            entrainment: check(v.entrainment, 0.0, 100.0)?,
-            stiffness: each(&v.stiffness, 0.0, 1e5)?,
-            damping: each(&v.damping, 0.0, 1e4)?,
-            strength: each(&v.strength, 0.0, 2.0)?,
-            delay: check(v.neural_delay, 0.0, 1.0)?,
-            intrinsic: check(v.impedance_intrinsic_fraction, 0.0, 1.0)?,
-            spasticity_gain: each(&v.spasticity_gain, 0.0, 1e4)?,
-            spasticity_threshold: each(&v.spasticity_threshold, 0.0, 100.0)?,
-        })
+            phi0: v.phi0.map(|vr| values.real(vr)),
+            entrainment: values.real(v.entrainment),
+            stiffness: each(&v.stiffness),
+            damping: each(&v.damping),
+            strength: each(&v.strength),
+            delay: values.real(v.neural_delay),
+            intrinsic: values.real(v.impedance_intrinsic_fraction),
+            spasticity_gain: each(&v.spasticity_gain),
+            spasticity_threshold: each(&v.spasticity_threshold),
+        }
     }
 
     /// The intended angle, velocity and acceleration of joint j at intended phase theta,

@@ -797,7 +797,7 @@ impl Model for HumanModel {
         self.ensure_engine(values, log)?;
         let v = variables::vars();
         self.active = if values.boolean(v.active.active) {
-            let state = ActiveState::new(ActiveParams::read(values, &v.active, variables::spec())?);
+            let state = ActiveState::new(ActiveParams::read(values, &v.active));
             Some(adapting(state, values, built(&mut self.engine)?)?)
         } else {
             None

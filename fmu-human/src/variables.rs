@@ -492,38 +492,92 @@ fn build() -> (ModelSpec, Vars) {
     (b.build(), vars)
 }
 
+/// One per-joint parameter of the active human, declared once: `<name>_<j>` for every joint,
+/// with the default of its leg joint, unit, range (inclusive, enforced by the FMI layer) and
+/// description.
+struct PerJoint {
+    name: &'static str,
+    default: [f64; 3],
+    unit: &'static str,
+    range: (f64, f64),
+    desc: &'static str,
+}
+
 /// A parameter per joint, named `<what>_<j>`, with the default of its leg joint.
-fn per_joint(b: &mut SpecBuilder, spec: &(&str, [f64; 3], &str, &str)) -> [Vr; NJ] {
-    let (what, default, unit, desc) = *spec;
+fn per_joint(b: &mut SpecBuilder, p: &PerJoint) -> [Vr; NJ] {
     std::array::from_fn(|k| {
         let j = JOINTS[k];
-        b.parameter(&format!("{what}_{j}"), Value::Real(default[k % 3]), &format!("{j}: {desc}"))
-            .unit(unit)
+        let desc = format!("{j}: {}", p.desc);
+        b.parameter(&format!("{}_{j}", p.name), Value::Real(p.default[k % 3]), &desc)
+            .unit(p.unit)
+            .range(p.range.0, p.range.1)
             .vr()
     })
 }
 
-/// The active human's per-joint parameters: (name, default per leg joint, unit, description),
-/// in the order of [`ActiveVars`]' arrays.
-const PER_JOINT: [(&str, [f64; 3], &str, &str); 7] = [
-    ("intent_amplitude", [1.0; 3], "1", "intended amplitude scale of the nominal gait"),
-    ("intent_offset", [0.0; 3], "rad", "intended offset added to the nominal mean angle"),
-    ("stiffness", STIFFNESS_DEFAULT, "N.m/rad", "joint stiffness around the intention"),
-    ("damping", DAMPING_DEFAULT, "N.m.s/rad", "joint damping around the intention"),
-    ("strength", [1.0; 3], "1", "strength factor of the own torque (1 healthy, 0.3 hemiparetic)"),
-    (
+/// The active human's per-joint parameters, in the order of [`ActiveVars`]' arrays:
+/// (name, default per leg joint, unit, range, description).
+const PER_JOINT: [PerJoint; 7] = [
+    per_joint_param(
+        "intent_amplitude",
+        [1.0; 3],
+        "1",
+        (0.0, 3.0),
+        "intended amplitude scale of the nominal gait",
+    ),
+    per_joint_param(
+        "intent_offset",
+        [0.0; 3],
+        "rad",
+        (-1.0, 1.0),
+        "intended offset added to the nominal mean angle",
+    ),
+    per_joint_param(
+        "stiffness",
+        STIFFNESS_DEFAULT,
+        "N.m/rad",
+        (0.0, 1e5),
+        "joint stiffness around the intention",
+    ),
+    per_joint_param(
+        "damping",
+        DAMPING_DEFAULT,
+        "N.m.s/rad",
+        (0.0, 1e4),
+        "joint damping around the intention",
+    ),
+    per_joint_param(
+        "strength",
+        [1.0; 3],
+        "1",
+        (0.0, 2.0),
+        "strength factor of the own torque (1 healthy, 0.3 hemiparetic)",
+    ),
+    per_joint_param(
         "spasticity_gain",
         [0.0; 3],
         "N.m.s/rad",
+        (0.0, 1e4),
         "gain of the velocity-dependent stretch reflex (0 = none)",
     ),
-    (
+    per_joint_param(
         "spasticity_threshold",
         [SPASTICITY_THRESHOLD_DEFAULT; 3],
         "rad/s",
+        (0.0, 100.0),
         "velocity threshold of the stretch reflex",
     ),
 ];
+
+const fn per_joint_param(
+    name: &'static str,
+    default: [f64; 3],
+    unit: &'static str,
+    range: (f64, f64),
+    desc: &'static str,
+) -> PerJoint {
+    PerJoint { name, default, unit, range, desc }
+}
 
 /// The active human's parameters and outputs (appended, so the passive table keeps its value
 /// references). `kin`: the q and qd inputs the delayed feedback reads directly.
@@ -540,10 +594,11 @@ fn active_table(b: &mut SpecBuilder, kin: &[Vr]) -> ActiveVars {
     let omega = b
         .parameter("intent_omega", r(INTENT_OMEGA_DEFAULT), "The person's own stride frequency")
         .unit("rad/s")
+        .range(1e-3, 20.0)
         .vr();
     let phi0 = [("r", 0.0), ("l", std::f64::consts::PI)].map(|(s, start)| {
         let desc = format!("Initial intended phase of leg {s} (0 = its heel strike)");
-        b.parameter(&format!("intent_phi0_{s}"), r(start), &desc).unit("rad").vr()
+        b.parameter(&format!("intent_phi0_{s}"), r(start), &desc).unit("rad").range(-1e6, 1e6).vr()
     });
     let entrainment = b
         .parameter(
@@ -552,7 +607,7 @@ fn active_table(b: &mut SpecBuilder, kin: &[Vr]) -> ActiveVars {
             "Rate at which the intended phase entrains to the sensed phase of the actual motion",
         )
         .unit("rad/s")
-        .min(0.0)
+        .range(0.0, 100.0)
         .vr();
     let neural_delay = b
         .parameter(

@@ -116,7 +116,7 @@ fn the_intention_and_its_delay_restore_bit_identically_from_a_saved_state() {
 }
 
 #[test]
-fn an_invalid_active_parameter_fails_initialization_naming_it() {
+fn an_active_parameter_outside_its_declared_range_is_refused_naming_it() {
     let log = std::sync::Arc::new(std::sync::Mutex::new(Vec::<String>::new()));
     let sink = log.clone();
     let mut inst = Instance::<HumanModel>::instantiate(
@@ -133,8 +133,10 @@ fn an_invalid_active_parameter_fails_initialization_naming_it() {
         |inst: &mut Instance<HumanModel>, n: &str, v: Value| inst.set(&[spec().vr(n)], vec![v]);
     assert_eq!(set(&mut inst, "model_file", Value::String(String::new())), Status::Ok);
     assert_eq!(set(&mut inst, "active", Value::Boolean(true)), Status::Ok);
-    assert_eq!(set(&mut inst, "strength_r_knee", Value::Real(-0.5)), Status::Ok);
-    assert_ne!(inst.exit_initialization_mode(), Status::Ok);
+    // The declared range is the enforced range: refused when set, the value left as it was.
+    assert_eq!(set(&mut inst, "strength_r_knee", Value::Real(-0.5)), Status::Error);
     let text = log.lock().unwrap().join("\n");
-    assert!(text.contains("strength_r_knee = -0.5"), "{text}");
+    assert!(text.contains("strength_r_knee") && text.contains("-0.5"), "{text}");
+    assert_eq!(set(&mut inst, "intent_omega", Value::Real(25.0)), Status::Error);
+    assert_eq!(inst.exit_initialization_mode(), Status::Ok);
 }
