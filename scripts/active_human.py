@@ -18,8 +18,7 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import paper  # noqa: E402
 import scenarios  # noqa: E402
 
-ROOT = paper.ROOT
-JOINTS = paper.JOINTS
+from study import JOINTS, ROOT  # noqa: E402
 ACTIVE = ["active_cadence", "active_amplitude", "active_offset"]
 SCENARIOS = ACTIVE + ["hemiparetic"]
 # Interaction torques are compared after the first seconds, in which the exoskeleton settles
@@ -49,11 +48,8 @@ def run_case(out, name, adaptation, params=None, tag=None):
         raise SystemExit(f"{ssp} does not exist: run scripts/build first")
     p = {"cpg.adaptation": "true" if adaptation else "false", **(params or {})}
     csv = out / f"{tag or name + ('_on' if adaptation else '_off')}.csv"
-    rc, _, err = paper.run(ssp, csv, p, record=RECORD)
-    if rc != 0:
-        return None
-    d = paper.load_csv(csv)
-    return d if paper.all_finite(d) else None
+    r = paper.run(ssp, csv, p, record=RECORD)
+    return r.data if r.ok and paper.all_finite(r.data) else None
 
 
 def run_all(out):

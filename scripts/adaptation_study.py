@@ -18,9 +18,9 @@ import numpy as np
 
 import exo_cosim
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
-SSP = ROOT / "target" / "ssp" / "active_cadence.ssp"
-JOINTS = [f"{s}_{j}" for s in "rl" for j in ("hip", "knee", "ankle")]
+from study import JOINTS, ROOT, SSP as SSP_DIR
+
+SSP = SSP_DIR / "active_cadence.ssp"
 RECORD = ["human.tau_cns_*", "human.intent_phase_r"]
 
 

@@ -4,7 +4,7 @@ on the same model and the same walking frames, measured in the same run.
 
     .venv/bin/python scripts/bench_human.py [--min-ratio 50]
 
-For each model the frames of tests/python/test_human.py are used (q, q', q'' from the .mot file).
+For each model the frames of scripts/opensim_id.py (those of tests/python/test_human.py) are used (q, q', q'' from the .mot file).
 OpenSim: per frame, state.setQ, state.setU (prepared vectors) and InverseDynamicsSolver.solve —
 the work of one ID call, realization included. fmu-human: the `bench_id` example (release build),
 which runs the code behind tau_int on the same frames (and the same through the FMU's in-process
@@ -23,8 +23,8 @@ import numpy as np
 import opensim
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests" / "python"))
-import test_human as th  # noqa: E402  (frames, OpenSim harness, FMPy driver)
+sys.path.insert(0, str(ROOT / "scripts"))
+import opensim_id as th  # noqa: E402  (frames, OpenSim harness, FMPy driver)
 
 BENCH = ROOT / "target" / "release" / "examples" / "bench_id"
 CASES = ["Rajagopal2016", "gait2392", "gait10dof18musc", "builtin"]

@@ -28,7 +28,7 @@ import time
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from paper import JOINTS, LABELS, SETTLE_S, SSP, load_csv, run  # noqa: E402
+from study import JOINTS, LABELS, SETTLE_S, SSP, run  # noqa: E402
 import active_human  # noqa: E402
 import scenarios  # noqa: E402
 
@@ -59,13 +59,12 @@ EXTRA = {}
 
 def simulate(workdir, name, ssp, params=None, step=STEP, record=RECORD):
     out = pathlib.Path(workdir) / f"{name}.csv"
-    code, wall, err = run(SSP / f"{ssp}.ssp", out, params={**EXTRA, **(params or {})}, step=step,
-                          record=record)
-    if code != 0:
-        return {"ok": False, "error": err.strip().splitlines()[-1] if err.strip() else "",
-                "wall": wall}
-    d = load_csv(out)
-    d["ok"], d["wall"] = True, wall
+    r = run(SSP / f"{ssp}.ssp", out, params={**EXTRA, **(params or {})}, step=step,
+            record=record)
+    if not r.ok:
+        return {"ok": False, "error": r.error.strip().splitlines()[0], "wall": r.wall}
+    d = dict(r.data)
+    d["ok"], d["wall"] = True, r.wall
     return d
 
 

@@ -35,17 +35,15 @@ import argparse
 import csv
 import math
 import pathlib
-import subprocess
 import sys
-import tempfile
 import time
 
 import numpy as np
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
-MASTER = ROOT / "target" / "release" / "cosim-master"
-SSP_DIR = ROOT / "target" / "ssp"
-JOINTS = ["r_hip", "r_knee", "r_ankle", "l_hip", "l_knee", "l_ankle"]
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import study as lib  # noqa: E402  (coupling_study has a function named study)
+from study import JOINTS, MASTER, ROOT  # noqa: E402,F401
+from study import SSP as SSP_DIR  # noqa: E402
 STEPS = [0.1, 0.05, 0.02, 0.01, 0.005, 0.001]
 COUPLINGS = {  # name -> (ssp, label)
     "torque": ("paper_gait_torque", "torque exchange (paper)"),
@@ -87,39 +85,24 @@ def first_unbounded(t, tau):
     return float(t[np.argmax(bad)]) if bad.any() else None
 
 
-def run(coupling, step, stop_time, variant, workdir):
-    """One cosim-master run; returns a dict with status, stop time and the grid values."""
+def run(coupling, step, stop_time, variant):
+    """One run in process (lib.run, scripts/study.py); returns a dict with status, stop time
+    and the grid values. A run that fails keeps its results up to the failure."""
     ssp = SSP_DIR / f"{COUPLINGS[coupling][0]}.ssp"
-    out = workdir / f"{coupling}_{step:g}_{variant}.csv"
-    cmd = [str(MASTER), "run", str(ssp), "--step", repr(step), "-o", str(out), "--quiet"]
-    for p in VARIANTS[variant][1]:
-        cmd += ["--param", p]
-    if stop_time is not None:
-        cmd += ["--stop-time", repr(stop_time)]
-    for j in JOINTS:
-        cmd += ["--record", f"exo.q_{j}", "--record", f"human.tau_int_{j}"]
-    cmd += ["--record", "cpg.omega"] + [x for j in JOINTS for x in ("--record", f"cpg.E_{j}")]
-    t0 = time.perf_counter()
-    p = subprocess.run(cmd, capture_output=True, text=True)
-    wall = time.perf_counter() - t0
-    msg = p.stderr.strip().splitlines()[-1] if p.stderr.strip() else ""
-    if p.returncode not in (0, 1) or not out.exists():
-        raise RuntimeError(f"cosim-master could not run {ssp} (exit {p.returncode}): "
-                           f"{' '.join(cmd)}\n{p.stderr}")
-    with open(out, newline="") as f:
-        rows = list(csv.reader(f))
-    out.unlink()
-    header, body = rows[0], rows[1:]
-    qcol = [header.index(f"exo.q_{j}") for j in JOINTS]
-    tcol = [header.index(f"human.tau_int_{j}") for j in JOINTS]
-    wcol = header.index("cpg.omega")
-    ecol = [header.index(f"cpg.E_{j}") for j in JOINTS]
-    data = np.array([[float(x) for x in r] for r in body]) if body else np.zeros((0, len(header)))
-    t, q, tau, omega = data[:, 0], data[:, qcol], data[:, tcol], data[:, wcol]
+    params = dict(p.split("=", 1) for p in VARIANTS[variant][1])
+    record = [f"exo.q_{j}" for j in JOINTS] + [f"human.tau_int_{j}" for j in JOINTS] + \
+        ["cpg.omega"] + [f"cpg.E_{j}" for j in JOINTS]
+    r = lib.run(ssp, params=params, step=step, stop=stop_time, record=record)
+    wall, msg = r.wall, "" if r.ok else r.error.strip().splitlines()[0]
+    d = r.data
+    t = d["time"]
+    q, tau, energy = (np.stack([d[f"{c}_{j}"] for j in JOINTS], axis=1).reshape(len(t), -1)
+                      for c in ("exo.q", "human.tau_int", "cpg.E"))
+    omega = d["cpg.omega"]
     t_end = float(t[-1]) if len(t) else 0.0
     t_bad = first_unbounded(t, tau) if len(t) else None
-    res = dict(coupling=coupling, step=step, variant=variant, rc=p.returncode, wall=wall)
-    if p.returncode != 0:
+    res = dict(coupling=coupling, step=step, variant=variant, rc=0 if r.ok else 1, wall=wall)
+    if not r.ok:
         res.update(diverged=True, t_end=t_end if t_bad is None else min(t_end, t_bad),
                    reason="cosim-master stopped: " + msg)
     elif t_bad is not None:
@@ -130,7 +113,7 @@ def run(coupling, step, stop_time, variant, workdir):
         res.update(diverged=False, t_end=t_end, reason="")
     res["omega_end"] = float(omega[-1]) if len(t) else math.nan
     # Interaction energy the CPG has integrated (eq. 4), summed over the joints, at the end.
-    res["E_end"] = float(data[-1, ecol].sum()) if len(t) else math.nan
+    res["E_end"] = float(energy[-1].sum()) if len(t) else math.nan
     k = np.rint(t / GRID)
     on_grid = np.abs(t - k * GRID) < 1e-9 * max(1.0, t_end)
     res["grid_t"], res["q"], res["tau"] = t[on_grid], q[on_grid], tau[on_grid]
@@ -165,16 +148,16 @@ def order_of(rows, key, min_points=2):
     return slope, local
 
 
-def study(steps, couplings, stop_time, variant, workdir, log=print):
+def study(steps, couplings, stop_time, variant, log=print):
     """All runs of one variant; returns the rows (dicts), reference included."""
-    ref = run(REF_COUPLING, REF_STEP, stop_time, variant, workdir)
+    ref = run(REF_COUPLING, REF_STEP, stop_time, variant)
     if ref["diverged"]:
         raise RuntimeError(f"the reference run diverged ({variant}): {ref['reason']}")
     rows = []
     for c in couplings:
         for h in steps:
             r = ref if (c, h) == (REF_COUPLING, REF_STEP) else \
-                run(c, h, stop_time, variant, workdir)
+                run(c, h, stop_time, variant)
             r = dict(r, **compare(r, ref))
             rows.append(r)
             log(f"  {variant:12s} {c:10s} H = {h:<6g} "
@@ -581,10 +564,9 @@ def main(argv=None):
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     results = {}
-    with tempfile.TemporaryDirectory() as tmp:
-        for v in variants:
-            print(f"coupling study: {VARIANTS[v][0]}, stop time {stop:g} s", flush=True)
-            results[v] = study(steps, couplings, a.stop_time, v, pathlib.Path(tmp))
+    for v in variants:
+        print(f"coupling study: {VARIANTS[v][0]}, stop time {stop:g} s", flush=True)
+        results[v] = study(steps, couplings, a.stop_time, v)
     write_csv(out / "coupling.csv", [r for v in variants for r in results[v]])
     (out / "coupling.md").write_text(markdown(results, couplings, stop, steps))
     if not a.no_plot:

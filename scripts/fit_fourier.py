@@ -28,7 +28,7 @@ import numpy as np
 from generated import write_or_check
 
 HARMONICS = 6
-JOINTS = ("hip", "knee", "ankle")
+LEG_JOINTS = ("hip", "knee", "ankle")
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 CSV = ROOT / "tests" / "data" / "gait" / "winter_normal_angles.csv"
 OUT = ROOT / "conventions" / "src" / "fourier.rs"
@@ -38,7 +38,7 @@ def read_csv(path):
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
     pct = np.array([float(r["pct"]) for r in rows])
-    angles = {j: np.array([float(r[j]) for r in rows]) for j in JOINTS}
+    angles = {j: np.array([float(r[j]) for r in rows]) for j in LEG_JOINTS}
     return pct, angles
 
 
@@ -119,7 +119,7 @@ def main():
     args = ap.parse_args()
     pct, angles = read_csv(CSV)
     results = []
-    for j in JOINTS:
+    for j in LEG_JOINTS:
         xi0, c, d, rms, rms_all, mx = fit(pct, angles[j])
         results.append((xi0, c, d, rms, rms_all, mx))
         print(f"{j:6s} xi0 = {math.degrees(xi0):8.4f} deg   RMS fit error = {rms:.4f} deg "

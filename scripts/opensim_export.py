@@ -47,8 +47,9 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
-JOINTS = ["r_hip", "r_knee", "r_ankle", "l_hip", "l_knee", "l_ankle"]
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from study import JOINTS, ROOT  # noqa: E402
+
 BUILTIN = ROOT / "fmu-human" / "resources" / "builtin_75kg_175cm.osim"
 BUILTIN_SIZE = {"body_mass": 75.0, "body_height": 1.75}
 EXO_GEOMETRY = ["heel_offset", "toe_offset", "ankle_height", "contact_radius"]

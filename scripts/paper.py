@@ -1,4 +1,5 @@
-"""The paper's experiment end to end: runs the scenarios in target/ssp/ with cosim-master and
+"""The paper's experiment end to end: runs the scenarios in target/ssp/ in process (study.run,
+on exo_cosim's Session) and
 writes out/paper/: the CSVs, Figs. 3-5 as PNG, and summary.md (tracking RMSE, Table I, the
 perturbation's deviation and recovery, wall time and real-time factor). With --studies it first
 runs the longer studies (scripts/studies does), whose sections summary.md then includes; without,
@@ -9,20 +10,16 @@ The functions are also used by tests/python/test_paper.py, which asserts what su
 reports.
 """
 import argparse
+import importlib
 import json
 import pathlib
-import subprocess
 import sys
 import time
 
 import numpy as np
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
-MASTER = ROOT / "target" / "release" / "cosim-master"
-SSP = ROOT / "target" / "ssp"
-JOINTS = ["r_hip", "r_knee", "r_ankle", "l_hip", "l_knee", "l_ankle"]
-LABELS = {"r_hip": "Right Hip", "l_hip": "Left Hip", "r_knee": "Right Knee",
-          "l_knee": "Left Knee", "r_ankle": "Right Ankle", "l_ankle": "Left Ankle"}
+from study import JOINTS, LABELS, ROOT, SETTLE_S, SSP, all_finite, load_csv, run, window  # noqa: F401
+
 # The paper this project implements, as summary.md cites it.
 PAPER = ("M. Shakourisalizim, S. Kazemi, H. Rouhani, V. Mushahwar, M. Tavakoli, \"A Co-Simulation "
          "Platform for Closed-Loop Evaluation of Human-Exoskeleton Control Strategies\"; its "
@@ -34,8 +31,8 @@ PAPER_TABLE_I = {"r_hip": (14.81, 13.84), "l_hip": (13.50, 13.45), "r_knee": (16
 PAPER_WALL_S = 1407.0
 
 # The tracking error is measured after the exoskeleton has settled under gravity against the
-# held pelvis (the paper's "initial spike"); interaction torques over the same window.
-SETTLE_S = 2.0
+# held pelvis (the paper's "initial spike"), study.SETTLE_S; interaction torques over the same
+# window.
 # The paper's perturbation: a step decrease of 20 N·m on the right hip actuator (joint 1).
 PERTURBATION = {"exo.disturbance_joint": "1", "exo.disturbance_torque": "-20",
                 "exo.disturbance_start": "13.0", "exo.disturbance_stop": "13.5"}
@@ -51,47 +48,14 @@ RECORD = ["exo.q_*", "exo.qd_*", "exo.qdd_*", "exo.tau_motor_*", "exo.grf_*",
           "cpg.xi_*"]
 
 
-def load_csv(path):
-    """A cosim-master results file as {column: array}."""
-    with open(path) as f:
-        names = f.readline().strip().split(",")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    return {n: data[:, i] for i, n in enumerate(names)}
+def tracking_rmse(r):
+    """The master's tracking RMSE of each joint (rad) over t >= SETTLE_S, of a study.Run."""
+    return {j: r.metrics[f"rmse_{j}"] for j in JOINTS}
 
 
-def run(ssp, out_csv, params=None, step=None, stop=None, record=RECORD):
-    """Runs one scenario; returns (exit code, wall seconds, stderr)."""
-    cmd = [str(MASTER), "run", str(ssp), "-o", str(out_csv), "--quiet"]
-    for k, v in (params or {}).items():
-        cmd += ["--param", f"{k}={v}"]
-    if step is not None:
-        cmd += ["--step", str(step)]
-    if stop is not None:
-        cmd += ["--stop-time", str(stop)]
-    for r in record:
-        cmd += ["--record", r]
-    t0 = time.perf_counter()
-    p = subprocess.run(cmd, capture_output=True, text=True)
-    return p.returncode, time.perf_counter() - t0, p.stderr
-
-
-def window(d, t0=SETTLE_S):
-    return d["time"] >= t0 - 1e-9
-
-
-def tracking_rmse(d, t0=SETTLE_S):
-    m = window(d, t0)
-    return {j: float(np.sqrt(np.mean((d[f"exo.q_{j}"][m] - d[f"cpg.q_ref_{j}"][m]) ** 2)))
-            for j in JOINTS}
-
-
-def rms_tau(d, t0=SETTLE_S):
-    m = window(d, t0)
-    return {j: float(np.sqrt(np.mean(d[f"human.tau_int_{j}"][m] ** 2))) for j in JOINTS}
-
-
-def all_finite(d):
-    return all(np.all(np.isfinite(v)) for v in d.values())
+def rms_tau(r):
+    """The master's RMS interaction torque of each joint (N·m) over t >= SETTLE_S."""
+    return {j: r.metrics[f"rms_tau_int_{j}"] for j in JOINTS}
 
 
 def perturbation_response(nominal, perturbed, joint="r_hip"):
@@ -132,19 +96,17 @@ CASES = {"adaptation_on": {}, "adaptation_off": {"cpg.adaptation": "false"},
 
 
 def run_paper(out, scenario="paper_gait"):
-    """Runs adaptation on, off and the perturbation; returns the loaded results and timings."""
+    """Runs adaptation on, off and the perturbation in process, each writing its results file
+    into `out`; returns {case: study.Run}."""
     ssp = SSP / f"{scenario}.ssp"
     if not ssp.exists():
         raise SystemExit(f"{ssp} does not exist: run scripts/build first")
-    results, walls = {}, {}
+    results = {}
     for name, params in CASES.items():
-        csv = out / f"{scenario}_{name}.csv"
-        rc, wall, err = run(ssp, csv, params)
-        if rc != 0:
-            raise SystemExit(f"cosim-master failed on {scenario} {name} (exit {rc}):\n{err}")
-        results[name] = load_csv(csv)
-        walls[name] = wall
-    return results, walls
+        r = run(ssp, out / f"{scenario}_{name}.csv", params, record=RECORD)
+        r.expect_ok(f"{scenario} {name}")
+        results[name] = r
+    return results
 
 
 def figures(out, res):
@@ -152,7 +114,7 @@ def figures(out, res):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    on, off, pert = res["adaptation_on"], res["adaptation_off"], res["perturbation"]
+    on, off, pert = (res[c].data for c in ("adaptation_on", "adaptation_off", "perturbation"))
     fig, axes = plt.subplots(3, 2, figsize=(11, 8), sharex=True)
     for col, side in enumerate(["r", "l"]):
         for row, joint in enumerate(["hip", "knee", "ankle"]):
@@ -235,10 +197,12 @@ def study_sections(out):
     return lines
 
 
-def summary(out, all_res, all_walls):
+def summary(out, all_res):
+    """Writes summary.md and metrics.json from {scenario: {case: study.Run}}."""
     main = SCENARIOS[0]
-    res, walls = all_res[main], all_walls[main]
-    on = res["adaptation_on"]
+    all_walls = {sc: {name: r.wall for name, r in all_res[sc].items()} for sc in SCENARIOS}
+    walls = all_walls[main]
+    on = all_res[main]["adaptation_on"].data
     sim_s = float(on["time"][-1] - on["time"][0])
     lines = ["# exo-cosim: the paper's experiment", "", f"The paper: {PAPER}.", ""]
     lines += ["Generated by `scripts/demo` (`scripts/paper.py`; the studies' sections by "
@@ -291,7 +255,8 @@ def summary(out, all_res, all_walls):
               f"unperturbed RMS of the unperturbed trace and stays there for "
               f"{RECOVERY_HOLD_S:g} s.", "",
               "| | " + " | ".join(SCENARIOS) + " |", "|---|" + "---|" * len(SCENARIOS)]
-    pr = {sc: perturbation_response(all_res[sc]["adaptation_on"], all_res[sc]["perturbation"])
+    pr = {sc: perturbation_response(all_res[sc]["adaptation_on"].data,
+                                    all_res[sc]["perturbation"].data)
           for sc in SCENARIOS}
     rows = [("peak deviation from the unperturbed run until recovered (N·m)", "peak_deviation",
              "{:.2f}"),
@@ -305,7 +270,11 @@ def summary(out, all_res, all_walls):
             ("largest deviation after recovery (N·m)", "late_max_deviation", "{:.2f}")]
     for label, key, fmt in rows:
         lines.append(f"| {label} | " + " | ".join(fmt.format(pr[sc][key]) for sc in SCENARIOS) + " |")
-    lines += ["", "## Cost", "", "| run | wall time (s) | real-time factor |", "|---|---|---|"]
+    lines += ["", "## Cost", "",
+              "Each run in process (`exo_cosim.Session`, the scenario loaded once per process; "
+              "the first run of a scenario also instantiates its FMUs). The whole `cosim-master` "
+              "process, start-up included, is in the benchmark section.", "",
+              "| run | wall time (s) | real-time factor |", "|---|---|---|"]
     for sc in SCENARIOS:
         for name, w in all_walls[sc].items():
             lines.append(f"| {sc} {name} | {w:.3f} | {sim_s / w:.0f}× |")
@@ -338,17 +307,19 @@ def main(argv=None):
         for _, script, _ in STUDIES:
             if script is not None:
                 t0 = time.perf_counter()
-                subprocess.run([sys.executable, str(ROOT / "scripts" / script), "--out",
-                                str(out)], check=True)
+                code = importlib.import_module(script.removesuffix(".py")).main(["--out", str(out)])
+                if code:
+                    raise SystemExit(f"paper.py: {script} failed (exit {code})")
                 print(f"paper.py: {script} took {time.perf_counter() - t0:.0f} s", file=sys.stderr)
-    all_res, all_walls = {}, {}
+    all_res = {}
     for sc in SCENARIOS:
-        all_res[sc], all_walls[sc] = run_paper(out, sc)
-        for name, d in all_res[sc].items():
+        all_res[sc] = run_paper(out, sc)
+        for name, r in all_res[sc].items():
+            d = r.data
             if not all_finite(d):
                 raise SystemExit(f"{sc} {name}: non-finite values in the results")
     figures(out, all_res[SCENARIOS[0]])
-    m = summary(out, all_res, all_walls)
+    m = summary(out, all_res)
     print((out / "summary.md").read_text())
     for sc in SCENARIOS:
         print(f"{sc}: worst tracking RMSE {max(m[sc]['tracking_rmse'].values()):.4f} rad, total "

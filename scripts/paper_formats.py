@@ -32,9 +32,7 @@ FRAME_TIME_S = 3.0  # right toe on the belt
 
 
 def simulate(ssp, csv, params, step, stop):
-    rc, _, err = paper.run(ssp, csv, params, step=step, stop=stop, record=RECORD)
-    if rc != 0:
-        raise SystemExit(f"cosim-master failed on {ssp.name} (exit {rc}):\n{err}")
+    paper.run(ssp, csv, params, step=step, stop=stop, record=RECORD).expect_ok(ssp.name)
     return ox.Results(csv)
 
 

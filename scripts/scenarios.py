@@ -29,8 +29,8 @@ import pathlib
 import subprocess
 import sys
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
-JOINTS = ["r_hip", "r_knee", "r_ankle", "l_hip", "l_knee", "l_ankle"]
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from study import JOINTS, ROOT  # noqa: E402
 LINKS = ["thigh_r", "shank_r", "foot_r", "thigh_l", "shank_l", "foot_l"]
 LEGS = [JOINTS[:3], JOINTS[3:]]
 

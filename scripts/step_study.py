@@ -24,11 +24,10 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scripts"))
 import paper  # noqa: E402
 import scenarios  # noqa: E402
+import study as lib  # noqa: E402  (step_study has a function named study)
 from bench_paper import FmpyMaster  # noqa: E402
+from study import FMU, JOINTS, MASTER  # noqa: E402
 
-MASTER = ROOT / "target" / "release" / "cosim-master"
-FMU = ROOT / "target" / "fmu"
-JOINTS = scenarios.JOINTS
 STEPS = [0.1, 0.05, 0.02, 0.01, 0.005, 0.001]
 MASTERS = ["cosim-master", "fmpy-delayed"]
 
@@ -47,10 +46,10 @@ def pack_documented(path, stop=20.0):
 def run_cosim(ssp, step, params, tmp):
     out = pathlib.Path(tmp) / f"run_{step}.csv"
     values = {k: str(v).lower() if isinstance(v, bool) else v for k, v in params}
-    rc, _, err = paper.run(ssp, out, values, step=repr(step))
-    if rc != 0:
-        return None, err.strip()
-    return paper.load_csv(out), ""
+    r = paper.run(ssp, out, values, step=step, record=paper.RECORD)
+    if not r.ok:
+        return None, r.error.strip()
+    return r.data, ""
 
 
 def run_fmpy_delayed(ssp, step, params, tmp):
@@ -67,7 +66,7 @@ def run_fmpy_delayed(ssp, step, params, tmp):
 
 
 def metrics(run, ref):
-    rmse = max(paper.tracking_rmse(run).values())
+    rmse = max(lib.tracking_rmse_of_columns(run).values())
     tau = max(float(np.max(np.abs(run[f"human.tau_int_{j}"]))) for j in JOINTS)
     # The reference's samples at this run's communication points (1 ms grid: exact indices).
     idx = np.rint(run["time"] / 1e-3).astype(int)
@@ -140,11 +139,11 @@ def markdown(results, agree):
     return "\n".join(lines)
 
 
-def main():
+def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=str(ROOT / "out" / "paper"))
     ap.add_argument("--steps", default=",".join(str(s) for s in STEPS))
-    args = ap.parse_args()
+    args = ap.parse_args(argv)
     steps = [float(s) for s in args.steps.split(",")]
     results, agree = study(steps)
     out = pathlib.Path(args.out)

@@ -28,9 +28,9 @@ import pandas as pd
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scripts"))
 import bench_sweep  # noqa: E402
+from study import JOINTS  # noqa: E402
 
 SSP = ROOT / "target" / "ssp" / "paper_gait.ssp"
-JOINTS = ["r_hip", "r_knee", "r_ankle", "l_hip", "l_knee", "l_ankle"]
 GAIN_SCALE = [0.0, 0.5, 1.0, 2.0]
 TORQUE = [-10.0, -20.0, -30.0, -40.0]
 ONSET = [5.0, 8.0, 11.0, 14.0]

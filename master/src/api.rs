@@ -19,7 +19,7 @@ use crate::error::Error;
 use crate::execution::{self, Loaded, RunOptions, RunSummary};
 use crate::fmu::Fmu;
 use crate::modeldesc::Value;
-use crate::observer::Observer;
+use crate::observer::{CsvObserver, Observer};
 use crate::slave::{Slave, Status};
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -267,6 +267,16 @@ impl Column {
         }
     }
 
+    /// Row `i` as a value of the column's type.
+    fn value(&self, i: usize) -> Value {
+        match self {
+            Column::Real(c) => Value::Real(c[i]),
+            Column::Integer(c) => Value::Integer(c[i]),
+            Column::Boolean(c) => Value::Boolean(c[i]),
+            Column::String(c) => Value::String(c[i].clone()),
+        }
+    }
+
     /// Real and Integer columns as f64 (Booleans 0/1); `None` for Strings.
     pub fn as_f64(&self) -> Option<Vec<f64>> {
         match self {
@@ -288,8 +298,24 @@ pub struct Columns {
 }
 
 impl Columns {
+    /// The column recorded as `name` (`component.variable`).
     pub fn get(&self, name: &str) -> Option<&Column> {
         self.names.iter().position(|n| n == name).and_then(|i| self.data.get(i))
+    }
+
+    /// Writes the columns as `cosim-master run -o` writes its results file: the same header,
+    /// the same number format, so the bytes equal the CLI's for the same run. Like the CLI's,
+    /// no file is written when there is no row.
+    pub fn write_csv(&self, path: &Path) -> Result<(), Error> {
+        let mut out = CsvObserver::create(path)?;
+        out.header(&self.names)?;
+        let mut row = Vec::with_capacity(self.data.len());
+        for (i, &t) in self.time.iter().enumerate() {
+            row.clear();
+            row.extend(self.data.iter().map(|c| c.value(i)));
+            out.row(t, &row)?;
+        }
+        out.finish()
     }
 }
 
@@ -318,6 +344,45 @@ impl Observer for Columns {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn columns_write_the_csv_the_cli_writes() {
+        let dir = tempfile::tempdir().unwrap();
+        let (direct, via) = (dir.path().join("direct.csv"), dir.path().join("columns.csv"));
+        let names: Vec<String> = vec!["a.x".into(), "a.n".into(), "a.b".into(), "a.s".into()];
+        let rows = [
+            (
+                0.0,
+                vec![
+                    Value::Real(1e-7),
+                    Value::Integer(-2),
+                    Value::Boolean(true),
+                    Value::String("p,\"q\"".into()),
+                ],
+            ),
+            (
+                0.1,
+                vec![
+                    Value::Real(f64::NAN),
+                    Value::Integer(3),
+                    Value::Boolean(false),
+                    Value::String(String::new()),
+                ],
+            ),
+        ];
+        let (mut csv, mut cols) = (CsvObserver::create(&direct).unwrap(), Columns::default());
+        for o in [&mut csv as &mut dyn Observer, &mut cols] {
+            o.header(&names).unwrap();
+            for (t, r) in &rows {
+                o.row(*t, r).unwrap();
+            }
+            o.finish().unwrap();
+        }
+        cols.write_csv(&via).unwrap();
+        let text = std::fs::read_to_string(&via).unwrap();
+        assert_eq!(text, std::fs::read_to_string(&direct).unwrap());
+        assert!(text.starts_with("time,a.x,a.n,a.b,a.s\n0.0,1e-7,-2,"), "{text}");
+    }
 
     #[test]
     fn columns_keep_rows_by_type() {

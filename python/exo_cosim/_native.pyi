@@ -37,6 +37,8 @@ class RunResult:
         """(message, exit code) of a failed run, else None."""
     @property
     def warnings(self) -> list[str]: ...
+    def write_csv(self, path: str | PathLike[str]) -> None:
+        """Writes the results file ``cosim-master run -o path`` writes, byte for byte."""
     def raise_error(self) -> None:
         """Raises the run's error as its CosimError subclass; nothing for a success."""
 

@@ -322,6 +322,12 @@ impl RunResult {
         self.warnings.clone()
     }
 
+    /// Writes the results file `cosim-master run -o PATH` writes for the same run, byte for
+    /// byte (nothing is written for a run without a row). Raises `FileError` naming the path.
+    fn write_csv(&self, py: Python<'_>, path: PathBuf) -> PyResult<()> {
+        self.cols.write_csv(&path).map_err(|e| to_py(py, &e))
+    }
+
     /// Raises the run's error as its `CosimError` subclass; does nothing for a success.
     fn raise_error(&self, py: Python<'_>) -> PyResult<()> {
         match &self.error {

@@ -1,6 +1,7 @@
 """The paper's headline results, asserted on fresh runs of the scenarios in target/ssp/ with
 the code scripts/demo uses to write out/paper/summary.md."""
 import pathlib
+import subprocess
 import sys
 
 import numpy as np
@@ -8,6 +9,7 @@ import pytest
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "scripts"))
 import paper  # noqa: E402
+import study  # noqa: E402
 
 # Stated in summary.md's perturbation section: recovered within this long after it ends.
 RECOVERY_LIMIT_S = 2.0
@@ -16,12 +18,13 @@ RECOVERY_LIMIT_S = 2.0
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
     out = tmp_path_factory.mktemp("paper")
-    return {sc: paper.run_paper(out, sc)[0] for sc in paper.SCENARIOS}
+    return {sc: paper.run_paper(out, sc) for sc in paper.SCENARIOS}
 
 
 @pytest.mark.parametrize("scenario", paper.SCENARIOS)
 def test_no_nan_anywhere_and_the_runs_reach_20_s(runs, scenario):
-    for name, d in runs[scenario].items():
+    for name, r in runs[scenario].items():
+        d = r.data
         assert paper.all_finite(d), name
         assert d["time"][-1] == pytest.approx(20.0)
 
@@ -41,7 +44,7 @@ def test_adaptation_lowers_the_total_rms_interaction_torque_with_the_rigid_coupl
 
 
 def test_adaptation_moves_the_gait_and_keeps_it_in_bounds(runs):
-    d = runs["paper_gait_torque"]["adaptation_on"]
+    d = runs["paper_gait_torque"]["adaptation_on"].data
     assert np.ptp(d["cpg.rho_r_knee"]) > 0.01, "amplitude adapts"
     assert np.ptp(d["cpg.xi_r_knee"]) > 1e-3, "offset adapts"
     assert np.all(np.abs(d["cpg.omega"] - 2 * np.pi * 0.2) < 0.05), "frequency stays near 0.2 Hz"
@@ -53,8 +56,8 @@ def test_perturbation_is_recovered_and_bounded(runs):
     feet come down with a different stick-slip history, and the held-torque loop then settles
     on another gait (measured with Rajagopal's human: deviation 24 N.m after recovery), so
     whether it returns depends on round-off in the contact solve."""
-    p = paper.perturbation_response(runs["paper_gait"]["adaptation_on"],
-                                    runs["paper_gait"]["perturbation"])
+    p = paper.perturbation_response(runs["paper_gait"]["adaptation_on"].data,
+                                    runs["paper_gait"]["perturbation"].data)
     assert p["peak_deviation"] > 2.0, "the perturbation shows in the interaction torque"
     assert p["recovery_after_stop"] <= RECOVERY_LIMIT_S, p
     assert p["max_abs_perturbed"] <= 1.5 * p["max_abs_nominal"], p
@@ -62,14 +65,15 @@ def test_perturbation_is_recovered_and_bounded(runs):
 
 
 def test_the_torque_exchange_stays_bounded_after_the_perturbation(runs):
-    p = paper.perturbation_response(runs["paper_gait_torque"]["adaptation_on"],
-                                    runs["paper_gait_torque"]["perturbation"])
+    p = paper.perturbation_response(runs["paper_gait_torque"]["adaptation_on"].data,
+                                    runs["paper_gait_torque"]["perturbation"].data)
     assert p["peak_deviation"] > 2.0, "the perturbation shows in the interaction torque"
     assert p["max_abs_perturbed"] <= 1.5 * p["max_abs_nominal"], p
 
 
 def test_the_perturbation_changes_nothing_before_it_starts(runs):
-    on, pert = runs["paper_gait_torque"]["adaptation_on"], runs["paper_gait_torque"]["perturbation"]
+    on = runs["paper_gait_torque"]["adaptation_on"].data
+    pert = runs["paper_gait_torque"]["perturbation"].data
     before = on["time"] < float(paper.PERTURBATION["exo.disturbance_start"]) - 1e-9
     for j in paper.JOINTS:
         np.testing.assert_array_equal(on[f"exo.q_{j}"][before], pert[f"exo.q_{j}"][before])
@@ -77,13 +81,21 @@ def test_the_perturbation_changes_nothing_before_it_starts(runs):
                                       pert[f"human.tau_int_{j}"][before])
 
 
-def test_runs_are_bit_identical(tmp_path, runs):
-    csv = tmp_path / "again.csv"
-    rc, _, err = paper.run(paper.SSP / "paper_gait_torque.ssp", csv, {"cpg.adaptation": "false"})
-    assert rc == 0, err
-    again = paper.load_csv(csv)
-    for k, v in runs["paper_gait_torque"]["adaptation_off"].items():
-        np.testing.assert_array_equal(v, again[k], err_msg=k)
+def test_runs_are_bit_identical_and_the_in_process_file_is_the_cli_file(tmp_path, runs):
+    """A second run in the same session repeats the first bit for bit, and the results file
+    study.run writes is byte for byte the one a cosim-master process writes."""
+    ssp, params = paper.SSP / "paper_gait_torque.ssp", {"cpg.adaptation": "false"}
+    again = paper.run(ssp, tmp_path / "again.csv", params, record=paper.RECORD)
+    assert again.ok, again.error
+    for k, v in runs["paper_gait_torque"]["adaptation_off"].data.items():
+        np.testing.assert_array_equal(v, again.data[k], err_msg=k)
+    cli = tmp_path / "cli.csv"
+    cmd = [str(study.MASTER), "run", str(ssp), "-o", str(cli), "--quiet",
+           "--param", "cpg.adaptation=false"] + [a for r in paper.RECORD for a in ("--record", r)]
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    assert cli.read_bytes() == (tmp_path / "again.csv").read_bytes()
+    assert paper.load_csv(cli).keys() == again.data.keys()
 
 
 def test_the_summary_says_where_each_study_section_comes_from(tmp_path):
