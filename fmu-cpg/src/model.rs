@@ -25,10 +25,7 @@ fn ix(j: usize, k: usize) -> usize {
 
 type X = [f64; NX];
 
-/// Bounds of the internal RK4 step: at most a million steps (about a second of work) per
-/// doStep, so 1 ms covers communication steps up to 1000 s and 1 µs up to 1 s.
-pub const DT_INTERNAL: InternalStep =
-    InternalStep { parameter: "dt_internal", min: 1e-6, max: 1.0, max_per_do_step: 1_000_000 };
+pub use crate::variables::DT_INTERNAL;
 
 /// Continuous dead zone: sign(tau) max(|tau| - threshold, 0).
 pub fn dead_zone(tau: f64, threshold: f64) -> f64 {

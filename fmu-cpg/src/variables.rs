@@ -1,10 +1,14 @@
 //! The variable table of the CPG FMU: the single hand-written description of its interface.
 //! Value references, modelDescription.xml and the documentation page all derive from it.
 
-use fmi2_export::{ModelInfo, ModelSpec, SpecBuilder, Value, Vr};
+use fmi2_export::{InternalStep, ModelInfo, ModelSpec, SpecBuilder, Value, Vr};
 
 use crate::fourier;
-use crate::model::DT_INTERNAL;
+
+/// Bounds of the internal RK4 step: at most a million steps (about a second of work) per
+/// doStep, so 1 ms covers communication steps up to 1000 s and 1 µs up to 1 s.
+pub const DT_INTERNAL: InternalStep =
+    InternalStep { parameter: "dt_internal", min: 1e-6, max: 1.0, max_per_do_step: 1_000_000 };
 
 pub use exo_conventions::JOINTS;
 

@@ -1,20 +1,13 @@
 //! The parameters of the exoskeleton model: one struct, read once from the variable table at
 //! initialization and checked there, so bad values fail with the variable's name.
 
-use fmi2_export::{InternalStep, ModelResult, Values, Vr};
+use fmi2_export::{ModelResult, Values, Vr};
 use serde::{Deserialize, Serialize};
 
 use crate::variables::vars;
-
-pub use exo_conventions::{JOINTS, LINKS};
-
-/// coupling 0: the paper's torque exchange, -tau_int applied over the step.
-pub const COUPLING_TORQUE: i32 = 0;
-/// coupling 1: -tau_int applied with its inertial part taken from M_h_* inside the step.
-pub const COUPLING_ADDED_MASS: i32 = 1;
-/// coupling 2 (default): the human's segments (add_*) attached rigidly and the human's own
-/// torque tau_cns_* applied at the joints; tau_int_* not applied.
-pub const COUPLING_RIGID: i32 = 2;
+pub use crate::variables::{
+    COUPLING_ADDED_MASS, COUPLING_RIGID, COUPLING_TORQUE, DT_INTERNAL, JOINTS, LINKS,
+};
 
 /// Mass properties of one planar segment in its own frame: origin at the proximal joint, x
 /// anterior, y along the segment (the segment extends towards −y), z lateral.
@@ -128,12 +121,6 @@ fn attached_segments(v: &Values) -> [Segment; 7] {
         _ => Segment { mass: 0.0, com: [0.0; 2], inertia: 0.0 },
     })
 }
-
-/// The internal step's bounds: at least 1 µs (the physics tests measure accelerations over
-/// 1 µs steps), at most 10 ms, and at most 1e6 internal steps (about a second of CPU time) in
-/// one doStep.
-pub const DT_INTERNAL: InternalStep =
-    InternalStep { parameter: "dt_internal", min: 1e-6, max: 0.01, max_per_do_step: 1_000_000 };
 
 impl Params {
     /// The height of the hip axis above the ground.

@@ -1,12 +1,26 @@
 //! The variable table of the exo FMU, and the typed value references the model reads.
 
 use fmi2_export::spec::VarBuilder;
-use fmi2_export::{EnumItem, Enumeration, ModelInfo, ModelSpec, SpecBuilder, Value, Vr};
+use fmi2_export::{
+    EnumItem, Enumeration, InternalStep, ModelInfo, ModelSpec, SpecBuilder, Value, Vr,
+};
 
 use crate::human_default::HUMAN_SEGMENTS;
-use crate::params::{
-    COUPLING_ADDED_MASS, COUPLING_RIGID, COUPLING_TORQUE, DT_INTERNAL, JOINTS, LINKS,
-};
+pub use exo_conventions::{JOINTS, LINKS};
+
+/// coupling 0: the paper's torque exchange, -tau_int applied over the step.
+pub const COUPLING_TORQUE: i32 = 0;
+/// coupling 1: -tau_int applied with its inertial part taken from M_h_* inside the step.
+pub const COUPLING_ADDED_MASS: i32 = 1;
+/// coupling 2 (default): the human's segments (add_*) attached rigidly and the human's own
+/// torque tau_cns_* applied at the joints; tau_int_* not applied.
+pub const COUPLING_RIGID: i32 = 2;
+
+/// The internal step's bounds: at least 1 µs (the physics tests measure accelerations over
+/// 1 µs steps), at most 10 ms, and at most 1e6 internal steps (about a second of CPU time) in
+/// one doStep.
+pub const DT_INTERNAL: InternalStep =
+    InternalStep { parameter: "dt_internal", min: 1e-6, max: 0.01, max_per_do_step: 1_000_000 };
 
 /// Value references of the inputs.
 pub struct InputVars {

@@ -13,8 +13,8 @@ use std::f64::consts::PI;
 use fmi2_export::{ModelError, ModelResult, Values};
 use serde::{Deserialize, Serialize};
 
+use crate::engine::Engine;
 use crate::gait_fourier as fourier;
-use crate::model::Engine;
 use crate::variables::{ActiveVars, NJ};
 
 /// Number of legs; leg s drives joints 3s..3s+3 and has its own intended phase.

@@ -15,7 +15,7 @@
 use nalgebra::{Matrix6, Vector2, Vector3};
 use serde::{Deserialize, Serialize};
 
-use crate::forward::JointState;
+use crate::state::JointState;
 use crate::variables::NJ;
 
 type V2 = Vector2<f64>;

@@ -15,12 +15,11 @@ use serde::{Deserialize, Serialize};
 
 use crate::active::ActiveState;
 use crate::cuff::{joint_torques, Cuff};
-use crate::model::Engine;
+use crate::engine::Engine;
+use crate::state::JointState;
 use crate::variables::{JOINTS, NJ};
 
-/// Bounds of the internal step of the human's integration (`dt_internal`).
-pub const DT_INTERNAL: InternalStep =
-    InternalStep { parameter: "dt_internal", min: 1e-6, max: 0.01, max_per_do_step: 1_000_000 };
+pub use crate::variables::DT_INTERNAL;
 
 /// The joint-space dynamics at one state: M(q) and b(q, q̇) = C(q, q̇) q̇ + G(q).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -68,34 +67,6 @@ pub fn accelerations(
     let d = joint_dynamics(engine, q, qd)?;
     let qdd = solve_spd(&d.mass, &(Vector6::from_column_slice(tau) - d.bias))?;
     Ok(qdd.into())
-}
-
-/// The human's joint state: angles and velocities in the joints' conventions.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct JointState {
-    pub q: [f64; NJ],
-    pub qd: [f64; NJ],
-}
-
-impl JointState {
-    /// Whether every entry is a finite number.
-    pub fn is_finite(&self) -> bool {
-        self.q.iter().chain(&self.qd).all(|v| v.is_finite())
-    }
-
-    pub fn plus(&self, other: &JointState) -> JointState {
-        JointState {
-            q: std::array::from_fn(|j| self.q[j] + other.q[j]),
-            qd: std::array::from_fn(|j| self.qd[j] + other.qd[j]),
-        }
-    }
-
-    pub fn minus(&self, other: &JointState) -> JointState {
-        JointState {
-            q: std::array::from_fn(|j| self.q[j] - other.q[j]),
-            qd: std::array::from_fn(|j| self.qd[j] - other.qd[j]),
-        }
-    }
 }
 
 /// One semi-implicit (symplectic) Euler step of length `h` with the torques τ held:

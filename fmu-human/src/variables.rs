@@ -1,6 +1,8 @@
 //! The variable table of the human FMU: the single hand-written description of its interface.
 
-use fmi2_export::{EnumItem, Enumeration, ModelInfo, ModelSpec, SpecBuilder, Value, Vr};
+use fmi2_export::{
+    EnumItem, Enumeration, InternalStep, ModelInfo, ModelSpec, SpecBuilder, Value, Vr,
+};
 
 pub use exo_conventions::JOINTS;
 
@@ -13,6 +15,10 @@ pub use exo_conventions::JOINT_LINKS as LINKS;
 
 /// Default coordinate map: Rajagopal's coordinate names (also those of the built-in model).
 pub const DEFAULT_COORDS: [&str; NJ] = crate::builtin::COORDINATES;
+
+/// Bounds of the internal step of the human's own integration (`dt_internal`, `crate::forward`).
+pub const DT_INTERNAL: InternalStep =
+    InternalStep { parameter: "dt_internal", min: 1e-6, max: 0.01, max_per_do_step: 1_000_000 };
 
 /// Value references, grouped for the model.
 #[derive(Debug)]
@@ -773,7 +779,7 @@ fn forward_table(b: &mut SpecBuilder) -> ForwardVars {
             "Internal step of the human's forward dynamics (semi-implicit Euler; dynamics >= 1)",
         )
         .unit("s")
-        .range(crate::forward::DT_INTERNAL.min, crate::forward::DT_INTERNAL.max)
+        .range(DT_INTERNAL.min, DT_INTERNAL.max)
         .vr();
     let tau_ext = JOINTS.map(|j| {
         b.input(

@@ -62,3 +62,35 @@ def test_declared_msrv_is_what_the_locked_dependencies_need():
     assert declared == needed[0], f"Cargo.toml declares rust-version {declared}; {needed[1]} needs {needed[0]}"
     rustc = subprocess.run(["rustc", "--version"], check=True, capture_output=True, text=True).stdout
     assert parse_version(rustc.split()[1]) >= declared
+
+
+def module_imports(src):
+    """{module: modules of the same crate it names (crate::m or super::m)}, one file per
+    module (src/m.rs or src/m/mod.rs; nested files count as their top module)."""
+    import re
+    deps = {}
+    for f in src.rglob("*.rs"):
+        rel = f.relative_to(src).parts
+        mod = rel[0].removesuffix(".rs")
+        if mod in ("lib", "main"):
+            continue
+        text = re.sub(r"#\[cfg\(test\)\]\s*mod tests \{.*", "", f.read_text(), flags=re.S)
+        text = re.sub(r"//[^\n]*", "", text)
+        deps.setdefault(mod, set()).update(
+            m for m in re.findall(r"\bcrate::(\w+)", text) if m != mod)
+    return deps
+
+
+def test_no_two_modules_of_a_model_crate_import_each_other():
+    """Issue 21: each model crate's modules form a hierarchy (no import cycle)."""
+    for crate in ("fmu-human", "fmu-exo", "fmu-cpg"):
+        deps = module_imports(ROOT / crate / "src")
+        for start in deps:
+            seen, todo = set(), [[start]]
+            while todo:
+                path = todo.pop()
+                for nxt in sorted(deps.get(path[-1], ())):
+                    assert nxt != start, f"{crate}: import cycle {' -> '.join(path + [nxt])}"
+                    if nxt not in seen:
+                        seen.add(nxt)
+                        todo.append(path + [nxt])
