@@ -9,14 +9,24 @@ pub enum Function {
     /// y = value.
     Constant(f64),
     /// y = slope·x + intercept.
-    Linear { slope: f64, intercept: f64 },
+    Linear {
+        /// dy/dx.
+        slope: f64,
+        /// y at x = 0.
+        intercept: f64,
+    },
     /// y = Σ c_k x^(n-k): coefficients from the highest power to the constant term (OpenSim's
     /// `PolynomialFunction` order).
     Polynomial(Vec<f64>),
     /// OpenSim's `SimmSpline`.
     SimmSpline(SimmSpline),
     /// y = scale·f(x) (OpenSim's `MultiplierFunction`, used by scaled models).
-    Multiplier { scale: f64, function: Box<Function> },
+    Multiplier {
+        /// The constant factor.
+        scale: f64,
+        /// The function being scaled.
+        function: Box<Function>,
+    },
 }
 
 impl Function {
@@ -153,10 +163,6 @@ impl SimmSpline {
         c[nm1] *= 3.0;
         d[nm1] = d[nm2];
         Ok(SimmSpline { x, y, b, c, d })
-    }
-
-    pub fn knots(&self) -> (&[f64], &[f64]) {
-        (&self.x, &self.y)
     }
 
     /// [value, first derivative, second derivative] at `t`.

@@ -13,7 +13,10 @@ use super::MultibodyError;
 /// gives the angle (rotation axes, rad) or distance (translation axes, m) along it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TransformAxis {
+    /// Direction of the axis (normalised by [`Joint::custom`]); for rotations, in the frame
+    /// produced by the rotations before it, for translations in the parent frame F.
     pub axis: Vector3<f64>,
+    /// Angle (rad) or distance (m) along the axis as a function of the coordinate `coord`.
     pub function: Function,
     /// Index of the tree coordinate the function reads; `None` only for constant functions.
     pub coord: Option<usize>,

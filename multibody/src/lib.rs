@@ -46,6 +46,8 @@
 //! assert!((qdd[1] - 2.0).abs() < 1e-10);
 //! ```
 
+#![warn(missing_docs)]
+
 mod function;
 mod joint;
 mod tree;
@@ -57,12 +59,32 @@ pub use tree::{Body, Coordinate, MassProps, Parent, Pose, Tree, TreeBuilder, Wor
 /// Errors of tree construction and evaluation.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum MultibodyError {
+    /// An input vector (q, q̇, q̈, τ, ...) does not have one entry per coordinate of the tree.
     #[error("{what} has {got} entries, the tree has {expected} coordinates")]
-    Length { what: &'static str, expected: usize, got: usize },
+    Length {
+        /// Which argument, by its parameter name (`"q"`, `"qd"`, `"qdd"`, `"tau"`, ...).
+        what: &'static str,
+        /// The tree's number of coordinates, [`Tree::nq`].
+        expected: usize,
+        /// The argument's length.
+        got: usize,
+    },
+    /// An input vector holds a NaN or an infinity.
     #[error("{what}[{index}] = {value} is not a finite number")]
-    NonFinite { what: &'static str, index: usize, value: f64 },
+    NonFinite {
+        /// Which argument, by its parameter name (`"q"`, `"qd"`, `"qdd"`, ...).
+        what: &'static str,
+        /// Index of the first non-finite entry (a coordinate index).
+        index: usize,
+        /// That entry's value.
+        value: f64,
+    },
+    /// Forward dynamics could not factor M(q): some coordinate moves no mass, so q̈ is not
+    /// determined by τ.
     #[error("the mass matrix is singular (a coordinate moves no mass)")]
     Singular,
+    /// A tree, joint or spline that cannot be built as given (an unknown parent or coordinate,
+    /// a zero or non-finite axis direction, negative mass, ...); the message names the body or axis.
     #[error("{0}")]
     Invalid(String),
 }

@@ -9,14 +9,19 @@ use super::MultibodyError;
 /// A rigid transform: the orientation and origin of a frame, expressed in its parent frame.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Pose {
+    /// Rotation matrix from this frame's axes to the parent's: a vector given in this frame
+    /// is `rot * v` in the parent.
     pub rot: Matrix3<f64>,
+    /// This frame's origin in the parent frame (m).
     pub pos: Vector3<f64>,
 }
 
 impl Pose {
+    /// The frame coincides with its parent.
     pub fn identity() -> Self {
         Pose { rot: Matrix3::identity(), pos: Vector3::zeros() }
     }
+    /// Parent's orientation, origin at `pos` (m, parent frame).
     pub fn translation(pos: Vector3<f64>) -> Self {
         Pose { rot: Matrix3::identity(), pos }
     }
@@ -31,6 +36,7 @@ impl Pose {
     pub fn compose(&self, other: &Pose) -> Pose {
         Pose { rot: self.rot * other.rot, pos: self.pos + self.rot * other.pos }
     }
+    /// The parent frame expressed in this one: `self.compose(&self.inverse())` is the identity.
     pub fn inverse(&self) -> Pose {
         let rt = self.rot.transpose();
         Pose { rot: rt, pos: -(rt * self.pos) }
@@ -44,10 +50,11 @@ impl Pose {
 /// Mass properties of a body in its own frame.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct MassProps {
+    /// Mass (kg).
     pub mass: f64,
-    /// Centre of mass in the body frame.
+    /// Centre of mass in the body frame (m).
     pub com: Vector3<f64>,
-    /// Inertia about the centre of mass, in body-frame axes.
+    /// Inertia tensor about the centre of mass, in body-frame axes (kg·m²).
     pub inertia: Matrix3<f64>,
 }
 
@@ -86,26 +93,33 @@ pub(crate) fn combine(a: &MassProps, b: &MassProps) -> MassProps {
 /// Parent of a body: the ground (inertial frame) or an earlier body.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Parent {
+    /// The inertial ground frame.
     Ground,
+    /// The body with this index in the tree (as returned by [`TreeBuilder::add_body`]).
     Body(usize),
 }
 
 /// A body and the joint that connects it to its parent.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Body {
+    /// The body's name (OpenSim's body name for models read from an `.osim` file).
     pub name: String,
+    /// What the joint connects the body to; always an earlier body or the ground.
     pub parent: Parent,
     /// The joint's parent frame F, in the parent body's frame (or the ground frame).
     pub parent_frame: Pose,
     /// Moves the body's frame relative to F; the body's frame is the joint's child frame M.
     pub joint: Joint,
+    /// Mass properties in the body's own frame M.
     pub mass: MassProps,
 }
 
 /// A generalized coordinate of the tree.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Coordinate {
+    /// The coordinate's name (OpenSim's coordinate name for models read from an `.osim` file).
     pub name: String,
+    /// The value [`Tree::default_q`] gives it (rad for rotations, m for translations).
     pub default_value: f64,
 }
 
@@ -166,6 +180,7 @@ impl TreeBuilder {
         Ok(self.bodies.len() - 1)
     }
 
+    /// The finished tree, with the bodies and coordinates in the order they were added.
     pub fn build(self) -> Tree {
         Tree { gravity: self.gravity, coords: self.coords, bodies: self.bodies }
     }
@@ -216,12 +231,15 @@ fn check(what: &'static str, x: &[f64], n: usize) -> Result<(), MultibodyError> 
 }
 
 impl Tree {
+    /// The gravity vector (m/s², ground frame).
     pub fn gravity(&self) -> Vector3<f64> {
         self.gravity
     }
+    /// The bodies, parents before children; a body's index is its position here.
     pub fn bodies(&self) -> &[Body] {
         &self.bodies
     }
+    /// The generalized coordinates; a coordinate's index is its position here and in q.
     pub fn coordinates(&self) -> &[Coordinate] {
         &self.coords
     }
@@ -229,9 +247,11 @@ impl Tree {
     pub fn nq(&self) -> usize {
         self.coords.len()
     }
+    /// Index of the coordinate called `name`, if there is one.
     pub fn coordinate_index(&self, name: &str) -> Option<usize> {
         self.coords.iter().position(|c| c.name == name)
     }
+    /// Index of the body called `name`, if there is one.
     pub fn body_index(&self, name: &str) -> Option<usize> {
         self.bodies.iter().position(|b| b.name == name)
     }
