@@ -3,16 +3,43 @@
 use quick_xml::events::Event;
 use quick_xml::Reader;
 
+/// Why a model description could not be read, parsed or rendered.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum Error {
+    /// The file could not be read.
     #[error("{path}: {message}")]
-    Io { path: String, message: String },
+    Io {
+        /// The file, as given.
+        path: String,
+        /// Why, as the I/O error puts it (missing file, no permission, not UTF-8, ...).
+        message: String,
+    },
+    /// The document is not well-formed XML (or nests too deep), at `line`.
     #[error("{}line {line}: malformed XML: {message}", file.as_deref().map(|f| format!("{f}: ")).unwrap_or_default())]
-    Xml { file: Option<String>, line: usize, message: String },
+    Xml {
+        /// The file the document came from, once known ([`Error::in_file`]).
+        file: Option<String>,
+        /// 1-based line of the fault.
+        line: usize,
+        /// The XML reader's description of the fault.
+        message: String,
+    },
+    /// The document is well-formed XML but not a valid FMI 2.0 model description (a
+    /// missing or mistyped attribute, a variable without a type, a duplicate name, a
+    /// ModelStructure index out of range), or it could not be rendered.
     #[error("not a valid FMI 2.0 model description: {message}")]
-    Schema { message: String },
+    Schema {
+        /// What is wrong, naming the element or attribute.
+        message: String,
+    },
+    /// [`Error::Schema`] for a document read from `file`.
     #[error("{file}: not a valid FMI 2.0 model description: {message}")]
-    SchemaInFile { file: String, message: String },
+    SchemaInFile {
+        /// The file the document came from.
+        file: String,
+        /// What is wrong, naming the element or attribute.
+        message: String,
+    },
 }
 
 impl Error {

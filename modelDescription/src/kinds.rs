@@ -6,43 +6,66 @@ use std::fmt;
 
 use serde::{Deserialize, Serialize};
 
+/// `causality` of a `ScalarVariable`: what the variable is for.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub enum Causality {
+    /// `parameter`: set by the environment before or during initialization, then constant
+    /// (fixed) or changed between steps (tunable).
     Parameter,
+    /// `calculatedParameter`: computed from parameters during initialization.
     CalculatedParameter,
+    /// `input`: set by the environment, typically from another FMU's output, before each step.
     Input,
+    /// `output`: computed by the model, read by the environment after each step.
     Output,
+    /// `local`: internal to the model, readable for inspection (the FMI 2.0 default).
     #[default]
     Local,
+    /// `independent`: the independent variable, usually time (at most one per model).
     Independent,
 }
 
+/// `variability` of a `ScalarVariable`: when its value may change.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub enum Variability {
+    /// `constant`: never changes.
     Constant,
+    /// `fixed`: set before initialization ends, then constant.
     Fixed,
+    /// `tunable`: constant between events; a parameter the environment may change between
+    /// communication steps.
     Tunable,
+    /// `discrete`: changes only at events (in Co-Simulation, at communication points).
     Discrete,
+    /// `continuous`: may change at any time; only Reals (the FMI 2.0 default).
     #[default]
     Continuous,
 }
 
+/// `initial` of a `ScalarVariable`: how the variable gets its initial value.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub enum Initial {
+    /// `exact`: initialized with its `start` value.
     Exact,
+    /// `approx`: `start` is only a guess for an iteration.
     Approx,
+    /// `calculated`: computed from other variables during initialization; no `start`.
     Calculated,
 }
 
 /// The base type of a variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum VarType {
+    /// `<Real>`: an `fmi2Real` (f64).
     Real,
+    /// `<Integer>`: an `fmi2Integer` (i32).
     Integer,
+    /// `<Boolean>`: an `fmi2Boolean`.
     Boolean,
+    /// `<String>`: an `fmi2String`.
     String,
     /// Exchanged as an Integer.
     Enumeration,
@@ -122,13 +145,18 @@ display_by_name!(Causality, Variability, Initial, VarType);
 /// A scalar value of one of the four FMI 2.0 base types (Enumerations travel as Integers).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum Value {
+    /// An `fmi2Real`.
     Real(f64),
+    /// An `fmi2Integer`, or an enumeration item's value.
     Integer(i32),
+    /// An `fmi2Boolean`.
     Boolean(bool),
+    /// An `fmi2String`.
     String(String),
 }
 
 impl Value {
+    /// The base type of the value.
     pub fn var_type(&self) -> VarType {
         match self {
             Value::Real(_) => VarType::Real,

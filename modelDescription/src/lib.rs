@@ -5,6 +5,12 @@
 //! [`ModelDescription::parse`]. Parsing is tolerant of elements this crate does not model
 //! (vendor annotations, unit definitions, ModelExchange details) and strict about the ones it
 //! does: a malformed document is reported with its line.
+//!
+//! Field names follow the XML attribute or element they map (`model_name` for `modelName`);
+//! each field's doc names that attribute. Optional attributes are `Option`s, and absent ones
+//! are not written.
+
+#![warn(missing_docs)]
 
 use serde::{Deserialize, Serialize};
 
@@ -31,42 +37,62 @@ pub fn short_number(x: f64) -> String {
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(rename = "fmiModelDescription")]
 pub struct ModelDescription {
+    /// `fmiVersion`: the FMI version the document follows, `"2.0"` for every FMU this project
+    /// writes or loads.
     #[serde(rename = "@fmiVersion")]
     pub fmi_version: String,
+    /// `modelName`: the model's name as a tool shows it.
     #[serde(rename = "@modelName")]
     pub model_name: String,
+    /// `guid`: the fingerprint of this description; `fmi2Instantiate` refuses a GUID that
+    /// differs from the one the binary was built with.
     #[serde(rename = "@guid")]
     pub guid: String,
+    /// `description`: one line on what the model is.
     #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
     pub description: Option<String>,
+    /// `author`.
     #[serde(rename = "@author", default, skip_serializing_if = "Option::is_none")]
     pub author: Option<String>,
+    /// `version`: the model's own version (not the FMI version).
     #[serde(rename = "@version", default, skip_serializing_if = "Option::is_none")]
     pub version: Option<String>,
+    /// `generationTool`: the tool that wrote the FMU.
     #[serde(rename = "@generationTool", default, skip_serializing_if = "Option::is_none")]
     pub generation_tool: Option<String>,
+    /// `variableNamingConvention`: `"flat"` or `"structured"`.
     #[serde(
         rename = "@variableNamingConvention",
         default,
         skip_serializing_if = "Option::is_none"
     )]
     pub variable_naming_convention: Option<String>,
+    /// `numberOfEventIndicators` (Model Exchange only; 0 in this project's FMUs).
     #[serde(rename = "@numberOfEventIndicators", default, skip_serializing_if = "Option::is_none")]
     pub number_of_event_indicators: Option<u32>,
+    /// `<CoSimulation>`: present when the FMU implements the Co-Simulation interface.
     #[serde(rename = "CoSimulation", default, skip_serializing_if = "Option::is_none")]
     pub co_simulation: Option<CoSimulation>,
+    /// `<ModelExchange>`: present when the FMU implements the Model Exchange interface.
     #[serde(rename = "ModelExchange", default, skip_serializing_if = "Option::is_none")]
     pub model_exchange: Option<ModelExchange>,
+    /// `<UnitDefinitions>`: the units the variables' `unit` attributes name.
     #[serde(rename = "UnitDefinitions", default, skip_serializing_if = "Option::is_none")]
     pub unit_definitions: Option<UnitDefinitions>,
+    /// `<TypeDefinitions>`: the simple types variables declare with `declaredType`.
     #[serde(rename = "TypeDefinitions", default, skip_serializing_if = "Option::is_none")]
     pub type_definitions: Option<TypeDefinitions>,
+    /// `<LogCategories>`: the categories `fmi2SetDebugLogging` accepts.
     #[serde(rename = "LogCategories", default, skip_serializing_if = "Option::is_none")]
     pub log_categories: Option<LogCategories>,
+    /// `<DefaultExperiment>`: the start/stop time and step size a tool uses by default.
     #[serde(rename = "DefaultExperiment", default, skip_serializing_if = "Option::is_none")]
     pub default_experiment: Option<DefaultExperiment>,
+    /// `<ModelVariables>`: every variable; a variable's 1-based position here is its
+    /// ModelStructure index.
     #[serde(rename = "ModelVariables")]
     pub model_variables: ModelVariables,
+    /// `<ModelStructure>`: outputs, derivatives and initial unknowns with their dependencies.
     #[serde(rename = "ModelStructure")]
     pub model_structure: ModelStructure,
 }
@@ -74,42 +100,61 @@ pub struct ModelDescription {
 /// `<CoSimulation>` capabilities.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct CoSimulation {
+    /// `modelIdentifier`: the shared library's file name without extension
+    /// (`binaries/<platform>/<modelIdentifier>.so`) and the prefix of its entry points.
     #[serde(rename = "@modelIdentifier")]
     pub model_identifier: String,
+    /// `needsExecutionTool`: the FMU needs an external tool to run.
     #[serde(rename = "@needsExecutionTool", default, skip_serializing_if = "Option::is_none")]
     pub needs_execution_tool: Option<bool>,
+    /// `canHandleVariableCommunicationStepSize`: `fmi2DoStep` accepts a step size that
+    /// changes from call to call.
     #[serde(
         rename = "@canHandleVariableCommunicationStepSize",
         default,
         skip_serializing_if = "Option::is_none"
     )]
     pub can_handle_variable_communication_step_size: Option<bool>,
+    /// `canInterpolateInputs`: the FMU accepts input derivatives
+    /// (`fmi2SetRealInputDerivatives`) and interpolates with them.
     #[serde(rename = "@canInterpolateInputs", default, skip_serializing_if = "Option::is_none")]
     pub can_interpolate_inputs: Option<bool>,
+    /// `maxOutputDerivativeOrder`: the highest order `fmi2GetRealOutputDerivatives` serves.
     #[serde(
         rename = "@maxOutputDerivativeOrder",
         default,
         skip_serializing_if = "Option::is_none"
     )]
     pub max_output_derivative_order: Option<u32>,
+    /// `canRunAsynchronuously` (sic, the standard's spelling): `fmi2DoStep` may return
+    /// `fmi2Pending`.
     #[serde(rename = "@canRunAsynchronuously", default, skip_serializing_if = "Option::is_none")]
     pub can_run_asynchronuously: Option<bool>,
+    /// `canBeInstantiatedOnlyOncePerProcess`: a second `fmi2Instantiate` in the same
+    /// process is not supported.
     #[serde(
         rename = "@canBeInstantiatedOnlyOncePerProcess",
         default,
         skip_serializing_if = "Option::is_none"
     )]
     pub can_be_instantiated_only_once_per_process: Option<bool>,
+    /// `canNotUseMemoryManagementFunctions`: the FMU ignores the allocator callbacks it
+    /// is given.
     #[serde(
         rename = "@canNotUseMemoryManagementFunctions",
         default,
         skip_serializing_if = "Option::is_none"
     )]
     pub can_not_use_memory_management_functions: Option<bool>,
+    /// `canGetAndSetFMUstate`: `fmi2GetFMUstate`, `fmi2SetFMUstate` and
+    /// `fmi2FreeFMUstate` are supported.
     #[serde(rename = "@canGetAndSetFMUstate", default, skip_serializing_if = "Option::is_none")]
     pub can_get_and_set_fmu_state: Option<bool>,
+    /// `canSerializeFMUstate`: `fmi2SerializeFMUstate` and `fmi2DeSerializeFMUstate`
+    /// are supported.
     #[serde(rename = "@canSerializeFMUstate", default, skip_serializing_if = "Option::is_none")]
     pub can_serialize_fmu_state: Option<bool>,
+    /// `providesDirectionalDerivative`: `fmi2GetDirectionalDerivative` is supported.
     #[serde(
         rename = "@providesDirectionalDerivative",
         default,
@@ -121,18 +166,24 @@ pub struct CoSimulation {
 /// `<ModelExchange>`: only recognised, so that a dual-interface FMU parses.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ModelExchange {
+    /// `modelIdentifier`: the shared library's name for the Model Exchange interface.
     #[serde(rename = "@modelIdentifier")]
     pub model_identifier: String,
 }
 
+/// `<UnitDefinitions>`: the units of the description. Only unit names are modelled; base-unit
+/// exponents and display units are skipped when parsing.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct UnitDefinitions {
+    /// The `<Unit>` elements, in document order.
     #[serde(rename = "Unit", default)]
     pub units: Vec<Unit>,
 }
 
+/// `<Unit name="...">`.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Unit {
+    /// `name`: the unit as variables name it in their `unit` attribute, e.g. `"N.m"`.
     #[serde(rename = "@name")]
     pub name: String,
 }
@@ -141,6 +192,7 @@ pub struct Unit {
 /// enumerations are modelled; other simple types are recognised by name.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct TypeDefinitions {
+    /// The `<SimpleType>` elements, in document order.
     #[serde(rename = "SimpleType", default)]
     pub types: Vec<SimpleType>,
 }
@@ -148,10 +200,14 @@ pub struct TypeDefinitions {
 /// `<SimpleType name="...">` with its Enumeration items when it is an enumeration.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct SimpleType {
+    /// `name`: what variables write in their `declaredType` attribute.
     #[serde(rename = "@name")]
     pub name: String,
+    /// `description`.
     #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
     pub description: Option<String>,
+    /// The `<Enumeration>` child, when the type is an enumeration (`None` for Real, Integer,
+    /// Boolean and String types).
     #[serde(rename = "Enumeration", default, skip_serializing_if = "Option::is_none")]
     pub enumeration: Option<EnumerationType>,
 }
@@ -159,6 +215,7 @@ pub struct SimpleType {
 /// `<Enumeration>` inside a `SimpleType`: its items.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct EnumerationType {
+    /// The `<Item>` elements, in document order.
     #[serde(rename = "Item", default)]
     pub items: Vec<EnumerationItem>,
 }
@@ -166,42 +223,57 @@ pub struct EnumerationType {
 /// `<Item name="..." value="..."/>` of an enumeration.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct EnumerationItem {
+    /// `name`: the item's symbolic name.
     #[serde(rename = "@name")]
     pub name: String,
+    /// `value`: the Integer the item travels as through `fmi2SetInteger`/`fmi2GetInteger`.
     #[serde(rename = "@value")]
     pub value: i32,
+    /// `description`.
     #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
     pub description: Option<String>,
 }
 
+/// `<LogCategories>`.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct LogCategories {
+    /// The `<Category>` elements, in document order.
     #[serde(rename = "Category", default)]
     pub categories: Vec<Category>,
 }
 
+/// `<Category name="...">`: one log category.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Category {
+    /// `name`: what `fmi2SetDebugLogging` takes in its `categories` argument.
     #[serde(rename = "@name")]
     pub name: String,
+    /// `description`: what the category logs.
     #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
     pub description: Option<String>,
 }
 
+/// `<DefaultExperiment>`: the experiment a tool runs when the user sets none.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct DefaultExperiment {
+    /// `startTime` (s).
     #[serde(rename = "@startTime", default, skip_serializing_if = "Option::is_none")]
     pub start_time: Option<f64>,
+    /// `stopTime` (s).
     #[serde(rename = "@stopTime", default, skip_serializing_if = "Option::is_none")]
     pub stop_time: Option<f64>,
+    /// `tolerance`: the relative tolerance for the FMU's own solvers.
     #[serde(rename = "@tolerance", default, skip_serializing_if = "Option::is_none")]
     pub tolerance: Option<f64>,
+    /// `stepSize`: the default communication step (s).
     #[serde(rename = "@stepSize", default, skip_serializing_if = "Option::is_none")]
     pub step_size: Option<f64>,
 }
 
+/// `<ModelVariables>`.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ModelVariables {
+    /// The `<ScalarVariable>` elements, in document order (index 1 first).
     #[serde(rename = "ScalarVariable", default)]
     pub variables: Vec<ScalarVariable>,
 }
@@ -209,26 +281,39 @@ pub struct ModelVariables {
 /// `<ScalarVariable>` with exactly one of the type elements set.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ScalarVariable {
+    /// `name`: unique among the description's variables.
     #[serde(rename = "@name")]
     pub name: String,
+    /// `valueReference`: the handle `fmi2Get*`/`fmi2Set*` take for this variable; unique per
+    /// base type.
     #[serde(rename = "@valueReference")]
     pub value_reference: u32,
+    /// `description`.
     #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
     pub description: Option<String>,
+    /// `causality` (FMI 2.0 default: local).
     #[serde(rename = "@causality", default)]
     pub causality: Causality,
+    /// `variability` (FMI 2.0 default: continuous).
     #[serde(rename = "@variability", default)]
     pub variability: Variability,
+    /// `initial`; absent means the standard's default for the causality and variability.
     #[serde(rename = "@initial", default, skip_serializing_if = "Option::is_none")]
     pub initial: Option<Initial>,
+    /// The `<Real>` child, when the variable is a Real.
     #[serde(rename = "Real", default, skip_serializing_if = "Option::is_none")]
     pub real: Option<RealType>,
+    /// The `<Integer>` child, when the variable is an Integer.
     #[serde(rename = "Integer", default, skip_serializing_if = "Option::is_none")]
     pub integer: Option<IntegerType>,
+    /// The `<Boolean>` child, when the variable is a Boolean.
     #[serde(rename = "Boolean", default, skip_serializing_if = "Option::is_none")]
     pub boolean: Option<BooleanType>,
+    /// The `<String>` child, when the variable is a String.
     #[serde(rename = "String", default, skip_serializing_if = "Option::is_none")]
     pub string: Option<StringType>,
+    /// The `<Enumeration>` child, when the variable is an enumeration: the same attributes
+    /// as an Integer, with `declaredType` naming the enumeration's `SimpleType`.
     #[serde(rename = "Enumeration", default, skip_serializing_if = "Option::is_none")]
     pub enumeration: Option<IntegerType>,
 }
@@ -265,65 +350,92 @@ impl ScalarVariable {
         self.string.as_ref().and_then(|s| s.start.clone())
     }
 
+    /// The `unit` of a Real variable (`None` for other types or when it has none).
     pub fn unit(&self) -> Option<&str> {
         self.real.as_ref().and_then(|r| r.unit.as_deref())
     }
 }
 
+/// `<Real>` inside a `ScalarVariable`.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct RealType {
+    /// `declaredType`: the `SimpleType` the variable is declared with.
     #[serde(rename = "@declaredType", default, skip_serializing_if = "Option::is_none")]
     pub declared_type: Option<String>,
+    /// `unit`: one of the `UnitDefinitions`' units, e.g. `"rad"`.
     #[serde(rename = "@unit", default, skip_serializing_if = "Option::is_none")]
     pub unit: Option<String>,
+    /// `min`: the smallest value the variable may take, in `unit`.
     #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]
     pub min: Option<f64>,
+    /// `max`: the largest value the variable may take, in `unit`.
     #[serde(rename = "@max", default, skip_serializing_if = "Option::is_none")]
     pub max: Option<f64>,
+    /// `nominal`: the value's typical magnitude, for scaling.
     #[serde(rename = "@nominal", default, skip_serializing_if = "Option::is_none")]
     pub nominal: Option<f64>,
+    /// `start`: the initial or guess value, in `unit`.
     #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
     pub start: Option<f64>,
+    /// `derivative`: for a state derivative, the 1-based index of the state it is the
+    /// derivative of.
     #[serde(rename = "@derivative", default, skip_serializing_if = "Option::is_none")]
     pub derivative: Option<u32>,
 }
 
+/// `<Integer>` inside a `ScalarVariable`; also the attributes of `<Enumeration>`.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct IntegerType {
+    /// `declaredType`: the `SimpleType` the variable is declared with (required for an
+    /// enumeration).
     #[serde(rename = "@declaredType", default, skip_serializing_if = "Option::is_none")]
     pub declared_type: Option<String>,
+    /// `min`: the smallest value the variable may take.
     #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]
     pub min: Option<i32>,
+    /// `max`: the largest value the variable may take.
     #[serde(rename = "@max", default, skip_serializing_if = "Option::is_none")]
     pub max: Option<i32>,
+    /// `start`: the initial or guess value.
     #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
     pub start: Option<i32>,
 }
 
+/// `<Boolean>` inside a `ScalarVariable`.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct BooleanType {
+    /// `start`: the initial or guess value.
     #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
     pub start: Option<bool>,
 }
 
+/// `<String>` inside a `ScalarVariable`.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct StringType {
+    /// `start`: the initial or guess value.
     #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
     pub start: Option<String>,
 }
 
+/// `<ModelStructure>`: which variables are outputs, derivatives and initial unknowns, and
+/// what they depend on.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ModelStructure {
+    /// `<Outputs>`: one `<Unknown>` per output variable.
     #[serde(rename = "Outputs", default, skip_serializing_if = "Option::is_none")]
     pub outputs: Option<Unknowns>,
+    /// `<Derivatives>`: one `<Unknown>` per state derivative.
     #[serde(rename = "Derivatives", default, skip_serializing_if = "Option::is_none")]
     pub derivatives: Option<Unknowns>,
+    /// `<InitialUnknowns>`: the variables computed in Initialization Mode.
     #[serde(rename = "InitialUnknowns", default, skip_serializing_if = "Option::is_none")]
     pub initial_unknowns: Option<Unknowns>,
 }
 
+/// A list of `<Unknown>` elements (`<Outputs>`, `<Derivatives>` or `<InitialUnknowns>`).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Unknowns {
+    /// The `<Unknown>` elements, in document order.
     #[serde(rename = "Unknown", default)]
     pub unknowns: Vec<Unknown>,
 }
@@ -331,6 +443,7 @@ pub struct Unknowns {
 /// `<Unknown index="..." dependencies="...">`: indices are 1-based positions in ModelVariables.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Unknown {
+    /// `index`: the 1-based position of the unknown in `ModelVariables`.
     #[serde(rename = "@index")]
     pub index: u32,
     /// `None`: the attribute is absent, meaning "depends on all knowns".
@@ -341,6 +454,9 @@ pub struct Unknown {
         with = "index_list"
     )]
     pub dependencies: Option<Vec<u32>>,
+    /// `dependenciesKind`: how the unknown depends on each entry of `dependencies`
+    /// (`"dependent"`, `"constant"`, `"fixed"`, `"tunable"` or `"discrete"`), as one
+    /// whitespace-separated list.
     #[serde(rename = "@dependenciesKind", default, skip_serializing_if = "Option::is_none")]
     pub dependencies_kind: Option<String>,
 }
