@@ -14,10 +14,13 @@ use crate::instance::{Call, Instance, Logger, SavedState, Status};
 use crate::model::{Env, Model};
 use crate::spec::Value;
 
+/// `fmi2Component`: the opaque instance handle, a `Box<Component<M>>` made by [`instantiate`].
 pub type Fmi2Component = *mut c_void;
+/// `fmi2Status`: 0 OK, 1 Warning, 2 Discard, 3 Error, 4 Fatal, 5 Pending (see [`Status`]).
 pub type Fmi2Status = c_int;
+/// `fmi2Boolean`: 0 is false, anything else true.
 pub type Fmi2Boolean = c_int;
-pub type Fmi2ValueReference = u32;
+/// `fmi2FMUstate`: the opaque handle of a saved state, a `Box<SavedState>` of this FMU.
 pub type Fmi2FmuState = *mut c_void;
 
 /// `fmi2CallbackLogger`: variadic in C. Rust may call, but not define, such a function.
@@ -32,16 +35,24 @@ pub type Fmi2CallbackLogger = Option<
     ),
 >;
 
+/// `fmi2CallbackFunctions`: what the importer passes to `fmi2Instantiate`, in the C layout.
 #[repr(C)]
 pub struct Fmi2CallbackFunctions {
+    /// `logger`: receives every message of the instance; null means no messages.
     pub logger: Fmi2CallbackLogger,
+    /// `allocateMemory` (calloc-like). Not used: this FMU allocates with Rust's allocator.
     pub allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
+    /// `freeMemory`. Not used, as `allocate_memory`.
     pub free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
+    /// `stepFinished`, for asynchronous steps. Not used: `fmi2DoStep` always completes.
     pub step_finished: Option<unsafe extern "C" fn(*mut c_void, Fmi2Status)>,
+    /// `componentEnvironment`: the importer's pointer, passed back as the logger's first
+    /// argument.
     pub component_environment: *mut c_void,
 }
 
-pub const FMI2_CO_SIMULATION: c_int = 1;
+/// `fmi2CoSimulation`, the `fmuType` value of `fmi2Instantiate` this FMU accepts.
+const FMI2_CO_SIMULATION: c_int = 1;
 const STATUS_KIND_DO_STEP: c_int = 0;
 const STATUS_KIND_PENDING: c_int = 1;
 const STATUS_KIND_LAST_SUCCESSFUL_TIME: c_int = 2;
@@ -292,14 +303,21 @@ pub unsafe fn release_statics() {
     }
 }
 
+/// `fmi2GetTypesPlatform`: `"default"`, the standard header types.
 pub fn get_types_platform() -> *const c_char {
     c"default".as_ptr()
 }
 
+/// `fmi2GetVersion`: `"2.0"`.
 pub fn get_version() -> *const c_char {
     c"2.0".as_ptr()
 }
 
+/// `fmi2Instantiate`: a new Co-Simulation instance of `M`, or null after logging the reason
+/// (empty name, Model Exchange requested, GUID mismatch, the model could not be created).
+/// `resourceLocation` is read as a `file:` URI (anything else leaves [`Env::resources`] unset);
+/// `visible` is ignored.
+///
 /// # Safety
 /// FMI 2.0 fmi2Instantiate contract: strings NUL-terminated or null, `functions` null or valid.
 pub unsafe fn instantiate<M: Model>(
@@ -355,6 +373,8 @@ pub unsafe fn instantiate<M: Model>(
     result.unwrap_or(std::ptr::null_mut())
 }
 
+/// `fmi2FreeInstance`: drops the instance; null is ignored.
+///
 /// # Safety
 /// `c` null or from [`instantiate`]; not used again afterwards.
 pub unsafe fn free_instance<M: Model>(c: Fmi2Component) {
@@ -367,6 +387,8 @@ pub unsafe fn free_instance<M: Model>(c: Fmi2Component) {
     let _ = catch_unwind(AssertUnwindSafe(move || drop(comp)));
 }
 
+/// `fmi2SetDebugLogging`: turns logging on or off for the `n` categories (all when `n` is 0).
+///
 /// # Safety
 /// FMI contract for `c` and `categories` (n strings).
 pub unsafe fn set_debug_logging<M: Model>(
@@ -394,6 +416,8 @@ pub unsafe fn set_debug_logging<M: Model>(
     unsafe { with::<M>(c, body) }
 }
 
+/// `fmi2SetupExperiment`: start time, and optional tolerance and stop time.
+///
 /// # Safety
 /// FMI contract for `c`.
 pub unsafe fn setup_experiment<M: Model>(
@@ -415,6 +439,8 @@ pub unsafe fn setup_experiment<M: Model>(
     unsafe { with::<M>(c, body) }
 }
 
+/// `fmi2EnterInitializationMode`.
+///
 /// # Safety
 /// FMI contract for `c`.
 pub unsafe fn enter_initialization_mode<M: Model>(c: Fmi2Component) -> Fmi2Status {
@@ -422,6 +448,8 @@ pub unsafe fn enter_initialization_mode<M: Model>(c: Fmi2Component) -> Fmi2Statu
     unsafe { with::<M>(c, |comp| comp.inst.enter_initialization_mode()) }
 }
 
+/// `fmi2ExitInitializationMode`: the model validates its parameters and starts.
+///
 /// # Safety
 /// FMI contract for `c`.
 pub unsafe fn exit_initialization_mode<M: Model>(c: Fmi2Component) -> Fmi2Status {
@@ -429,6 +457,8 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: Fmi2Component) -> Fmi2Status
     unsafe { with::<M>(c, |comp| comp.inst.exit_initialization_mode()) }
 }
 
+/// `fmi2Terminate`.
+///
 /// # Safety
 /// FMI contract for `c`.
 pub unsafe fn terminate<M: Model>(c: Fmi2Component) -> Fmi2Status {
@@ -436,6 +466,8 @@ pub unsafe fn terminate<M: Model>(c: Fmi2Component) -> Fmi2Status {
     unsafe { with::<M>(c, |comp| comp.inst.terminate()) }
 }
 
+/// `fmi2Reset`: back to the state right after `fmi2Instantiate`, with start values.
+///
 /// # Safety
 /// FMI contract for `c`.
 pub unsafe fn reset<M: Model>(c: Fmi2Component) -> Fmi2Status {
@@ -443,6 +475,8 @@ pub unsafe fn reset<M: Model>(c: Fmi2Component) -> Fmi2Status {
     unsafe { with::<M>(c, |comp| comp.inst.reset()) }
 }
 
+/// `fmi2GetReal`: `n` Real values by value reference.
+///
 /// # Safety
 /// FMI contract: `vr` and `value` arrays of length `n`.
 pub unsafe fn get_real<M: Model>(
@@ -466,6 +500,8 @@ pub unsafe fn get_real<M: Model>(
     unsafe { with::<M>(c, body) }
 }
 
+/// `fmi2GetInteger`: `n` Integer (and enumeration) values by value reference.
+///
 /// # Safety
 /// FMI contract: `vr` and `value` arrays of length `n`.
 pub unsafe fn get_integer<M: Model>(
@@ -489,6 +525,8 @@ pub unsafe fn get_integer<M: Model>(
     unsafe { with::<M>(c, body) }
 }
 
+/// `fmi2GetBoolean`: `n` Boolean values by value reference.
+///
 /// # Safety
 /// FMI contract: `vr` and `value` arrays of length `n`.
 pub unsafe fn get_boolean<M: Model>(
@@ -512,6 +550,9 @@ pub unsafe fn get_boolean<M: Model>(
     unsafe { with::<M>(c, body) }
 }
 
+/// `fmi2GetString`: `n` String values by value reference; the pointers stay valid until
+/// the next `fmi2GetString` on this instance (a NUL inside a value is written as a space).
+///
 /// # Safety
 /// FMI contract: `vr` and `value` arrays of length `n`.
 pub unsafe fn get_string<M: Model>(
@@ -579,6 +620,9 @@ unsafe fn set_values<M: Model, T: Copy>(
     unsafe { with::<M>(c, body) }
 }
 
+/// `fmi2SetReal`: `n` Real values by value reference; a value outside the variable's
+/// declared range, or a variable that may not be set now, is refused with `fmi2Error`.
+///
 /// # Safety
 /// FMI contract: `vr` and `value` arrays of length `n`.
 pub unsafe fn set_real<M: Model>(
@@ -591,6 +635,8 @@ pub unsafe fn set_real<M: Model>(
     unsafe { set_values::<M, f64>(c, vr, n, value, "Real", |x| Some(Value::Real(x))) }
 }
 
+/// `fmi2SetInteger`: as [`set_real`], for Integer and enumeration variables.
+///
 /// # Safety
 /// FMI contract: `vr` and `value` arrays of length `n`.
 pub unsafe fn set_integer<M: Model>(
@@ -603,6 +649,8 @@ pub unsafe fn set_integer<M: Model>(
     unsafe { set_values::<M, c_int>(c, vr, n, value, "Integer", |x| Some(Value::Integer(x))) }
 }
 
+/// `fmi2SetBoolean`: as [`set_real`], for Boolean variables.
+///
 /// # Safety
 /// FMI contract: `vr` and `value` arrays of length `n`.
 pub unsafe fn set_boolean<M: Model>(
@@ -617,6 +665,8 @@ pub unsafe fn set_boolean<M: Model>(
     }
 }
 
+/// `fmi2SetString`: as [`set_real`], for String variables; a null string is refused.
+///
 /// # Safety
 /// FMI contract: `vr` and `value` arrays of length `n`, strings NUL-terminated.
 pub unsafe fn set_string<M: Model>(
@@ -633,6 +683,9 @@ pub unsafe fn set_string<M: Model>(
     unsafe { set_values::<M, *const c_char>(c, vr, n, value, "String", conv) }
 }
 
+/// `fmi2GetFMUstate`: saves the instance into a new state, or into `*state` when that is
+/// already a state of this FMU.
+///
 /// # Safety
 /// FMI contract: `state` points to an fmi2FMUstate (null or from this FMU).
 pub unsafe fn get_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
@@ -660,6 +713,8 @@ pub unsafe fn get_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuState
     unsafe { with::<M>(c, body) }
 }
 
+/// `fmi2SetFMUstate`: restores a state saved by this FMU.
+///
 /// # Safety
 /// FMI contract: `state` from fmi2GetFMUstate/fmi2DeSerializeFMUstate of this FMU.
 pub unsafe fn set_fmu_state<M: Model>(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
@@ -675,6 +730,8 @@ pub unsafe fn set_fmu_state<M: Model>(c: Fmi2Component, state: Fmi2FmuState) -> 
     unsafe { with::<M>(c, body) }
 }
 
+/// `fmi2FreeFMUstate`: frees `*state` and sets it to null.
+///
 /// # Safety
 /// FMI contract: `state` points to a state of this FMU or to null. Legal in every state,
 /// Fatal included: freeing memory never depends on the model.
@@ -700,6 +757,8 @@ pub unsafe fn free_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuStat
     unsafe { with_even_if_fatal::<M>(c, body) }
 }
 
+/// `fmi2SerializedFMUstateSize`: the byte length [`serialize_fmu_state`] writes.
+///
 /// # Safety
 /// FMI contract: `state` from this FMU, `size` writable.
 pub unsafe fn serialized_fmu_state_size<M: Model>(
@@ -723,6 +782,8 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     unsafe { with::<M>(c, body) }
 }
 
+/// `fmi2SerializeFMUstate`: copies a saved state into the importer's buffer.
+///
 /// # Safety
 /// FMI contract: `state` from this FMU, `bytes` writable for `size` bytes.
 pub unsafe fn serialize_fmu_state<M: Model>(
@@ -759,6 +820,9 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     unsafe { with::<M>(c, body) }
 }
 
+/// `fmi2DeSerializeFMUstate`: a state from bytes, checked to be one this instance may
+/// take (same model and variable table) before it is handed out.
+///
 /// # Safety
 /// FMI contract: `bytes` readable for `size` bytes, `state` writable.
 pub unsafe fn deserialize_fmu_state<M: Model>(
@@ -796,6 +860,8 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     unsafe { with::<M>(c, body) }
 }
 
+/// `fmi2GetDirectionalDerivative`: always `fmi2Error`.
+///
 /// Declared unsupported in modelDescription.xml (providesDirectionalDerivative="false").
 ///
 /// # Safety
@@ -808,6 +874,8 @@ pub unsafe fn get_directional_derivative<M: Model>(c: Fmi2Component) -> Fmi2Stat
     unsafe { with::<M>(c, body) }
 }
 
+/// `fmi2SetRealInputDerivatives`: always `fmi2Error`.
+///
 /// Declared unsupported (canInterpolateInputs="false").
 ///
 /// # Safety
@@ -820,6 +888,8 @@ pub unsafe fn set_real_input_derivatives<M: Model>(c: Fmi2Component) -> Fmi2Stat
     unsafe { with::<M>(c, body) }
 }
 
+/// `fmi2GetRealOutputDerivatives`: always `fmi2Error`.
+///
 /// Declared unsupported (maxOutputDerivativeOrder="0").
 ///
 /// # Safety
@@ -832,6 +902,9 @@ pub unsafe fn get_real_output_derivatives<M: Model>(c: Fmi2Component) -> Fmi2Sta
     unsafe { with::<M>(c, body) }
 }
 
+/// `fmi2DoStep`: advances the model from `t` by `h` seconds; `t` must be the instance's
+/// current time.
+///
 /// # Safety
 /// FMI contract for `c`.
 pub unsafe fn do_step<M: Model>(
@@ -844,6 +917,8 @@ pub unsafe fn do_step<M: Model>(
     unsafe { with::<M>(c, |comp| comp.inst.do_step(t, h, no_set_prior != 0)) }
 }
 
+/// `fmi2CancelStep`: always `fmi2Error`.
+///
 /// Steps are synchronous, so there is never one to cancel.
 ///
 /// # Safety
@@ -888,6 +963,9 @@ unsafe fn status_query<M: Model, T>(
     unsafe { with::<M>(c, body) }
 }
 
+/// `fmi2GetStatus`: the status of the last `fmi2DoStep` for `fmi2DoStepStatus` and
+/// `fmi2PendingStatus`; `fmi2Discard` for other kinds.
+///
 /// # Safety
 /// FMI contract.
 pub unsafe fn get_status<M: Model>(
@@ -904,6 +982,9 @@ pub unsafe fn get_status<M: Model>(
     }
 }
 
+/// `fmi2GetRealStatus`: the current time for `fmi2LastSuccessfulTime`; `fmi2Discard`
+/// for other kinds.
+///
 /// # Safety
 /// FMI contract.
 pub unsafe fn get_real_status<M: Model>(
@@ -919,6 +1000,8 @@ pub unsafe fn get_real_status<M: Model>(
     }
 }
 
+/// `fmi2GetIntegerStatus`: no Integer status exists, always `fmi2Discard`.
+///
 /// # Safety
 /// FMI contract.
 pub unsafe fn get_integer_status<M: Model>(
@@ -930,6 +1013,9 @@ pub unsafe fn get_integer_status<M: Model>(
     unsafe { status_query::<M, c_int>(c, kind, out, |_, _| None) }
 }
 
+/// `fmi2GetBooleanStatus`: false for `fmi2Terminated` (the model never ends the
+/// simulation early); `fmi2Discard` for other kinds.
+///
 /// # Safety
 /// FMI contract.
 pub unsafe fn get_boolean_status<M: Model>(
@@ -946,6 +1032,9 @@ pub unsafe fn get_boolean_status<M: Model>(
     }
 }
 
+/// `fmi2GetStringStatus`: an empty string for `fmi2PendingStatus`; `fmi2Discard` for
+/// other kinds.
+///
 /// # Safety
 /// FMI contract.
 pub unsafe fn get_string_status<M: Model>(

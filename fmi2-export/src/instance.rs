@@ -14,23 +14,42 @@ use crate::spec::{Causality, Value, Variability, Vr};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
 #[repr(i32)]
 pub enum Status {
+    /// `fmi2OK`: the call succeeded.
     Ok = 0,
+    /// `fmi2Warning`: the call succeeded, with a warning in the log.
     Warning = 1,
+    /// `fmi2Discard`: the step or request was not carried out, the instance is still usable
+    /// (after `fmi2DoStep`: values are those of the last successful time).
     Discard = 2,
+    /// `fmi2Error`: the call failed; an illegal call or bad argument leaves the instance
+    /// as it was, a model error moves it to [`State::Error`].
     Error = 3,
+    /// `fmi2Fatal`: the model failed beyond recovery; only `fmi2FreeInstance` and
+    /// `fmi2FreeFMUstate` remain legal.
     Fatal = 4,
+    /// `fmi2Pending`: an asynchronous step is running. Never returned: steps are synchronous.
     Pending = 5,
 }
 
 /// The states of the FMI 2.0 Co-Simulation state machine (spec. section 4.2.4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum State {
+    /// After `fmi2Instantiate` or `fmi2Reset`: parameters may be set, then
+    /// `fmi2SetupExperiment` and `fmi2EnterInitializationMode`.
     Instantiated,
+    /// Between `fmi2EnterInitializationMode` and `fmi2ExitInitializationMode`.
     InitializationMode,
+    /// Ready for `fmi2DoStep` (the standard's *stepComplete* / *slaveInitialized*).
     StepComplete,
+    /// The last `fmi2DoStep` was discarded; values may be read, then `fmi2Terminate` or
+    /// `fmi2Reset`.
     StepFailed,
+    /// After `fmi2Terminate`: values may be read; `fmi2Reset` starts over.
     Terminated,
+    /// After a model error or a panic in model code: values may still be read and FMU states
+    /// saved or restored; `fmi2Reset` starts over.
     Error,
+    /// After a fatal model error: only `fmi2FreeInstance` and `fmi2FreeFMUstate`.
     Fatal,
 }
 
@@ -49,9 +68,10 @@ const ERR: u16 = 1 << 5;
 const FATAL: u16 = 1 << 6;
 const ANY_BUT_FATAL: u16 = INST | INIT | STEP | FAILED | TERM | ERR;
 
-/// The C functions, for the legality table and messages.
+/// The C functions, for the legality table and messages (variants named after the FMI
+/// functions, `fmi2` left off; `GetValue`/`SetValue` stand for every `fmi2Get*`/`fmi2Set*`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Call {
+pub(crate) enum Call {
     SetDebugLogging,
     SetupExperiment,
     EnterInitializationMode,
@@ -65,11 +85,7 @@ pub enum Call {
     FreeFmuState,
     SerializeFmuState,
     DeserializeFmuState,
-    GetDirectionalDerivative,
-    SetRealInputDerivatives,
-    GetRealOutputDerivatives,
     DoStep,
-    CancelStep,
     GetStatus,
 }
 
@@ -91,21 +107,18 @@ impl Call {
             // Freeing memory is always legal, even after a fatal error.
             Call::FreeFmuState => ANY_BUT_FATAL | FATAL,
             Call::DeserializeFmuState => INST | INIT | STEP | FAILED | TERM | ERR,
-            Call::GetDirectionalDerivative => INIT | STEP | FAILED | TERM | ERR,
-            Call::SetRealInputDerivatives => INST | INIT | STEP,
-            Call::GetRealOutputDerivatives => STEP | FAILED | TERM | ERR,
             Call::DoStep => STEP,
-            Call::CancelStep => 0,
             Call::GetStatus => STEP | FAILED | TERM,
         }
     }
 
     /// Whether the call is legal in `state`.
-    pub fn legal_in(self, state: State) -> bool {
+    pub(crate) fn legal_in(self, state: State) -> bool {
         self.allowed() & state.bit() != 0
     }
 
-    pub fn c_name(self) -> &'static str {
+    /// The C function's name, for messages.
+    fn c_name(self) -> &'static str {
         match self {
             Call::SetDebugLogging => "fmi2SetDebugLogging",
             Call::SetupExperiment => "fmi2SetupExperiment",
@@ -120,11 +133,7 @@ impl Call {
             Call::FreeFmuState => "fmi2FreeFMUstate",
             Call::SerializeFmuState => "fmi2SerializeFMUstate",
             Call::DeserializeFmuState => "fmi2DeSerializeFMUstate",
-            Call::GetDirectionalDerivative => "fmi2GetDirectionalDerivative",
-            Call::SetRealInputDerivatives => "fmi2SetRealInputDerivatives",
-            Call::GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
             Call::DoStep => "fmi2DoStep",
-            Call::CancelStep => "fmi2CancelStep",
             Call::GetStatus => "fmi2Get*Status",
         }
     }
@@ -134,18 +143,20 @@ impl Call {
 pub type Logger = Box<dyn FnMut(Status, &str, &str)>;
 
 /// Log categories this layer uses, declared in modelDescription.xml.
-pub const LOG_CATEGORIES: &[(&str, &str)] = &[
+pub(crate) const LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logStatusError", "Errors: illegal calls, bad arguments, model failures"),
     ("logStatusWarning", "Warnings"),
     ("logEvents", "Model messages"),
     ("logCalls", "Every FMI call (verbose)"),
 ];
 
-/// A saved FMU state: the serialized snapshot bytes.
+/// A saved FMU state (what an `fmi2FMUstate` points to): the serialized snapshot bytes, as
+/// `fmi2SerializeFMUstate` writes them.
 pub struct SavedState(pub Vec<u8>);
 
 /// A model instance.
 pub struct Instance<M: Model> {
+    /// The `instanceName` given to `fmi2Instantiate`.
     pub name: String,
     env: Env,
     state: State,
@@ -260,25 +271,32 @@ impl<M: Model> Instance<M> {
         })
     }
 
+    /// Where the instance is in the FMI 2.0 Co-Simulation state machine.
     pub fn state(&self) -> State {
         self.state
     }
+    /// The current communication point (s): the start time until the first step, then the
+    /// end of the last successful step.
     pub fn time(&self) -> f64 {
         self.time
     }
+    /// Every variable's current value, as the last call left it (not refreshed: a read
+    /// through [`Instance::get`] first brings direct-feedthrough outputs up to date).
     pub fn values(&self) -> &Values {
         &self.values
     }
+    /// The model's internal state.
     pub fn model(&self) -> &M {
         &self.model
     }
-    pub fn last_status(&self) -> Status {
+    /// The status of the last `fmi2DoStep` (or model failure), for `fmi2GetStatus`.
+    pub(crate) fn last_status(&self) -> Status {
         self.last_status
     }
 
     /// Sends a message to the importer's logger, honouring fmi2SetDebugLogging for
     /// non-error categories.
-    pub fn log(&mut self, status: Status, category: &str, message: &str) {
+    pub(crate) fn log(&mut self, status: Status, category: &str, message: &str) {
         if wanted(status, category, self.logging_on, &self.categories) {
             if let Some(l) = self.logger.as_mut() {
                 l(status, category, message);
@@ -288,7 +306,7 @@ impl<M: Model> Instance<M> {
 
     /// Logs an error and returns `Status::Error` (the call sequence was illegal or an argument
     /// was bad; the instance state does not change).
-    pub fn reject(&mut self, message: &str) -> Status {
+    pub(crate) fn reject(&mut self, message: &str) -> Status {
         self.log(Status::Error, "logStatusError", message);
         Status::Error
     }
@@ -322,12 +340,15 @@ impl<M: Model> Instance<M> {
     }
 
     /// Called by the C layer when model code panicked: the instance cannot be trusted again.
-    pub fn poison(&mut self, message: &str) -> Status {
+    pub(crate) fn poison(&mut self, message: &str) -> Status {
         self.state = State::Error;
         self.log(Status::Error, "logStatusError", message);
         Status::Error
     }
 
+    /// fmi2SetDebugLogging: turns debug logging on or off for `categories` (all of them when
+    /// the list is empty). An unknown category is an error naming it. Warnings and errors
+    /// reach the logger whatever this says.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Status {
         if let Err(s) = self.check(Call::SetDebugLogging) {
             return s;
@@ -342,6 +363,7 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
+    /// fmi2SetupExperiment without a tolerance: the start time (s) and optional stop time (s).
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
         self.setup_experiment_with_tolerance(None, start, stop)
     }
@@ -386,6 +408,7 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
+    /// fmi2EnterInitializationMode.
     pub fn enter_initialization_mode(&mut self) -> Status {
         if let Err(s) = self.check(Call::EnterInitializationMode) {
             return s;
@@ -394,6 +417,9 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
+    /// fmi2ExitInitializationMode: runs [`Model::initialize`] on the values set so far (unless
+    /// a read in initialization mode already did with the same values); the instance is then
+    /// ready to step from the start time. A model error is returned as its status.
     pub fn exit_initialization_mode(&mut self) -> Status {
         if let Err(s) = self.check(Call::ExitInitializationMode) {
             return s;
@@ -431,6 +457,7 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// fmi2Terminate.
     pub fn terminate(&mut self) -> Status {
         if let Err(s) = self.check(Call::Terminate) {
             return s;
@@ -439,6 +466,8 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
+    /// fmi2Reset: a new model from [`Model::new`], every variable back at its start value,
+    /// time 0 and no experiment set, as right after instantiation.
     pub fn reset(&mut self) -> Status {
         if let Err(s) = self.check(Call::Reset) {
             return s;
@@ -521,8 +550,9 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
-    /// fmi2Set*: checks each variable may be set now (causality, variability, state) and that
-    /// Reals are finite, then writes all of them or none.
+    /// fmi2Set*: checks each variable may be set now (causality, variability, state), that
+    /// Reals are finite and that each value lies in its declared range, then writes all of
+    /// them or none. The first failing check is an error naming the variable.
     pub fn set(&mut self, vrs: &[Vr], vals: Vec<Value>) -> Status {
         if let Err(s) = self.check(Call::SetValue) {
             return s;
@@ -693,20 +723,24 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    pub fn get_status_check(&mut self) -> Status {
+    /// Whether a `fmi2Get*Status` call is legal now (logs the error when not).
+    pub(crate) fn get_status_check(&mut self) -> Status {
         match self.check(Call::GetStatus) {
             Ok(()) => Status::Ok,
             Err(s) => s,
         }
     }
 
-    pub fn check_call(&mut self, call: Call) -> Status {
+    /// Whether `call` is legal now (logs the error when not).
+    pub(crate) fn check_call(&mut self, call: Call) -> Status {
         match self.check(call) {
             Ok(()) => Status::Ok,
             Err(s) => s,
         }
     }
 
+    /// fmi2GetFMUstate: the instance (state machine, clock, values and model) as bytes.
+    /// Fails with the status of the refusal when the call is illegal now.
     pub fn save_state(&mut self) -> Result<SavedState, Status> {
         self.check(Call::GetFmuState)?;
         let snap = Snapshot {
@@ -733,6 +767,9 @@ impl<M: Model> Instance<M> {
         Snapshot::<M>::decode(bytes).map(|_| ())
     }
 
+    /// fmi2SetFMUstate: takes over a state saved by [`Instance::save_state`] (or its bytes from
+    /// fmi2DeSerializeFMUstate); bytes that do not decode into a state this instance may take
+    /// are refused with an error saying why, and the instance stays as it was.
     pub fn restore_state(&mut self, bytes: &[u8]) -> Status {
         if let Err(s) = self.check(Call::SetFmuState) {
             return s;

@@ -5,6 +5,8 @@
 //! supplies every `fmi2*` C entry point, the call-sequence rules, logging, FMU state
 //! save/restore/serialization, and the generated `modelDescription.xml` and documentation.
 
+#![warn(missing_docs)]
+
 pub mod instance;
 pub mod limits;
 pub mod model;

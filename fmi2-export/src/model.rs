@@ -10,25 +10,34 @@ use crate::spec::{ModelSpec, Value, Vr};
 /// How bad a model failure is; mapped onto fmi2Discard / fmi2Error / fmi2Fatal.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Severity {
+    /// `fmi2Discard`: the step is refused but the instance stays usable (the importer may
+    /// retry with a smaller step or stop); outside a step, the call fails without a state change.
     Discard,
+    /// `fmi2Error`: the instance moves to its Error state; `fmi2Reset` can start over.
     Error,
+    /// `fmi2Fatal`: the instance can no longer be used; only freeing it remains.
     Fatal,
 }
 
 /// A model failure with the reason a user reads in the master's log.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ModelError {
+    /// Which FMI status the failure becomes.
     pub severity: Severity,
+    /// Why, for a user: names the variable, value or condition at fault.
     pub message: String,
 }
 
 impl ModelError {
+    /// A failure reported as fmi2Error.
     pub fn error(message: impl Into<String>) -> Self {
         ModelError { severity: Severity::Error, message: message.into() }
     }
+    /// A failure reported as fmi2Discard.
     pub fn discard(message: impl Into<String>) -> Self {
         ModelError { severity: Severity::Discard, message: message.into() }
     }
+    /// A failure reported as fmi2Fatal.
     pub fn fatal(message: impl Into<String>) -> Self {
         ModelError { severity: Severity::Fatal, message: message.into() }
     }
@@ -52,6 +61,7 @@ impl std::fmt::Display for ModelError {
     }
 }
 
+/// The result of a model callback: `T` (by default nothing) or the failure to report.
 pub type ModelResult<T = ()> = Result<T, ModelError>;
 
 /// The current values of every variable, indexed by value reference.
@@ -76,16 +86,21 @@ impl Values {
         Values { values: spec.variables.iter().map(|v| v.start.clone()).collect() }
     }
 
+    /// The number of variables (one past the highest value reference).
     pub fn len(&self) -> usize {
         self.values.len()
     }
+    /// Whether the table has no variables.
     pub fn is_empty(&self) -> bool {
         self.values.is_empty()
     }
 
+    /// The value at `vr`, or `None` for an unknown value reference.
     pub fn get(&self, vr: Vr) -> Option<&Value> {
         self.values.get(vr as usize)
     }
+    /// The value at `vr` for writing, or `None` for an unknown value reference. The caller
+    /// keeps the variable's type (the typed setters below panic on a mismatch instead).
     pub fn get_mut(&mut self, vr: Vr) -> Option<&mut Value> {
         self.values.get_mut(vr as usize)
     }
@@ -98,42 +113,50 @@ impl Values {
             other => panic!("value reference {vr} is not a Real: {other:?}"),
         }
     }
+    /// Writes the Real at `vr`; panics, like [`Values::real`], when it is not a Real.
     pub fn set_real(&mut self, vr: Vr, x: f64) {
         match self.values.get_mut(vr as usize) {
             Some(Value::Real(v)) => *v = x,
             other => panic!("value reference {vr} is not a Real: {other:?}"),
         }
     }
+    /// The Integer (or enumeration value) at `vr`; panics, like [`Values::real`], on a
+    /// wrong type.
     pub fn integer(&self, vr: Vr) -> i32 {
         match self.values.get(vr as usize) {
             Some(Value::Integer(x)) => *x,
             other => panic!("value reference {vr} is not an Integer: {other:?}"),
         }
     }
+    /// Writes the Integer at `vr`; panics on a wrong type.
     pub fn set_integer(&mut self, vr: Vr, x: i32) {
         match self.values.get_mut(vr as usize) {
             Some(Value::Integer(v)) => *v = x,
             other => panic!("value reference {vr} is not an Integer: {other:?}"),
         }
     }
+    /// The Boolean at `vr`; panics on a wrong type.
     pub fn boolean(&self, vr: Vr) -> bool {
         match self.values.get(vr as usize) {
             Some(Value::Boolean(x)) => *x,
             other => panic!("value reference {vr} is not a Boolean: {other:?}"),
         }
     }
+    /// Writes the Boolean at `vr`; panics on a wrong type.
     pub fn set_boolean(&mut self, vr: Vr, x: bool) {
         match self.values.get_mut(vr as usize) {
             Some(Value::Boolean(v)) => *v = x,
             other => panic!("value reference {vr} is not a Boolean: {other:?}"),
         }
     }
+    /// The String at `vr`; panics on a wrong type.
     pub fn string(&self, vr: Vr) -> &str {
         match self.values.get(vr as usize) {
             Some(Value::String(x)) => x,
             other => panic!("value reference {vr} is not a String: {other:?}"),
         }
     }
+    /// Writes the String at `vr`, reusing its allocation; panics on a wrong type.
     pub fn set_string(&mut self, vr: Vr, x: &str) {
         match self.values.get_mut(vr as usize) {
             Some(Value::String(v)) => {
@@ -148,6 +171,7 @@ impl Values {
 /// Where the model runs: given at instantiation.
 #[derive(Clone, Debug, Default)]
 pub struct Env {
+    /// The `instanceName` given to `fmi2Instantiate`.
     pub instance_name: String,
     /// The FMU's unpacked `resources/` folder, when the importer gave a `file:` URI.
     pub resources: Option<PathBuf>,
@@ -155,6 +179,9 @@ pub struct Env {
 
 /// Messages from model code, forwarded to the importer's logger with the instance name.
 pub trait Log {
+    /// Sends `message` under `category`: `"logStatusWarning"` and `"logStatusError"` reach the
+    /// importer as warnings and errors whatever the debug-logging settings; other categories
+    /// (`"logEvents"`) only when debug logging selects them.
     fn log(&mut self, category: &str, message: &str);
 }
 

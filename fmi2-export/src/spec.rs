@@ -18,15 +18,20 @@ pub use model_description::{Causality, Initial, Value, Variability};
 pub struct Enumeration {
     /// The type's name in `TypeDefinitions` (for example `"exo.Engine"`).
     pub name: &'static str,
+    /// The type's `description` in `TypeDefinitions`.
     pub description: &'static str,
+    /// The named values, in the order `<Item>`s are written.
     pub items: &'static [EnumItem],
 }
 
 /// One named value of an [`Enumeration`].
 #[derive(Debug, PartialEq, Eq)]
 pub struct EnumItem {
+    /// The item's name in `<Item name=...>` (for example `"rapier"`).
     pub name: &'static str,
+    /// The Integer the item travels as through `fmi2SetInteger`/`fmi2GetInteger`.
     pub value: i32,
+    /// What choosing the item does.
     pub description: &'static str,
 }
 
@@ -47,16 +52,27 @@ impl Enumeration {
 /// One row of the variable table.
 #[derive(Clone, Debug)]
 pub struct VarDef {
+    /// The `ScalarVariable` name, unique in the table.
     pub name: String,
+    /// The value reference: the variable's index in [`ModelSpec::variables`].
     pub vr: Vr,
+    /// The `ScalarVariable` description, for users.
     pub description: String,
+    /// What the variable is for (parameter, input, output, ...).
     pub causality: Causality,
+    /// When the variable may change; parameters set after initialization must be
+    /// [`Variability::Tunable`].
     pub variability: Variability,
+    /// How the variable gets its initial value; `None` leaves the FMI 2.0 default.
     pub initial: Option<Initial>,
     /// Start value; its variant fixes the variable's type.
     pub start: Value,
+    /// The unit of a Real (FMI unit name, e.g. `"rad"`, `"N.m"`); collected into
+    /// `UnitDefinitions`.
     pub unit: Option<String>,
+    /// The declared `min` (inclusive), in `unit`; `fmi2Set*` refuses smaller values.
     pub min: Option<f64>,
+    /// The declared `max` (inclusive), in `unit`; `fmi2Set*` refuses larger values.
     pub max: Option<f64>,
     /// For outputs: the inputs this output depends on directly (direct feedthrough).
     pub depends_on: Vec<Vr>,
@@ -115,15 +131,25 @@ impl VarDef {
 /// Static facts about a model besides its variables.
 #[derive(Clone, Debug)]
 pub struct ModelInfo {
+    /// `modelName` in `modelDescription.xml`.
     pub model_name: String,
     /// The C symbol prefix and the shared library's file name.
     pub model_identifier: String,
+    /// One line on what the model is: the description's `description` attribute and the
+    /// documentation page's lead.
     pub description: String,
+    /// `author` in `modelDescription.xml`.
     pub author: String,
+    /// The model's version, `version` in `modelDescription.xml`.
     pub version: String,
+    /// Whether the model reads files from the FMU's `resources/` folder (see
+    /// [`crate::Env::resources`]). Informational: the layer passes the folder either way.
     pub needs_resources: bool,
+    /// `DefaultExperiment` `startTime` (s).
     pub default_start: f64,
+    /// `DefaultExperiment` `stopTime` (s).
     pub default_stop: f64,
+    /// `DefaultExperiment` `stepSize`: the communication step the model is meant for (s).
     pub default_step: f64,
     /// Free-form paragraphs for the generated documentation page (HTML-escaped on output).
     pub documentation: Vec<String>,
@@ -132,17 +158,21 @@ pub struct ModelInfo {
 /// The full interface of a model.
 #[derive(Clone, Debug)]
 pub struct ModelSpec {
+    /// Everything about the model besides its variables.
     pub info: ModelInfo,
+    /// Every variable, indexed by value reference.
     pub variables: Vec<VarDef>,
     /// Derived from everything above; changes whenever the interface changes.
     pub guid: String,
 }
 
 impl ModelSpec {
+    /// The variable with value reference `vr`, if there is one.
     pub fn var(&self, vr: Vr) -> Option<&VarDef> {
         self.variables.get(vr as usize)
     }
 
+    /// The variable called `name`, if there is one.
     pub fn by_name(&self, name: &str) -> Option<&VarDef> {
         self.variables.iter().find(|v| v.name == name)
     }
@@ -171,18 +201,22 @@ pub struct VarBuilder<'a> {
 }
 
 impl<'a> VarBuilder<'a> {
+    /// Sets the unit of a Real (FMI unit name, e.g. `"rad/s"`).
     pub fn unit(self, unit: &str) -> Self {
         self.def.unit = Some(unit.to_string());
         self
     }
+    /// Declares the smallest value the variable takes (inclusive); the layer enforces it.
     pub fn min(self, v: f64) -> Self {
         self.def.min = Some(v);
         self
     }
+    /// Declares the largest value the variable takes (inclusive); the layer enforces it.
     pub fn max(self, v: f64) -> Self {
         self.def.max = Some(v);
         self
     }
+    /// `min(lo)` and `max(hi)`.
     pub fn range(self, lo: f64, hi: f64) -> Self {
         self.min(lo).max(hi)
     }
@@ -209,20 +243,25 @@ impl<'a> VarBuilder<'a> {
         self.def.depends_on = inputs.to_vec();
         self
     }
+    /// Overrides the variability the causality implies (for example [`Variability::Tunable`]
+    /// for a parameter that may change between steps).
     pub fn variability(self, v: Variability) -> Self {
         self.def.variability = v;
         self
     }
+    /// Overrides the `initial` attribute the causality implies.
     pub fn initial(self, i: Initial) -> Self {
         self.def.initial = Some(i);
         self
     }
+    /// The value reference the row was given.
     pub fn vr(&self) -> Vr {
         self.def.vr
     }
 }
 
 impl SpecBuilder {
+    /// An empty table for the model `info` describes.
     pub fn new(info: ModelInfo) -> Self {
         SpecBuilder { info, vars: Vec::new() }
     }
@@ -283,6 +322,7 @@ impl SpecBuilder {
     ) -> VarBuilder<'_> {
         self.push(name, Causality::CalculatedParameter, start, description)
     }
+    /// An input (continuous for a Real, discrete otherwise), set by the importer before steps.
     pub fn input(&mut self, name: &str, start: Value, description: &str) -> VarBuilder<'_> {
         self.push(name, Causality::Input, start, description)
     }
@@ -290,10 +330,13 @@ impl SpecBuilder {
     pub fn output(&mut self, name: &str, start: Value, description: &str) -> VarBuilder<'_> {
         self.push(name, Causality::Output, start, description)
     }
+    /// A local variable: computed by the model, readable for inspection, not for connections.
     pub fn local(&mut self, name: &str, start: Value, description: &str) -> VarBuilder<'_> {
         self.push(name, Causality::Local, start, description)
     }
 
+    /// The finished table, with its GUID. Panics on a start value outside its own range or a
+    /// `depends_on` that names no input: errors in the model's source, caught by its tests.
     pub fn build(self) -> ModelSpec {
         let mut spec = ModelSpec { info: self.info, variables: self.vars, guid: String::new() };
         for v in &spec.variables {
