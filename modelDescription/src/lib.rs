@@ -44,8 +44,9 @@ pub struct ModelDescription {
     /// `modelName`: the model's name as a tool shows it.
     #[serde(rename = "@modelName")]
     pub model_name: String,
-    /// `guid`: the fingerprint of this description; `fmi2Instantiate` refuses a GUID that
-    /// differs from the one the binary was built with.
+    /// `guid`: the fingerprint of this description. The importer passes it to
+    /// `fmi2Instantiate`; this project's FMUs refuse one that differs from the GUID they were
+    /// built with.
     #[serde(rename = "@guid")]
     pub guid: String,
     /// `description`: one line on what the model is.
@@ -284,8 +285,8 @@ pub struct ScalarVariable {
     /// `name`: unique among the description's variables.
     #[serde(rename = "@name")]
     pub name: String,
-    /// `valueReference`: the handle `fmi2Get*`/`fmi2Set*` take for this variable; unique per
-    /// base type.
+    /// `valueReference`: the handle `fmi2Get*`/`fmi2Set*` take for this variable, within its
+    /// base type (variables of one type that share it are aliases).
     #[serde(rename = "@valueReference")]
     pub value_reference: u32,
     /// `description`.
@@ -377,8 +378,8 @@ pub struct RealType {
     /// `start`: the initial or guess value, in `unit`.
     #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
     pub start: Option<f64>,
-    /// `derivative`: for a state derivative, the 1-based index of the state it is the
-    /// derivative of.
+    /// `derivative`: for a state derivative, the 1-based `ModelVariables` index of the
+    /// variable it is the derivative of.
     #[serde(rename = "@derivative", default, skip_serializing_if = "Option::is_none")]
     pub derivative: Option<u32>,
 }
