@@ -39,7 +39,7 @@ pub enum State {
     Instantiated,
     /// Between `fmi2EnterInitializationMode` and `fmi2ExitInitializationMode`.
     InitializationMode,
-    /// Ready for `fmi2DoStep` (the standard's *stepComplete* / *slaveInitialized*).
+    /// Ready for `fmi2DoStep` (the standard's *stepComplete*).
     StepComplete,
     /// The last `fmi2DoStep` was discarded; values may be read, then `fmi2Terminate` or
     /// `fmi2Reset`.
@@ -740,7 +740,8 @@ impl<M: Model> Instance<M> {
     }
 
     /// fmi2GetFMUstate: the instance (state machine, clock, values and model) as bytes.
-    /// Fails with the status of the refusal when the call is illegal now.
+    /// Fails, with the error logged, when the call is illegal now or the model does not
+    /// serialize.
     pub fn save_state(&mut self) -> Result<SavedState, Status> {
         self.check(Call::GetFmuState)?;
         let snap = Snapshot {

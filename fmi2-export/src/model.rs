@@ -179,9 +179,9 @@ pub struct Env {
 
 /// Messages from model code, forwarded to the importer's logger with the instance name.
 pub trait Log {
-    /// Sends `message` under `category`: `"logStatusWarning"` and `"logStatusError"` reach the
-    /// importer as warnings and errors whatever the debug-logging settings; other categories
-    /// (`"logEvents"`) only when debug logging selects them.
+    /// Sends `message` under `category`. Through the FMI layer, `"logStatusWarning"` and
+    /// `"logStatusError"` reach the importer as warnings and errors whatever the debug-logging
+    /// settings; other categories (`"logEvents"`) only when debug logging selects them.
     fn log(&mut self, category: &str, message: &str);
 }
 
