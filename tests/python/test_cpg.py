@@ -129,7 +129,7 @@ def test_committed_fourier_coefficients_come_from_the_fit_script():
         return [float(x) for x in re.findall(r"-?\d+\.\d+(?:e-?\d+)?", body)]
 
     xi0, c, d = const("XI0"), const("C"), const("D")
-    for i, joint in enumerate(fit_fourier.JOINTS):
+    for i, joint in enumerate(fit_fourier.LEG_JOINTS):
         fx, fc, fd, rms, rms_all, _ = fit_fourier.fit(pct, angles[joint])
         assert rms_all < 0.5 and rms < 0.35, (joint, rms, rms_all)
         assert abs(fx - xi0[i]) < 1e-12, joint
