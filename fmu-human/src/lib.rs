@@ -22,7 +22,8 @@ pub use exo_conventions::fourier as gait_fourier;
 pub mod model;
 /// The multibody library this FMU computes with, re-exported for its users.
 pub use multibody;
-pub mod osim;
+/// The `.osim` reader (the `exo-osim` crate), re-exported for the FMU's users.
+pub use exo_osim as osim;
 pub mod variables;
 
 pub use model::{Engine, HumanModel};

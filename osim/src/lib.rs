@@ -19,7 +19,7 @@ use std::path::Path;
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
-use crate::multibody::{
+use multibody::{
     Function, Joint, MassProps, Parent, Pose, SimmSpline, TransformAxis, Tree, TreeBuilder,
 };
 use xml_tree::Element;
@@ -104,7 +104,7 @@ pub struct OsimModel {
 
 impl OsimModel {
     /// The joint named `name`.
-    pub fn joint(&self, name: &str) -> Option<&crate::multibody::Joint> {
+    pub fn joint(&self, name: &str) -> Option<&multibody::Joint> {
         self.joints.iter().find(|(n, _)| n == name).map(|(_, b)| &self.tree.bodies()[*b].joint)
     }
 
@@ -161,7 +161,7 @@ pub fn parse(text: &str, file: &str) -> Result<OsimModel, OsimError> {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kinematics {
     /// As OpenSim computes them (Simbody's FunctionBased mobilizer; see
-    /// [`crate::multibody::Joint::simbody_compatible`]): results match OpenSim's.
+    /// [`multibody::Joint::simbody_compatible`]): results match OpenSim's.
     OpenSim,
     /// The exact time derivatives of the joint transform.
     Exact,
@@ -671,7 +671,7 @@ impl<'a> Parser<'a> {
             }
             Ok(())
         };
-        let wrap = |r: Result<Joint, crate::multibody::MultibodyError>| {
+        let wrap = |r: Result<Joint, multibody::MultibodyError>| {
             r.map_err(|e| self.err(Some(j), format!("{}: {e}", j.label())))
         };
         let id = |axis: Vector3<f64>, c: usize| TransformAxis::identity(axis, c);
@@ -745,7 +745,7 @@ impl<'a> Parser<'a> {
         &self,
         j: &Element,
         own: &[(String, usize)],
-    ) -> Result<Result<Joint, crate::multibody::MultibodyError>, OsimError> {
+    ) -> Result<Result<Joint, multibody::MultibodyError>, OsimError> {
         let st = self.req(j, "SpatialTransform")?;
         let names =
             ["rotation1", "rotation2", "rotation3", "translation1", "translation2", "translation3"];
