@@ -20,10 +20,10 @@ pub mod forward;
 /// with fmu-cpg through `exo_conventions`: the active human's intended gait has the CPG's shape.
 pub use exo_conventions::fourier as gait_fourier;
 pub mod model;
-/// The multibody library this FMU computes with, re-exported for its users.
-pub use multibody;
 /// The `.osim` reader (the `exo-osim` crate), re-exported for the FMU's users.
 pub use exo_osim as osim;
+/// The multibody library this FMU computes with, re-exported for its users.
+pub use multibody;
 pub mod variables;
 
 pub use model::{Engine, HumanModel};

@@ -256,6 +256,19 @@ impl Joint {
         (k.rot, k.pos)
     }
 
+    /// The transform from F to M and the joint's velocity at (`q`, `qd`): R_FM, the origin of M in
+    /// F, the angular velocity of M relative to F (in M) and the velocity of M's origin relative
+    /// to F (in F). Velocities are exact (OpenSim's and Simbody's alike).
+    pub fn motion(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+    ) -> (Matrix3<f64>, Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+        // The accelerations are discarded: qd stands in for q̈ to avoid an allocation.
+        let k = self.kin(q, qd, qd);
+        (k.rot, k.pos, k.w, k.v)
+    }
+
     pub(crate) fn max_coord(&self) -> Option<usize> {
         self.coords.iter().copied().max()
     }

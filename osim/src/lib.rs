@@ -24,6 +24,9 @@ use multibody::{
 };
 use xml_tree::Element;
 
+pub mod muscle_path;
+pub use muscle_path::{MuscleOptions, MusclePath, Muscles, PathWorkspace};
+
 /// An error reading a model, with the file and, where known, the line.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[error("{file}{}: {message}", line.map(|l| format!(":{l}")).unwrap_or_default())]
@@ -128,17 +131,47 @@ pub fn load(path: &Path) -> Result<OsimModel, OsimError> {
 
 /// [`load`] with a choice of CustomJoint acceleration terms.
 pub fn load_with(path: &Path, kinematics: Kinematics) -> Result<OsimModel, OsimError> {
+    let (file, bytes) = read_model_file(path)?;
+    // The file's bytes are dropped before the tree is built: the peak is the element tree and
+    // the multibody tree, not the file as well (fmu-human's README gives the bound).
+    let root = xml_tree::parse_bytes(&bytes, &file, &xml_tree::Limits::default())?;
+    drop(bytes);
+    Parser::new(&file, kinematics).model(&root)
+}
+
+/// Reads a model file and its muscles' paths (see [`muscle_path`]).
+pub fn load_with_muscles(
+    path: &Path,
+    kinematics: Kinematics,
+    options: MuscleOptions,
+) -> Result<(OsimModel, Muscles), OsimError> {
+    let (file, bytes) = read_model_file(path)?;
+    parse_bytes_with_muscles(&bytes, &file, kinematics, options)
+}
+
+/// The file's name (for errors) and bytes.
+fn read_model_file(path: &Path) -> Result<(String, Vec<u8>), OsimError> {
     let file = path.display().to_string();
     let bytes = xml_tree::read_file(path, &xml_tree::Limits::default()).map_err(|e| OsimError {
         file: file.clone(),
         line: None,
         message: format!("cannot read the model file: {e}"),
     })?;
-    // The file's bytes are dropped before the tree is built: the peak is the element tree and
-    // the multibody tree, not the file as well (fmu-human's README gives the bound).
-    let root = xml_tree::parse_bytes(&bytes, &file, &xml_tree::Limits::default())?;
-    drop(bytes);
-    Parser::new(&file, kinematics).model(&root)
+    Ok((file, bytes))
+}
+
+/// [`parse_bytes`] with the muscles' paths.
+pub fn parse_bytes_with_muscles(
+    bytes: &[u8],
+    file: &str,
+    kinematics: Kinematics,
+    options: MuscleOptions,
+) -> Result<(OsimModel, Muscles), OsimError> {
+    let root = xml_tree::parse_bytes(bytes, file, &xml_tree::Limits::default())?;
+    let parser = Parser::new(file, kinematics);
+    let (model, frames, model_el) = parser.model_parts(&root)?;
+    let muscles = parser.muscles(model_el, &model, &frames, options)?;
+    Ok((model, muscles))
 }
 
 /// Reads a model from the bytes of a file (a UTF-8 byte-order mark is skipped); `file` names
@@ -276,6 +309,15 @@ impl<'a> Parser<'a> {
     }
 
     fn model(&self, root: &Element) -> Result<OsimModel, OsimError> {
+        Ok(self.model_parts(root)?.0)
+    }
+
+    /// The model, the pose of each body's OpenSim frame in its tree frame (by tree index), and
+    /// the `<Model>` element.
+    fn model_parts<'e>(
+        &self,
+        root: &'e Element,
+    ) -> Result<(OsimModel, Vec<Pose>, &'e Element), OsimError> {
         let model = if root.tag() == "OpenSimDocument" { root.child("Model") } else { None }
             .or(if root.tag() == "Model" { Some(root) } else { None })
             .ok_or_else(|| {
@@ -299,7 +341,14 @@ impl<'a> Parser<'a> {
         let order = self.order_joints(&raw, &bodies)?;
         let (tree, joints) = self.build_tree(gravity, &raw, &order, &bodies)?;
         let couplers = self.couplers(model, &tree)?;
-        Ok(OsimModel { name, tree, couplers, joints, warnings: self.warnings.take() })
+        let mut frames = vec![Pose::identity(); tree.bodies().len()];
+        for r in &raw {
+            if let Some(b) = tree.body_index(&bodies[r.child_body].name) {
+                frames[b] = r.child_pose.inverse();
+            }
+        }
+        let m = OsimModel { name, tree, couplers, joints, warnings: self.warnings.take() };
+        Ok((m, frames, model))
     }
 
     /// The model's `gravity` (Earth's standard gravity down y if absent), at most

@@ -1,0 +1,92 @@
+//! Body poses and velocity Jacobians in the ground frame, and OpenSim's coupling vectors.
+
+use multibody::{Parent, Pose, Tree};
+use nalgebra::Vector3;
+
+use crate::OsimModel;
+
+type V3 = Vector3<f64>;
+
+/// The ground pose of every tree body and, per body and coordinate, the angular velocity and
+/// the velocity of the body's origin (both in ground) for a unit speed of that coordinate.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct BodyKinematics {
+    pub pose: Vec<Pose>,
+    /// `jac[b * nq + c]` = (ω, v of the origin).
+    jac: Vec<(V3, V3)>,
+    nq: usize,
+    unit: Vec<f64>,
+}
+
+impl BodyKinematics {
+    /// Recomputes poses and Jacobians at `q` (parents come before children in the tree).
+    pub fn update(&mut self, tree: &Tree, q: &[f64]) {
+        let nq = tree.nq();
+        let nb = tree.bodies().len();
+        self.nq = nq;
+        self.pose.clear();
+        self.jac.clear();
+        self.jac.resize(nb * nq, (V3::zeros(), V3::zeros()));
+        self.unit.clear();
+        self.unit.resize(nq, 0.0);
+        for (b, body) in tree.bodies().iter().enumerate() {
+            let (rot, pos, _, _) = body.joint.motion(q, &self.unit);
+            let parent_pose = match body.parent {
+                Parent::Ground => Pose::identity(),
+                Parent::Body(p) => self.pose[p],
+            };
+            let f = parent_pose.compose(&body.parent_frame);
+            let pose = f.compose(&Pose { rot, pos });
+            if let Parent::Body(p) = body.parent {
+                let shift = pose.pos - parent_pose.pos;
+                for c in 0..nq {
+                    let (w, v) = self.jac[p * nq + c];
+                    self.jac[b * nq + c] = (w, v + w.cross(&shift));
+                }
+            }
+            for &c in body.joint.coords() {
+                self.unit[c] = 1.0;
+                let (_, _, w, v) = body.joint.motion(q, &self.unit);
+                self.unit[c] = 0.0;
+                let col = &mut self.jac[b * nq + c];
+                col.0 += pose.rot * w;
+                col.1 += f.rot * v;
+            }
+            self.pose.push(pose);
+        }
+    }
+
+    /// The Jacobian columns of body `b`, one (ω, v) per coordinate.
+    pub fn columns(&self, b: usize) -> &[(V3, V3)] {
+        &self.jac[b * self.nq..(b + 1) * self.nq]
+    }
+
+    /// A point given in body `b`'s tree frame (None: the ground), in ground.
+    pub fn to_ground(&self, body: Option<usize>, local: &V3) -> V3 {
+        match body {
+            Some(b) => self.pose[b].apply(local),
+            None => *local,
+        }
+    }
+}
+
+/// OpenSim's coupling vector of every coordinate c (`MomentArmSolver::computeCouplingVector`):
+/// the speeds of all coordinates when c moves at unit speed and the couplers hold, as
+/// (coordinate, speed) pairs. A dependent coordinate moves its independent one at 1/f′.
+pub(crate) fn coupling_into(model: &OsimModel, q: &[f64], out: &mut Vec<Vec<(usize, f64)>>) {
+    let nq = model.tree.nq();
+    out.resize(nq, Vec::new());
+    let slope = |k: &crate::Coupler| k.eval(q[k.independent])[1];
+    for (c, row) in out.iter_mut().enumerate() {
+        row.clear();
+        // The coordinate that actually moves and its speed when c moves at unit speed.
+        let (ind, u) = match model.couplers.iter().find(|k| k.dependent == c) {
+            Some(k) => (k.independent, 1.0 / slope(k)),
+            None => (c, 1.0),
+        };
+        row.push((ind, u));
+        for k in model.couplers.iter().filter(|k| k.independent == ind) {
+            row.push((k.dependent, if k.dependent == c { 1.0 } else { slope(k) * u }));
+        }
+    }
+}

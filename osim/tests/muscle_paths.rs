@@ -1,0 +1,203 @@
+//! The muscle path reader and geometry: what is refused (naming muscle and element), and the
+//! calculus the results must obey (speeds and moment arms are derivatives of the length).
+//! Agreement with OpenSim itself is tests/python/test_muscle_paths.py.
+
+use std::path::PathBuf;
+
+use exo_osim::{
+    parse_bytes_with_muscles, Kinematics, MuscleOptions, Muscles, OsimModel, PathWorkspace,
+};
+
+fn data(file: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../tests/data/osim").join(file)
+}
+
+fn text(file: &str) -> String {
+    std::fs::read_to_string(data(file)).expect("model file")
+}
+
+fn load(file: &str) -> (OsimModel, Muscles) {
+    exo_osim::load_with_muscles(&data(file), Kinematics::OpenSim, MuscleOptions::default())
+        .expect("model loads")
+}
+
+/// A pose away from the defaults in every coordinate (within each range), couplers applied.
+fn pose(model: &OsimModel, muscles: &Muscles, phase: f64) -> (Vec<f64>, Vec<f64>) {
+    let ranges = muscles.coordinate_ranges();
+    let n = model.tree.nq();
+    let mut q: Vec<f64> = (0..n)
+        .map(|c| {
+            let [lo, hi] = ranges[c];
+            let s = 0.5 + 0.4 * (1.7 * c as f64 + phase).sin();
+            lo + s * (hi - lo)
+        })
+        .collect();
+    let mut qd: Vec<f64> = (0..n).map(|c| (0.9 * c as f64 + phase).cos()).collect();
+    let mut qdd = vec![0.0; n];
+    model.apply_couplers(&mut q, &mut qd, &mut qdd);
+    (q, qd)
+}
+
+fn lengths(model: &OsimModel, muscles: &Muscles, q: &[f64]) -> Vec<f64> {
+    let mut ws = PathWorkspace::default();
+    muscles.compute(model, q, &vec![0.0; q.len()], &mut ws).unwrap();
+    ws.length
+}
+
+#[test]
+fn every_geometry_path_of_the_force_set_is_read() {
+    for file in ["Rajagopal2016.osim", "gait2392_thelen2003muscle.osim", "gait10dof18musc.osim"] {
+        let (_, muscles) = load(file);
+        // Outside the ForceSet (e.g. in Rajagopal's <defaults>) a GeometryPath is no muscle.
+        let t = text(file);
+        let count = t[t.find("<ForceSet").unwrap()..].matches("<GeometryPath").count();
+        assert_eq!(muscles.paths.len(), count, "{file}");
+        assert!(muscles.skipped.is_empty());
+        let class = &muscles.paths[0].class;
+        assert!(class.ends_with("Muscle"), "{file}: {class}");
+    }
+}
+
+/// The error of reading `text` (named `file`), and the muscles read with
+/// `skip_unsupported`.
+fn refused_and_skipped(text: &str, file: &str) -> (String, Muscles) {
+    let read = |skip_unsupported| {
+        parse_bytes_with_muscles(
+            text.as_bytes(),
+            file,
+            Kinematics::OpenSim,
+            MuscleOptions { skip_unsupported },
+        )
+    };
+    let msg = read(false).unwrap_err().to_string();
+    assert!(msg.starts_with(&format!("{file}:")), "{msg}");
+    (msg, read(true).unwrap().1)
+}
+
+#[test]
+fn an_unsupported_path_element_is_refused_naming_muscle_and_element() {
+    let t = text("gait10dof18musc.osim").replacen("<PathPoint name=", "<ViaPoint name=", 1);
+    let t = t.replacen("</PathPoint>", "</ViaPoint>", 1);
+    let (msg, muscles) = refused_and_skipped(&t, "m.osim");
+    assert!(msg.contains("muscle hamstrings_r"), "{msg}");
+    assert!(msg.contains("unsupported path element <ViaPoint"), "{msg}");
+    assert_eq!(muscles.skipped.len(), 1);
+    assert!(muscles.skipped[0].contains("hamstrings_r"), "{:?}", muscles.skipped);
+    assert_eq!(muscles.paths.len(), 17);
+    assert!(muscles.index("hamstrings_r").is_none());
+}
+
+#[test]
+fn an_unsupported_wrap_object_is_refused_naming_muscle_and_object() {
+    let t = text("Rajagopal2016.osim").replacen(
+        "<WrapCylinder name=\"AB_at_femshaft_r\">",
+        "<WrapEllipsoid name=\"AB_at_femshaft_r\">",
+        1,
+    );
+    // The closing tag of that cylinder: the first </WrapCylinder> after it.
+    let at = t.find("<WrapEllipsoid").unwrap();
+    let close = at + t[at..].find("</WrapCylinder>").unwrap();
+    let t = format!("{}</WrapEllipsoid>{}", &t[..close], &t[close + "</WrapCylinder>".len()..]);
+    let (msg, muscles) = refused_and_skipped(&t, "r.osim");
+    assert!(msg.contains("muscle addbrev_r"), "{msg}");
+    assert!(msg.contains("<WrapEllipsoid name=\"AB_at_femshaft_r\">"), "{msg}");
+    assert!(msg.contains("unsupported wrap object"), "{msg}");
+    let users = t.matches("<wrap_object>AB_at_femshaft_r</wrap_object>").count();
+    assert!(users >= 1);
+    assert_eq!(muscles.skipped.len(), users, "{:?}", muscles.skipped);
+}
+
+#[test]
+fn bad_inputs_are_refused_not_computed() {
+    let (model, muscles) = load("gait10dof18musc.osim");
+    let n = model.tree.nq();
+    let mut ws = PathWorkspace::default();
+    let mut q = model.tree.default_q();
+    assert!(muscles.compute(&model, &q[1..], &vec![0.0; n], &mut ws).is_err());
+    q[0] = f64::NAN;
+    let e = muscles.compute(&model, &q, &vec![0.0; n], &mut ws).unwrap_err();
+    assert!(e.to_string().contains("q[0]"), "{e}");
+}
+
+/// Speeds are dL/dt and moment arms −dL/dq (coupled coordinates moving along), by central
+/// differences, for every muscle of gait2392 and every unwrapped muscle of Rajagopal's
+/// (couplers, spline knees, moving and conditional points). Over a WrapCylinder, OpenSim's
+/// tangent points are not those of the shortest path, so its speeds and moment arms (tangent
+/// points carried by the cylinder's body) are not exactly the derivatives of its length;
+/// with two PathWraps its cached tangent points lag as well (see osim/README.md: at one pose
+/// gasmed_l's moment arm about the knee is 0.0199 m in OpenSim 4.6 and here, −dL/dq
+/// 0.0080 m in both). Wrapped paths are left to the comparison with OpenSim.
+#[test]
+fn speeds_and_moment_arms_are_derivatives_of_the_length() {
+    for file in ["gait2392_thelen2003muscle.osim", "Rajagopal2016.osim"] {
+        let (model, muscles) = load(file);
+        let n = model.tree.nq();
+        let (q, qd) = pose(&model, &muscles, 0.3);
+        let mut ws = PathWorkspace::default();
+        muscles.compute(&model, &q, &qd, &mut ws).unwrap();
+        let h = 1e-6;
+        let shifted = |dir: &[f64], s: f64| {
+            let mut x: Vec<f64> = q.iter().zip(dir).map(|(a, b)| a + s * h * b).collect();
+            let (mut v, mut a) = (vec![0.0; n], vec![0.0; n]);
+            model.apply_couplers(&mut x, &mut v, &mut a);
+            lengths(&model, &muscles, &x)
+        };
+        let (lp, lm) = (shifted(&qd, 1.0), shifted(&qd, -1.0));
+        let mut worst = (0.0f64, String::new());
+        let smooth = |p: &&exo_osim::MusclePath| p.wrap_count() == 0;
+        assert!(muscles.paths.iter().filter(smooth).count() >= 38, "{file}");
+        for (m, p) in muscles.paths.iter().enumerate().filter(|(_, p)| smooth(p)) {
+            let fd = (lp[m] - lm[m]) / (2.0 * h);
+            let e = (fd - ws.speed[m]).abs();
+            if e > worst.0 {
+                worst = (e, format!("speed of {}", p.name));
+            }
+        }
+        let coupled: Vec<usize> = model.couplers.iter().map(|c| c.dependent).collect();
+        for c in (0..n).filter(|c| !coupled.contains(c)) {
+            let mut e = vec![0.0; n];
+            e[c] = 1.0;
+            let (lp, lm) = (shifted(&e, 1.0), shifted(&e, -1.0));
+            for (m, p) in muscles.paths.iter().enumerate().filter(|(_, p)| smooth(p)) {
+                let fd = -(lp[m] - lm[m]) / (2.0 * h);
+                let err = (fd - ws.moment_arms_of(m, n)[c]).abs();
+                if err > worst.0 {
+                    worst = (
+                        err,
+                        format!(
+                            "moment arm of {} about {}",
+                            p.name,
+                            model.tree.coordinates()[c].name
+                        ),
+                    );
+                }
+            }
+        }
+        assert!(worst.0 < 1e-7, "{file}: {worst:?}");
+    }
+}
+
+/// Lengths, speeds and moment arms of Rajagopal's muscles per pose (run with
+/// `cargo test --release -p exo-osim --test muscle_paths -- --ignored --nocapture`).
+#[test]
+#[ignore]
+fn bench_rajagopal_paths_per_pose() {
+    let (model, muscles) = load("Rajagopal2016.osim");
+    let mut ws = PathWorkspace::default();
+    let poses: Vec<_> = (0..200).map(|k| pose(&model, &muscles, k as f64 * 0.05)).collect();
+    let (q, qd) = &poses[0];
+    muscles.compute(&model, q, qd, &mut ws).unwrap();
+    let start = std::time::Instant::now();
+    let rounds = 5;
+    for _ in 0..rounds {
+        for (q, qd) in &poses {
+            muscles.compute(&model, q, qd, &mut ws).unwrap();
+        }
+    }
+    let us = start.elapsed().as_secs_f64() * 1e6 / (rounds * poses.len()) as f64;
+    println!(
+        "Rajagopal2016: {} muscles, {} coordinates: {us:.1} µs per pose (lengths, speeds, moment arms)",
+        muscles.paths.len(),
+        model.tree.nq()
+    );
+}
