@@ -177,27 +177,44 @@ fn speeds_and_moment_arms_are_derivatives_of_the_length() {
     }
 }
 
-/// Lengths, speeds and moment arms of Rajagopal's muscles per pose (run with
-/// `cargo test --release -p exo-osim --test muscle_paths -- --ignored --nocapture`).
+/// Microseconds per pose of `f` over the poses (after one warm-up call).
+fn time_per_pose(poses: &[(Vec<f64>, Vec<f64>)], mut f: impl FnMut(&[f64], &[f64])) -> f64 {
+    f(&poses[0].0, &poses[0].1);
+    let rounds = 5;
+    let start = std::time::Instant::now();
+    for _ in 0..rounds {
+        for (q, qd) in poses {
+            f(q, qd);
+        }
+    }
+    start.elapsed().as_secs_f64() * 1e6 / (rounds * poses.len()) as f64
+}
+
+/// Lengths, speeds and moment arms of Rajagopal's muscles per pose, beside two peers timed in
+/// the same run: the same without the four doubly wrapped gastrocnemii, and the model's
+/// inverse dynamics (what the human FMU computes per step today). Run with
+/// `cargo test --release -p exo-osim --test muscle_paths -- --ignored --nocapture`.
 #[test]
 #[ignore]
 fn bench_rajagopal_paths_per_pose() {
     let (model, muscles) = load("Rajagopal2016.osim");
-    let mut ws = PathWorkspace::default();
     let poses: Vec<_> = (0..200).map(|k| pose(&model, &muscles, k as f64 * 0.05)).collect();
-    let (q, qd) = &poses[0];
-    muscles.compute(&model, q, qd, &mut ws).unwrap();
-    let start = std::time::Instant::now();
-    let rounds = 5;
-    for _ in 0..rounds {
-        for (q, qd) in &poses {
-            muscles.compute(&model, q, qd, &mut ws).unwrap();
-        }
-    }
-    let us = start.elapsed().as_secs_f64() * 1e6 / (rounds * poses.len()) as f64;
+    let mut single = muscles.clone();
+    single.paths.retain(|p| p.wrap_count() < 2);
+    let mut ws = PathWorkspace::default();
+    let all = time_per_pose(&poses, |q, qd| muscles.compute(&model, q, qd, &mut ws).unwrap());
+    let part = time_per_pose(&poses, |q, qd| single.compute(&model, q, qd, &mut ws).unwrap());
+    let zero = vec![0.0; model.tree.nq()];
+    let id = time_per_pose(&poses, |q, qd| {
+        model.tree.inverse_dynamics(q, qd, &zero).unwrap();
+    });
     println!(
-        "Rajagopal2016: {} muscles, {} coordinates: {us:.1} µs per pose (lengths, speeds, moment arms)",
+        "Rajagopal2016, {} coordinates: {} muscles {all:.1} µs per pose (lengths, speeds, moment \
+         arms); without the {} doubly wrapped {part:.1} µs; inverse dynamics {id:.2} µs \
+         (paths / inverse dynamics = {:.0})",
+        model.tree.nq(),
         muscles.paths.len(),
-        model.tree.nq()
+        muscles.paths.len() - single.paths.len(),
+        all / id
     );
 }

@@ -116,6 +116,7 @@ def compare(name, ours, osim, poses, arm_every, arm_poses):
     muscles = ours.muscle_names()
     coords = ours.coordinate_names()
     worst = {"length": (0.0, ""), "speed": (0.0, ""), "arm": (0.0, "")}
+    seconds = {"ours": 0.0, "opensim": 0.0}
 
     def note(kind, err, where):
         if err > worst[kind][0]:
@@ -124,9 +125,13 @@ def compare(name, ours, osim, poses, arm_every, arm_poses):
     pairs = spanned(ours, poses)
     for k, (q, qd) in enumerate(poses):
         fq, fqd = full_state(ours, q, qd)
+        t0 = time.perf_counter()
         osim.set(fq, fqd)
-        length, speed, arms = ours.evaluate(fq, fqd)
         ol, os_ = osim.lengths_speeds(muscles)
+        t1 = time.perf_counter()
+        length, speed, arms = ours.evaluate(fq, fqd)
+        seconds["opensim"] += t1 - t0
+        seconds["ours"] += time.perf_counter() - t1
         e = np.abs(length - ol)
         note("length", e.max(), f"{muscles[e.argmax()]} pose {k}")
         e = np.abs(speed - os_)
@@ -135,6 +140,10 @@ def compare(name, ours, osim, poses, arm_every, arm_poses):
             for m, c in pairs:
                 err = abs(arms[m, c] - osim.moment_arm(muscles[m], coords[c]))
                 note("arm", err, f"{muscles[m]} about {coords[c]} pose {k}")
+    n = len(poses)
+    print(f"{name}: per pose, OpenSim's lengths and speeds {1e6 * seconds['opensim'] / n:.0f} µs, "
+          f"exo_cosim's lengths, speeds and moment arms {1e6 * seconds['ours'] / n:.0f} µs "
+          f"(through Python)")
     return worst, len(pairs)
 
 

@@ -349,9 +349,8 @@ fn intersect_lines(p1: V3, p2: V3, p3: V3, p4: V3) -> Option<(V3, f64, V3, f64)>
     if denom.abs() <= ROUNDOFF_ERROR {
         return None;
     }
-    let det = |a: V3, b: V3, c: V3| {
-        Matrix3::from_rows(&[a.transpose(), b.transpose(), c.transpose()]).determinant()
-    };
+    // The determinant of the matrix with rows a, b, c, expanded along a as SimTK's det().
+    let det = |a: V3, b: V3, c: V3| a.dot(&b.cross(&c));
     let t = det(p3 - p1, vec1, cross) / denom;
     let s = det(p3 - p1, vec2, cross) / denom;
     Some((p1 + vec1 * s, s / mag1, p3 + vec2 * t, t / mag2))

@@ -14,6 +14,9 @@ pub(crate) struct BodyKinematics {
     pub pose: Vec<Pose>,
     /// `jac[b * nq + c]` = (ω, v of the origin).
     jac: Vec<(V3, V3)>,
+    /// The coordinates that move each body (its joint's and its ancestors'), ascending: the
+    /// only columns of its Jacobian that can be non-zero.
+    moving: Vec<Vec<usize>>,
     nq: usize,
     unit: Vec<f64>,
 }
@@ -29,6 +32,9 @@ impl BodyKinematics {
         self.jac.resize(nb * nq, (V3::zeros(), V3::zeros()));
         self.unit.clear();
         self.unit.resize(nq, 0.0);
+        if self.moving.len() != nb {
+            self.moving = moving_coordinates(tree);
+        }
         for (b, body) in tree.bodies().iter().enumerate() {
             let (rot, pos, _, _) = body.joint.motion(q, &self.unit);
             let parent_pose = match body.parent {
@@ -39,7 +45,7 @@ impl BodyKinematics {
             let pose = f.compose(&Pose { rot, pos });
             if let Parent::Body(p) = body.parent {
                 let shift = pose.pos - parent_pose.pos;
-                for c in 0..nq {
+                for &c in &self.moving[p] {
                     let (w, v) = self.jac[p * nq + c];
                     self.jac[b * nq + c] = (w, v + w.cross(&shift));
                 }
@@ -56,9 +62,9 @@ impl BodyKinematics {
         }
     }
 
-    /// The Jacobian columns of body `b`, one (ω, v) per coordinate.
-    pub fn columns(&self, b: usize) -> &[(V3, V3)] {
-        &self.jac[b * self.nq..(b + 1) * self.nq]
+    /// The Jacobian columns of body `b` that can be non-zero: (coordinate, (ω, v)).
+    pub fn columns(&self, b: usize) -> impl Iterator<Item = (usize, &(V3, V3))> {
+        self.moving[b].iter().map(move |&c| (c, &self.jac[b * self.nq + c]))
     }
 
     /// A point given in body `b`'s tree frame (None: the ground), in ground.
@@ -68,6 +74,22 @@ impl BodyKinematics {
             None => *local,
         }
     }
+}
+
+/// The coordinates that move each body of the tree (parents come first).
+fn moving_coordinates(tree: &Tree) -> Vec<Vec<usize>> {
+    let mut moving: Vec<Vec<usize>> = Vec::with_capacity(tree.bodies().len());
+    for body in tree.bodies() {
+        let mut m = match body.parent {
+            Parent::Ground => Vec::new(),
+            Parent::Body(p) => moving[p].clone(),
+        };
+        m.extend_from_slice(body.joint.coords());
+        m.sort_unstable();
+        m.dedup();
+        moving.push(m);
+    }
+    moving
 }
 
 /// OpenSim's coupling vector of every coordinate c (`MomentArmSolver::computeCouplingVector`):

@@ -154,8 +154,8 @@ impl PathScratch {
 /// Adds the generalized forces of body wrenches (force, moment about the body's origin).
 fn project(wrench: &[(usize, V3, V3)], kin: &BodyKinematics, out: &mut [f64]) {
     for &(b, f, m) in wrench {
-        for (g, (w, v)) in out.iter_mut().zip(kin.columns(b)) {
-            *g += w.dot(&m) + v.dot(&f);
+        for (c, (w, v)) in kin.columns(b) {
+            out[c] += w.dot(&m) + v.dot(&f);
         }
     }
 }
