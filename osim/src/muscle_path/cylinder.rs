@@ -334,7 +334,8 @@ fn dist2_point_line(p: V3, at: V3, dir: V3) -> f64 {
 /// `dir` (`WrapMath::GetClosestPointOnLineToPoint`).
 fn closest_point_on_line(p: V3, at: V3, dir: V3) -> (V3, f64) {
     let (v1, mag) = normalize_or_zero(p - at);
-    let (v2, mag2) = normalize_or_zero(dir);
+    // The axis is already a unit vector: normalizing it would return it unchanged.
+    let (v2, mag2) = if dir == DN { (DN, 1.0) } else { normalize_or_zero(dir) };
     let t = v1.dot(&v2) * mag;
     (at + v2 * t, t / mag2)
 }

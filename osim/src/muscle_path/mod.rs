@@ -158,7 +158,9 @@ impl Muscles {
             ws.length[m] = g.length;
             ws.speed[m] = -g.speed.iter().zip(qd).map(|(a, b)| a * b).sum::<f64>();
             let row = &mut ws.moment_arm[m * nq..(m + 1) * nq];
-            for (c, out) in row.iter_mut().enumerate() {
+            // A coordinate that no coupler involves moves alone: its moment arm is its force.
+            row.copy_from_slice(g.force);
+            for (c, out) in row.iter_mut().enumerate().filter(|(c, _)| ws.coupling[*c].len() > 1) {
                 *out = ws.coupling[c].iter().map(|&(k, w)| w * g.force[k]).sum();
             }
         }
