@@ -218,3 +218,15 @@ fn bench_rajagopal_paths_per_pose() {
         all / id
     );
 }
+
+#[test]
+fn a_wrap_range_beyond_the_path_is_refused() {
+    let t = text("Rajagopal2016.osim");
+    let at = t.find("<wrap_object>AB_at_femshaft_r</wrap_object>").unwrap();
+    let r = at + t[at..].find("<range>-1 -1</range>").unwrap();
+    let t = format!("{}<range>1 3</range>{}", &t[..r], &t[r + "<range>-1 -1</range>".len()..]);
+    let (msg, muscles) = refused_and_skipped(&t, "w.osim");
+    assert!(msg.contains("muscle addbrev_r"), "{msg}");
+    assert!(msg.contains("range 1 3 must be two point numbers 1…2"), "{msg}");
+    assert_eq!(muscles.skipped.len(), 1, "{:?}", muscles.skipped);
+}

@@ -169,7 +169,7 @@ impl Parser<'_> {
         }
         let mut wraps = Vec::new();
         for w in gp.set_objects("PathWrapSet") {
-            wraps.push(self.path_wrap(w, cx).map_err(named)?);
+            wraps.push(self.path_wrap(w, points.len(), cx).map_err(named)?);
         }
         Ok(MusclePath { name: name.to_string(), class: force.tag().to_string(), points, wraps })
     }
@@ -272,7 +272,8 @@ impl Parser<'_> {
         Ok(PointKind::Moving { frame, functions: Box::new(functions), coord: coords[0] })
     }
 
-    fn path_wrap(&self, w: &Element, cx: &Context) -> Result<PathWrap, OsimError> {
+    /// A PathWrap of a path with `points` path points.
+    fn path_wrap(&self, w: &Element, points: usize, cx: &Context) -> Result<PathWrap, OsimError> {
         if w.tag() != "PathWrap" {
             return Err(self.err(Some(w), format!("unsupported path element {}", w.label())));
         }
@@ -317,9 +318,18 @@ impl Parser<'_> {
         let range = match w.child("range") {
             Some(r) => {
                 let [a, b] = self.fixed::<2>(r)?;
-                if a.fract() != 0.0 || b.fract() != 0.0 || a.abs() > 1e6 || b.abs() > 1e6 {
-                    return Err(self
-                        .err(Some(r), format!("{}: range must be two point numbers", w.label())));
+                // −1 (open) or the 1-based number of one of the path's points.
+                let valid =
+                    |x: f64| x == -1.0 || (x >= 1.0 && x <= points as f64 && x.fract() == 0.0);
+                if !valid(a) || !valid(b) {
+                    return Err(self.err(
+                        Some(r),
+                        format!(
+                            "{}: range {} must be two point numbers 1…{points} (or -1)",
+                            w.label(),
+                            r.text.trim()
+                        ),
+                    ));
                 }
                 [a as i32, b as i32]
             }
