@@ -58,6 +58,13 @@ fn every_geometry_path_of_the_force_set_is_read() {
     }
 }
 
+/// `text` with the first `old` after the first `anchor` replaced by `new`.
+fn replace_after(text: &str, anchor: &str, old: &str, new: &str) -> String {
+    let at = text.find(anchor).expect("anchor");
+    let k = at + text[at..].find(old).expect("text to replace");
+    format!("{}{new}{}", &text[..k], &text[k + old.len()..])
+}
+
 /// The error of reading `text` (named `file`), and the muscles read with
 /// `skip_unsupported`.
 fn refused_and_skipped(text: &str, file: &str) -> (String, Muscles) {
@@ -95,9 +102,7 @@ fn an_unsupported_wrap_object_is_refused_naming_muscle_and_object() {
         1,
     );
     // The closing tag of that cylinder: the first </WrapCylinder> after it.
-    let at = t.find("<WrapEllipsoid").unwrap();
-    let close = at + t[at..].find("</WrapCylinder>").unwrap();
-    let t = format!("{}</WrapEllipsoid>{}", &t[..close], &t[close + "</WrapCylinder>".len()..]);
+    let t = replace_after(&t, "<WrapEllipsoid", "</WrapCylinder>", "</WrapEllipsoid>");
     let (msg, muscles) = refused_and_skipped(&t, "r.osim");
     assert!(msg.contains("muscle addbrev_r"), "{msg}");
     assert!(msg.contains("<WrapEllipsoid name=\"AB_at_femshaft_r\">"), "{msg}");
@@ -222,9 +227,8 @@ fn bench_rajagopal_paths_per_pose() {
 #[test]
 fn a_wrap_range_beyond_the_path_is_refused() {
     let t = text("Rajagopal2016.osim");
-    let at = t.find("<wrap_object>AB_at_femshaft_r</wrap_object>").unwrap();
-    let r = at + t[at..].find("<range>-1 -1</range>").unwrap();
-    let t = format!("{}<range>1 3</range>{}", &t[..r], &t[r + "<range>-1 -1</range>".len()..]);
+    let anchor = "<wrap_object>AB_at_femshaft_r</wrap_object>";
+    let t = replace_after(&t, anchor, "<range>-1 -1</range>", "<range>1 3</range>");
     let (msg, muscles) = refused_and_skipped(&t, "w.osim");
     assert!(msg.contains("muscle addbrev_r"), "{msg}");
     assert!(msg.contains("range 1 3 must be two point numbers 1…2"), "{msg}");
