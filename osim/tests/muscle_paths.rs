@@ -195,6 +195,44 @@ fn time_per_pose(poses: &[(Vec<f64>, Vec<f64>)], mut f: impl FnMut(&[f64], &[f64
     start.elapsed().as_secs_f64() * 1e6 / (rounds * poses.len()) as f64
 }
 
+/// The frames of a `.mot` file (every row, in rad and m; speeds by central differences),
+/// coordinates it lacks at their defaults, couplers applied. A coordinate no joint rotates
+/// about is a translation (not converted from degrees).
+fn motion(model: &OsimModel, file: &str) -> Vec<(Vec<f64>, Vec<f64>)> {
+    let text = text(file);
+    let mut lines = text.lines().skip_while(|l| l.trim() != "endheader").skip(1);
+    let header: Vec<&str> = lines.next().expect("header").split_whitespace().collect();
+    let rows: Vec<Vec<f64>> = lines
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| l.split_whitespace().map(|x| x.parse().unwrap()).collect())
+        .collect();
+    let rotational = |c: usize| {
+        model.tree.bodies().iter().any(|b| b.joint.rotations.iter().any(|a| a.coord == Some(c)))
+    };
+    let q: Vec<Vec<f64>> = rows
+        .iter()
+        .map(|row| {
+            let mut q = model.tree.default_q();
+            for (k, name) in header.iter().enumerate() {
+                if let Some(c) = model.tree.coordinate_index(name) {
+                    q[c] = if rotational(c) { row[k].to_radians() } else { row[k] };
+                }
+            }
+            q
+        })
+        .collect();
+    let n = model.tree.nq();
+    (1..rows.len() - 1)
+        .map(|i| {
+            let dt = rows[i + 1][0] - rows[i - 1][0];
+            let mut qi = q[i].clone();
+            let mut qd: Vec<f64> = (0..n).map(|c| (q[i + 1][c] - q[i - 1][c]) / dt).collect();
+            model.apply_couplers(&mut qi, &mut qd, &mut vec![0.0; n]);
+            (qi, qd)
+        })
+        .collect()
+}
+
 /// Lengths, speeds and moment arms of Rajagopal's muscles per pose, beside two peers timed in
 /// the same run: the same without the four doubly wrapped gastrocnemii, and the model's
 /// inverse dynamics (what the human FMU computes per step today). Run with
@@ -213,14 +251,18 @@ fn bench_rajagopal_paths_per_pose() {
     let id = time_per_pose(&poses, |q, qd| {
         model.tree.inverse_dynamics(q, qd, &zero).unwrap();
     });
+    let gait = motion(&model, "subject01_walk1_ik_for_rajagopal.mot");
+    let walking = time_per_pose(&gait, |q, qd| muscles.compute(&model, q, qd, &mut ws).unwrap());
     println!(
         "Rajagopal2016, {} coordinates: {} muscles {all:.1} µs per pose (lengths, speeds, moment \
-         arms); without the {} doubly wrapped {part:.1} µs; inverse dynamics {id:.2} µs \
-         (paths / inverse dynamics = {:.0})",
+         arms; poses over 80 % of each range); without the {} doubly wrapped {part:.1} µs; \
+         inverse dynamics {id:.2} µs (paths / inverse dynamics = {:.0}); along the gait motion \
+         ({} frames) {walking:.1} µs per frame",
         model.tree.nq(),
         muscles.paths.len(),
         muscles.paths.len() - single.paths.len(),
-        all / id
+        all / id,
+        gait.len()
     );
 }
 
