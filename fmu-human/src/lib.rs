@@ -1,7 +1,7 @@
 //! exo-cosim's human FMU: OpenSim-compatible inverse dynamics of the lower limbs.
 //!
 //! * [`multibody`]: reusable kinematic trees (inverse dynamics, mass matrix, bias forces);
-//! * [`osim`]: reads OpenSim 4.x `.osim` models into a tree;
+//! * [`osim`]: reads OpenSim 4.x `.osim` models into a tree (the `exo-osim` crate);
 //! * [`builtin`]: the built-in 7-segment model, written as `.osim` text;
 //! * [`engine`]: a model's tree with the six joints mapped onto it (inverse dynamics, mass
 //!   matrix, segment properties), independent of the FMU;
@@ -23,9 +23,10 @@ pub mod forward;
 /// with fmu-cpg through `exo_conventions`: the active human's intended gait has the CPG's shape.
 pub use exo_conventions::fourier as gait_fourier;
 pub mod model;
+/// The `.osim` reader (the `exo-osim` crate), re-exported for the FMU's users.
+pub use exo_osim as osim;
 /// The multibody library this FMU computes with, re-exported for its users.
 pub use multibody;
-pub mod osim;
 pub mod state;
 pub mod variables;
 
