@@ -20,6 +20,8 @@ use std::sync::mpsc::{self, RecvTimeoutError};
 use std::sync::Arc;
 use std::time::Duration;
 
+mod muscles;
+
 create_exception!(_native, CosimError, PyException, "An error of the co-simulation master.");
 create_exception!(_native, SimulationError, CosimError, "The simulation started and failed.");
 create_exception!(_native, UsageError, CosimError, "A bad option or parameter.");
@@ -389,6 +391,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add_class::<Session>()?;
     m.add_class::<RunResult>()?;
+    muscles::register(m)?;
     m.add_function(wrap_pyfunction!(inspect, m)?)?;
     m.add("CosimError", py.get_type::<CosimError>())?;
     m.add("SimulationError", py.get_type::<SimulationError>())?;

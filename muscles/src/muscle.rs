@@ -1,0 +1,211 @@
+//! One muscle: its properties, curves and fixed-width pennation, and its rigid-tendon state
+//! from MTU length and speed.
+
+use crate::bezier::SmoothCurve;
+use crate::curves::{ActiveForceLength, FiberForceLength, ForceVelocity, TendonForceLength};
+use crate::thelen::ThelenCurves;
+
+/// SimTK::SignificantReal (machine epsilon to the 7/8).
+pub const SIGNIFICANT_REAL: f64 = 1.8189894035458617e-14;
+/// Below this `fiber_damping` Millard2012's fibre is undamped (OpenSim's threshold).
+pub const MIN_NONZERO_DAMPING: f64 = 0.001;
+
+/// The built curves of a Millard2012EquilibriumMuscle, after OpenSim's finalize adjustments.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MillardCurves {
+    pub active_force_length: ActiveForceLength,
+    pub force_velocity: ForceVelocity,
+    pub fiber_force_length: FiberForceLength,
+    pub tendon_force_length: TendonForceLength,
+    pub fal: SmoothCurve,
+    pub fv: SmoothCurve,
+    pub fv_inverse: SmoothCurve,
+    pub fpe: SmoothCurve,
+    pub fse: SmoothCurve,
+    pub fiber_damping: f64,
+}
+
+/// The curves of either supported muscle class.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Curves {
+    Millard(Box<MillardCurves>),
+    Thelen(ThelenCurves),
+}
+
+/// `MuscleFixedWidthPennationModel`: constant parallelogram height.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Pennation {
+    pub optimal_fiber_length: f64,
+    pub pennation_angle_at_optimal: f64,
+    pub maximum_pennation_angle: f64,
+    pub height: f64,
+    pub max_sin: f64,
+    pub min_fiber_length: f64,
+    pub min_fiber_length_along_tendon: f64,
+}
+
+impl Pennation {
+    pub fn new(lopt: f64, phi_opt: f64, phi_max: f64) -> Self {
+        let height = lopt * phi_opt.sin();
+        let max_sin = phi_max.sin();
+        let min = if phi_max > SIGNIFICANT_REAL { height / max_sin } else { lopt * 0.01 };
+        Pennation {
+            optimal_fiber_length: lopt,
+            pennation_angle_at_optimal: phi_opt,
+            maximum_pennation_angle: phi_max,
+            height,
+            max_sin,
+            min_fiber_length: min,
+            min_fiber_length_along_tendon: min * phi_max.cos(),
+        }
+    }
+
+    /// Pennation angle at fibre length `lce` (clamped at the maximum).
+    pub fn angle(&self, lce: f64) -> f64 {
+        if self.pennation_angle_at_optimal <= f64::EPSILON {
+            return 0.0;
+        }
+        if lce > self.min_fiber_length {
+            let s = self.height / lce;
+            if s < self.max_sin {
+                s.asin()
+            } else {
+                self.maximum_pennation_angle
+            }
+        } else {
+            self.maximum_pennation_angle
+        }
+    }
+
+    /// Fibre length from MTU length and tendon length.
+    pub fn fiber_length(&self, mtu_length: f64, tendon_length: f64) -> f64 {
+        let along = mtu_length - tendon_length;
+        if along >= self.min_fiber_length_along_tendon {
+            (self.height * self.height + along * along).sqrt()
+        } else {
+            self.min_fiber_length
+        }
+    }
+}
+
+/// A muscle as read from an `.osim` file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Muscle {
+    pub name: String,
+    /// `Millard2012EquilibriumMuscle` or `Thelen2003Muscle`.
+    pub class: String,
+    pub max_isometric_force: f64,
+    pub optimal_fiber_length: f64,
+    pub tendon_slack_length: f64,
+    pub pennation_angle_at_optimal: f64,
+    pub max_contraction_velocity: f64,
+    pub ignore_tendon_compliance: bool,
+    pub activation_time_constant: f64,
+    pub deactivation_time_constant: f64,
+    pub minimum_activation: f64,
+    /// Static optimization's bounds on the activation (`min_control`, `max_control`).
+    pub min_control: f64,
+    pub max_control: f64,
+    pub pennation: Pennation,
+    /// Below this fibre length the muscle produces no active force.
+    pub min_fiber_length: f64,
+    pub curves: Curves,
+}
+
+/// Rigid-tendon fibre state and forces at one MTU length and speed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FiberState {
+    pub fiber_length: f64,
+    pub fiber_velocity: f64,
+    pub norm_fiber_length: f64,
+    pub norm_fiber_velocity: f64,
+    pub pennation_angle: f64,
+    pub active_force_length: f64,
+    pub force_velocity: f64,
+    pub passive_force_length: f64,
+    /// Active fibre force along the tendon at the given activation (N).
+    pub active_force: f64,
+    /// Passive elastic (+ damping, Millard) fibre force along the tendon (N).
+    pub passive_force: f64,
+    /// Tendon force = active + passive along the tendon (N).
+    pub tendon_force: f64,
+}
+
+impl Muscle {
+    /// Activation clamped to [minimum_activation, 1], as the activation model clamps it.
+    pub fn clamp_activation(&self, a: f64) -> f64 {
+        a.clamp(self.minimum_activation, 1.0)
+    }
+
+    fn multipliers(&self, lce_n: f64, v_n: f64, a: f64) -> (f64, f64, f64) {
+        match &self.curves {
+            Curves::Millard(c) => (c.fal.value(lce_n), c.fv.value(v_n), c.fpe.value(lce_n)),
+            Curves::Thelen(t) => {
+                let fal = t.active_force_length(lce_n);
+                (fal, t.force_velocity(v_n, a, fal), t.passive_force_length(lce_n))
+            }
+        }
+    }
+
+    /// The rigid-tendon state: tendon at slack length, fibre length from the constant-thickness
+    /// pennation model, fibre velocity (MTU speed)·cos φ, forces at activation `activation`.
+    pub fn rigid_tendon_state(
+        &self,
+        mtu_length: f64,
+        mtu_speed: f64,
+        activation: f64,
+    ) -> FiberState {
+        let a = self.clamp_activation(activation);
+        let lce = self.pennation.fiber_length(mtu_length, self.tendon_slack_length);
+        let phi = self.pennation.angle(lce);
+        let vce = mtu_speed * phi.cos();
+        let lopt = self.optimal_fiber_length;
+        let (lce_n, v_n) = (lce / lopt, vce / (lopt * self.max_contraction_velocity));
+        let (fal, fv, fpe) = self.multipliers(lce_n, v_n, a);
+        let fiso = self.max_isometric_force;
+        let active =
+            if lce <= self.min_fiber_length { 0.0 } else { fiso * a * fal * fv * phi.cos() };
+        let damping = match &self.curves {
+            Curves::Millard(c) => fiso * c.fiber_damping * v_n,
+            Curves::Thelen(_) => 0.0,
+        };
+        let passive = (fiso * fpe + damping) * phi.cos();
+        FiberState {
+            fiber_length: lce,
+            fiber_velocity: vce,
+            norm_fiber_length: lce_n,
+            norm_fiber_velocity: v_n,
+            pennation_angle: phi,
+            active_force_length: fal,
+            force_velocity: fv,
+            passive_force_length: fpe,
+            active_force: active,
+            passive_force: passive,
+            tendon_force: active + passive,
+        }
+    }
+
+    /// The force per unit activation that OpenSim 4.6's StaticOptimization uses with
+    /// `use_muscle_physiology = true`: `calcInextensibleTendonActiveFiberForce(s, 1.0)`.
+    /// For Millard2012 this reproduces OpenSim's evaluation exactly, including that it takes the
+    /// pennation angle at the *normalized* fibre length (`calcActiveFiberForceAlongTendon`
+    /// passes `lceN` to `calcPennationAngle`). For Thelen2003 it is the rigid-tendon active
+    /// force at activation 1.
+    pub fn so_force_per_activation(&self, mtu_length: f64, mtu_speed: f64) -> f64 {
+        let lce = self.pennation.fiber_length(mtu_length, self.tendon_slack_length);
+        match &self.curves {
+            Curves::Millard(c) => {
+                let phi = self.pennation.angle(lce);
+                let vce = mtu_speed * phi.cos();
+                if lce <= self.min_fiber_length {
+                    return 0.0;
+                }
+                let lopt = self.optimal_fiber_length;
+                let (lce_n, v_n) = (lce / lopt, vce / (lopt * self.max_contraction_velocity));
+                let (fal, fv) = (c.fal.value(lce_n), c.fv.value(v_n));
+                self.max_isometric_force * fal * fv * self.pennation.angle(lce_n).cos()
+            }
+            Curves::Thelen(_) => self.rigid_tendon_state(mtu_length, mtu_speed, 1.0).active_force,
+        }
+    }
+}

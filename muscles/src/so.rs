@@ -1,0 +1,226 @@
+//! A dedicated solver for static optimization's quadratic program
+//!
+//! minimize Σ x_i²  subject to  A x = b,  lb ≤ x ≤ ub
+//!
+//! (n ≈ 86 bounded variables: muscle activations and reserve activations; m ≈ 6 equalities:
+//! one per driven coordinate). Because the Hessian is the identity, the dual is a smooth
+//! concave function of m multipliers y: x(y) = clamp(Aᵀy, lb, ub), ∇ = b − A x(y), and its
+//! generalized Hessian is −A_F A_Fᵀ over the variables strictly inside their bounds. A
+//! semi-smooth Newton method with an Armijo line search on the dual converges in a few
+//! m×m Cholesky solves; warm-started from the previous frame's multipliers it usually takes
+//! one or two. Every operation runs in a fixed order, so results are deterministic.
+
+/// One problem: A stored by columns (`a[i*m..(i+1)*m]` is variable i's column).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Qp {
+    pub m: usize,
+    pub a: Vec<f64>,
+    pub b: Vec<f64>,
+    pub lb: Vec<f64>,
+    pub ub: Vec<f64>,
+}
+
+/// The result: primal x, dual y (x = clamp(Aᵀy)), Newton iterations, max |A x − b|.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Solution {
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+    pub iterations: usize,
+    pub residual: f64,
+    pub converged: bool,
+}
+
+impl Qp {
+    /// The number of variables.
+    pub fn n(&self) -> usize {
+        self.lb.len()
+    }
+
+    fn column(&self, i: usize) -> &[f64] {
+        &self.a[i * self.m..(i + 1) * self.m]
+    }
+
+    /// Checks dimensions, finiteness and lb ≤ ub; the message names the offending entry.
+    pub fn check(&self) -> Result<(), String> {
+        let n = self.n();
+        if self.ub.len() != n || self.a.len() != n * self.m || self.b.len() != self.m {
+            return Err(format!(
+                "dimensions: {} lower bounds, {} upper bounds, {} matrix entries, {} right-hand sides for m = {}",
+                n,
+                self.ub.len(),
+                self.a.len(),
+                self.b.len(),
+                self.m
+            ));
+        }
+        if let Some(k) = self.a.iter().position(|v| !v.is_finite()) {
+            return Err(format!(
+                "matrix entry (row {}, column {}) is {}",
+                k % self.m,
+                k / self.m,
+                self.a[k]
+            ));
+        }
+        if let Some(j) = self.b.iter().position(|v| !v.is_finite()) {
+            return Err(format!("right-hand side {j} is {}", self.b[j]));
+        }
+        if let Some(i) = (0..n).find(|&i| !(self.lb[i] <= self.ub[i]) || self.lb[i].is_nan()) {
+            return Err(format!(
+                "variable {i}: lower bound {} above upper bound {}",
+                self.lb[i], self.ub[i]
+            ));
+        }
+        Ok(())
+    }
+
+    /// x(y) = clamp(Aᵀy), the dual value φ(y) = b·y − Σ (s_i x_i − x_i²/2) and r = b − A x.
+    fn primal(&self, y: &[f64], x: &mut [f64], r: &mut [f64]) -> f64 {
+        r.copy_from_slice(&self.b);
+        let mut phi = dot(&self.b, y);
+        for (i, xi) in x.iter_mut().enumerate() {
+            let col = self.column(i);
+            let s = dot(col, y);
+            *xi = s.clamp(self.lb[i], self.ub[i]);
+            phi -= s * *xi - 0.5 * *xi * *xi;
+            for (rj, cj) in r.iter_mut().zip(col) {
+                *rj -= cj * *xi;
+            }
+        }
+        phi
+    }
+
+    /// J = Σ_free a_i a_iᵀ (lower triangle, row-major m×m) plus a tiny ridge.
+    fn newton_matrix(&self, y: &[f64], jac: &mut [f64]) {
+        let m = self.m;
+        jac.iter_mut().for_each(|v| *v = 0.0);
+        for i in 0..self.n() {
+            let col = self.column(i);
+            let s = dot(col, y);
+            if s > self.lb[i] && s < self.ub[i] {
+                for p in 0..m {
+                    for q in 0..=p {
+                        jac[p * m + q] += col[p] * col[q];
+                    }
+                }
+            }
+        }
+        let scale = (0..m).map(|p| jac[p * m + p]).fold(0.0_f64, f64::max).max(1.0);
+        for p in 0..m {
+            jac[p * m + p] += 1e-13 * scale;
+        }
+    }
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(p, q)| p * q).sum()
+}
+
+/// Solves J d = r in place (J symmetric positive definite, lower triangle, row-major).
+fn cholesky_solve(jac: &mut [f64], m: usize, r: &mut [f64]) {
+    for p in 0..m {
+        for q in 0..=p {
+            let mut s = jac[p * m + q];
+            for k in 0..q {
+                s -= jac[p * m + k] * jac[q * m + k];
+            }
+            jac[p * m + q] =
+                if p == q { s.max(f64::MIN_POSITIVE).sqrt() } else { s / jac[q * m + q] };
+        }
+    }
+    for p in 0..m {
+        let s = r[p] - (0..p).map(|k| jac[p * m + k] * r[k]).sum::<f64>();
+        r[p] = s / jac[p * m + p];
+    }
+    for p in (0..m).rev() {
+        let s = r[p] - (p + 1..m).map(|k| jac[k * m + p] * r[k]).sum::<f64>();
+        r[p] = s / jac[p * m + p];
+    }
+}
+
+/// The solver with its work space and the last frame's multipliers (the warm start).
+#[derive(Clone, Debug, Default)]
+pub struct Solver {
+    warm: Vec<f64>,
+    pub tolerance: f64,
+    pub max_iterations: usize,
+}
+
+impl Solver {
+    /// Tolerance 1e-10 relative to 1 + max |b|, at most 100 Newton iterations.
+    pub fn new() -> Self {
+        Solver { warm: Vec::new(), tolerance: 1e-10, max_iterations: 100 }
+    }
+
+    /// Forgets the warm start.
+    pub fn reset(&mut self) {
+        self.warm.clear();
+    }
+
+    /// Solves `qp`, starting from the previous solution's multipliers when the sizes match.
+    pub fn solve(&mut self, qp: &Qp) -> Result<Solution, String> {
+        qp.check()?;
+        let (n, m) = (qp.n(), qp.m);
+        let mut y = if self.warm.len() == m { self.warm.clone() } else { vec![0.0; m] };
+        let (mut x, mut r) = (vec![0.0; n], vec![0.0; m]);
+        let (mut xt, mut rt, mut yt) = (vec![0.0; n], vec![0.0; m], vec![0.0; m]);
+        let (mut jac, mut d) = (vec![0.0; m * m], vec![0.0; m]);
+        let tol = self.tolerance * (1.0 + qp.b.iter().fold(0.0_f64, |a, v| a.max(v.abs())));
+        let mut phi = qp.primal(&y, &mut x, &mut r);
+        let mut iterations = 0;
+        while max_abs(&r) > tol && iterations < self.max_iterations {
+            iterations += 1;
+            qp.newton_matrix(&y, &mut jac);
+            d.copy_from_slice(&r);
+            cholesky_solve(&mut jac, m, &mut d);
+            let slope = dot(&r, &d);
+            let mut t = 1.0;
+            let mut accepted = false;
+            for _ in 0..60 {
+                for k in 0..m {
+                    yt[k] = y[k] + t * d[k];
+                }
+                let phi_t = qp.primal(&yt, &mut xt, &mut rt);
+                if phi_t >= phi + 1e-4 * t * slope || max_abs(&rt) <= tol {
+                    std::mem::swap(&mut y, &mut yt);
+                    std::mem::swap(&mut x, &mut xt);
+                    std::mem::swap(&mut r, &mut rt);
+                    phi = phi_t;
+                    accepted = true;
+                    break;
+                }
+                t *= 0.5;
+            }
+            if !accepted {
+                break;
+            }
+        }
+        let residual = max_abs(&r);
+        let converged = residual <= tol;
+        if converged {
+            self.warm.clone_from(&y);
+        } else {
+            self.warm.clear();
+        }
+        Ok(Solution { x, y, iterations, residual, converged })
+    }
+}
+
+fn max_abs(v: &[f64]) -> f64 {
+    v.iter().fold(0.0_f64, |a, x| a.max(x.abs()))
+}
+
+/// The KKT residual of (x, y) for `qp`: max of |A x − b|, the bound violations and
+/// |x − clamp(Aᵀy)| (stationarity with complementary, correctly signed bound multipliers).
+pub fn kkt_residual(qp: &Qp, x: &[f64], y: &[f64]) -> f64 {
+    let mut r = qp.b.clone();
+    let mut worst = 0.0_f64;
+    for (i, &xi) in x.iter().enumerate() {
+        let col = qp.column(i);
+        for (rj, cj) in r.iter_mut().zip(col) {
+            *rj -= cj * xi;
+        }
+        worst = worst.max((qp.lb[i] - xi).max(xi - qp.ub[i]).max(0.0));
+        worst = worst.max((xi - dot(col, y).clamp(qp.lb[i], qp.ub[i])).abs());
+    }
+    worst.max(max_abs(&r))
+}

@@ -1,0 +1,144 @@
+//! OpenSim 4.6's StaticOptimization problem (activation exponent 2, `use_muscle_physiology`
+//! true) on given moment arms, MTU lengths and speeds:
+//!
+//! minimize Σ a_i² + Σ e_j²  subject to  Σ_i a_i F_i(l_i, v_i) r_ij + e_j f_j = τ_j,
+//! min_control_i ≤ a_i ≤ max_control_i,
+//!
+//! with F_i the force per unit activation OpenSim takes
+//! ([`Muscle::so_force_per_activation`]), one `CoordinateActuator` reserve per coordinate
+//! (optimal force f_j, 1 N·m by default, unbounded by default) whose activation e_j is in the
+//! same cost, and — as in OpenSim, where every muscle's actuation is overridden by a·F_i —
+//! no passive fibre force.
+
+use crate::so::{Qp, Solver};
+use crate::Muscle;
+
+/// The solution of one frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    pub activations: Vec<f64>,
+    /// Muscle (tendon) forces a_i·F_i (N).
+    pub forces: Vec<f64>,
+    /// Reserve torques e_j·f_j (N·m).
+    pub reserves: Vec<f64>,
+    /// Σ a_i² over the muscles.
+    pub effort: f64,
+    pub iterations: usize,
+    /// max_j |Σ_i a_i F_i r_ij + e_j f_j − τ_j| (N·m).
+    pub residual: f64,
+}
+
+/// Static optimization over a fixed muscle set and coordinate count, warm-started across frames.
+pub struct StaticOptimization {
+    bounds: Vec<(f64, f64)>,
+    pub reserve_optimal_force: Vec<f64>,
+    pub reserve_bounds: Vec<(f64, f64)>,
+    qp: Qp,
+    force: Vec<f64>,
+    solver: Solver,
+}
+
+impl StaticOptimization {
+    /// The problem for `muscles` and `coordinates` driven coordinates, reserves of 1 N·m.
+    pub fn new(muscles: &[Muscle], coordinates: usize) -> Self {
+        StaticOptimization {
+            bounds: muscles.iter().map(|m| (m.min_control, m.max_control)).collect(),
+            reserve_optimal_force: vec![1.0; coordinates],
+            reserve_bounds: vec![(f64::NEG_INFINITY, f64::INFINITY); coordinates],
+            qp: Qp { m: coordinates, a: Vec::new(), b: Vec::new(), lb: Vec::new(), ub: Vec::new() },
+            force: vec![0.0; muscles.len()],
+            solver: Solver::new(),
+        }
+    }
+
+    /// Forgets the warm start.
+    pub fn reset(&mut self) {
+        self.solver.reset();
+    }
+
+    /// Solves one frame. `moment_arms[j * n_muscles + i]` is muscle i's moment arm about
+    /// coordinate j (m), `tau[j]` the generalized force to produce (N·m); `lengths`, `speeds`
+    /// are the MTU lengths (m) and lengthening speeds (m/s).
+    pub fn solve(
+        &mut self,
+        muscles: &[Muscle],
+        moment_arms: &[f64],
+        tau: &[f64],
+        lengths: &[f64],
+        speeds: &[f64],
+    ) -> Result<Frame, String> {
+        let (nm, nc) = (self.bounds.len(), self.qp.m);
+        if muscles.len() != nm || moment_arms.len() != nm * nc || tau.len() != nc {
+            return Err(format!(
+                "static optimization: {} muscles, {} moment arms and {} torques for {nm} muscles and {nc} coordinates",
+                muscles.len(),
+                moment_arms.len(),
+                tau.len()
+            ));
+        }
+        if lengths.len() != nm || speeds.len() != nm {
+            return Err(format!(
+                "static optimization: {} lengths, {} speeds for {nm} muscles",
+                lengths.len(),
+                speeds.len()
+            ));
+        }
+        self.fill(muscles, moment_arms, tau, lengths, speeds)?;
+        let sol = self.solver.solve(&self.qp)?;
+        if !sol.converged {
+            return Err(format!(
+                "static optimization did not converge: residual {:.3e} N·m",
+                sol.residual
+            ));
+        }
+        let activations = sol.x[..nm].to_vec();
+        let forces = activations.iter().zip(&self.force).map(|(a, f)| a * f).collect();
+        let reserves =
+            sol.x[nm..].iter().zip(&self.reserve_optimal_force).map(|(e, f)| e * f).collect();
+        let effort = activations.iter().map(|a| a * a).sum();
+        Ok(Frame {
+            activations,
+            forces,
+            reserves,
+            effort,
+            iterations: sol.iterations,
+            residual: sol.residual,
+        })
+    }
+
+    fn fill(
+        &mut self,
+        muscles: &[Muscle],
+        r: &[f64],
+        tau: &[f64],
+        lengths: &[f64],
+        speeds: &[f64],
+    ) -> Result<(), String> {
+        let (nm, nc) = (self.bounds.len(), self.qp.m);
+        let qp = &mut self.qp;
+        qp.a.clear();
+        qp.lb.clear();
+        qp.ub.clear();
+        for (i, m) in muscles.iter().enumerate() {
+            let f = m.so_force_per_activation(lengths[i], speeds[i]);
+            if !f.is_finite() {
+                return Err(format!(
+                    "muscle {}: force {f} at length {} m, speed {} m/s",
+                    m.name, lengths[i], speeds[i]
+                ));
+            }
+            self.force[i] = f;
+            qp.a.extend((0..nc).map(|j| f * r[j * nm + i]));
+            qp.lb.push(self.bounds[i].0);
+            qp.ub.push(self.bounds[i].1);
+        }
+        for j in 0..nc {
+            qp.a.extend((0..nc).map(|k| if k == j { self.reserve_optimal_force[j] } else { 0.0 }));
+            qp.lb.push(self.reserve_bounds[j].0);
+            qp.ub.push(self.reserve_bounds[j].1);
+        }
+        qp.b.clear();
+        qp.b.extend_from_slice(tau);
+        Ok(())
+    }
+}
