@@ -2,8 +2,7 @@
 //! a smooth sequence of frames (torques and forces varying as along a gait cycle), warm-started
 //! and cold, with clarabel on the same frames in the same run as the peer. Run with
 //! `cargo test --release -p exo-muscles --test so_bench -- --ignored --nocapture`; the plain
-//! test run checks a short sequence against the 100 µs target with a wide margin for debug
-//! builds and a loaded machine.
+//! test run counts the Newton iterations per frame on a short sequence.
 
 mod common;
 
@@ -58,12 +57,28 @@ fn measure(frames: &[Qp], with_clarabel: bool) -> (f64, f64, f64) {
     (warm, cold, clar)
 }
 
+/// Newton iterations per frame over the sequence, warm-started and cold.
+fn iterations(frames: &[Qp]) -> (f64, f64) {
+    let mut solver = Solver::new();
+    let warm: usize = frames.iter().map(|q| solver.solve(q).unwrap().iterations).sum();
+    let cold: usize = frames
+        .iter()
+        .map(|q| {
+            solver.reset();
+            solver.solve(q).unwrap().iterations
+        })
+        .sum();
+    (warm as f64 / frames.len() as f64, cold as f64 / frames.len() as f64)
+}
+
+/// The cost of a frame is a few m×m Newton solves: counted (deterministic, unlike time on a
+/// shared machine), warm starts at most 2.5 on average, cold at most 8.
 #[test]
-fn a_frame_takes_well_under_a_millisecond() {
+fn a_frame_takes_a_few_newton_steps() {
     let frames = gait_frames(200);
-    let (warm, cold, _) = measure(&frames, false);
-    println!("static optimization, 80 muscles + 6 reserves: warm {warm:.1} µs/frame, cold {cold:.1} µs/frame");
-    assert!(warm < 1000.0 && cold < 2000.0, "warm {warm} µs, cold {cold} µs");
+    let (warm, cold) = iterations(&frames);
+    println!("Newton iterations per frame: warm {warm:.2}, cold {cold:.2}");
+    assert!(warm <= 2.5 && cold <= 8.0, "warm {warm}, cold {cold}");
 }
 
 #[test]

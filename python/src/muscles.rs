@@ -2,11 +2,13 @@
 //! `.osim` file, their curves, rigid-tendon state, static optimization and activation dynamics.
 
 use exo_muscles::activation::ActivationDynamics;
+use exo_muscles::metabolics::{self, Bhargava2004, MuscleConstants, MuscleState, Umberger2010};
 use exo_muscles::static_opt::StaticOptimization;
 use exo_muscles::{Curves, Muscle, MuscleSet};
 use pyo3::exceptions::{PyKeyError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use std::collections::HashMap;
 use std::path::PathBuf;
 
 /// The muscles of an `.osim` file (Millard2012EquilibriumMuscle, Thelen2003Muscle).
@@ -182,6 +184,40 @@ impl Muscles {
         dynamics
             .step(activation, excitation, dt, substeps)
             .map_err(|e| PyValueError::new_err(format!("muscle {name}: {e}")))
+    }
+
+    /// Metabolic rates (W) of muscle `name`, (Umberger 2010, Bhargava 2004) with OpenSim's
+    /// probes' defaults. `state` holds excitation, activation, norm_fiber_length,
+    /// fiber_velocity (m/s), active_fiber_force and passive_fiber_force (N, along the fibre)
+    /// and active_force_length.
+    #[pyo3(signature = (name, state, ratio_slow_twitch_fibers = 0.5))]
+    fn metabolic_rates(
+        &self,
+        name: &str,
+        state: HashMap<String, f64>,
+        ratio_slow_twitch_fibers: f64,
+    ) -> PyResult<(f64, f64)> {
+        let m = self.muscle(name)?;
+        let get = |k: &str| {
+            state.get(k).copied().ok_or_else(|| PyKeyError::new_err(format!("state has no {k}")))
+        };
+        let s = MuscleState {
+            excitation: get("excitation")?,
+            activation: get("activation")?,
+            norm_fiber_length: get("norm_fiber_length")?,
+            fiber_velocity: get("fiber_velocity")?,
+            active_fiber_force: get("active_fiber_force")?,
+            passive_fiber_force: get("passive_fiber_force")?,
+            active_force_length: get("active_force_length")?,
+        };
+        let c = MuscleConstants { ratio_slow_twitch_fibers, ..MuscleConstants::of(m) };
+        Ok((Umberger2010::default().rate(&c, &s), Bhargava2004::default().rate(&c, &s)))
+    }
+
+    /// The probes' default basal rate (W) for a body mass (kg).
+    #[staticmethod]
+    fn basal_rate(body_mass: f64) -> f64 {
+        metabolics::basal_rate(body_mass)
     }
 
     /// da/dt of muscle `name` (OpenSim's first-order activation dynamics).

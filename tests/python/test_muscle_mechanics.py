@@ -146,3 +146,71 @@ def test_reader_refuses_other_muscle_classes(tmp_path):
     skipped = Muscles(bad, skip_unsupported=True)
     assert skipped.skipped == [("hamstrings_r", "RigidTendonMuscle")]
     assert "hamstrings_r" not in skipped.names and len(skipped.names) == 17
+
+
+def probe_model(model_file):
+    """The model with both metabolic probes over every muscle, per-muscle outputs on."""
+    model = opensim.Model(str(OSIM / model_file))
+    umb = opensim.Umberger2010MuscleMetabolicsProbe(True, True, True, True)
+    bha = opensim.Bhargava2004MuscleMetabolicsProbe(True, True, True, True, True)
+    for probe in (umb, bha):
+        probe.set_report_total_metabolics_only(False)
+    muscles = model.getMuscles()
+    for i in range(muscles.getSize()):
+        umb.addMuscle(muscles.get(i).getName(), 0.5)
+        bha.addMuscle(muscles.get(i).getName(), 0.5, 40.0, 133.0, 74.0, 111.0)
+    model.addProbe(umb)
+    model.addProbe(bha)
+    return model, umb, bha
+
+
+def test_metabolic_rates_match_opensim_probes():
+    """Umberger2010 and Bhargava2004 per muscle and in total (with the basal rate) against
+    OpenSim's probes on the same muscle states: random poses, speeds, activations, excitations
+    and fibre lengths (concentric and eccentric, short and long fibres)."""
+    model, umb, bha = probe_model("gait10dof18musc.osim")
+    state = model.initSystem()
+    ours = Muscles(OSIM / "gait10dof18musc.osim")
+    muscles = model.getMuscles()
+    rng = np.random.default_rng(3)
+    seen = set()
+    for s in random_states(model, state, 8, seed=11):
+        controls = model.updControls(s)
+        for i in range(muscles.getSize()):
+            m = opensim.Millard2012EquilibriumMuscle.safeDownCast(muscles.get(i))
+            m.setActivation(s, rng.uniform(0.02, 1.0))
+            m.setFiberLength(s, rng.uniform(0.6, 1.5) * m.getOptimalFiberLength())
+            controls.set(i, rng.uniform(0.0, 1.0))
+        model.setControls(s, controls)
+        model.realizeDynamics(s)
+        ref_u, ref_b = umb.getProbeOutputs(s), bha.getProbeOutputs(s)
+        total_u = total_b = ours.basal_rate(model.getTotalMass(s))
+        for i in range(muscles.getSize()):
+            m = muscles.get(i)
+            st = dict(excitation=m.getControl(s), activation=m.getActivation(s),
+                      norm_fiber_length=m.getNormalizedFiberLength(s), fiber_velocity=m.getFiberVelocity(s),
+                      active_fiber_force=m.getActiveFiberForce(s), passive_fiber_force=m.getPassiveFiberForce(s),
+                      active_force_length=m.getActiveForceLengthMultiplier(s))
+            seen.add((st["fiber_velocity"] > 0, st["norm_fiber_length"] > 1))
+            u, b = ours.metabolic_rates(m.getName(), st)
+            assert u == pytest.approx(ref_u.get(i + 2), rel=0.01, abs=1e-9), f"{m.getName()} Umberger"
+            assert b == pytest.approx(ref_b.get(i + 2), rel=0.01, abs=1e-9), f"{m.getName()} Bhargava"
+            total_u, total_b = total_u + u, total_b + b
+        assert total_u == pytest.approx(ref_u.get(0), rel=0.01)
+        assert total_b == pytest.approx(ref_b.get(0), rel=0.01)
+    assert len(seen) == 4, f"states cover concentric/eccentric x short/long fibres: {seen}"
+
+
+def test_activation_dynamics_match_opensim():
+    """First-order activation dynamics with each muscle's own time constants, against
+    OpenSim's MuscleFirstOrderActivationDynamicModel."""
+    for model_file in ["gait10dof18musc.osim", "gait2392_thelen2003muscle.osim"]:
+        model, _ = load(model_file)
+        ours = Muscles(OSIM / model_file)
+        for i in range(model.getMuscles().getSize()):
+            m = model.getMuscles().get(i)
+            p = ours.properties(m.getName())
+            ref = opensim.MuscleFirstOrderActivationDynamicModel(
+                p["activation_time_constant"], p["deactivation_time_constant"], p["minimum_activation"], "act")
+            for a, u in [(0.02, 0.9), (0.5, 0.1), (0.8, 0.8), (0.3, 1.0), (0.0, 0.0)]:
+                assert ours.activation_derivative(m.getName(), a, u) == pytest.approx(ref.calcDerivative(a, u), rel=1e-12)
