@@ -2,6 +2,8 @@
 gait10dof18musc (Millard2012EquilibriumMuscle) and gait2392 (Thelen2003Muscle) on a grid, and
 the force per unit activation StaticOptimization uses (calcInextensibleTendonActiveFiberForce)
 at random poses and speeds."""
+import pathlib
+
 import numpy as np
 import opensim
 import pytest
@@ -214,3 +216,103 @@ def test_activation_dynamics_match_opensim():
                 p["activation_time_constant"], p["deactivation_time_constant"], p["minimum_activation"], "act")
             for a, u in [(0.02, 0.9), (0.5, 0.1), (0.8, 0.8), (0.3, 1.0), (0.0, 0.0)]:
                 assert ours.activation_derivative(m.getName(), a, u) == pytest.approx(ref.calcDerivative(a, u), rel=1e-12)
+
+
+SIX = ["hip_flexion_r", "knee_angle_r", "ankle_angle_r", "hip_flexion_l", "knee_angle_l", "ankle_angle_l"]
+
+
+def read_sto(path):
+    """An OpenSim .sto file as (column names, rows)."""
+    lines = pathlib.Path(path).read_text().splitlines()
+    k = next(i for i, line in enumerate(lines) if line.strip() == "endheader")
+    names = lines[k + 1].split("\t")
+    rows = [[float(v) for v in line.split()] for line in lines[k + 2:] if line.strip()]
+    return [n.strip() for n in names], np.array(rows)
+
+
+def run_opensim_static_optimization(model, state, out, t0, t1):
+    """OpenSim's StaticOptimization tool (AnalyzeTool) over [t0, t1] of the gait motion, with a
+    StatesReporter so that the states it used can be read back."""
+    mot = OSIM / "subject01_walk1_ik_for_rajagopal.mot"
+    tool = opensim.AnalyzeTool()
+    tool.setName("so")
+    tool.setModel(model)
+    tool.setCoordinatesFileName(str(mot))
+    tool.setInitialTime(t0)
+    tool.setFinalTime(t1)
+    tool.setResultsDir(str(out))
+    so = opensim.StaticOptimization()
+    so.setStartTime(t0)
+    so.setEndTime(t1)
+    so.setUseMusclePhysiology(True)
+    so.setActivationExponent(2)
+    so.setConvergenceCriterion(1e-10)
+    so.setMaxIterations(1000)
+    tool.getAnalysisSet().cloneAndAppend(so)
+    reporter = opensim.StatesReporter()
+    reporter.setStartTime(t0)
+    reporter.setEndTime(t1)
+    tool.getAnalysisSet().cloneAndAppend(reporter)
+    tool.setStatesFromMotion(state, opensim.Storage(str(mot)), True)
+    tool.addAnalysisSetToModel()
+    tool.run()
+    return read_sto(out / "so_StaticOptimization_activation.sto"), read_sto(out / "so_StatesReporter_states.sto")
+
+
+def rajagopal_six_free():
+    """Rajagopal2016 with every coordinate but the six sagittal leg joints (and the coupled
+    patellae) locked at its default, and a CoordinateActuator reserve of optimal force 1 N·m,
+    unbounded, on each of the six."""
+    model = opensim.Model(str(OSIM / "Rajagopal2016.osim"))
+    coords = model.getCoordinateSet()
+    for i in range(coords.getSize()):
+        c = coords.get(i)
+        if c.getName() not in SIX and not c.getName().endswith("_beta"):
+            c.set_locked(True)
+    for name in SIX:
+        reserve = opensim.CoordinateActuator(name)
+        reserve.setName("reserve_" + name)
+        reserve.setOptimalForce(1.0)
+        reserve.setMinControl(-np.inf)
+        reserve.setMaxControl(np.inf)
+        model.addForce(reserve)
+    model.finalizeConnections()
+    return model, model.initSystem()
+
+
+def test_static_optimization_matches_opensim_tool(tmp_path):
+    """Our solver on OpenSim's own lengths, speeds and moment arms (computeMomentArm) at the
+    states OpenSim's StaticOptimization used, against the tool's activations and reserves.
+    The tool solves acceleration constraints, equivalent (the other coordinates locked) to
+    Σ a_i F_i r_ij + e_j = τ_j; τ_j is taken from the tool's own optimum through that equation,
+    so the test checks the same problem (forces per activation, bounds, reserves in the cost)
+    reaches the same optimum."""
+    model, state = rajagopal_six_free()
+    (anames, acts), (snames, states) = run_opensim_static_optimization(model, state, tmp_path, 0.6, 0.7)
+    ours = Muscles(OSIM / "Rajagopal2016.osim")
+    muscles = model.getMuscles()
+    names = [muscles.get(i).getName() for i in range(muscles.getSize())]
+    coords = [model.getCoordinateSet().get(n) for n in SIX]
+    col = {n: k for k, n in enumerate(anames)}
+    d_act, d_res = [], []
+    for row, srow in zip(acts, states):
+        assert abs(row[0] - srow[0]) < 1e-9
+        for k, n in enumerate(snames[1:], start=1):
+            if n.endswith("/value") or n.endswith("/speed"):
+                model.setStateVariableValue(state, n, srow[k])
+        model.realizeVelocity(state)
+        lengths = [muscles.get(i).getLength(state) for i in range(len(names))]
+        speeds = [muscles.get(i).getLengtheningSpeed(state) for i in range(len(names))]
+        arms = [[muscles.get(i).computeMomentArm(state, c) for i in range(len(names))] for c in coords]
+        force = [ours.so_force(n, lengths[i], speeds[i]) for i, n in enumerate(names)]
+        a_ref = np.array([row[col[n]] for n in names])
+        e_ref = np.array([row[col["reserve_" + c]] for c in SIX])
+        tau = [float(np.dot(a_ref * force, arms[j]) + e_ref[j]) for j in range(6)]
+        got = ours.static_optimization(arms, tau, lengths, speeds)
+        d_act.append(np.array(got["activations"]) - a_ref)
+        d_res.append(np.array(got["reserves"]) - e_ref)
+    d_act, d_res = np.array(d_act), np.array(d_res)
+    assert len(d_act) >= 5
+    assert np.sqrt(np.mean(d_act ** 2)) <= 0.01 and np.max(np.abs(d_act)) <= 0.05, \
+        f"activations: RMS {np.sqrt(np.mean(d_act ** 2)):.2e}, max {np.max(np.abs(d_act)):.2e}"
+    assert np.max(np.abs(d_res)) <= 0.1, f"reserves differ by up to {np.max(np.abs(d_res)):.3f} N·m"
