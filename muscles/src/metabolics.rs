@@ -22,6 +22,21 @@ pub struct MuscleState {
     pub active_force_length: f64,
 }
 
+impl MuscleState {
+    /// The probes' inputs from a rigid-tendon state at an excitation and activation.
+    pub fn of(fiber: &crate::FiberState, excitation: f64, activation: f64) -> Self {
+        MuscleState {
+            excitation,
+            activation,
+            norm_fiber_length: fiber.norm_fiber_length,
+            fiber_velocity: fiber.fiber_velocity,
+            active_fiber_force: fiber.active_fiber_force,
+            passive_fiber_force: fiber.passive_fiber_force,
+            active_force_length: fiber.active_force_length,
+        }
+    }
+}
+
 /// The muscle's constants the probes use.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MuscleConstants {

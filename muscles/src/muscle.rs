@@ -123,12 +123,18 @@ pub struct FiberState {
     pub active_force_length: f64,
     pub force_velocity: f64,
     pub passive_force_length: f64,
-    /// Active fibre force along the tendon at the given activation (N).
+    /// Active fibre force along the fibre at the (clamped) activation (N).
+    pub active_fiber_force: f64,
+    /// Passive elastic (+ damping, Millard) fibre force along the fibre (N).
+    pub passive_fiber_force: f64,
+    /// The active fibre force along the tendon (N).
     pub active_force: f64,
-    /// Passive elastic (+ damping, Millard) fibre force along the tendon (N).
+    /// The passive fibre force along the tendon (N).
     pub passive_force: f64,
     /// Tendon force = active + passive along the tendon (N).
     pub tendon_force: f64,
+    /// The fibre is at its minimum length and not lengthening: no force, no velocity.
+    pub clamped: bool,
 }
 
 impl Muscle {
@@ -147,8 +153,12 @@ impl Muscle {
         }
     }
 
-    /// The rigid-tendon state: tendon at slack length, fibre length from the constant-thickness
-    /// pennation model, fibre velocity (MTU speed)·cos φ, forces at activation `activation`.
+    /// The rigid-tendon state as Millard2012 computes it with `ignore_tendon_compliance`:
+    /// tendon at slack length, fibre length from the constant-thickness pennation model
+    /// (clamped at the minimum fibre length), fibre velocity (MTU speed)·cos φ (zero when the
+    /// clamped fibre leaves the tendon slack), force-velocity from the normalized velocity;
+    /// a clamped fibre (at its minimum length and shortening) carries no force, and a negative
+    /// total fibre force is cancelled by the damping force.
     pub fn rigid_tendon_state(
         &self,
         mtu_length: f64,
@@ -156,20 +166,34 @@ impl Muscle {
         activation: f64,
     ) -> FiberState {
         let a = self.clamp_activation(activation);
-        let lce = self.pennation.fiber_length(mtu_length, self.tendon_slack_length);
+        let lce = self
+            .pennation
+            .fiber_length(mtu_length, self.tendon_slack_length)
+            .max(self.min_fiber_length);
         let phi = self.pennation.angle(lce);
-        let vce = mtu_speed * phi.cos();
         let lopt = self.optimal_fiber_length;
+        let buckling = mtu_length - lce * phi.cos() < self.tendon_slack_length - SIGNIFICANT_REAL;
+        let mut vce = if buckling { 0.0 } else { mtu_speed * phi.cos() };
+        let clamped = (lce <= self.min_fiber_length && vce <= 0.0) || lce < self.min_fiber_length;
+        if clamped {
+            vce = 0.0;
+        }
         let (lce_n, v_n) = (lce / lopt, vce / (lopt * self.max_contraction_velocity));
-        let (fal, fv, fpe) = self.multipliers(lce_n, v_n, a);
+        let (fal, mut fv, fpe) = self.multipliers(lce_n, v_n, a);
+        if buckling || clamped {
+            fv = 1.0;
+        }
         let fiso = self.max_isometric_force;
-        let active =
-            if lce <= self.min_fiber_length { 0.0 } else { fiso * a * fal * fv * phi.cos() };
-        let damping = match &self.curves {
-            Curves::Millard(c) => fiso * c.fiber_damping * v_n,
+        let beta = match &self.curves {
+            Curves::Millard(c) => c.fiber_damping,
             Curves::Thelen(_) => 0.0,
         };
-        let passive = (fiso * fpe + damping) * phi.cos();
+        let (active, mut passive) =
+            if clamped { (0.0, 0.0) } else { (fiso * a * fal * fv, fiso * (fpe + beta * v_n)) };
+        if active + passive < 0.0 {
+            passive = -active;
+        }
+        let cos = phi.cos();
         FiberState {
             fiber_length: lce,
             fiber_velocity: vce,
@@ -179,9 +203,12 @@ impl Muscle {
             active_force_length: fal,
             force_velocity: fv,
             passive_force_length: fpe,
-            active_force: active,
-            passive_force: passive,
-            tendon_force: active + passive,
+            active_fiber_force: active,
+            passive_fiber_force: passive,
+            active_force: active * cos,
+            passive_force: passive * cos,
+            tendon_force: (active + passive) * cos,
+            clamped,
         }
     }
 

@@ -140,3 +140,17 @@ fn activation_rises_faster_than_it_falls_and_refuses_nan() {
         "excitation clamped to 1"
     );
 }
+
+#[test]
+fn a_fibre_at_its_minimum_length_carries_no_force() {
+    let raj = MuscleSet::from_file(&osim("Rajagopal2016.osim"), false).unwrap();
+    let m = raj.muscles.iter().find(|m| m.ignore_tendon_compliance).unwrap();
+    let short = m.tendon_slack_length + 0.1 * m.min_fiber_length;
+    let s = m.rigid_tendon_state(short, -0.2, 1.0);
+    assert!(s.clamped && s.fiber_length == m.min_fiber_length);
+    assert_eq!((s.fiber_velocity, s.tendon_force, s.force_velocity), (0.0, 0.0, 1.0));
+    // Lengthening fast at a long fibre: the damping force adds to the passive force.
+    let long = m.tendon_slack_length + 1.2 * m.optimal_fiber_length;
+    let (slow, fast) = (m.rigid_tendon_state(long, 0.0, 0.5), m.rigid_tendon_state(long, 0.5, 0.5));
+    assert!(!fast.clamped && fast.passive_fiber_force > slow.passive_fiber_force);
+}

@@ -119,6 +119,8 @@ impl Muscles {
                 ("active_force_length", s.active_force_length),
                 ("force_velocity", s.force_velocity),
                 ("passive_force_length", s.passive_force_length),
+                ("active_fiber_force", s.active_fiber_force),
+                ("passive_fiber_force", s.passive_fiber_force),
                 ("active_force", s.active_force),
                 ("passive_force", s.passive_force),
                 ("tendon_force", s.tendon_force),

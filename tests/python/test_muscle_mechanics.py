@@ -316,3 +316,49 @@ def test_static_optimization_matches_opensim_tool(tmp_path):
     assert np.sqrt(np.mean(d_act ** 2)) <= 0.01 and np.max(np.abs(d_act)) <= 0.05, \
         f"activations: RMS {np.sqrt(np.mean(d_act ** 2)):.2e}, max {np.max(np.abs(d_act)):.2e}"
     assert np.max(np.abs(d_res)) <= 0.1, f"reserves differ by up to {np.max(np.abs(d_res)):.3f} N·m"
+
+
+def test_rigid_tendon_state_and_its_metabolics_match_opensim():
+    """Rajagopal2016's rigid-tendon muscles (ignore_tendon_compliance): fibre length, velocity,
+    pennation, active and passive fibre force and tendon force from MTU length and speed, and
+    both metabolic rates from that state, against OpenSim's muscle and probes at random poses,
+    speeds, activations and excitations."""
+    model = opensim.Model(str(OSIM / "Rajagopal2016.osim"))
+    umb = opensim.Umberger2010MuscleMetabolicsProbe(True, True, True, True)
+    bha = opensim.Bhargava2004MuscleMetabolicsProbe(True, True, True, True, True)
+    muscles = model.getMuscles()
+    rigid = [i for i in range(muscles.getSize()) if muscles.get(i).get_ignore_tendon_compliance()]
+    assert len(rigid) == 34
+    for probe in (umb, bha):
+        probe.set_report_total_metabolics_only(False)
+    for i in rigid:
+        umb.addMuscle(muscles.get(i).getName(), 0.5)
+        bha.addMuscle(muscles.get(i).getName(), 0.5, 40.0, 133.0, 74.0, 111.0)
+    model.addProbe(umb)
+    model.addProbe(bha)
+    state = model.initSystem()
+    ours = Muscles(OSIM / "Rajagopal2016.osim")
+    rng = np.random.default_rng(5)
+    checks = [("fiber_length", "getFiberLength"), ("fiber_velocity", "getFiberVelocity"),
+              ("pennation_angle", "getPennationAngle"), ("active_fiber_force", "getActiveFiberForce"),
+              ("passive_fiber_force", "getPassiveFiberForce"), ("tendon_force", "getTendonForce")]
+    for s in random_states(model, state, 6, seed=13):
+        controls = model.updControls(s)
+        for i in rigid:
+            opensim.Millard2012EquilibriumMuscle.safeDownCast(muscles.get(i)).setActivation(s, rng.uniform(0.0, 1.0))
+        for i in range(muscles.getSize()):
+            controls.set(i, rng.uniform(0.0, 1.0))
+        model.setControls(s, controls)
+        model.realizeDynamics(s)
+        ref_u, ref_b = umb.getProbeOutputs(s), bha.getProbeOutputs(s)
+        for k, i in enumerate(rigid):
+            m = muscles.get(i)
+            a, u = m.getActivation(s), m.getControl(s)
+            st = ours.rigid_tendon(m.getName(), m.getLength(s), m.getLengtheningSpeed(s), a)
+            for key, getter in checks:
+                ref = getattr(m, getter)(s)
+                assert st[key] == pytest.approx(ref, rel=1e-9, abs=1e-9), f"{m.getName()} {key}"
+            st.update(excitation=u, activation=a)
+            rate_u, rate_b = ours.metabolic_rates(m.getName(), st)
+            assert rate_u == pytest.approx(ref_u.get(k + 2), rel=0.01, abs=1e-6), f"{m.getName()} Umberger"
+            assert rate_b == pytest.approx(ref_b.get(k + 2), rel=0.01, abs=1e-6), f"{m.getName()} Bhargava"
