@@ -111,7 +111,8 @@ def test_so_force_per_activation_matches_opensim(model_file):
 
 def test_thelen_curves_match_opensim():
     """gait2392's Thelen2003Muscle curves through OpenSim's own muscle state: fibre length set,
-    the multipliers and the tendon force read back."""
+    the multipliers and the tendon force read back; the force-velocity multiplier at the fibre
+    velocity OpenSim derives from the equilibrium (Thelen's velocity law, inverted here)."""
     model, state = load("gait2392_thelen2003muscle.osim")
     ours = Muscles(OSIM / "gait2392_thelen2003muscle.osim")
     muscles = model.getMuscles()
@@ -119,7 +120,7 @@ def test_thelen_curves_match_opensim():
     for i in range(muscles.getSize()):
         m = opensim.Thelen2003Muscle.safeDownCast(muscles.get(i))
         name, lopt = m.getName(), m.getOptimalFiberLength()
-        fal, fpe, fse, fal_ref, fpe_ref, fse_ref = [], [], [], [], [], []
+        fal, fpe, fse, fal_ref, fpe_ref, fse_ref, fv, fv_ref = [], [], [], [], [], [], [], []
         for lce_n in np.linspace(0.5, 1.6, 12):
             m.setActivation(state, 0.5)
             m.setFiberLength(state, lce_n * lopt)
@@ -131,9 +132,15 @@ def test_thelen_curves_match_opensim():
             fpe_ref.append(m.getPassiveForceMultiplier(state))
             fse.append(ours.curve(name, "tendon_force_length", [m.getTendonLength(state) / m.getTendonSlackLength()])[0])
             fse_ref.append(m.getTendonForce(state) / m.getMaxIsometricForce())
+            v_n = m.getNormalizedFiberVelocity(state)
+            if v_n != 0.0:  # 0 where OpenSim clamps the fibre state
+                fv.append(ours.curve(name, "force_velocity", [v_n], activation=m.getActivation(state))[0])
+                fv_ref.append(m.getForceVelocityMultiplier(state))
         close(fal, fal_ref, f"{name} active_force_length")
         close(fpe, fpe_ref, f"{name} fiber_force_length")
         close(fse, fse_ref, f"{name} tendon_force_length")
+        assert len(fv) >= 6
+        close(fv, fv_ref, f"{name} force_velocity")
 
 
 def test_reader_refuses_other_muscle_classes(tmp_path):
