@@ -53,3 +53,10 @@ impl ActivationDynamics {
         Ok(a)
     }
 }
+
+/// The excitation a velocity-dependent stretch reflex adds (spasticity, Lance's definition):
+/// `gain · max(0, v_N − threshold)` for normalized fibre lengthening velocity `v_N` (in max
+/// contraction velocities). The total excitation is clamped to [0, 1] by [`ActivationDynamics::step`].
+pub fn stretch_reflex(gain: f64, threshold: f64, norm_fiber_velocity: f64) -> f64 {
+    gain * (norm_fiber_velocity - threshold).max(0.0)
+}

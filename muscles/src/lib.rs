@@ -10,6 +10,7 @@
 pub mod activation;
 pub mod bezier;
 pub mod curves;
+pub mod frame;
 pub mod metabolics;
 pub mod muscle;
 pub mod osim;

@@ -138,6 +138,47 @@ pub struct FiberState {
 }
 
 impl Muscle {
+    /// The muscle with a scaled strength (max isometric force) and optimal fibre length (the
+    /// pennation model and minimum fibre length follow), for muscle-level impairment. Scales
+    /// must be positive and finite.
+    pub fn impaired(
+        &self,
+        strength: f64,
+        optimal_fiber_length_scale: f64,
+    ) -> Result<Muscle, String> {
+        let positive = |v: f64| v > 0.0 && v.is_finite();
+        if !(positive(strength) && positive(optimal_fiber_length_scale)) {
+            return Err(format!(
+                "muscle {}: strength {strength} and optimal fibre length scale {optimal_fiber_length_scale} must be positive",
+                self.name
+            ));
+        }
+        let mut m = self.clone();
+        m.max_isometric_force *= strength;
+        m.optimal_fiber_length *= optimal_fiber_length_scale;
+        let p = &self.pennation;
+        m.pennation = Pennation::new(
+            m.optimal_fiber_length,
+            p.pennation_angle_at_optimal,
+            p.maximum_pennation_angle,
+        );
+        m.min_fiber_length = m.minimum_fiber_length();
+        Ok(m)
+    }
+
+    /// The shortest fibre: the pennation model's, and for Millard2012 also the active
+    /// force-length curve's (`min_norm_active_fiber_length`·l_opt).
+    pub fn minimum_fiber_length(&self) -> f64 {
+        match &self.curves {
+            Curves::Millard(c) => {
+                let active =
+                    c.active_force_length.min_norm_active_fiber_length * self.optimal_fiber_length;
+                SIGNIFICANT_REAL.max(active.max(self.pennation.min_fiber_length))
+            }
+            Curves::Thelen(_) => self.pennation.min_fiber_length,
+        }
+    }
+
     /// Activation clamped to [minimum_activation, 1], as the activation model clamps it.
     pub fn clamp_activation(&self, a: f64) -> f64 {
         a.clamp(self.minimum_activation, 1.0)

@@ -154,3 +154,91 @@ fn a_fibre_at_its_minimum_length_carries_no_force() {
     let (slow, fast) = (m.rigid_tendon_state(long, 0.0, 0.5), m.rigid_tendon_state(long, 0.5, 0.5));
     assert!(!fast.clamped && fast.passive_fiber_force > slow.passive_fiber_force);
 }
+
+#[test]
+fn torques_of_the_optimal_activations_add_up_with_the_reserves() {
+    use exo_muscles::frame::joint_torques;
+    use exo_muscles::static_opt::StaticOptimization;
+    let raj = MuscleSet::from_file(&osim("Rajagopal2016.osim"), false).unwrap();
+    let n = raj.muscles.len();
+    // Lengths near each muscle's slack + optimal length, speeds and moment arms of a made-up
+    // frame: the identity holds for any.
+    let lengths: Vec<f64> =
+        raj.muscles.iter().map(|m| m.tendon_slack_length + m.optimal_fiber_length).collect();
+    let speeds: Vec<f64> = (0..n).map(|i| 0.05 * ((i % 7) as f64 - 3.0)).collect();
+    let arms: Vec<f64> = (0..6 * n)
+        .map(|k| if k % 6 == (k / n) % 6 { 0.04 } else { -0.01 * ((k % 5) as f64) })
+        .collect();
+    let tau = [40.0, -25.0, 60.0, -10.0, 5.0, 80.0];
+    let mut so = StaticOptimization::new(&raj.muscles, 6);
+    let frame = so.solve(&raj.muscles, &arms, &tau, &lengths, &speeds).unwrap();
+    let (forces, active_tau) =
+        joint_torques(&raj.muscles, &arms, &lengths, &speeds, &frame.activations, false).unwrap();
+    for j in 0..6 {
+        let so_tau: f64 = (0..n).map(|i| frame.forces[i] * arms[j * n + i]).sum();
+        assert!((so_tau + frame.reserves[j] - tau[j]).abs() < 1e-8, "coordinate {j}");
+    }
+    // The rigid-tendon active force differs from SO's force per activation only by OpenSim's
+    // pennation quirk (the angle at the normalized fibre length): their ratio is the cosines'.
+    let mut corrected = vec![0.0; n];
+    for (i, m) in raj.muscles.iter().enumerate() {
+        let s = m.rigid_tendon_state(lengths[i], speeds[i], frame.activations[i]);
+        corrected[i] = frame.forces[i] * s.pennation_angle.cos()
+            / m.pennation.angle(s.norm_fiber_length).cos();
+        assert!((forces[i] - corrected[i]).abs() <= 1e-9 * corrected[i].max(1.0), "{}", m.name);
+    }
+    for j in 0..6 {
+        let expected: f64 = (0..n).map(|i| corrected[i] * arms[j * n + i]).sum();
+        assert!((active_tau[j] - expected).abs() < 1e-8, "coordinate {j}");
+    }
+    assert!(forces.iter().all(|f| *f >= 0.0));
+}
+
+#[test]
+fn impairment_scales_strength_and_fibre_length() {
+    let raj = MuscleSet::from_file(&osim("Rajagopal2016.osim"), false).unwrap();
+    let m = raj.get("soleus_r").unwrap();
+    let weak = m.impaired(0.5, 1.0).unwrap();
+    let l = m.tendon_slack_length + m.optimal_fiber_length;
+    let (s, w) = (m.rigid_tendon_state(l, 0.0, 0.8), weak.rigid_tendon_state(l, 0.0, 0.8));
+    assert!((w.tendon_force - 0.5 * s.tendon_force).abs() < 1e-9 * s.tendon_force);
+    let short = m.impaired(1.0, 0.8).unwrap();
+    assert!((short.optimal_fiber_length - 0.8 * m.optimal_fiber_length).abs() < 1e-15);
+    assert!(short.min_fiber_length < m.min_fiber_length);
+    assert!(m.impaired(f64::NAN, 1.0).is_err() && m.impaired(1.0, 0.0).is_err());
+    assert_eq!(exo_muscles::activation::stretch_reflex(2.0, 0.1, 0.05), 0.0);
+    assert!((exo_muscles::activation::stretch_reflex(2.0, 0.1, 0.3) - 0.4).abs() < 1e-15);
+}
+
+#[test]
+fn set_metabolic_rate_adds_muscles_and_basal_rate() {
+    use exo_muscles::frame::metabolic_rates;
+    use exo_muscles::metabolics::MuscleConstants;
+    let raj = MuscleSet::from_file(&osim("Rajagopal2016.osim"), false).unwrap();
+    let n = raj.muscles.len();
+    // Fibres at their optimal length (the length along the tendon is l_opt·cos φ_opt).
+    let lengths: Vec<f64> = raj
+        .muscles
+        .iter()
+        .map(|m| {
+            m.tendon_slack_length + m.optimal_fiber_length * m.pennation_angle_at_optimal.cos()
+        })
+        .collect();
+    let zero = vec![0.0; n];
+    let rest = vec![0.01; n];
+    let (u0, b0) = metabolic_rates(&raj.muscles, &lengths, &zero, &rest, &rest, 0.0);
+    // Isometric at optimal length, no shortening heat, no work. Umberger: activation heat
+    // 1.5·A^0.6·(128·(1 − r_slow) + 25) W/kg with Bhargava's recruitment r_slow at u = 0.01;
+    // Bhargava: its activation and maintenance heat at u = 0.01 is below the 1 W/kg floor.
+    let mass: f64 = raj.muscles.iter().map(|m| MuscleConstants::of(m).mass).sum();
+    let h = std::f64::consts::FRAC_PI_2 * 0.01;
+    let (slow, fast) = (0.5 * h.sin(), 0.5 * (1.0 - h.cos()));
+    let am = 1.5 * 0.01_f64.powf(0.6) * (128.0 * (1.0 - slow / (slow + fast)) + 25.0);
+    assert!((u0 - am * mass).abs() < 1e-9 * u0, "Umberger {u0} vs {} W", am * mass);
+    assert!((b0 - mass).abs() < 1e-9 * mass, "Bhargava {b0} vs {mass} W");
+    let (u75, b75) = metabolic_rates(&raj.muscles, &lengths, &zero, &rest, &rest, 75.0);
+    assert!((u75 - u0 - 90.0).abs() < 1e-9 && (b75 - b0 - 90.0).abs() < 1e-9, "basal 1.2 W/kg");
+    let full = vec![1.0; n];
+    let (u1, b1) = metabolic_rates(&raj.muscles, &lengths, &zero, &full, &full, 0.0);
+    assert!(u1 > 10.0 * u0 && b1 > 10.0 * b0, "full isometric drive costs far more: {u1} {b1}");
+}
