@@ -25,7 +25,7 @@ impl Props<'_> {
     fn real_opt(&self, name: &str) -> Result<Option<f64>, Error> {
         let Some(c) = self.el.child(name) else { return Ok(None) };
         match c.text.trim().parse::<f64>() {
-            Ok(v) if v.is_finite() || v.is_infinite() => Ok(Some(v)),
+            Ok(v) if !v.is_nan() => Ok(Some(v)),
             _ => Err(self.err(c.line, format!("{name} = {:?} is not a number", c.text))),
         }
     }
@@ -120,10 +120,10 @@ fn read_muscle(p: &Props<'_>, millard: bool) -> Result<Muscle, Error> {
     let tsl = p.real("tendon_slack_length", 0.2)?;
     let vmax = p.real("max_contraction_velocity", 10.0)?;
     let checks = [
-        (fiso > 0.0, "max_isometric_force must be > 0"),
-        (lopt > 0.0, "optimal_fiber_length must be > 0"),
-        (tsl >= 0.0, "tendon_slack_length must be >= 0"),
-        (vmax > 0.0, "max_contraction_velocity must be > 0"),
+        (fiso > 0.0 && fiso.is_finite(), "max_isometric_force must be finite and > 0"),
+        (lopt > 0.0 && lopt.is_finite(), "optimal_fiber_length must be finite and > 0"),
+        (tsl >= 0.0 && tsl.is_finite(), "tendon_slack_length must be finite and >= 0"),
+        (vmax > 0.0 && vmax.is_finite(), "max_contraction_velocity must be finite and > 0"),
         (
             (0.0..std::f64::consts::FRAC_PI_2 - SIGNIFICANT_REAL).contains(&phi_opt),
             "pennation_angle_at_optimal must be in [0, pi/2)",
