@@ -21,6 +21,7 @@ use std::sync::Arc;
 use std::time::Duration;
 
 mod osim;
+mod muscles;
 
 create_exception!(_native, CosimError, PyException, "An error of the co-simulation master.");
 create_exception!(_native, SimulationError, CosimError, "The simulation started and failed.");
@@ -397,6 +398,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add_class::<Session>()?;
     m.add_class::<RunResult>()?;
+    muscles::register(m)?;
     m.add_function(wrap_pyfunction!(inspect, m)?)?;
     osim::register(m)?;
     m.add("CosimError", py.get_type::<CosimError>())?;

@@ -1,0 +1,244 @@
+//! Properties of the curves, the rigid-tendon state, the reader and the activation dynamics
+//! that hold by construction in OpenSim (the values themselves are checked against live
+//! OpenSim in tests/python/test_muscle_mechanics.py).
+
+use exo_muscles::activation::ActivationDynamics;
+use exo_muscles::curves::{ActiveForceLength, FiberForceLength, ForceVelocity, TendonForceLength};
+use exo_muscles::thelen::ThelenCurves;
+use exo_muscles::{Curves, MuscleSet};
+use std::path::PathBuf;
+
+fn osim(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../tests/data/osim").join(name)
+}
+
+#[test]
+fn curves_pass_their_defining_points_with_continuous_slopes() {
+    let fal = ActiveForceLength::default().build().unwrap();
+    assert!((fal.value(1.0) - 1.0).abs() < 1e-12 && fal.eval(1.0)[1].abs() < 1e-9);
+    let fv = ForceVelocity::default().build().unwrap();
+    assert!((fv.value(0.0) - 1.0).abs() < 1e-12 && (fv.eval(0.0)[1] - 5.0).abs() < 1e-9);
+    assert!((fv.value(1.0) - 1.4).abs() < 1e-12 && fv.value(-1.0).abs() < 1e-12);
+    let fpe = FiberForceLength::default().build().unwrap();
+    assert!((fpe.value(1.7) - 1.0).abs() < 1e-12 && fpe.value(1.0).abs() < 1e-12);
+    let fse = TendonForceLength::default().build().unwrap();
+    assert!((fse.value(1.049) - 1.0).abs() < 1e-9 && fse.value(1.0).abs() < 1e-12);
+    for c in [&fal, &fv, &fpe, &fse] {
+        for w in c.segments.windows(2) {
+            let x = w[0].x[5];
+            let (l, r) = (c.eval(x - 1e-9), c.eval(x + 1e-9));
+            assert!(
+                (l[0] - r[0]).abs() < 1e-7 && (l[1] - r[1]).abs() < 1e-5,
+                "C1 at the join x = {x}"
+            );
+        }
+    }
+}
+
+#[test]
+fn inverse_force_velocity_inverts_the_curve_between_the_near_vmax_points() {
+    let p = ForceVelocity {
+        concentric_slope_at_vmax: 0.1,
+        eccentric_slope_at_vmax: 0.1,
+        ..Default::default()
+    };
+    let (fv, inv) = (p.build().unwrap(), p.build_inverse().unwrap());
+    for k in 0..=36 {
+        let v = -0.9 + 0.05 * k as f64;
+        assert!((inv.value(fv.value(v)) - v).abs() < 1e-10, "v = {v}");
+    }
+}
+
+#[test]
+fn thelen_force_velocity_inverts_its_velocity_law() {
+    let t = ThelenCurves::default();
+    for &a in &[0.05, 0.5, 1.0] {
+        for k in 0..=40 {
+            let v = -1.2 + 0.06 * k as f64;
+            let fv = t.force_velocity(v, a, 0.8);
+            assert!((t.fiber_velocity(a, 0.8, a * 0.8 * fv) - v).abs() < 1e-12, "a = {a}, v = {v}");
+        }
+    }
+    assert!((t.force_velocity(0.0, 0.7, 0.9) - 1.0).abs() < 1e-15);
+}
+
+#[test]
+fn reader_takes_every_muscle_of_the_shipped_models() {
+    let raj = MuscleSet::from_file(&osim("Rajagopal2016.osim"), false).unwrap();
+    assert_eq!(raj.muscles.len(), 80);
+    let rigid = raj.muscles.iter().filter(|m| m.ignore_tendon_compliance).count();
+    assert_eq!(rigid, 34);
+    assert!(raj
+        .muscles
+        .iter()
+        .all(|m| matches!(m.curves, Curves::Millard(_)) && m.min_control == 0.01));
+    let g2392 = MuscleSet::from_file(&osim("gait2392_thelen2003muscle.osim"), false).unwrap();
+    assert_eq!(g2392.muscles.len(), 92);
+    let gmed = g2392.get("glut_med1_r").unwrap();
+    assert_eq!((gmed.max_isometric_force, gmed.activation_time_constant), (819.0, 0.01));
+    let Curves::Thelen(t) = &gmed.curves else { panic!("Thelen2003Muscle") };
+    assert_eq!((t.kshape_active, t.flen, t.af), (0.5, 1.8, 0.3));
+    assert_eq!(
+        MuscleSet::from_file(&osim("gait10dof18musc.osim"), false).unwrap().muscles.len(),
+        18
+    );
+}
+
+#[test]
+fn bad_property_is_an_error_naming_file_line_and_muscle() {
+    let text = std::fs::read_to_string(osim("gait10dof18musc.osim")).unwrap();
+    let bad = text.replacen(
+        "<max_isometric_force>2700</max_isometric_force>",
+        "<max_isometric_force>strong</max_isometric_force>",
+        1,
+    );
+    let dir = std::env::temp_dir().join(format!("exo-muscles-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("bad.osim");
+    std::fs::write(&path, bad).unwrap();
+    let e = MuscleSet::from_file(&path, false).err().expect("refused").to_string();
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(
+        e.contains("bad.osim:")
+            && e.contains("muscle hamstrings_r")
+            && e.contains("max_isometric_force"),
+        "{e}"
+    );
+}
+
+#[test]
+fn rigid_tendon_geometry_keeps_the_fibre_width() {
+    let raj = MuscleSet::from_file(&osim("Rajagopal2016.osim"), false).unwrap();
+    let m = raj.muscles.iter().find(|m| m.pennation_angle_at_optimal > 0.2).unwrap();
+    let l = m.tendon_slack_length + m.optimal_fiber_length;
+    let s = m.rigid_tendon_state(l, -0.1, 0.6);
+    let width = m.optimal_fiber_length * m.pennation_angle_at_optimal.sin();
+    assert!((s.fiber_length * s.pennation_angle.sin() - width).abs() < 1e-12);
+    assert!((s.fiber_length * s.pennation_angle.cos() - m.optimal_fiber_length).abs() < 1e-12);
+    assert!((s.fiber_velocity + 0.1 * s.pennation_angle.cos()).abs() < 1e-15);
+    assert!(
+        s.active_force > 0.0 && (s.tendon_force - s.active_force - s.passive_force).abs() < 1e-9
+    );
+}
+
+#[test]
+fn activation_rises_faster_than_it_falls_and_refuses_nan() {
+    let d = ActivationDynamics {
+        activation_time_constant: 0.01,
+        deactivation_time_constant: 0.04,
+        minimum_activation: 0.01,
+    };
+    let up = d.step(0.01, 1.0, 0.02, 20).unwrap();
+    let down = d.step(1.0, 0.0, 0.02, 20).unwrap();
+    assert!(up > 0.6 && down > 0.4 && (1.0 - down) < up, "rise {up}, fall to {down}");
+    assert!((d.step(0.3, 0.7, 2.0, 400).unwrap() - 0.7).abs() < 1e-9, "settles at the excitation");
+    assert!(d.step(0.3, f64::NAN, 0.01, 1).unwrap_err().contains("excitation"));
+    let clamped = d.step(0.3, 7.0, 0.05, 50).unwrap();
+    assert_eq!(
+        clamped.to_bits(),
+        d.step(0.3, 1.0, 0.05, 50).unwrap().to_bits(),
+        "excitation clamped to 1"
+    );
+}
+
+#[test]
+fn a_fibre_at_its_minimum_length_carries_no_force() {
+    let raj = MuscleSet::from_file(&osim("Rajagopal2016.osim"), false).unwrap();
+    let m = raj.muscles.iter().find(|m| m.ignore_tendon_compliance).unwrap();
+    let short = m.tendon_slack_length + 0.1 * m.min_fiber_length;
+    let s = m.rigid_tendon_state(short, -0.2, 1.0);
+    assert!(s.clamped && s.fiber_length == m.min_fiber_length);
+    assert_eq!((s.fiber_velocity, s.tendon_force, s.force_velocity), (0.0, 0.0, 1.0));
+    // Lengthening fast at a long fibre: the damping force adds to the passive force.
+    let long = m.tendon_slack_length + 1.2 * m.optimal_fiber_length;
+    let (slow, fast) = (m.rigid_tendon_state(long, 0.0, 0.5), m.rigid_tendon_state(long, 0.5, 0.5));
+    assert!(!fast.clamped && fast.passive_fiber_force > slow.passive_fiber_force);
+}
+
+#[test]
+fn torques_of_the_optimal_activations_add_up_with_the_reserves() {
+    use exo_muscles::frame::joint_torques;
+    use exo_muscles::static_opt::StaticOptimization;
+    let raj = MuscleSet::from_file(&osim("Rajagopal2016.osim"), false).unwrap();
+    let n = raj.muscles.len();
+    // Lengths near each muscle's slack + optimal length, speeds and moment arms of a made-up
+    // frame: the identity holds for any.
+    let lengths: Vec<f64> =
+        raj.muscles.iter().map(|m| m.tendon_slack_length + m.optimal_fiber_length).collect();
+    let speeds: Vec<f64> = (0..n).map(|i| 0.05 * ((i % 7) as f64 - 3.0)).collect();
+    let arms: Vec<f64> = (0..6 * n)
+        .map(|k| if k % 6 == (k / n) % 6 { 0.04 } else { -0.01 * ((k % 5) as f64) })
+        .collect();
+    let tau = [40.0, -25.0, 60.0, -10.0, 5.0, 80.0];
+    let mut so = StaticOptimization::new(&raj.muscles, 6);
+    let frame = so.solve(&raj.muscles, &arms, &tau, &lengths, &speeds).unwrap();
+    let (forces, active_tau) =
+        joint_torques(&raj.muscles, &arms, &lengths, &speeds, &frame.activations, false).unwrap();
+    for j in 0..6 {
+        let so_tau: f64 = (0..n).map(|i| frame.forces[i] * arms[j * n + i]).sum();
+        assert!((so_tau + frame.reserves[j] - tau[j]).abs() < 1e-8, "coordinate {j}");
+    }
+    // The rigid-tendon active force differs from SO's force per activation only by OpenSim's
+    // pennation quirk (the angle at the normalized fibre length): their ratio is the cosines'.
+    let mut corrected = vec![0.0; n];
+    for (i, m) in raj.muscles.iter().enumerate() {
+        let s = m.rigid_tendon_state(lengths[i], speeds[i], frame.activations[i]);
+        corrected[i] = frame.forces[i] * s.pennation_angle.cos()
+            / m.pennation.angle(s.norm_fiber_length).cos();
+        assert!((forces[i] - corrected[i]).abs() <= 1e-9 * corrected[i].max(1.0), "{}", m.name);
+    }
+    for j in 0..6 {
+        let expected: f64 = (0..n).map(|i| corrected[i] * arms[j * n + i]).sum();
+        assert!((active_tau[j] - expected).abs() < 1e-8, "coordinate {j}");
+    }
+    assert!(forces.iter().all(|f| *f >= 0.0));
+}
+
+#[test]
+fn impairment_scales_strength_and_fibre_length() {
+    let raj = MuscleSet::from_file(&osim("Rajagopal2016.osim"), false).unwrap();
+    let m = raj.get("soleus_r").unwrap();
+    let weak = m.impaired(0.5, 1.0).unwrap();
+    let l = m.tendon_slack_length + m.optimal_fiber_length;
+    let (s, w) = (m.rigid_tendon_state(l, 0.0, 0.8), weak.rigid_tendon_state(l, 0.0, 0.8));
+    assert!((w.tendon_force - 0.5 * s.tendon_force).abs() < 1e-9 * s.tendon_force);
+    let short = m.impaired(1.0, 0.8).unwrap();
+    assert!((short.optimal_fiber_length - 0.8 * m.optimal_fiber_length).abs() < 1e-15);
+    assert!(short.min_fiber_length < m.min_fiber_length);
+    assert!(m.impaired(f64::NAN, 1.0).is_err() && m.impaired(1.0, 0.0).is_err());
+    assert_eq!(exo_muscles::activation::stretch_reflex(2.0, 0.1, 0.05), 0.0);
+    assert!((exo_muscles::activation::stretch_reflex(2.0, 0.1, 0.3) - 0.4).abs() < 1e-15);
+}
+
+#[test]
+fn set_metabolic_rate_adds_muscles_and_basal_rate() {
+    use exo_muscles::frame::metabolic_rates;
+    use exo_muscles::metabolics::MuscleConstants;
+    let raj = MuscleSet::from_file(&osim("Rajagopal2016.osim"), false).unwrap();
+    let n = raj.muscles.len();
+    // Fibres at their optimal length (the length along the tendon is l_opt·cos φ_opt).
+    let lengths: Vec<f64> = raj
+        .muscles
+        .iter()
+        .map(|m| {
+            m.tendon_slack_length + m.optimal_fiber_length * m.pennation_angle_at_optimal.cos()
+        })
+        .collect();
+    let zero = vec![0.0; n];
+    let rest = vec![0.01; n];
+    let (u0, b0) = metabolic_rates(&raj.muscles, &lengths, &zero, &rest, &rest, 0.0);
+    // Isometric at optimal length, no shortening heat, no work. Umberger: activation heat
+    // 1.5·A^0.6·(128·(1 − r_slow) + 25) W/kg with Bhargava's recruitment r_slow at u = 0.01;
+    // Bhargava: its activation and maintenance heat at u = 0.01 is below the 1 W/kg floor.
+    let mass: f64 = raj.muscles.iter().map(|m| MuscleConstants::of(m).mass).sum();
+    let h = std::f64::consts::FRAC_PI_2 * 0.01;
+    let (slow, fast) = (0.5 * h.sin(), 0.5 * (1.0 - h.cos()));
+    let am = 1.5 * 0.01_f64.powf(0.6) * (128.0 * (1.0 - slow / (slow + fast)) + 25.0);
+    assert!((u0 - am * mass).abs() < 1e-9 * u0, "Umberger {u0} vs {} W", am * mass);
+    assert!((b0 - mass).abs() < 1e-9 * mass, "Bhargava {b0} vs {mass} W");
+    let (u75, b75) = metabolic_rates(&raj.muscles, &lengths, &zero, &rest, &rest, 75.0);
+    assert!((u75 - u0 - 90.0).abs() < 1e-9 && (b75 - b0 - 90.0).abs() < 1e-9, "basal 1.2 W/kg");
+    let full = vec![1.0; n];
+    let (u1, b1) = metabolic_rates(&raj.muscles, &lengths, &zero, &full, &full, 0.0);
+    assert!(u1 > 10.0 * u0 && b1 > 10.0 * b0, "full isometric drive costs far more: {u1} {b1}");
+}
