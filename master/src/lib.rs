@@ -9,6 +9,7 @@
 //! - [`algorithm`] is the fixed-step zero-order-hold master (Jacobi or Gauss–Seidel);
 //! - [`observer`] writes results (CSV, or memory for tests);
 //! - [`execution`] ties them together; [`cli`] is the command line;
+//! - [`env`] is a step-level environment (action in, observation out) for learning;
 //! - [`api`] loads a scenario once for many in-memory runs, [`metrics`] reduces a run to the
 //!   built-in metrics, [`sweep`] runs a table of parameter sets (`cosim-master sweep`).
 
@@ -16,6 +17,7 @@ pub mod algorithm;
 pub mod api;
 pub mod archive;
 pub mod cli;
+pub mod env;
 pub mod error;
 pub mod execution;
 pub mod fmu;

@@ -64,6 +64,15 @@ pub trait Slave: Send {
     /// fmi2Reset: back to the state right after fmi2Instantiate, every variable at its start
     /// value, for another run of the same instance.
     fn reset(&mut self) -> Status;
+    /// fmi2GetFMUstate into the slave's one saved-state slot (replacing what it held), for
+    /// [`Slave::restore_state`]. Error when the FMU cannot save its state.
+    fn save_state(&mut self) -> Status {
+        Status::Error
+    }
+    /// fmi2SetFMUstate from the slot [`Slave::save_state`] filled; Error when it is empty.
+    fn restore_state(&mut self) -> Status {
+        Status::Error
+    }
     /// The slave a wrapper wraps (for reuse after a run); any other slave itself.
     fn into_inner(self: Box<Self>) -> Box<dyn Slave>;
     /// The last Warning/Error/Fatal message the FMU logged, for error reports.
@@ -105,6 +114,8 @@ pub struct MockSlave {
     /// The state `reset` restores, and the status it returns.
     initial: MockState,
     pub reset_status: Status,
+    /// What `save_state` took, for `restore_state`.
+    saved: Option<MockState>,
     step: StepFn,
     eval: EvalFn,
     pub calls: Arc<Mutex<Vec<String>>>,
@@ -123,6 +134,7 @@ impl MockSlave {
             name: name.to_string(),
             initial: state.clone(),
             reset_status: Status::Ok,
+            saved: None,
             state,
             step: Box::new(step),
             eval: Box::new(eval),
@@ -217,6 +229,21 @@ impl Slave for MockSlave {
             self.state = self.initial.clone();
         }
         self.reset_status
+    }
+    fn save_state(&mut self) -> Status {
+        self.log("saveState".into());
+        self.saved = Some(self.state.clone());
+        Status::Ok
+    }
+    fn restore_state(&mut self) -> Status {
+        self.log("restoreState".into());
+        match &self.saved {
+            Some(s) => {
+                self.state = s.clone();
+                Status::Ok
+            }
+            None => Status::Error,
+        }
     }
     fn into_inner(self: Box<Self>) -> Box<dyn Slave> {
         self

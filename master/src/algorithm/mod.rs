@@ -524,6 +524,24 @@ impl Master {
         self.exchange(Phase::Step, None)
     }
 
+    /// The slaves, in component order (the step-level environment saves and restores their
+    /// FMU states through this).
+    pub fn slaves_mut(&mut self) -> &mut [Box<dyn Slave>] {
+        &mut self.slaves
+    }
+
+    /// Back to the first communication point, for slaves whose FMU states were just restored
+    /// to the ones saved right after [`Master::initialize`].
+    pub fn rewind(&mut self) {
+        self.steps_done = 0;
+    }
+
+    /// The step exchange at the current communication point again (inputs set from outside
+    /// between steps reach the direct-feedthrough outputs that depend on them).
+    pub fn refresh(&mut self) -> Result<Option<Error>, Error> {
+        self.exchange(Phase::Step, None)
+    }
+
     /// The slaves, for another run after fmi2Reset.
     pub fn into_slaves(self) -> Vec<Box<dyn Slave>> {
         self.slaves

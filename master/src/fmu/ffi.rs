@@ -111,6 +111,9 @@ pub type fmi2SetStringTYPE = unsafe extern "C" fn(
     usize,
     *const fmi2String,
 ) -> fmi2Status;
+pub type fmi2GetFMUstateTYPE = unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status;
+pub type fmi2SetFMUstateTYPE = unsafe extern "C" fn(fmi2Component, fmi2FMUstate) -> fmi2Status;
+pub type fmi2FreeFMUstateTYPE = fmi2GetFMUstateTYPE;
 pub type fmi2DoStepTYPE =
     unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status;
 

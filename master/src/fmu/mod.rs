@@ -94,6 +94,9 @@ struct Functions {
     set_boolean: fmi2SetBooleanTYPE,
     set_string: fmi2SetStringTYPE,
     do_step: fmi2DoStepTYPE,
+    get_fmu_state: fmi2GetFMUstateTYPE,
+    set_fmu_state: fmi2SetFMUstateTYPE,
+    free_fmu_state: fmi2FreeFMUstateTYPE,
 }
 
 /// An unpacked, loaded FMU. Shared (`Arc`) by its instances; the library is unloaded and the
@@ -221,6 +224,9 @@ impl Fmu {
             set_boolean: sym!("fmi2SetBoolean", fmi2SetBooleanTYPE),
             set_string: sym!("fmi2SetString", fmi2SetStringTYPE),
             do_step: sym!("fmi2DoStep", fmi2DoStepTYPE),
+            get_fmu_state: sym!("fmi2GetFMUstate", fmi2GetFMUstateTYPE),
+            set_fmu_state: sym!("fmi2SetFMUstate", fmi2SetFMUstateTYPE),
+            free_fmu_state: sym!("fmi2FreeFMUstate", fmi2FreeFMUstateTYPE),
         };
         let (fatal, lib) = (AtomicBool::new(false), ManuallyDrop::new(lib));
         let (path, reloaded) = (path.to_path_buf(), Mutex::new(None));
@@ -308,6 +314,7 @@ impl Fmu {
             fmu: Arc::clone(self),
             strings: Vec::new(),
             mark: 0,
+            saved: std::ptr::null_mut(),
         })
     }
 }
@@ -420,6 +427,8 @@ pub struct FmuSlave {
     strings: Vec<CString>,
     /// Message count when the latest call began (see `last_message`).
     mark: u64,
+    /// The FMU state `save_state` took (null until then), freed with the instance.
+    saved: fmi2FMUstate,
 }
 
 // SAFETY: an FmuSlave owns its instance exclusively (`&mut self` for every call), so moving it
@@ -458,9 +467,13 @@ impl Drop for FmuSlave {
             return;
         }
         // SAFETY: `component` came from fmi2Instantiate of this library (kept alive by `fmu`),
-        // is non-null and is freed exactly once, here. `host` is dropped exactly once, here,
-        // after the instance that used it is gone.
+        // is non-null and is freed exactly once, here; `saved` is null or a state of it, freed
+        // (and nulled) by fmi2FreeFMUstate before the instance. `host` is dropped exactly
+        // once, here, after the instance that used it is gone.
         unsafe {
+            if !self.saved.is_null() {
+                (self.fmu.fns.free_fmu_state)(self.component, &mut self.saved);
+            }
             (self.fmu.fns.free_instance)(self.component);
             ManuallyDrop::drop(&mut self.host);
         }
@@ -566,6 +579,23 @@ impl Slave for FmuSlave {
     fn reset(&mut self) -> Status {
         // SAFETY: valid instance.
         self.call(|f, c| unsafe { (f.reset)(c) })
+    }
+    fn save_state(&mut self) -> Status {
+        let mut slot = self.saved;
+        // SAFETY: valid instance; `slot` is null or a state this instance's FMU allocated,
+        // which it may overwrite in place; the pointer it leaves is kept in `saved`.
+        let st = self.call(|f, c| unsafe { (f.get_fmu_state)(c, &mut slot) });
+        self.saved = slot;
+        st
+    }
+    fn restore_state(&mut self) -> Status {
+        if self.saved.is_null() {
+            return Status::Error;
+        }
+        let state = self.saved;
+        // SAFETY: valid instance; `state` came from fmi2GetFMUstate of this instance and is
+        // still held (freed only in Drop).
+        self.call(|f, c| unsafe { (f.set_fmu_state)(c, state) })
     }
     fn into_inner(self: Box<Self>) -> Box<dyn Slave> {
         self

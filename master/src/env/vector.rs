@@ -1,0 +1,156 @@
+//! Several environment instances stepped in one call, on worker threads that each own a fixed,
+//! contiguous share of the instances: every instance sees the same calls whatever the thread
+//! count, so the results do not depend on it.
+
+use super::{Env, StepStatus, Template};
+use crate::error::Error;
+use std::sync::mpsc::{channel, Receiver, Sender};
+use std::sync::Arc;
+use std::thread::JoinHandle;
+
+/// One call for a worker's instances: per instance, `Some(params)` resets it with those
+/// parameters, `None` steps it with its slice of `actions`.
+struct Job {
+    actions: Vec<f64>,
+    resets: Vec<Option<Vec<String>>>,
+}
+
+/// A worker's answer: observations, statuses and messages of its instances.
+struct Done {
+    obs: Vec<f64>,
+    status: Vec<StepStatus>,
+    messages: Vec<String>,
+}
+
+struct Worker {
+    jobs: Option<Sender<Job>>,
+    done: Receiver<Done>,
+    handle: Option<JoinHandle<()>>,
+    /// Its instances: `first .. first + count`.
+    first: usize,
+    count: usize,
+}
+
+/// `n` instances of one template on `threads` worker threads.
+pub struct VecEnv {
+    workers: Vec<Worker>,
+    n: usize,
+    obs_len: usize,
+    act_len: usize,
+}
+
+fn serve(mut envs: Vec<Env>, jobs: Receiver<Job>, done: Sender<Done>, obs_len: usize) {
+    let act_len = envs.first().map(Env::action_len).unwrap_or(0);
+    while let Ok(job) = jobs.recv() {
+        let mut out = Done {
+            obs: vec![0.0; envs.len() * obs_len],
+            status: Vec::with_capacity(envs.len()),
+            messages: Vec::with_capacity(envs.len()),
+        };
+        for (k, env) in envs.iter_mut().enumerate() {
+            let obs = &mut out.obs[k * obs_len..(k + 1) * obs_len];
+            let status = match &job.resets[k] {
+                Some(params) => env.reset(params, obs),
+                None => env.step(&job.actions[k * act_len..(k + 1) * act_len], obs),
+            };
+            out.status.push(status);
+            out.messages.push(env.message().to_string());
+        }
+        if done.send(out).is_err() {
+            return;
+        }
+    }
+}
+
+impl VecEnv {
+    /// `n` instances (at least one) on `threads` threads (at least one, at most `n`).
+    pub fn new(template: Arc<Template>, n: usize, threads: usize) -> Result<VecEnv, Error> {
+        if n == 0 {
+            return Err(Error::Usage("num_envs: a vector environment needs at least one".into()));
+        }
+        let threads = threads.clamp(1, n);
+        let (obs_len, act_len) = (template.observe.len(), template.targets.len());
+        let mut workers = Vec::with_capacity(threads);
+        let mut first = 0;
+        for w in 0..threads {
+            let count = n / threads + usize::from(w < n % threads);
+            let envs: Vec<Env> = (0..count).map(|_| Env::new(Arc::clone(&template))).collect();
+            let (jobs, job_rx) = channel();
+            let (done_tx, done) = channel();
+            let handle = std::thread::Builder::new()
+                .name(format!("exo-env-{w}"))
+                .spawn(move || serve(envs, job_rx, done_tx, obs_len))
+                .map_err(|e| Error::Usage(format!("cannot start a worker thread: {e}")))?;
+            workers.push(Worker { jobs: Some(jobs), done, handle: Some(handle), first, count });
+            first += count;
+        }
+        Ok(VecEnv { workers, n, obs_len, act_len })
+    }
+
+    pub fn num_envs(&self) -> usize {
+        self.n
+    }
+
+    pub fn threads(&self) -> usize {
+        self.workers.len()
+    }
+
+    /// Steps (or, where `resets[i]` is `Some`, resets) every instance: `actions` holds
+    /// `num_envs × action_len` values, `obs` receives `num_envs × observation_len`.
+    pub fn run(
+        &mut self,
+        actions: &[f64],
+        resets: &[Option<Vec<String>>],
+        obs: &mut [f64],
+        status: &mut [StepStatus],
+        messages: &mut [String],
+    ) -> Result<(), Error> {
+        let (n, a, o) = (self.n, self.act_len, self.obs_len);
+        if actions.len() != n * a || resets.len() != n || obs.len() != n * o {
+            return Err(Error::Usage(format!(
+                "vector step: {} actions, {} reset flags, {} observation slots for {n} \
+                 environments of {a} actions and {o} observations",
+                actions.len(),
+                resets.len(),
+                obs.len()
+            )));
+        }
+        if status.len() != n || messages.len() != n {
+            return Err(Error::Usage(format!("vector step: status slots for {n} environments")));
+        }
+        for w in &self.workers {
+            let (i, j) = (w.first, w.first + w.count);
+            let job =
+                Job { actions: actions[i * a..j * a].to_vec(), resets: resets[i..j].to_vec() };
+            w.jobs.as_ref().map(|s| s.send(job)).transpose().map_err(|_| dead())?;
+        }
+        for w in &self.workers {
+            let done = w.done.recv().map_err(|_| dead())?;
+            let (i, j) = (w.first, w.first + w.count);
+            obs[i * o..j * o].copy_from_slice(&done.obs);
+            status[i..j].copy_from_slice(&done.status);
+            for (slot, m) in messages[i..j].iter_mut().zip(done.messages) {
+                *slot = m;
+            }
+        }
+        Ok(())
+    }
+}
+
+fn dead() -> Error {
+    Error::Usage("a worker thread of the vector environment has stopped".into())
+}
+
+impl Drop for VecEnv {
+    fn drop(&mut self) {
+        // Closing the job channels ends the workers' loops; their instances are freed there.
+        for w in &mut self.workers {
+            w.jobs.take();
+        }
+        for w in &mut self.workers {
+            if let Some(h) = w.handle.take() {
+                let _ = h.join();
+            }
+        }
+    }
+}
