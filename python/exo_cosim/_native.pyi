@@ -67,3 +67,32 @@ class Session:
 
 def inspect(path: str | PathLike[str]) -> dict[str, Any]:
     """The scenario's experiment, variables, connections and parameter bindings."""
+
+
+class EnvTemplate:
+    """A scenario loaded once for step-level environments (exo_cosim.gym): `remove` components
+    taken out, `actions` (component.variable, "set" | "offset"), `observe` component.variable."""
+    def __init__(self, path: str | PathLike[str], remove: list[str],
+                 actions: list[tuple[str, str]], observe: list[str],
+                 params: dict[str, Any] | None = None, step: float | None = None,
+                 episode_steps: int = 1000, reset_mode: str = "state") -> None: ...
+    @property
+    def times(self) -> tuple[float, float, float]: ...
+
+
+class StepEnv:
+    """One step-level environment instance. step/reset return (observation as little-endian
+    float64 bytes, status 0 ok / 1 truncated / 2 non-finite / 3 failed, message)."""
+    def __init__(self, template: EnvTemplate) -> None: ...
+    def reset(self, params: dict[str, Any] | None = None) -> tuple[bytes, int, str]: ...
+    def step(self, action: Any) -> tuple[bytes, int, str]: ...
+
+
+class StepVecEnv:
+    """num_envs instances on worker threads; run steps (or, where resets[i] is a dict, resets)
+    them all: (observation bytes, status bytes, messages)."""
+    def __init__(self, template: EnvTemplate, num_envs: int, threads: int = 1) -> None: ...
+    def run(self, actions: Any,
+            resets: list[dict[str, Any] | None]) -> tuple[bytes, bytes, list[str]]: ...
+    @property
+    def threads(self) -> int: ...

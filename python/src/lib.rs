@@ -3,6 +3,8 @@
 //! converts. Runs release the GIL. Errors raise `CosimError` subclasses carrying the master's
 //! message and exit code.
 
+mod env;
+
 use cosim_master::algorithm::Method;
 use cosim_master::api::{self, Column};
 use cosim_master::error::{exit_code, Error};
@@ -389,6 +391,9 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add_class::<Session>()?;
     m.add_class::<RunResult>()?;
+    m.add_class::<env::EnvTemplate>()?;
+    m.add_class::<env::StepEnv>()?;
+    m.add_class::<env::StepVecEnv>()?;
     m.add_function(wrap_pyfunction!(inspect, m)?)?;
     m.add("CosimError", py.get_type::<CosimError>())?;
     m.add("SimulationError", py.get_type::<SimulationError>())?;

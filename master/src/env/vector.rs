@@ -1,6 +1,7 @@
-//! Several environment instances stepped in one call, on worker threads that each own a fixed,
-//! contiguous share of the instances: every instance sees the same calls whatever the thread
-//! count, so the results do not depend on it.
+//! Several environment instances stepped in one call, on threads that each own a fixed,
+//! contiguous share of the instances (the first share is stepped on the calling thread, the
+//! others on worker threads): every instance sees the same calls whatever the thread count, so
+//! the results do not depend on it.
 
 use super::{Env, StepStatus, Template};
 use crate::error::Error;
@@ -31,32 +32,39 @@ struct Worker {
     count: usize,
 }
 
-/// `n` instances of one template on `threads` worker threads.
+/// `n` instances of one template on `threads` threads (the caller's and `threads - 1` workers).
 pub struct VecEnv {
+    /// The first share, stepped on the calling thread.
+    local: Vec<Env>,
     workers: Vec<Worker>,
     n: usize,
     obs_len: usize,
     act_len: usize,
 }
 
-fn serve(mut envs: Vec<Env>, jobs: Receiver<Job>, done: Sender<Done>, obs_len: usize) {
+/// Steps (or resets) `envs` with their slices of `job`; one Done for them.
+fn run_share(envs: &mut [Env], job: &Job, obs_len: usize) -> Done {
     let act_len = envs.first().map(Env::action_len).unwrap_or(0);
-    while let Ok(job) = jobs.recv() {
-        let mut out = Done {
-            obs: vec![0.0; envs.len() * obs_len],
-            status: Vec::with_capacity(envs.len()),
-            messages: Vec::with_capacity(envs.len()),
+    let mut out = Done {
+        obs: vec![0.0; envs.len() * obs_len],
+        status: Vec::with_capacity(envs.len()),
+        messages: Vec::with_capacity(envs.len()),
+    };
+    for (k, env) in envs.iter_mut().enumerate() {
+        let obs = &mut out.obs[k * obs_len..(k + 1) * obs_len];
+        let status = match &job.resets[k] {
+            Some(params) => env.reset(params, obs),
+            None => env.step(&job.actions[k * act_len..(k + 1) * act_len], obs),
         };
-        for (k, env) in envs.iter_mut().enumerate() {
-            let obs = &mut out.obs[k * obs_len..(k + 1) * obs_len];
-            let status = match &job.resets[k] {
-                Some(params) => env.reset(params, obs),
-                None => env.step(&job.actions[k * act_len..(k + 1) * act_len], obs),
-            };
-            out.status.push(status);
-            out.messages.push(env.message().to_string());
-        }
-        if done.send(out).is_err() {
+        out.status.push(status);
+        out.messages.push(env.message().to_string());
+    }
+    out
+}
+
+fn serve(mut envs: Vec<Env>, jobs: Receiver<Job>, done: Sender<Done>, obs_len: usize) {
+    while let Ok(job) = jobs.recv() {
+        if done.send(run_share(&mut envs, &job, obs_len)).is_err() {
             return;
         }
     }
@@ -70,11 +78,16 @@ impl VecEnv {
         }
         let threads = threads.clamp(1, n);
         let (obs_len, act_len) = (template.observe.len(), template.targets.len());
-        let mut workers = Vec::with_capacity(threads);
-        let mut first = 0;
-        for w in 0..threads {
-            let count = n / threads + usize::from(w < n % threads);
-            let envs: Vec<Env> = (0..count).map(|_| Env::new(Arc::clone(&template))).collect();
+        let share = |w: usize| n / threads + usize::from(w < n % threads);
+        let make = |count: usize| -> Vec<Env> {
+            (0..count).map(|_| Env::new(Arc::clone(&template))).collect()
+        };
+        let local = make(share(0));
+        let mut workers = Vec::with_capacity(threads - 1);
+        let mut first = local.len();
+        for w in 1..threads {
+            let count = share(w);
+            let envs = make(count);
             let (jobs, job_rx) = channel();
             let (done_tx, done) = channel();
             let handle = std::thread::Builder::new()
@@ -84,7 +97,7 @@ impl VecEnv {
             workers.push(Worker { jobs: Some(jobs), done, handle: Some(handle), first, count });
             first += count;
         }
-        Ok(VecEnv { workers, n, obs_len, act_len })
+        Ok(VecEnv { local, workers, n, obs_len, act_len })
     }
 
     pub fn num_envs(&self) -> usize {
@@ -92,7 +105,7 @@ impl VecEnv {
     }
 
     pub fn threads(&self) -> usize {
-        self.workers.len()
+        self.workers.len() + 1
     }
 
     /// Steps (or, where `resets[i]` is `Some`, resets) every instance: `actions` holds
@@ -124,16 +137,34 @@ impl VecEnv {
                 Job { actions: actions[i * a..j * a].to_vec(), resets: resets[i..j].to_vec() };
             w.jobs.as_ref().map(|s| s.send(job)).transpose().map_err(|_| dead())?;
         }
+        let m = self.local.len();
+        let job = Job { actions: actions[..m * a].to_vec(), resets: resets[..m].to_vec() };
+        let mut out = Out { obs, status, messages, obs_len: o };
+        out.store(run_share(&mut self.local, &job, o), 0);
         for w in &self.workers {
-            let done = w.done.recv().map_err(|_| dead())?;
-            let (i, j) = (w.first, w.first + w.count);
-            obs[i * o..j * o].copy_from_slice(&done.obs);
-            status[i..j].copy_from_slice(&done.status);
-            for (slot, m) in messages[i..j].iter_mut().zip(done.messages) {
-                *slot = m;
-            }
+            out.store(w.done.recv().map_err(|_| dead())?, w.first);
         }
         Ok(())
+    }
+}
+
+/// The caller's buffers for a call's results.
+struct Out<'a> {
+    obs: &'a mut [f64],
+    status: &'a mut [StepStatus],
+    messages: &'a mut [String],
+    obs_len: usize,
+}
+
+impl Out<'_> {
+    /// The results of the share starting at instance `first`.
+    fn store(&mut self, done: Done, first: usize) {
+        let (i, j, o) = (first, first + done.status.len(), self.obs_len);
+        self.obs[i * o..j * o].copy_from_slice(&done.obs);
+        self.status[i..j].copy_from_slice(&done.status);
+        for (slot, m) in self.messages[i..j].iter_mut().zip(done.messages) {
+            *slot = m;
+        }
     }
 }
 

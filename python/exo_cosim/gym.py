@@ -1,0 +1,330 @@
+"""Gymnasium environments over the co-simulated exoskeleton and person.
+
+Importing this module registers ``exo_cosim/Exo-v0`` for ``gymnasium.make``. One env is the
+exoskeleton and human FMUs of a scenario SSP (default ``paper_gait.ssp``); one ``step`` is one
+communication step (default 0.01 s) of the master, stepped in Rust (``cosim_master::env``).
+
+Modes (``mode=``):
+
+- ``"torque"``: the scenario's controller component (``controller=``, default ``cpg``) is taken
+  out with its connections; the exoskeleton runs in torque mode (``exo.control_mode = 0``) and
+  the action is the six torque commands ``exo.tau_cmd_*`` in N·m, a Box of ±``exo.tau_max``
+  (the device's saturation, 40 N·m by default).
+- ``"position"``: the controller stays as the base controller and the action is six offsets in
+  rad added to what it sends to ``exo.q_ref_*`` (a residual), a Box of ±``offset_limit``.
+
+Actions outside the Box are clipped to it.
+
+Observation (a float64 Box), field by field, in this order (``OBSERVATION_FIELDS``):
+
+====  ============================  =====================================================
+0-5   ``q_<j>``                     exoskeleton joint angles, rad (hip/knee flexion,
+                                    ankle dorsiflexion positive)
+6-11  ``qd_<j>``                    exoskeleton joint velocities, rad/s
+12-15 ``heel_r toe_r heel_l toe_l`` foot switches, 0 or 1
+16-21 ``tau_int_<j>``               interaction torque the exoskeleton applies to the
+                                    person, N·m (human FMU)
+22-23 ``sin_phase cos_phase``       only with ``phase=True``: the gait phase, from the
+                                    CPG's right-hip phase in position mode, from the
+                                    person's intended right-leg phase in torque mode
+                                    with an active person, else from a clock at the
+                                    person's intended stride frequency
+====  ============================  =====================================================
+
+with ``<j>`` in ``r_hip r_knee r_ankle l_hip l_knee l_ankle``.
+
+Reward (weights ``weights=``, defaults ``DEFAULT_WEIGHTS``), each term a mean over the six
+joints of a squared value scaled to about 1 at its typical size::
+
+    r = -( tau_int · mean((tau_int / 40 N·m)²)          interaction torque
+         + effort  · mean((tau_cns / 40 N·m)²)          the person's own torque (0 if passive)
+         + gait    · mean(((q - intent_q) / 0.1 rad)²)  gait error against the intention
+                                                        (only with an active person)
+         + device  · mean((tau_motor / 40 N·m)²) )      the device's delivered torque
+
+Termination: an FMU failure or a non-finite value (``info["status"]`` says which, with the
+master's message in ``info["message"]``), or a safety bound: some ``|tau_int|`` above
+``tau_int_bound`` (300 N·m) or ``|qd|`` above ``qd_bound`` (20 rad/s). Truncation at the
+episode's end (``episode_seconds``, default 10 s).
+
+``reset(seed=...)`` restores the start state (FMU states taken once after initialization;
+``reset_mode="reinit"``: fmi2Reset and initialization again, bit for bit the same). With
+``randomize_person=True`` each reset draws the person's parameters from ``person_ranges``
+(uniform, from the env's seeded ``np_random``; default: intended stride frequency and
+amplitude, strength of each leg; these matter for an active person such as in
+``active_cadence.ssp``); ``options={"params": {...}}`` sets parameters for one episode. Same
+seed and actions give a bit-identical episode.
+
+``ExoVecEnv`` steps N instances in one call into Rust on worker threads (results independent of
+the thread count), with Gymnasium's next-step autoreset.
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+import gymnasium
+import numpy as np
+from gymnasium import spaces
+from gymnasium.utils import seeding
+from gymnasium.vector import AutoresetMode, VectorEnv
+from gymnasium.vector.utils import batch_space
+
+from . import _native
+
+__all__ = ["ExoEnv", "ExoVecEnv", "JOINTS", "OBSERVATION_FIELDS", "DEFAULT_WEIGHTS",
+           "DEFAULT_PERSON_RANGES", "default_scenario"]
+
+JOINTS = ("r_hip", "r_knee", "r_ankle", "l_hip", "l_knee", "l_ankle")
+SWITCHES = ("heel_r", "toe_r", "heel_l", "toe_l")
+OBSERVATION_FIELDS = ([f"q_{j}" for j in JOINTS] + [f"qd_{j}" for j in JOINTS] + list(SWITCHES)
+                      + [f"tau_int_{j}" for j in JOINTS])
+PHASE_FIELDS = ["sin_phase", "cos_phase"]
+
+#: Reward weights: interaction torque, the person's effort, gait error, device torque.
+DEFAULT_WEIGHTS = {"tau_int": 1.0, "effort": 1.0, "gait": 0.1, "device": 0.1}
+#: Uniform ranges of the person's parameters drawn at reset with ``randomize_person=True``.
+DEFAULT_PERSON_RANGES: dict[str, tuple[float, float]] = {
+    "human.intent_omega": (1.0, 1.6),
+    **{f"human.intent_amplitude_{j}": (0.9, 1.1) for j in JOINTS},
+    **{f"human.strength_{j}": (0.6, 1.0) for j in JOINTS},
+}
+TORQUE_SCALE = 40.0
+ANGLE_SCALE = 0.1
+STATUS_NAMES = ("ok", "truncated", "non-finite", "failed")
+
+
+def default_scenario(name: str = "paper_gait.ssp") -> Path:
+    """A scenario as ``scripts/build`` writes it: in ``$EXO_COSIM_SSP_DIR`` when set, else in
+    ``target/ssp`` of the working directory."""
+    here = os.environ.get("EXO_COSIM_SSP_DIR")
+    return Path(here) / name if here else Path.cwd() / "target" / "ssp" / name
+
+
+class _Layout:
+    """What one env is: the native spec (removed component, action targets, observed
+    variables), the spaces, and how the reward and termination read the values."""
+
+    def __init__(self, scenario, mode, controller, step, episode_seconds, phase, weights,
+                 params, offset_limit, tau_int_bound, qd_bound, reset_mode):
+        from . import inspect
+        if mode not in ("torque", "position"):
+            raise ValueError(f"mode={mode!r}: 'torque' or 'position'")
+        self.path = os.fspath(scenario if scenario is not None else default_scenario())
+        info = inspect(self.path)
+        bound = dict(info["parameters"])
+        bound.update(params or {})
+        self.params = dict(params or {})
+        self.remove = [controller] if mode == "torque" else []
+        if mode == "torque":
+            self.params.setdefault("exo.control_mode", 0)
+            tau_max = float(bound.get("exo.tau_max", _start(info, "exo.tau_max")))
+            self.actions = [(f"exo.tau_cmd_{j}", "set") for j in JOINTS]
+            low = np.full(6, -tau_max)
+        else:
+            self.actions = [(f"exo.q_ref_{j}", "offset") for j in JOINTS]
+            low = np.full(6, -float(offset_limit))
+        self.action_space = spaces.Box(low, -low, dtype=np.float64)
+        self.active = str(bound.get("human.active", "false")).lower() in ("true", "1")
+        self.omega = float(bound.get("human.intent_omega", _start(info, "human.intent_omega")))
+        self.phase = phase
+        self.phase_var = ("cpg.phi_r_hip" if mode == "position" else
+                          "human.intent_phase_r" if self.active else None)
+        self.observe = ([f"exo.q_{j}" for j in JOINTS] + [f"exo.qd_{j}" for j in JOINTS]
+                        + [f"exo.{s}" for s in SWITCHES] + [f"human.tau_int_{j}" for j in JOINTS]
+                        + [f"human.tau_cns_{j}" for j in JOINTS]
+                        + [f"human.intent_q_{j}" for j in JOINTS]
+                        + [f"exo.tau_motor_{j}" for j in JOINTS]
+                        + ([self.phase_var] if phase and self.phase_var else []))
+        n = len(OBSERVATION_FIELDS) + (2 if phase else 0)
+        high = np.full(n, np.inf)
+        high[12:16] = 1.0
+        low_obs = -high
+        low_obs[12:16] = 0.0
+        if phase:
+            high[-2:], low_obs[-2:] = 1.0, -1.0
+        self.observation_space = spaces.Box(low_obs, high, dtype=np.float64)
+        self.weights = dict(DEFAULT_WEIGHTS)
+        unknown = set(weights or {}) - set(DEFAULT_WEIGHTS)
+        if unknown:
+            raise ValueError(f"weights: unknown terms {sorted(unknown)}; "
+                             f"the terms are {sorted(DEFAULT_WEIGHTS)}")
+        self.weights.update(weights or {})
+        self.step = float(step)
+        self.episode_steps = max(1, int(round(episode_seconds / self.step)))
+        self.bounds = (float(tau_int_bound), float(qd_bound))
+        self.reset_mode = reset_mode
+        self._prepare()
+
+    def native_args(self) -> dict[str, Any]:
+        return dict(path=self.path, remove=self.remove, actions=self.actions,
+                    observe=self.observe, params=self.params, step=self.step,
+                    episode_steps=self.episode_steps, reset_mode=self.reset_mode)
+
+    def _prepare(self):
+        """The reward as weights on the squared native values (row sums, so that a row's
+        reward does not depend on how many rows there are)."""
+        w = self.weights
+        n = len(self.observe)
+        self._w2 = np.zeros(n)
+        for term, first in (("tau_int", 16), ("effort", 22), ("device", 34)):
+            self._w2[first:first + 6] = w[term] / (6 * TORQUE_SCALE ** 2)
+        self._wg = w["gait"] / (6 * ANGLE_SCALE ** 2) if self.active else 0.0
+
+    def split(self, raw: np.ndarray, steps: np.ndarray):
+        """Observations, reward and safety flag from the native rows (N × values)."""
+        obs = raw[:, :22].copy()
+        if self.phase:
+            phi = raw[:, 40] if self.phase_var else self.omega * self.step * steps
+            obs = np.concatenate([obs, np.sin(phi)[:, None], np.cos(phi)[:, None]], axis=1)
+        cost = (raw * raw * self._w2).sum(axis=1)
+        if self._wg:
+            d = raw[:, 0:6] - raw[:, 28:34]
+            cost += self._wg * (d * d).sum(axis=1)
+        unsafe = ((np.abs(raw[:, 16:22]).max(axis=1) > self.bounds[0])
+                  | (np.abs(raw[:, 6:12]).max(axis=1) > self.bounds[1]))
+        return obs, -cost, unsafe
+
+
+def _start(info, name: str) -> float:
+    v = info["variables"]
+    row = v[v["name"] == name]
+    if row.empty:
+        raise ValueError(f"{name}: not a variable of the scenario")
+    return float(row["start"].iloc[0])
+
+
+def _draw(rng: np.random.Generator, ranges: Mapping[str, tuple[float, float]]) -> dict:
+    return {k: float(rng.uniform(lo, hi)) for k, (lo, hi) in sorted(ranges.items())}
+
+
+class ExoEnv(gymnasium.Env):
+    """One co-simulated exoskeleton and person (see the module's documentation)."""
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, scenario: str | os.PathLike | None = None, mode: str = "torque",
+                 controller: str = "cpg", step: float = 0.01, episode_seconds: float = 10.0,
+                 phase: bool = False, weights: Mapping[str, float] | None = None,
+                 params: Mapping[str, Any] | None = None, randomize_person: bool = False,
+                 person_ranges: Mapping[str, tuple[float, float]] | None = None,
+                 offset_limit: float = 0.2, tau_int_bound: float = 300.0,
+                 qd_bound: float = 20.0, reset_mode: str = "state"):
+        self._layout = _Layout(scenario, mode, controller, step, episode_seconds, phase, weights,
+                               params, offset_limit, tau_int_bound, qd_bound, reset_mode)
+        self.action_space = self._layout.action_space
+        self.observation_space = self._layout.observation_space
+        self.randomize_person = randomize_person
+        self.person_ranges = dict(person_ranges or DEFAULT_PERSON_RANGES)
+        self._native = _native.StepEnv(_native.EnvTemplate(**self._layout.native_args()))
+        self._steps = 0
+        self._last = np.zeros(self.observation_space.shape)
+
+    def _answer(self, raw: bytes, status: int, message: str):
+        values = np.frombuffer(raw, dtype="<f8")[None, :]
+        obs, reward, unsafe = self._layout.split(values, np.array([self._steps]))
+        info = {"status": STATUS_NAMES[status], "message": message,
+                "time": self._steps * self._layout.step}
+        if status >= 2:
+            return self._last.copy(), 0.0, True, info
+        self._last = obs[0]
+        return obs[0], float(reward[0]), bool(unsafe[0]), info
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        params = _draw(self.np_random, self.person_ranges) if self.randomize_person else {}
+        params.update((options or {}).get("params", {}))
+        self._steps = 0
+        raw, status, message = self._native.reset(params)
+        obs, _, _, info = self._answer(raw, status, message)
+        if status >= 2:
+            raise _native.SimulationError(f"reset failed: {message}")
+        info["params"] = params
+        return obs, info
+
+    def step(self, action):
+        a = np.clip(np.asarray(action, dtype=np.float64), self.action_space.low,
+                    self.action_space.high)
+        raw, status, message = self._native.step(np.ascontiguousarray(a))
+        self._steps += 1
+        obs, reward, terminated, info = self._answer(raw, status, message)
+        return obs, reward, terminated, status == 1 and not terminated, info
+
+
+class ExoVecEnv(VectorEnv):
+    """``num_envs`` instances of :class:`ExoEnv` stepped in one call into Rust on ``threads``
+    worker threads (default: one per core, at most ``num_envs``); autoreset next-step. Instance
+    ``i`` reset with ``seed`` draws as an :class:`ExoEnv` reset with ``seed + i``."""
+
+    metadata = {"autoreset_mode": AutoresetMode.NEXT_STEP, "render_modes": []}
+
+    def __init__(self, num_envs: int, threads: int | None = None, **kwargs):
+        self.randomize_person = kwargs.pop("randomize_person", False)
+        self.person_ranges = dict(kwargs.pop("person_ranges", None) or DEFAULT_PERSON_RANGES)
+        defaults = dict(scenario=None, mode="torque", controller="cpg", step=0.01,
+                        episode_seconds=10.0, phase=False, weights=None, params=None,
+                        offset_limit=0.2, tau_int_bound=300.0, qd_bound=20.0,
+                        reset_mode="state")
+        unknown = set(kwargs) - set(defaults)
+        if unknown:
+            raise TypeError(f"ExoVecEnv: unknown arguments {sorted(unknown)}")
+        defaults.update(kwargs)
+        self._layout = _Layout(**defaults)
+        self.num_envs = int(num_envs)
+        threads = threads or min(self.num_envs, os.cpu_count() or 1)
+        template = _native.EnvTemplate(**self._layout.native_args())
+        self._native = _native.StepVecEnv(template, self.num_envs, threads)
+        self.single_observation_space = self._layout.observation_space
+        self.single_action_space = self._layout.action_space
+        self.observation_space = batch_space(self.single_observation_space, self.num_envs)
+        self.action_space = batch_space(self.single_action_space, self.num_envs)
+        self._rngs = [np.random.default_rng() for _ in range(self.num_envs)]
+        self._steps = np.zeros(self.num_envs, dtype=np.int64)
+        self._autoreset = np.zeros(self.num_envs, dtype=bool)
+        self._last = np.zeros((self.num_envs,) + self.single_observation_space.shape)
+
+    def _params(self, i: int) -> dict:
+        return _draw(self._rngs[i], self.person_ranges) if self.randomize_person else {}
+
+    def _run(self, actions, resets):
+        raw, codes, messages = self._native.run(np.ascontiguousarray(actions, np.float64), resets)
+        values = np.frombuffer(raw, dtype="<f8").reshape(self.num_envs, -1)
+        status = np.frombuffer(codes, dtype=np.uint8)
+        obs, reward, unsafe = self._layout.split(values, self._steps)
+        bad = status >= 2
+        obs[bad] = self._last[bad]
+        self._last = obs.copy()
+        return obs, reward, unsafe, status, messages
+
+    def reset(self, *, seed: int | Sequence[int] | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        if seed is not None:
+            seeds = [seed + i for i in range(self.num_envs)] if isinstance(seed, int) else seed
+            self._rngs = [seeding.np_random(s)[0] for s in seeds]
+        extra = (options or {}).get("params", {})
+        resets = [{**self._params(i), **extra} for i in range(self.num_envs)]
+        self._steps[:] = 0
+        self._autoreset[:] = False
+        obs, _, _, status, messages = self._run(np.zeros(self.action_space.shape), resets)
+        if (status >= 2).any():
+            raise _native.SimulationError(f"reset failed: {messages}")
+        return obs, {"params": resets}
+
+    def step(self, actions):
+        a = np.clip(np.asarray(actions, dtype=np.float64), self.action_space.low,
+                    self.action_space.high)
+        resets = [self._params(i) if r else None for i, r in enumerate(self._autoreset)]
+        self._steps = np.where(self._autoreset, 0, self._steps + 1)
+        obs, reward, unsafe, status, messages = self._run(a, resets)
+        terminated = (unsafe | (status >= 2)) & ~self._autoreset
+        truncated = (status == 1) & ~terminated & ~self._autoreset
+        reward = np.where(self._autoreset, 0.0, np.where(status >= 2, 0.0, reward))
+        info = {"status": np.array([STATUS_NAMES[s] for s in status]),
+                "message": np.array(messages, dtype=object)}
+        self._autoreset = terminated | truncated
+        return obs, reward, terminated, truncated, info
+
+
+gymnasium.register(id="exo_cosim/Exo-v0", entry_point="exo_cosim.gym:ExoEnv",
+                   vector_entry_point="exo_cosim.gym:ExoVecEnv")

@@ -1,0 +1,191 @@
+//! The step-level environment ([`cosim_master::env`]) for `exo_cosim.gym`: `StepEnv` steps one
+//! instance in the calling thread, `StepVecEnv` several on worker threads with the GIL
+//! released. Observations come back as little-endian f64 bytes (`numpy.frombuffer`), actions
+//! go in through the buffer protocol (a float64 numpy array).
+
+use super::{param_text, py_error, to_py};
+use cosim_master::env::{self, ActionKind, EnvSpec, ResetMode, StepStatus, Template};
+use cosim_master::error::exit_code;
+use pyo3::buffer::PyBuffer;
+use pyo3::prelude::*;
+use pyo3::types::{PyBytes, PyDict};
+use std::path::PathBuf;
+use std::sync::{Arc, Mutex};
+
+fn usage(py: Python<'_>, message: String) -> PyErr {
+    py_error(py, &message, exit_code::USAGE)
+}
+
+/// `{"component.variable": value}` as `component.variable=value` texts.
+fn params_list(d: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<String>> {
+    let Some(d) = d else { return Ok(Vec::new()) };
+    d.iter().map(|(k, v)| param_text(&k.extract::<String>()?, &v)).collect()
+}
+
+/// A scenario loaded once (archive unpacked, FMU binaries loaded, controller removed, action
+/// targets and observations resolved) for any number of `StepEnv` / `StepVecEnv` instances.
+#[pyclass(frozen, module = "exo_cosim._native")]
+pub struct EnvTemplate {
+    inner: Arc<Template>,
+}
+
+#[pymethods]
+impl EnvTemplate {
+    /// `actions`: (component.variable, "set" | "offset") pairs; `observe`: component.variable
+    /// names; `params`: {component.variable: value} for every episode.
+    #[new]
+    #[pyo3(signature = (path, remove, actions, observe, params = None, step = None, episode_steps = 1000, reset_mode = "state"))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        py: Python<'_>,
+        path: PathBuf,
+        remove: Vec<String>,
+        actions: Vec<(String, String)>,
+        observe: Vec<String>,
+        params: Option<&Bound<'_, PyDict>>,
+        step: Option<f64>,
+        episode_steps: u64,
+        reset_mode: &str,
+    ) -> PyResult<Self> {
+        let kind = |(name, k): (String, String)| match k.as_str() {
+            "set" => Ok((name, ActionKind::Set)),
+            "offset" => Ok((name, ActionKind::Offset)),
+            other => Err(usage(py, format!("action {name}: kind {other:?} is not set or offset"))),
+        };
+        let reset = match reset_mode {
+            "state" => ResetMode::State,
+            "reinit" => ResetMode::Reinit,
+            other => return Err(usage(py, format!("reset_mode {other:?}: state or reinit"))),
+        };
+        let actions = actions.into_iter().map(kind).collect::<PyResult<Vec<_>>>()?;
+        let params = params_list(params)?;
+        let spec = EnvSpec { remove, actions, observe, params, step, episode_steps, reset };
+        let t = py.detach(move || Template::open(&path, spec)).map_err(|e| to_py(py, &e))?;
+        Ok(EnvTemplate { inner: Arc::new(t) })
+    }
+
+    /// (start, stop, step) of an episode.
+    #[getter]
+    fn times(&self) -> (f64, f64, f64) {
+        self.inner.times()
+    }
+}
+
+fn read_action(py: Python<'_>, action: &PyBuffer<f64>, out: &mut [f64]) -> PyResult<()> {
+    if action.item_count() != out.len() {
+        let n = out.len();
+        return Err(usage(py, format!("action: {} values, expected {n}", action.item_count())));
+    }
+    action.copy_to_slice(py, out)
+}
+
+fn f64_bytes<'py>(py: Python<'py>, v: &[f64]) -> Bound<'py, PyBytes> {
+    let bytes: Vec<u8> = v.iter().flat_map(|x| x.to_le_bytes()).collect();
+    PyBytes::new(py, &bytes)
+}
+
+/// One environment instance. `step` and `reset` return (observation bytes, status, message):
+/// status 0 ok, 1 the episode's last step (truncation), 2 a non-finite value, 3 a failure.
+#[pyclass(frozen, module = "exo_cosim._native")]
+pub struct StepEnv {
+    inner: Mutex<(env::Env, Vec<f64>, Vec<f64>)>,
+}
+
+type Answer<'py> = (Bound<'py, PyBytes>, u8, String);
+
+impl StepEnv {
+    fn with<'py>(
+        &self,
+        py: Python<'py>,
+        f: impl FnOnce(&mut env::Env, &mut [f64], &mut Vec<f64>) -> PyResult<StepStatus>,
+    ) -> PyResult<Answer<'py>> {
+        let mut guard = self.inner.lock().unwrap_or_else(|e| e.into_inner());
+        let (env, obs, act) = &mut *guard;
+        let status = f(env, obs, act)?;
+        Ok((f64_bytes(py, obs), status.code(), env.message().to_string()))
+    }
+}
+
+#[pymethods]
+impl StepEnv {
+    #[new]
+    fn new(template: &EnvTemplate) -> Self {
+        let e = env::Env::new(Arc::clone(&template.inner));
+        let (obs, act) = (vec![0.0; e.observation_len()], vec![0.0; e.action_len()]);
+        StepEnv { inner: Mutex::new((e, obs, act)) }
+    }
+
+    /// Back to the start state; `params` (`{"component.variable": value}`) for this episode.
+    #[pyo3(signature = (params = None))]
+    fn reset<'py>(
+        &self,
+        py: Python<'py>,
+        params: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Answer<'py>> {
+        let params = params_list(params)?;
+        self.with(py, |env, obs, _| Ok(py.detach(|| env.reset(&params, obs))))
+    }
+
+    /// One communication step with `action` (float64 values, one per action target).
+    fn step<'py>(&self, py: Python<'py>, action: PyBuffer<f64>) -> PyResult<Answer<'py>> {
+        self.with(py, |env, obs, act| {
+            read_action(py, &action, act)?;
+            Ok(env.step(act, obs))
+        })
+    }
+}
+
+/// `num_envs` instances on `threads` worker threads; `run` steps them all in one call.
+#[pyclass(frozen, module = "exo_cosim._native")]
+pub struct StepVecEnv {
+    inner: Mutex<env::VecEnv>,
+    sizes: (usize, usize, usize),
+}
+
+#[pymethods]
+impl StepVecEnv {
+    #[new]
+    #[pyo3(signature = (template, num_envs, threads = 1))]
+    fn new(
+        py: Python<'_>,
+        template: &EnvTemplate,
+        num_envs: usize,
+        threads: usize,
+    ) -> PyResult<Self> {
+        let t = Arc::clone(&template.inner);
+        let (a, o) = (t.spec().actions.len(), t.spec().observe.len());
+        let v = env::VecEnv::new(t, num_envs, threads).map_err(|e| to_py(py, &e))?;
+        Ok(StepVecEnv { inner: Mutex::new(v), sizes: (num_envs, a, o) })
+    }
+
+    /// Steps every instance with its row of `actions` (num_envs × actions, float64), or resets
+    /// those whose entry of `resets` is a dict (their parameters for the episode) instead of
+    /// None. Returns (observation bytes, status bytes, messages).
+    fn run<'py>(
+        &self,
+        py: Python<'py>,
+        actions: PyBuffer<f64>,
+        resets: Vec<Option<Bound<'py, PyDict>>>,
+    ) -> PyResult<(Bound<'py, PyBytes>, Bound<'py, PyBytes>, Vec<String>)> {
+        let (n, a, o) = self.sizes;
+        let mut act = vec![0.0; n * a];
+        read_action(py, &actions, &mut act)?;
+        let resets: Vec<Option<Vec<String>>> = resets
+            .iter()
+            .map(|r| r.as_ref().map(|d| params_list(Some(d))).transpose())
+            .collect::<PyResult<_>>()?;
+        let (mut obs, mut status, mut msg) =
+            (vec![0.0; n * o], vec![StepStatus::Ok; n], vec![String::new(); n]);
+        let mut guard = self.inner.lock().unwrap_or_else(|e| e.into_inner());
+        let v: &mut env::VecEnv = &mut guard;
+        py.detach(|| v.run(&act, &resets, &mut obs, &mut status, &mut msg))
+            .map_err(|e| to_py(py, &e))?;
+        let codes: Vec<u8> = status.iter().map(|s| s.code()).collect();
+        Ok((f64_bytes(py, &obs), PyBytes::new(py, &codes), msg))
+    }
+
+    #[getter]
+    fn threads(&self) -> usize {
+        self.inner.lock().map(|v| v.threads()).unwrap_or(0)
+    }
+}

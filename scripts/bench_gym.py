@@ -1,0 +1,217 @@
+#!/usr/bin/env python3
+"""Benchmark of exo_cosim.gym (issue 26): environment steps per second, as ratios measured in
+the same run (the machine is shared; absolute numbers depend on its load).
+
+- single: `ExoEnv` (torque mode, the CPG of paper_gait.ssp removed, 0.01 s step), zero
+  action, against the same two FMUs (exo, human, the scenario's bindings, exo.control_mode = 0)
+  stepped from Python through FMPy (`fmpy.fmi2.FMU2Slave`): per step the six torque commands
+  set, both doSteps (Jacobi), the scenario's exo -> human and human -> exo connections
+  propagated and the env's 40 values read, each as one getReal / setReal call per FMU. The two
+  give the same observations bit for bit (checked, reported as `identical`).
+- vector: `ExoVecEnv` of --num-envs instances on 2 worker threads against 1, env steps/s.
+
+Rounds are interleaved (single, FMPy, vector 1 thread, vector 2 threads, ...) and medians
+reported. Targets (issue 26): single >= 20,000 steps/s per core; vector 2 threads >= 1.8x 1.
+Writes OUT/bench_gym.json and prints a summary.
+Usage: .venv/bin/python scripts/bench_gym.py [--steps 2000] [--rounds 5] [--num-envs 8]
+       [--out out/gym] [--scenario target/ssp/paper_gait.ssp]
+"""
+import argparse
+import json
+import os
+import pathlib
+import statistics
+import sys
+import tempfile
+import time
+import zipfile
+
+import numpy as np
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+STEP = 0.01
+TARGET_STEPS_PER_S, TARGET_VECTOR_RATIO = 20_000, 1.8
+
+
+class FmpyLoop:
+    """exo and human of the scenario stepped through FMPy as the env steps them."""
+
+    def __init__(self, ssp, workdir, observe):
+        import exo_cosim
+        from fmpy import extract, read_model_description
+        from fmpy.fmi2 import FMU2Slave
+        info = exo_cosim.inspect(ssp)
+        with zipfile.ZipFile(ssp) as z:
+            z.extractall(workdir)
+        self.slaves, self.refs = {}, {}
+        for name in ("exo", "human"):
+            fmu = os.path.join(workdir, "resources", f"{name}.fmu")
+            md = read_model_description(fmu)
+            self.refs[name] = {v.name: v for v in md.modelVariables}
+            self.slaves[name] = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu),
+                                          modelIdentifier=md.coSimulation.modelIdentifier,
+                                          instanceName=name)
+        self.params = dict(info["parameters"])
+        self.params["exo.control_mode"] = 0
+        conns = [(a, b) for a, b in info["connections"]
+                 if not a.startswith("cpg.") and not b.startswith("cpg.")]
+        # Jacobi exchange in the master's feedthrough order: exo -> human, then human -> exo.
+        self.links = [self._link([c for c in conns if c[0].startswith(src)])
+                      for src in ("exo.", "human.")]
+        self.reads = [(c, ty == "Boolean", [self.refs[c][v].valueReference for v in vs])
+                      for c, ty, vs in self._runs(observe)]
+        self.cmd = [self.refs["exo"][f"tau_cmd_{j}"].valueReference
+                    for j in ("r_hip", "r_knee", "r_ankle", "l_hip", "l_knee", "l_ankle")]
+
+    def _runs(self, names):
+        """`names` as runs of one component and type, in order: one get call each."""
+        out = []
+        for n in names:
+            c, v = n.split(".", 1)
+            ty = self.refs[c][v].type
+            if out and out[-1][:2] == (c, ty):
+                out[-1][2].append(v)
+            else:
+                out.append((c, ty, [v]))
+        return out
+
+    def _link(self, conns):
+        src = [self.refs[a.split(".")[0]][a.split(".", 1)[1]].valueReference for a, _ in conns]
+        dst = [self.refs[b.split(".")[0]][b.split(".", 1)[1]].valueReference for _, b in conns]
+        return conns[0][0].split(".")[0], src, conns[0][1].split(".")[0], dst
+
+    def _set_param(self, name, value):
+        c, v = name.split(".", 1)
+        var, s = self.refs[c][v], self.slaves[c]
+        if var.type == "Real":
+            s.setReal([var.valueReference], [float(value)])
+        elif var.type == "Boolean":
+            s.setBoolean([var.valueReference], [str(value).lower() in ("true", "1")])
+        elif var.type in ("Integer", "Enumeration"):
+            s.setInteger([var.valueReference], [int(value)])
+        else:
+            s.setString([var.valueReference], [str(value)])
+
+    def exchange(self):
+        for a, src, b, dst in self.links:
+            self.slaves[b].setReal(dst, self.slaves[a].getReal(src))
+
+    def observe(self):
+        out = []
+        for c, boolean, vrs in self.reads:
+            s = self.slaves[c]
+            out.extend(map(float, s.getBoolean(vrs)) if boolean else s.getReal(vrs))
+        return out
+
+    def start(self, stop):
+        for s in self.slaves.values():
+            s.instantiate()
+            s.setupExperiment(startTime=0.0, stopTime=stop)
+            s.enterInitializationMode()
+        for k, v in self.params.items():
+            self._set_param(k, v)
+        self.exchange()
+        for s in self.slaves.values():
+            s.exitInitializationMode()
+        self.exchange()
+        return self.observe()
+
+    def step(self, k, action):
+        self.slaves["exo"].setReal(self.cmd, action)
+        for s in self.slaves.values():
+            s.doStep(currentCommunicationPoint=k * STEP, communicationStepSize=STEP)
+        self.exchange()
+        return self.observe()
+
+    def close(self):
+        for s in self.slaves.values():
+            s.terminate()
+            s.freeInstance()
+
+
+def time_single(env, steps):
+    env.reset(seed=0)
+    a = np.zeros(6)
+    rows = []
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        rows.append(env.step(a)[0])
+    return steps / (time.perf_counter() - t0), rows
+
+
+def time_fmpy(ssp, observe, steps):
+    with tempfile.TemporaryDirectory() as tmp:
+        loop = FmpyLoop(ssp, tmp, observe)
+        loop.start(steps * STEP)
+        a = [0.0] * 6
+        rows = []
+        t0 = time.perf_counter()
+        for k in range(steps):
+            rows.append(loop.step(k, a))
+        rate = steps / (time.perf_counter() - t0)
+        loop.close()
+    return rate, rows
+
+
+def time_vector(venv, steps):
+    venv.reset(seed=0)
+    a = np.zeros(venv.action_space.shape)
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        venv.step(a)
+    return venv.num_envs * steps / (time.perf_counter() - t0)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--steps", type=int, default=2000)
+    ap.add_argument("--rounds", type=int, default=5)
+    ap.add_argument("--num-envs", type=int, default=8)
+    ap.add_argument("--out", default=str(ROOT / "out" / "gym"))
+    ap.add_argument("--scenario", default=str(ROOT / "target" / "ssp" / "paper_gait.ssp"))
+    args = ap.parse_args()
+    from exo_cosim.gym import ExoEnv, ExoVecEnv
+    seconds = args.steps * STEP
+    env = ExoEnv(args.scenario, step=STEP, episode_seconds=seconds)
+    vec = {t: ExoVecEnv(args.num_envs, threads=t, scenario=args.scenario, step=STEP,
+                        episode_seconds=seconds) for t in (1, 2)}
+    observe = env._layout.observe
+    rates = {"single": [], "fmpy": [], "vector_1": [], "vector_2": []}
+    identical = True
+    for _ in range(args.rounds):
+        r, env_rows = time_single(env, args.steps)
+        rates["single"].append(r)
+        r, fmpy_rows = time_fmpy(args.scenario, observe, args.steps)
+        rates["fmpy"].append(r)
+        fmpy_obs = np.array(fmpy_rows)[:, :22]
+        identical &= bool(np.array_equal(np.array(env_rows), fmpy_obs))
+        for t in (1, 2):
+            rates[f"vector_{t}"].append(time_vector(vec[t], max(1, args.steps // args.num_envs)))
+    med = {k: statistics.median(v) for k, v in rates.items()}
+    result = {
+        "steps": args.steps, "rounds": args.rounds, "num_envs": args.num_envs, "step_s": STEP,
+        "median_steps_per_s": med, "rounds_steps_per_s": rates,
+        "single_over_fmpy": med["single"] / med["fmpy"],
+        "vector_2_over_1": med["vector_2"] / med["vector_1"],
+        "identical_to_fmpy": identical, "load_average": os.getloadavg(),
+        "target_single_steps_per_s": TARGET_STEPS_PER_S,
+        "target_vector_ratio": TARGET_VECTOR_RATIO,
+        "single_target_met": med["single"] >= TARGET_STEPS_PER_S,
+        "vector_target_met": med["vector_2"] / med["vector_1"] >= TARGET_VECTOR_RATIO,
+    }
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "bench_gym.json").write_text(json.dumps(result, indent=2) + "\n")
+    print(f"single env {med['single']:.0f} steps/s, FMPy loop {med['fmpy']:.0f} steps/s: "
+          f"{result['single_over_fmpy']:.2f}x (identical observations: {identical}); "
+          f"target {TARGET_STEPS_PER_S} steps/s per core: "
+          f"{'met' if result['single_target_met'] else 'not met'}")
+    print(f"vector env ({args.num_envs} envs) 1 thread {med['vector_1']:.0f}, 2 threads "
+          f"{med['vector_2']:.0f} env steps/s: {result['vector_2_over_1']:.2f}x; target "
+          f"{TARGET_VECTOR_RATIO}x: {'met' if result['vector_target_met'] else 'not met'}")
+    print(f"load average {result['load_average'][0]:.1f}; written {out / 'bench_gym.json'}")
+    return 0 if identical else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
