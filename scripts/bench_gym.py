@@ -8,7 +8,12 @@ the same run (the machine is shared; absolute numbers depend on its load).
   set, both doSteps (Jacobi), the scenario's exo -> human and human -> exo connections
   propagated and the env's 40 values read, each as one getReal / setReal call per FMU. The two
   give the same observations bit for bit (checked, reported as `identical`).
-- vector: `ExoVecEnv` of --num-envs instances on 2 worker threads against 1, env steps/s.
+- vector: `ExoVecEnv` of --num-envs instances on 2 threads against 1, env steps/s; beside it
+  the machine's own parallel capacity in the same run: two `cosim-master run` processes of
+  paper_gait.ssp at 0.01 s at once against one after the other (throughput ratio), which
+  bounds what 2 threads can give while other work shares the cores.
+- reset: resets per second by FMU state (`reset_mode="state"`) and by fmi2Reset and
+  initialization again (`"reinit"`); both give the start state bit for bit (tests).
 
 Rounds are interleaved (single, FMPy, vector 1 thread, vector 2 threads, ...) and medians
 reported. Targets (issue 26): single >= 20,000 steps/s per core; vector 2 threads >= 1.8x 1.
@@ -162,6 +167,33 @@ def time_vector(venv, steps):
     return venv.num_envs * steps / (time.perf_counter() - t0)
 
 
+def capacity():
+    """Throughput of two cosim-master processes at once over two in sequence."""
+    import subprocess
+    cmd = [str(ROOT / "target" / "release" / "cosim-master"), "run",
+           str(ROOT / "target" / "ssp" / "paper_gait.ssp"), "--step", "0.01", "--quiet",
+           "-o", os.devnull]
+    t0 = time.perf_counter()
+    for _ in range(2):
+        subprocess.run(cmd, check=True)
+    sequential = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    procs = [subprocess.Popen(cmd) for _ in range(2)]
+    if any(p.wait() for p in procs):
+        raise RuntimeError("cosim-master failed")
+    return sequential / (time.perf_counter() - t0)
+
+
+def resets_per_s(scenario, mode, n):
+    from exo_cosim.gym import ExoEnv
+    env = ExoEnv(scenario, step=STEP, reset_mode=mode)
+    env.reset(seed=0)
+    t0 = time.perf_counter()
+    for _ in range(n):
+        env.reset()
+    return n / (time.perf_counter() - t0)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--steps", type=int, default=2000)
@@ -176,7 +208,8 @@ def main():
     vec = {t: ExoVecEnv(args.num_envs, threads=t, scenario=args.scenario, step=STEP,
                         episode_seconds=seconds) for t in (1, 2)}
     observe = env._layout.observe
-    rates = {"single": [], "fmpy": [], "vector_1": [], "vector_2": []}
+    rates = {"single": [], "fmpy": [], "vector_1": [], "vector_2": [], "capacity_2": [],
+             "reset_state": [], "reset_reinit": []}
     identical = True
     for _ in range(args.rounds):
         r, env_rows = time_single(env, args.steps)
@@ -187,12 +220,17 @@ def main():
         identical &= bool(np.array_equal(np.array(env_rows), fmpy_obs))
         for t in (1, 2):
             rates[f"vector_{t}"].append(time_vector(vec[t], max(1, args.steps // args.num_envs)))
+        rates["capacity_2"].append(capacity())
+        rates["reset_state"].append(resets_per_s(args.scenario, "state", 200))
+        rates["reset_reinit"].append(resets_per_s(args.scenario, "reinit", 5))
     med = {k: statistics.median(v) for k, v in rates.items()}
     result = {
         "steps": args.steps, "rounds": args.rounds, "num_envs": args.num_envs, "step_s": STEP,
         "median_steps_per_s": med, "rounds_steps_per_s": rates,
         "single_over_fmpy": med["single"] / med["fmpy"],
         "vector_2_over_1": med["vector_2"] / med["vector_1"],
+        "machine_parallel_capacity_2": med["capacity_2"],
+        "reset_state_over_reinit": med["reset_state"] / med["reset_reinit"],
         "identical_to_fmpy": identical, "load_average": os.getloadavg(),
         "target_single_steps_per_s": TARGET_STEPS_PER_S,
         "target_vector_ratio": TARGET_VECTOR_RATIO,
@@ -208,7 +246,10 @@ def main():
           f"{'met' if result['single_target_met'] else 'not met'}")
     print(f"vector env ({args.num_envs} envs) 1 thread {med['vector_1']:.0f}, 2 threads "
           f"{med['vector_2']:.0f} env steps/s: {result['vector_2_over_1']:.2f}x; target "
-          f"{TARGET_VECTOR_RATIO}x: {'met' if result['vector_target_met'] else 'not met'}")
+          f"{TARGET_VECTOR_RATIO}x: {'met' if result['vector_target_met'] else 'not met'} "
+          f"(two processes at once in the same run: {med['capacity_2']:.2f}x)")
+    print(f"reset by FMU state {med['reset_state']:.0f}/s, by fmi2Reset and initialization "
+          f"{med['reset_reinit']:.1f}/s: {result['reset_state_over_reinit']:.0f}x")
     print(f"load average {result['load_average'][0]:.1f}; written {out / 'bench_gym.json'}")
     return 0 if identical else 1
 

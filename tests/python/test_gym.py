@@ -149,4 +149,5 @@ def test_the_benchmark_runs(tmp_path):
     r = json.loads((tmp_path / "bench_gym.json").read_text())
     assert r["identical_to_fmpy"], "the env and the FMPy loop agree bit for bit"
     assert r["single_over_fmpy"] > 0 and r["vector_2_over_1"] > 0
+    assert r["reset_state_over_reinit"] > 1, "restoring the FMU state is the faster reset"
     assert "steps/s" in p.stdout
