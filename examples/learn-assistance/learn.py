@@ -1,0 +1,135 @@
+#!/usr/bin/env python3
+"""Learn an assistive torque policy for the active_cadence person with CMA-ES (issue 26).
+
+The environment is `exo_cosim.gym` in torque mode on `target/ssp/active_cadence.ssp` (the CPG
+taken out: the policy alone drives the exoskeleton), 0.01 s steps, 4 s episodes, the gait phase
+observed; the reward is the person's effort alone, -mean over the joints of (tau_cns / 40 N·m)².
+The policy, per joint j, with phi the person's intended phase of the right leg (the left leg
+half a cycle later)::
+
+    tau_j = -d_j · qd_j + a_j · sin(phi_j) + b_j · cos(phi_j)
+
+18 parameters (d_j >= 0 in N·m·s/rad, a_j, b_j in N·m). CMA-ES (`cma`) minimises the mean
+effort of an episode; each generation's candidates run as the instances of one `ExoVecEnv`,
+stepped in one call into Rust per step. The safety bounds are widened (|qd| <= 200 rad/s,
+|tau_int| <= 10^4 N·m) so that the transparent baseline (zero torque), on which the person's
+delayed impedance makes the light exoskeleton links chatter, runs its whole episode and can be
+scored; a candidate that still breaks a bound scores 1 for every step it did not run.
+
+Writes OUT/learning_curve.png, OUT/learned_policy.json (parameters, baseline and learned
+effort, the generations) and prints the comparison.
+Usage: .venv/bin/python examples/learn-assistance/learn.py [--generations 40] [--out DIR]
+"""
+import argparse
+import json
+import pathlib
+import sys
+import time
+
+import cma
+import numpy as np
+
+from exo_cosim.gym import ExoVecEnv
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+SCENARIO = ROOT / "target" / "ssp" / "active_cadence.ssp"
+EPISODE_S, STEP = 4.0, 0.01
+LEFT = np.array([0, 0, 0, 1, 1, 1], dtype=bool)
+ENV = dict(scenario=SCENARIO, mode="torque", phase=True, step=STEP, episode_seconds=EPISODE_S,
+           weights={"tau_int": 0.0, "effort": 1.0, "gait": 0.0, "device": 0.0},
+           qd_bound=200.0, tau_int_bound=1e4)
+
+
+def policy(x):
+    """The policy's (d, a, b) from CMA-ES's normalized parameters."""
+    x = np.asarray(x)
+    return 2.0 * np.abs(x[0:6]), 10.0 * x[6:12], 10.0 * x[12:18]
+
+
+def actions(params, obs):
+    """Torques of every instance (rows of `obs`) under its own policy (rows of `params`)."""
+    d, a, b = (np.array(p) for p in zip(*params))
+    qd = obs[:, 6:12]
+    s, c = obs[:, 22:23], obs[:, 23:24]
+    # The left leg's phase is half a cycle on: sin and cos change sign.
+    sign = np.where(LEFT, -1.0, 1.0)
+    return -d * qd + a * sign * s + b * sign * c
+
+
+def efforts(venv, xs):
+    """Mean effort of one episode of each candidate (1 per step after breaking a bound)."""
+    params = [policy(x) for x in xs]
+    obs, _ = venv.reset(seed=0)
+    n_steps = int(round(EPISODE_S / STEP))
+    cost = np.zeros(venv.num_envs)
+    alive = np.ones(venv.num_envs, dtype=bool)
+    for _ in range(n_steps):
+        obs, reward, terminated, truncated, _ = venv.step(actions(params, obs))
+        cost += np.where(alive, -reward, 0.0)
+        cost += np.where(alive & terminated, 1.0 * n_steps, 0.0)
+        alive &= ~(terminated | truncated)
+    return cost / n_steps
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--generations", type=int, default=40)
+    ap.add_argument("--out", default=str(ROOT / "out" / "learn-assistance"))
+    ap.add_argument("--seed", type=int, default=1)
+    args = ap.parse_args()
+    t0 = time.perf_counter()
+    es = cma.CMAEvolutionStrategy(np.zeros(18), 0.3,
+                                  {"seed": args.seed, "verbose": -9, "maxiter": args.generations})
+    venv = ExoVecEnv(es.popsize, threads=2, **ENV)
+    baseline = float(efforts(venv, [np.zeros(18)] * es.popsize)[0])
+    curve = []
+    while not es.stop():
+        xs = es.ask()
+        f = efforts(venv, xs)
+        es.tell(xs, f.tolist())
+        curve.append((float(f.min()), float(np.median(f))))
+        print(f"generation {len(curve):3d}: best {f.min():.4f}, median {np.median(f):.4f}",
+              flush=True)
+    best = es.result.xbest
+    learned = float(efforts(venv, [best] * es.popsize)[0])
+    wall = time.perf_counter() - t0
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    d, a, b = policy(best)
+    result = dict(scenario=str(SCENARIO.name), episode_s=EPISODE_S, step_s=STEP,
+                  popsize=es.popsize, generations=len(curve), wall_s=wall,
+                  baseline_effort=baseline, learned_effort=learned,
+                  baseline_rms_tau_cns=40.0 * baseline ** 0.5,
+                  learned_rms_tau_cns=40.0 * learned ** 0.5,
+                  damping=d.tolist(), sin=a.tolist(), cos=b.tolist(), curve=curve)
+    (out / "learned_policy.json").write_text(json.dumps(result, indent=2) + "\n")
+    plot(curve, baseline, out / "learning_curve.png")
+    print(f"transparent baseline: effort {baseline:.4f} (RMS tau_cns "
+          f"{result['baseline_rms_tau_cns']:.1f} N·m); learned: {learned:.4f} "
+          f"({result['learned_rms_tau_cns']:.1f} N·m), {100 * (learned / baseline - 1):+.1f} %; "
+          f"{len(curve)} generations of {es.popsize} in {wall:.0f} s")
+    return 0 if learned < baseline else 1
+
+
+def plot(curve, baseline, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    g = np.arange(1, len(curve) + 1)
+    best, median = np.array(curve).T
+    fig, ax = plt.subplots(figsize=(6, 3.6))
+    ax.plot(g, best, label="best of generation")
+    ax.plot(g, median, label="median of generation", alpha=0.7)
+    ax.axhline(baseline, color="k", ls="--", label="transparent (zero torque)")
+    ax.set_yscale("log")
+    ax.set_xlabel("CMA-ES generation")
+    ax.set_ylabel("mean effort, mean (τ_CNS / 40 N·m)²")
+    ax.set_title("active_cadence: learning an assistive torque policy")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
