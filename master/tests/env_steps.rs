@@ -4,7 +4,7 @@
 
 mod common;
 
-use cosim_master::env::{ActionKind, Env, EnvSpec, ResetMode, StepStatus, Template, VecEnv};
+use cosim_master::env::{ActionKind, Cost, Env, EnvSpec, ResetMode, StepStatus, Template, VecEnv};
 use std::sync::Arc;
 
 fn spec(remove: &[&str], actions: &[(&str, ActionKind)], reset: ResetMode) -> EnvSpec {
@@ -16,6 +16,8 @@ fn spec(remove: &[&str], actions: &[(&str, ActionKind)], reset: ResetMode) -> En
         step: None,
         episode_steps: 10,
         reset,
+        // 2·a.x² + 0.5·(a.x − c.x)², out of bounds beyond |a.x| = 1.2.
+        cost: Cost { squares: vec![2.0], differences: vec![(0, 1, 0.5)], bounds: vec![(0, 1.2)] },
     }
 }
 
@@ -49,6 +51,8 @@ fn the_action_replaces_the_removed_component_and_reset_is_exact_both_ways() {
         // a.x integrates u from x0 = 1: after the first step 1 + 0.1·u.
         assert_eq!(first.0[1][0], 1.0 + actions[0] * 0.1);
         assert_eq!(*first.1.last().unwrap(), StepStatus::Truncated, "10 steps end the episode");
+        let (x, c) = (first.0[10][0], first.0[10][1]);
+        assert_eq!(env.cost(), (2.0 * x * x + 0.5 * (x - c) * (x - c), x.abs() > 1.2));
         assert!(first.1[..10].iter().all(|s| *s == StepStatus::Ok));
         let again = episode(&mut env, &[], &actions);
         assert_eq!(first, again, "{mode:?}: a reset gives the episode again bit for bit");
@@ -101,6 +105,9 @@ fn bad_specs_name_the_variable() {
     let err = |s: EnvSpec| Template::open(&ssp, s).err().expect("refused").to_string();
     let driven = err(spec(&[], &[("a.u", ActionKind::Set)], ResetMode::State));
     assert!(driven.contains("action a.u: driven by b.y"), "{driven}");
+    let mut far = spec(&["b"], &[("a.u", ActionKind::Set)], ResetMode::State);
+    far.cost.bounds.push((4, 1.0));
+    assert!(err(far).contains("cost: index 4 of 4 observed values"));
     let missing = err(spec(&["z"], &[], ResetMode::State));
     assert!(missing.contains("no component \"z\" to remove (components: a, b, c)"), "{missing}");
     let typo = err(spec(&["b"], &[("a.uu", ActionKind::Set)], ResetMode::State));
@@ -109,23 +116,22 @@ fn bad_specs_name_the_variable() {
     assert!(output.contains("a Real output variable"), "{output}");
 }
 
-/// The vector environment's rows for `threads`: 5 instances, a different action each, one of
-/// them reset with other parameters at the fourth call.
+/// The vector environment's rows (observations, then costs) for `threads`: 5 instances, a
+/// different action each, one of them reset with other parameters at the fourth call.
 fn vector_rows(t: &Arc<Template>, threads: usize) -> Vec<f64> {
     let mut v = VecEnv::new(Arc::clone(t), 5, threads).unwrap();
-    let (mut obs, mut st, mut msg) =
-        (vec![0.0; 20], vec![StepStatus::Ok; 5], vec![String::new(); 5]);
     let mut all = Vec::new();
-    v.run(&[0.0; 5], &vec![Some(Vec::new()); 5], &mut obs, &mut st, &mut msg).unwrap();
+    v.run(&[0.0; 5], &vec![Some(Vec::new()); 5]).unwrap();
     for k in 0..6 {
         let actions: Vec<f64> = (0..5).map(|i| 0.1 * i as f64 - 0.05 * k as f64).collect();
         let mut resets = vec![None; 5];
         if k == 3 {
             resets[2] = Some(vec!["a.x0=2".to_string()]);
         }
-        v.run(&actions, &resets, &mut obs, &mut st, &mut msg).unwrap();
-        assert!(st.iter().all(|s| *s == StepStatus::Ok), "{msg:?}");
-        all.extend_from_slice(&obs);
+        let out = v.run(&actions, &resets).unwrap();
+        assert!(out.status.iter().all(|s| *s == StepStatus::Ok), "{:?}", out.messages);
+        all.extend_from_slice(&out.obs);
+        all.extend(out.cost.iter().map(|c| c.0));
     }
     all
 }
@@ -137,14 +143,15 @@ fn the_vector_form_equals_single_instances_whatever_the_threads() {
     let one = vector_rows(&t, 1);
     assert_eq!(one, vector_rows(&t, 2));
     assert_eq!(one, vector_rows(&t, 5));
-    // Instance 4 alone: its actions, no reset in between.
+    // Instance 4 alone: its actions, no reset in between; 25 values a call.
     let mut env = Env::new(Arc::clone(&t));
     let mut obs = vec![0.0; 4];
     env.reset(&[], &mut obs);
     for k in 0..6 {
         env.step(&[0.4 - 0.05 * k as f64], &mut obs);
-        assert_eq!(obs[..], one[k * 20 + 16..k * 20 + 20]);
+        assert_eq!(obs[..], one[k * 25 + 16..k * 25 + 20]);
+        assert_eq!(env.cost().0, one[k * 25 + 24]);
     }
-    // Instance 2 after its reset with x0 = 2 starts from a.x = 2.
-    assert_eq!(one[3 * 20 + 8], 2.0);
+    // Instance 2 after its reset with x0 = 2 starts from a.x = 2, beyond the bound.
+    assert_eq!(one[3 * 25 + 8], 2.0);
 }

@@ -155,36 +155,34 @@ class _Layout:
         self.episode_steps = max(1, int(round(episode_seconds / self.step)))
         self.bounds = (float(tau_int_bound), float(qd_bound))
         self.reset_mode = reset_mode
-        self._prepare()
 
     def native_args(self) -> dict[str, Any]:
         return dict(path=self.path, remove=self.remove, actions=self.actions,
                     observe=self.observe, params=self.params, step=self.step,
-                    episode_steps=self.episode_steps, reset_mode=self.reset_mode)
+                    episode_steps=self.episode_steps, reset_mode=self.reset_mode,
+                    cost=self._cost())
 
-    def _prepare(self):
-        """The reward as weights on the squared native values (row sums, so that a row's
-        reward does not depend on how many rows there are)."""
+    def _cost(self):
+        """The reward's cost as the native env computes it after every step: weights on the
+        squared values, on squared differences (gait error), and the safety bounds."""
         w = self.weights
-        n = len(self.observe)
-        self._w2 = np.zeros(n)
+        squares = [0.0] * len(self.observe)
         for term, first in (("tau_int", 16), ("effort", 22), ("device", 34)):
-            self._w2[first:first + 6] = w[term] / (6 * TORQUE_SCALE ** 2)
-        self._wg = w["gait"] / (6 * ANGLE_SCALE ** 2) if self.active else 0.0
+            squares[first:first + 6] = [w[term] / (6 * TORQUE_SCALE ** 2)] * 6
+        gait = w["gait"] / (6 * ANGLE_SCALE ** 2)
+        differences = [(j, 28 + j, gait) for j in range(6)] if self.active and gait else []
+        bounds = ([(16 + j, self.bounds[0]) for j in range(6)]
+                  + [(6 + j, self.bounds[1]) for j in range(6)])
+        return squares, differences, bounds
 
-    def split(self, raw: np.ndarray, steps: np.ndarray):
-        """Observations, reward and safety flag from the native rows (N × values)."""
+    def observations(self, raw: np.ndarray, steps: np.ndarray) -> np.ndarray:
+        """The observations of native rows (N × values): the first 22 values, then the phase's
+        sin and cos (one code path for one env and for N, so that they agree bit for bit)."""
         obs = raw[:, :22].copy()
-        if self.phase:
-            phi = raw[:, 40] if self.phase_var else self.omega * self.step * steps
-            obs = np.concatenate([obs, np.sin(phi)[:, None], np.cos(phi)[:, None]], axis=1)
-        cost = (raw * raw * self._w2).sum(axis=1)
-        if self._wg:
-            d = raw[:, 0:6] - raw[:, 28:34]
-            cost += self._wg * (d * d).sum(axis=1)
-        unsafe = ((np.abs(raw[:, 16:22]).max(axis=1) > self.bounds[0])
-                  | (np.abs(raw[:, 6:12]).max(axis=1) > self.bounds[1]))
-        return obs, -cost, unsafe
+        if not self.phase:
+            return obs
+        phi = raw[:, 40] if self.phase_var else self.omega * self.step * steps
+        return np.concatenate([obs, np.sin(phi)[:, None], np.cos(phi)[:, None]], axis=1)
 
 
 def _start(info, name: str) -> float:
@@ -220,36 +218,37 @@ class ExoEnv(gymnasium.Env):
         self._native = _native.StepEnv(_native.EnvTemplate(**self._layout.native_args()))
         self._steps = 0
         self._last = np.zeros(self.observation_space.shape)
+        self._low, self._high = self.action_space.low, self.action_space.high
 
-    def _answer(self, raw: bytes, status: int, message: str):
-        values = np.frombuffer(raw, dtype="<f8")[None, :]
-        obs, reward, unsafe = self._layout.split(values, np.array([self._steps]))
+    def _answer(self, raw: bytes, status: int, message: str, cost: float, unsafe: bool):
         info = {"status": STATUS_NAMES[status], "message": message,
                 "time": self._steps * self._layout.step}
         if status >= 2:
             return self._last.copy(), 0.0, True, info
-        self._last = obs[0]
-        return obs[0], float(reward[0]), bool(unsafe[0]), info
+        row = np.frombuffer(raw, dtype="<f8")[None, :]
+        obs = self._layout.observations(row, np.array([self._steps]))[0]
+        self._last = obs
+        return obs.copy(), -cost, unsafe, info
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
         params = _draw(self.np_random, self.person_ranges) if self.randomize_person else {}
         params.update((options or {}).get("params", {}))
         self._steps = 0
-        raw, status, message = self._native.reset(params)
-        obs, _, _, info = self._answer(raw, status, message)
+        answer = self._native.reset(params)
+        obs, _, _, info = self._answer(*answer)
+        status, message = answer[1], answer[2]
         if status >= 2:
             raise _native.SimulationError(f"reset failed: {message}")
         info["params"] = params
         return obs, info
 
     def step(self, action):
-        a = np.clip(np.asarray(action, dtype=np.float64), self.action_space.low,
-                    self.action_space.high)
-        raw, status, message = self._native.step(np.ascontiguousarray(a))
+        a = np.minimum(np.maximum(np.asarray(action, dtype=np.float64), self._low), self._high)
+        answer = self._native.step(a)
         self._steps += 1
-        obs, reward, terminated, info = self._answer(raw, status, message)
-        return obs, reward, terminated, status == 1 and not terminated, info
+        obs, reward, terminated, info = self._answer(*answer)
+        return obs, reward, terminated, answer[1] == 1 and not terminated, info
 
 
 class ExoVecEnv(VectorEnv):
@@ -288,10 +287,13 @@ class ExoVecEnv(VectorEnv):
         return _draw(self._rngs[i], self.person_ranges) if self.randomize_person else {}
 
     def _run(self, actions, resets):
-        raw, codes, messages = self._native.run(np.ascontiguousarray(actions, np.float64), resets)
+        raw, codes, messages, costs, flags = self._native.run(
+            np.ascontiguousarray(actions, np.float64), resets)
         values = np.frombuffer(raw, dtype="<f8").reshape(self.num_envs, -1)
         status = np.frombuffer(codes, dtype=np.uint8)
-        obs, reward, unsafe = self._layout.split(values, self._steps)
+        reward = -np.frombuffer(costs, dtype="<f8")
+        unsafe = np.frombuffer(flags, dtype=np.uint8).astype(bool)
+        obs = self._layout.observations(values, self._steps)
         bad = status >= 2
         obs[bad] = self._last[bad]
         self._last = obs.copy()

@@ -4,7 +4,7 @@
 //! go in through the buffer protocol (a float64 numpy array).
 
 use super::{param_text, py_error, to_py};
-use cosim_master::env::{self, ActionKind, EnvSpec, ResetMode, StepStatus, Template};
+use cosim_master::env::{self, ActionKind, Cost, EnvSpec, ResetMode, StepStatus, Template};
 use cosim_master::error::exit_code;
 use pyo3::buffer::PyBuffer;
 use pyo3::prelude::*;
@@ -22,6 +22,8 @@ fn params_list(d: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<String>> {
     d.iter().map(|(k, v)| param_text(&k.extract::<String>()?, &v)).collect()
 }
 
+type CostArgs = (Vec<f64>, Vec<(usize, usize, f64)>, Vec<(usize, f64)>);
+
 /// A scenario loaded once (archive unpacked, FMU binaries loaded, controller removed, action
 /// targets and observations resolved) for any number of `StepEnv` / `StepVecEnv` instances.
 #[pyclass(frozen, module = "exo_cosim._native")]
@@ -32,9 +34,10 @@ pub struct EnvTemplate {
 #[pymethods]
 impl EnvTemplate {
     /// `actions`: (component.variable, "set" | "offset") pairs; `observe`: component.variable
-    /// names; `params`: {component.variable: value} for every episode.
+    /// names; `params`: {component.variable: value} for every episode; `cost`: (weights on the
+    /// squared observed values, (i, j, weight) on squared differences, (i, limit) bounds).
     #[new]
-    #[pyo3(signature = (path, remove, actions, observe, params = None, step = None, episode_steps = 1000, reset_mode = "state"))]
+    #[pyo3(signature = (path, remove, actions, observe, params = None, step = None, episode_steps = 1000, reset_mode = "state", cost = None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -46,6 +49,7 @@ impl EnvTemplate {
         step: Option<f64>,
         episode_steps: u64,
         reset_mode: &str,
+        cost: Option<CostArgs>,
     ) -> PyResult<Self> {
         let kind = |(name, k): (String, String)| match k.as_str() {
             "set" => Ok((name, ActionKind::Set)),
@@ -59,7 +63,9 @@ impl EnvTemplate {
         };
         let actions = actions.into_iter().map(kind).collect::<PyResult<Vec<_>>>()?;
         let params = params_list(params)?;
-        let spec = EnvSpec { remove, actions, observe, params, step, episode_steps, reset };
+        let (squares, differences, bounds) = cost.unwrap_or_default();
+        let cost = Cost { squares, differences, bounds };
+        let spec = EnvSpec { remove, actions, observe, params, step, episode_steps, reset, cost };
         let t = py.detach(move || Template::open(&path, spec)).map_err(|e| to_py(py, &e))?;
         Ok(EnvTemplate { inner: Arc::new(t) })
     }
@@ -84,14 +90,16 @@ fn f64_bytes<'py>(py: Python<'py>, v: &[f64]) -> Bound<'py, PyBytes> {
     PyBytes::new(py, &bytes)
 }
 
-/// One environment instance. `step` and `reset` return (observation bytes, status, message):
-/// status 0 ok, 1 the episode's last step (truncation), 2 a non-finite value, 3 a failure.
+/// One environment instance. `step` and `reset` return (observation bytes, status, message,
+/// cost, out of bounds): status 0 ok, 1 the episode's last step (truncation), 2 a non-finite
+/// value, 3 a failure.
 #[pyclass(frozen, module = "exo_cosim._native")]
 pub struct StepEnv {
     inner: Mutex<(env::Env, Vec<f64>, Vec<f64>)>,
 }
 
-type Answer<'py> = (Bound<'py, PyBytes>, u8, String);
+/// (observation bytes, status, message, cost, out of bounds).
+type Answer<'py> = (Bound<'py, PyBytes>, u8, String, f64, bool);
 
 impl StepEnv {
     fn with<'py>(
@@ -102,7 +110,8 @@ impl StepEnv {
         let mut guard = self.inner.lock().unwrap_or_else(|e| e.into_inner());
         let (env, obs, act) = &mut *guard;
         let status = f(env, obs, act)?;
-        Ok((f64_bytes(py, obs), status.code(), env.message().to_string()))
+        let (cost, out) = env.cost();
+        Ok((f64_bytes(py, obs), status.code(), env.message().to_string(), cost, out))
     }
 }
 
@@ -135,11 +144,20 @@ impl StepEnv {
     }
 }
 
+type VecAnswer<'py> = (
+    Bound<'py, PyBytes>,
+    Bound<'py, PyBytes>,
+    Vec<String>,
+    Bound<'py, PyBytes>,
+    Bound<'py, PyBytes>,
+);
+
 /// `num_envs` instances on `threads` worker threads; `run` steps them all in one call.
 #[pyclass(frozen, module = "exo_cosim._native")]
 pub struct StepVecEnv {
     inner: Mutex<env::VecEnv>,
-    sizes: (usize, usize, usize),
+    /// (num_envs, actions per instance).
+    sizes: (usize, usize),
 }
 
 #[pymethods]
@@ -153,35 +171,36 @@ impl StepVecEnv {
         threads: usize,
     ) -> PyResult<Self> {
         let t = Arc::clone(&template.inner);
-        let (a, o) = (t.spec().actions.len(), t.spec().observe.len());
+        let a = t.spec().actions.len();
         let v = env::VecEnv::new(t, num_envs, threads).map_err(|e| to_py(py, &e))?;
-        Ok(StepVecEnv { inner: Mutex::new(v), sizes: (num_envs, a, o) })
+        Ok(StepVecEnv { inner: Mutex::new(v), sizes: (num_envs, a) })
     }
 
     /// Steps every instance with its row of `actions` (num_envs × actions, float64), or resets
     /// those whose entry of `resets` is a dict (their parameters for the episode) instead of
-    /// None. Returns (observation bytes, status bytes, messages).
+    /// None. Returns (observation bytes, status bytes, messages, cost bytes (float64), out of
+    /// bounds bytes (0/1)).
     fn run<'py>(
         &self,
         py: Python<'py>,
         actions: PyBuffer<f64>,
         resets: Vec<Option<Bound<'py, PyDict>>>,
-    ) -> PyResult<(Bound<'py, PyBytes>, Bound<'py, PyBytes>, Vec<String>)> {
-        let (n, a, o) = self.sizes;
+    ) -> PyResult<VecAnswer<'py>> {
+        let (n, a) = self.sizes;
         let mut act = vec![0.0; n * a];
         read_action(py, &actions, &mut act)?;
         let resets: Vec<Option<Vec<String>>> = resets
             .iter()
             .map(|r| r.as_ref().map(|d| params_list(Some(d))).transpose())
             .collect::<PyResult<_>>()?;
-        let (mut obs, mut status, mut msg) =
-            (vec![0.0; n * o], vec![StepStatus::Ok; n], vec![String::new(); n]);
         let mut guard = self.inner.lock().unwrap_or_else(|e| e.into_inner());
         let v: &mut env::VecEnv = &mut guard;
-        py.detach(|| v.run(&act, &resets, &mut obs, &mut status, &mut msg))
-            .map_err(|e| to_py(py, &e))?;
-        let codes: Vec<u8> = status.iter().map(|s| s.code()).collect();
-        Ok((f64_bytes(py, &obs), PyBytes::new(py, &codes), msg))
+        let out = py.detach(|| v.run(&act, &resets)).map_err(|e| to_py(py, &e))?;
+        let codes: Vec<u8> = out.status.iter().map(|s| s.code()).collect();
+        let costs: Vec<f64> = out.cost.iter().map(|c| c.0).collect();
+        let flags: Vec<u8> = out.cost.iter().map(|c| u8::from(c.1)).collect();
+        let (obs, codes) = (f64_bytes(py, &out.obs), PyBytes::new(py, &codes));
+        Ok((obs, codes, out.messages, f64_bytes(py, &costs), PyBytes::new(py, &flags)))
     }
 
     #[getter]

@@ -74,7 +74,8 @@ def test_state_restore_and_reinit_give_the_fresh_start_bit_for_bit():
 
 def test_vector_env_equals_single_envs_step_for_step_with_autoreset():
     n, steps, seed = 3, 25, 11
-    kw = dict(scenario=CADENCE, mode="position", randomize_person=True, episode_seconds=0.1)
+    kw = dict(scenario=CADENCE, mode="position", phase=True, randomize_person=True,
+              episode_seconds=0.1)
     venv = gym_mod.ExoVecEnv(n, threads=2, **kw)
     singles = [gym_mod.ExoEnv(**kw) for _ in range(n)]
     rng = np.random.default_rng(0)
@@ -108,7 +109,7 @@ def test_vector_env_equals_single_envs_step_for_step_with_autoreset():
 
 
 def test_vector_results_do_not_depend_on_the_thread_count():
-    kw = dict(scenario=PAPER, episode_seconds=0.2)
+    kw = dict(scenario=PAPER, phase=True, episode_seconds=0.2)
     actions = np.random.default_rng(1).uniform(-30, 30, size=(30, 4, 6))
     out = []
     for threads in (1, 2, 4):

@@ -14,8 +14,8 @@
 mod spec;
 mod vector;
 
-pub use spec::{ActionKind, EnvSpec, ResetMode, Template};
-pub use vector::VecEnv;
+pub use spec::{ActionKind, Cost, EnvSpec, ResetMode, Template};
+pub use vector::{Outputs, VecEnv};
 
 use crate::algorithm::{Master, Method};
 use crate::error::Error;
@@ -55,6 +55,8 @@ pub struct Env {
     /// A step failed or has not started: only `reset` may follow.
     broken: bool,
     message: String,
+    /// The template's cost of the last observation, and whether it is out of its bounds.
+    cost: (f64, bool),
     template: Arc<Template>,
 }
 
@@ -63,7 +65,8 @@ impl Env {
     /// [`Env::reset`], which must come before any step.
     pub fn new(template: Arc<Template>) -> Env {
         let (master, params, message) = (None, Vec::new(), String::new());
-        Env { master, params, saved: false, broken: true, message, template }
+        let cost = (0.0, false);
+        Env { master, params, saved: false, broken: true, message, cost, template }
     }
 
     /// Observed values per step.
@@ -80,6 +83,12 @@ impl Env {
         &self.message
     }
 
+    /// The template's [`Cost`] of the observation the last step or reset wrote, and whether
+    /// that observation is out of the cost's bounds.
+    pub fn cost(&self) -> (f64, bool) {
+        self.cost
+    }
+
     /// Communication points done in this episode.
     pub fn steps(&self) -> u64 {
         self.master.as_ref().map(Master::steps_done).unwrap_or(0)
@@ -94,6 +103,7 @@ impl Env {
             false => self.reinitialize(params),
         };
         let result = result.and_then(|()| self.observe(obs));
+        self.score(obs);
         self.finish(result)
     }
 
@@ -107,11 +117,19 @@ impl Env {
             self.observe(obs)?;
             bad.map_or(Ok(()), Err)
         });
+        self.score(obs);
         let status = self.finish(result);
         match (status, self.master.as_ref().is_some_and(Master::is_finished)) {
             (StepStatus::Ok, true) => StepStatus::Truncated,
             (s, _) => s,
         }
+    }
+
+    fn score(&mut self, obs: &[f64]) {
+        self.cost = match obs.len() == self.observation_len() {
+            true => self.template.spec.cost.of(obs),
+            false => (f64::NAN, true),
+        };
     }
 
     fn finish(&mut self, result: Result<(), Error>) -> StepStatus {

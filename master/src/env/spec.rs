@@ -29,6 +29,48 @@ pub enum ResetMode {
     Reinit,
 }
 
+/// A cost computed in Rust from each observation `x` (in this order, so that it is the same
+/// bits for an instance alone or in a vector): `Σ squares[i]·x[i]²`, then
+/// `Σ w·(x[i] − x[j])²` over `differences`; `bounds` (index, limit) flag |x[i]| > limit.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Cost {
+    pub squares: Vec<f64>,
+    pub differences: Vec<(usize, usize, f64)>,
+    pub bounds: Vec<(usize, f64)>,
+}
+
+impl Cost {
+    /// The cost of one observation and whether it is out of bounds.
+    pub fn of(&self, x: &[f64]) -> (f64, bool) {
+        let mut c = 0.0;
+        for (w, v) in self.squares.iter().zip(x) {
+            c += w * v * v;
+        }
+        for &(i, j, w) in &self.differences {
+            let d = x[i] - x[j];
+            c += w * d * d;
+        }
+        let out = self.bounds.iter().any(|&(i, limit)| x[i].abs() > limit);
+        (c, out)
+    }
+
+    /// Refuses indices outside an observation of `n` values.
+    fn check(&self, n: usize) -> Result<(), Error> {
+        let pairs = self.differences.iter().flat_map(|&(i, j, _)| [i, j]);
+        let worst = pairs.chain(self.bounds.iter().map(|b| b.0)).max();
+        match (self.squares.len() > n, worst) {
+            (true, _) => Err(Error::Usage(format!(
+                "cost: {} weights for {n} observed values",
+                self.squares.len()
+            ))),
+            (_, Some(i)) if i >= n => {
+                Err(Error::Usage(format!("cost: index {i} of {n} observed values")))
+            }
+            _ => Ok(()),
+        }
+    }
+}
+
 /// An environment's definition.
 #[derive(Clone, Debug)]
 pub struct EnvSpec {
@@ -45,6 +87,8 @@ pub struct EnvSpec {
     /// Communication steps of one episode; the FMUs' stop time is the episode's end.
     pub episode_steps: u64,
     pub reset: ResetMode,
+    /// Computed after every step and reset ([`crate::env::Env::cost`]); empty: 0, in bounds.
+    pub cost: Cost,
 }
 
 /// Where an action goes once resolved.
@@ -88,8 +132,9 @@ impl Template {
             .iter()
             .map(|(n, k)| target(&system, n, *k))
             .collect::<Result<Vec<_>, _>>()?;
-        let observe =
+        let observe: Vec<VarRef> =
             spec.observe.iter().map(|n| observed(&system, n)).collect::<Result<_, _>>()?;
+        spec.cost.check(observe.len())?;
         let refresh = feeds_through(&system, &targets);
         let mode = spec.reset;
         Ok(Template { fmus, system, times, targets, observe, refresh, mode, spec, _loaded: loaded })

@@ -5,9 +5,10 @@
 
 use super::{Env, StepStatus, Template};
 use crate::error::Error;
-use std::sync::mpsc::{channel, Receiver, Sender};
+use std::sync::mpsc::{channel, Receiver, Sender, TryRecvError};
 use std::sync::Arc;
 use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
 
 /// One call for a worker's instances: per instance, `Some(params)` resets it with those
 /// parameters, `None` steps it with its slice of `actions`.
@@ -16,11 +17,23 @@ struct Job {
     resets: Vec<Option<Vec<String>>>,
 }
 
-/// A worker's answer: observations, statuses and messages of its instances.
+/// A worker's answer: observations, statuses, messages and costs of its instances.
 struct Done {
     obs: Vec<f64>,
     status: Vec<StepStatus>,
     messages: Vec<String>,
+    cost: Vec<(f64, bool)>,
+}
+
+/// The results of one call for every instance, in instance order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Outputs {
+    /// `num_envs × observation_len` values.
+    pub obs: Vec<f64>,
+    pub status: Vec<StepStatus>,
+    pub messages: Vec<String>,
+    /// Each instance's [`super::Env::cost`].
+    pub cost: Vec<(f64, bool)>,
 }
 
 struct Worker {
@@ -49,6 +62,7 @@ fn run_share(envs: &mut [Env], job: &Job, obs_len: usize) -> Done {
         obs: vec![0.0; envs.len() * obs_len],
         status: Vec::with_capacity(envs.len()),
         messages: Vec::with_capacity(envs.len()),
+        cost: Vec::with_capacity(envs.len()),
     };
     for (k, env) in envs.iter_mut().enumerate() {
         let obs = &mut out.obs[k * obs_len..(k + 1) * obs_len];
@@ -58,12 +72,31 @@ fn run_share(envs: &mut [Env], job: &Job, obs_len: usize) -> Done {
         };
         out.status.push(status);
         out.messages.push(env.message().to_string());
+        out.cost.push(env.cost());
     }
     out
 }
 
+/// The next message: polled for up to [`SPIN`] (a vector step comes every few tens of µs while
+/// an agent runs, and a thread that went to sleep waits for the scheduler to wake it, which on
+/// a loaded machine costs more than the step), then waited for.
+fn next<T>(rx: &Receiver<T>) -> Option<T> {
+    let start = Instant::now();
+    while start.elapsed() < SPIN {
+        match rx.try_recv() {
+            Ok(x) => return Some(x),
+            Err(TryRecvError::Disconnected) => return None,
+            Err(TryRecvError::Empty) => std::thread::yield_now(),
+        }
+    }
+    rx.recv().ok()
+}
+
+/// How long a thread polls for its next message before it sleeps.
+const SPIN: Duration = Duration::from_micros(200);
+
 fn serve(mut envs: Vec<Env>, jobs: Receiver<Job>, done: Sender<Done>, obs_len: usize) {
-    while let Ok(job) = jobs.recv() {
+    while let Some(job) = next(&jobs) {
         if done.send(run_share(&mut envs, &job, obs_len)).is_err() {
             return;
         }
@@ -109,27 +142,19 @@ impl VecEnv {
     }
 
     /// Steps (or, where `resets[i]` is `Some`, resets) every instance: `actions` holds
-    /// `num_envs × action_len` values, `obs` receives `num_envs × observation_len`.
+    /// `num_envs × action_len` values.
     pub fn run(
         &mut self,
         actions: &[f64],
         resets: &[Option<Vec<String>>],
-        obs: &mut [f64],
-        status: &mut [StepStatus],
-        messages: &mut [String],
-    ) -> Result<(), Error> {
+    ) -> Result<Outputs, Error> {
         let (n, a, o) = (self.n, self.act_len, self.obs_len);
-        if actions.len() != n * a || resets.len() != n || obs.len() != n * o {
+        if actions.len() != n * a || resets.len() != n {
             return Err(Error::Usage(format!(
-                "vector step: {} actions, {} reset flags, {} observation slots for {n} \
-                 environments of {a} actions and {o} observations",
+                "vector step: {} actions and {} reset flags for {n} environments of {a} actions",
                 actions.len(),
                 resets.len(),
-                obs.len()
             )));
-        }
-        if status.len() != n || messages.len() != n {
-            return Err(Error::Usage(format!("vector step: status slots for {n} environments")));
         }
         for w in &self.workers {
             let (i, j) = (w.first, w.first + w.count);
@@ -139,32 +164,16 @@ impl VecEnv {
         }
         let m = self.local.len();
         let job = Job { actions: actions[..m * a].to_vec(), resets: resets[..m].to_vec() };
-        let mut out = Out { obs, status, messages, obs_len: o };
-        out.store(run_share(&mut self.local, &job, o), 0);
+        let mut out = run_share(&mut self.local, &job, o);
         for w in &self.workers {
-            out.store(w.done.recv().map_err(|_| dead())?, w.first);
+            let done = next(&w.done).ok_or_else(dead)?;
+            out.obs.extend(done.obs);
+            out.status.extend(done.status);
+            out.messages.extend(done.messages);
+            out.cost.extend(done.cost);
         }
-        Ok(())
-    }
-}
-
-/// The caller's buffers for a call's results.
-struct Out<'a> {
-    obs: &'a mut [f64],
-    status: &'a mut [StepStatus],
-    messages: &'a mut [String],
-    obs_len: usize,
-}
-
-impl Out<'_> {
-    /// The results of the share starting at instance `first`.
-    fn store(&mut self, done: Done, first: usize) {
-        let (i, j, o) = (first, first + done.status.len(), self.obs_len);
-        self.obs[i * o..j * o].copy_from_slice(&done.obs);
-        self.status[i..j].copy_from_slice(&done.status);
-        for (slot, m) in self.messages[i..j].iter_mut().zip(done.messages) {
-            *slot = m;
-        }
+        let Done { obs, status, messages, cost } = out;
+        Ok(Outputs { obs, status, messages, cost })
     }
 }
 
