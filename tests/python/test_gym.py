@@ -152,3 +152,13 @@ def test_the_benchmark_runs(tmp_path):
     assert r["single_over_fmpy"] > 0 and r["vector_2_over_1"] > 0
     assert r["reset_state_over_reinit"] > 1, "restoring the FMU state is the faster reset"
     assert "steps/s" in p.stdout
+
+
+def test_the_learning_example_beats_zero_torque_in_two_generations(tmp_path):
+    p = subprocess.run([sys.executable, str(ROOT / "examples" / "learn-assistance" / "learn.py"),
+                        "--generations", "2", "--out", str(tmp_path)],
+                       capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert p.returncode == 0, p.stdout + p.stderr
+    r = json.loads((tmp_path / "learned_policy.json").read_text())
+    assert r["generations"] == 2 and r["learned_effort"] < r["baseline_effort"]
+    assert (tmp_path / "learning_curve.png").stat().st_size > 10_000
