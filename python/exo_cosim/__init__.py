@@ -9,6 +9,8 @@
 - ``inspect(ssp)`` describes the scenario: experiment, variables, connections, parameters.
 - ``sweep(ssp, table, ...)`` runs a table of parameter sets on dask.distributed (see
   ``exo_cosim.sweep``).
+- ``exo_cosim.gym`` (imported on its own, it needs gymnasium) is a Gymnasium environment over
+  the exoskeleton and the person, registered as ``exo_cosim/Exo-v0``.
 
 Errors raise ``CosimError`` subclasses carrying the master's message and its exit code
 (``exit_code``, ``category``): ``SimulationError`` (1, the run started and failed; the results

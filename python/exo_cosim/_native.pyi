@@ -77,7 +77,8 @@ class EnvTemplate:
                  params: dict[str, Any] | None = None, step: float | None = None,
                  episode_steps: int = 1000, reset_mode: str = "state",
                  cost: tuple[list[float], list[tuple[int, int, float]],
-                             list[tuple[int, float]]] | None = None) -> None: ...
+                             list[tuple[int, float]]] | None = None,
+                 quiet: bool = True) -> None: ...
     @property
     def times(self) -> tuple[float, float, float]: ...
 

@@ -53,7 +53,11 @@ episode's end (``episode_seconds``, default 10 s).
 (uniform, from the env's seeded ``np_random``; default: intended stride frequency and
 amplitude, strength of each leg; these matter for an active person such as in
 ``active_cadence.ssp``); ``options={"params": {...}}`` sets parameters for one episode. Same
-seed and actions give a bit-identical episode.
+seed and actions give a bit-identical episode. Body size is not in the default draw: the
+shipped scenarios use Rajagopal's model, which ``human.body_mass`` / ``body_height`` do not
+scale, and bind the exoskeleton's attached segments (``exo.add_*``) when they are packed; a
+scenario on the built-in model can add those parameters (and matching ``exo.add_*``) to
+``person_ranges``.
 
 ``ExoVecEnv`` steps N instances in one call into Rust on worker threads (results independent of
 the thread count), with Gymnasium's next-step autoreset.

@@ -35,9 +35,10 @@ pub struct EnvTemplate {
 impl EnvTemplate {
     /// `actions`: (component.variable, "set" | "offset") pairs; `observe`: component.variable
     /// names; `params`: {component.variable: value} for every episode; `cost`: (weights on the
-    /// squared observed values, (i, j, weight) on squared differences, (i, limit) bounds).
+    /// squared observed values, (i, j, weight) on squared differences, (i, limit) bounds);
+    /// `quiet=False` prints the FMUs' warnings and errors on stderr.
     #[new]
-    #[pyo3(signature = (path, remove, actions, observe, params = None, step = None, episode_steps = 1000, reset_mode = "state", cost = None))]
+    #[pyo3(signature = (path, remove, actions, observe, params = None, step = None, episode_steps = 1000, reset_mode = "state", cost = None, quiet = true))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -50,7 +51,10 @@ impl EnvTemplate {
         episode_steps: u64,
         reset_mode: &str,
         cost: Option<CostArgs>,
+        quiet: bool,
     ) -> PyResult<Self> {
+        // As `Session(quiet=True)`: FMU warnings and errors are kept for the messages only.
+        cosim_master::fmu::QUIET.store(quiet, std::sync::atomic::Ordering::Relaxed);
         let kind = |(name, k): (String, String)| match k.as_str() {
             "set" => Ok((name, ActionKind::Set)),
             "offset" => Ok((name, ActionKind::Offset)),

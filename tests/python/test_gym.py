@@ -132,6 +132,20 @@ def test_a_diverging_action_terminates():
     assert np.isfinite(rewards).all() and (rewards < 0).all()
 
 
+def test_a_diverging_coupling_fails_as_a_status_and_a_reset_recovers():
+    # The paper's torque exchange diverges at 0.01 s (docs/coupling.md): tau_int becomes NaN.
+    kw = dict(scenario=SSP / "paper_gait_torque.ssp", tau_int_bound=1e300, qd_bound=1e300)
+    env = gym_mod.ExoEnv(**kw)
+    rows, rewards, flags, _ = episode(env, 0, [np.zeros(6)] * 100)
+    assert flags[-1] == (True, False) and len(flags) < 50, len(flags)
+    _, reward, _, _, info = env.step(np.zeros(6))
+    assert info["status"] == "failed" and "reset" in info["message"], info
+    assert np.isfinite(rows).all(), "the last finite observation is returned"
+    again = episode(env, 0, [np.zeros(6)] * 5)[0]
+    fresh = episode(gym_mod.ExoEnv(**kw), 0, [np.zeros(6)] * 5)[0]
+    assert np.array_equal(again, fresh), "the reset after a failure is the fresh start"
+
+
 def test_bad_arguments_are_clear_errors():
     with pytest.raises(ValueError, match="weights: unknown terms"):
         gym_mod.ExoEnv(PAPER, weights={"tau": 1.0})
