@@ -229,8 +229,11 @@ class ExoEnv(gymnasium.Env):
                 "time": self._steps * self._layout.step}
         if status >= 2:
             return self._last.copy(), 0.0, True, info
-        row = np.frombuffer(raw, dtype="<f8")[None, :]
-        obs = self._layout.observations(row, np.array([self._steps]))[0]
+        row = np.frombuffer(raw, dtype="<f8")
+        if self._layout.phase:
+            obs = self._layout.observations(row[None, :], np.array([self._steps]))[0]
+        else:  # the same values without the 2-D detour
+            obs = row[:22].copy()
         self._last = obs
         return obs.copy(), -cost, unsafe, info
 
