@@ -117,10 +117,28 @@ class _Layout:
             raise ValueError(f"mode={mode!r}: 'torque' or 'position'")
         self.path = os.fspath(scenario if scenario is not None else default_scenario())
         info = inspect(self.path)
-        bound = dict(info["parameters"])
-        bound.update(params or {})
+        bound = {**info["parameters"], **(params or {})}
         self.params = dict(params or {})
         self.remove = [controller] if mode == "torque" else []
+        self._actions(mode, info, bound, offset_limit)
+        self.active = str(bound.get("human.active", "false")).lower() in ("true", "1")
+        self.omega = float(bound.get("human.intent_omega", _start(info, "human.intent_omega")))
+        self.phase = phase
+        self.phase_var = ("cpg.phi_r_hip" if mode == "position" else
+                          "human.intent_phase_r" if self.active else None)
+        self._observations()
+        unknown = set(weights or {}) - set(DEFAULT_WEIGHTS)
+        if unknown:
+            raise ValueError(f"weights: unknown terms {sorted(unknown)}; "
+                             f"the terms are {sorted(DEFAULT_WEIGHTS)}")
+        self.weights = {**DEFAULT_WEIGHTS, **(weights or {})}
+        self.step = float(step)
+        self.episode_steps = max(1, int(round(episode_seconds / self.step)))
+        self.bounds = (float(tau_int_bound), float(qd_bound))
+        self.reset_mode = reset_mode
+
+    def _actions(self, mode, info, bound, offset_limit):
+        """The action targets and Box: torque commands within exo.tau_max, or offsets."""
         if mode == "torque":
             self.params.setdefault("exo.control_mode", 0)
             tau_max = float(bound.get("exo.tau_max", _start(info, "exo.tau_max")))
@@ -130,35 +148,24 @@ class _Layout:
             self.actions = [(f"exo.q_ref_{j}", "offset") for j in JOINTS]
             low = np.full(6, -float(offset_limit))
         self.action_space = spaces.Box(low, -low, dtype=np.float64)
-        self.active = str(bound.get("human.active", "false")).lower() in ("true", "1")
-        self.omega = float(bound.get("human.intent_omega", _start(info, "human.intent_omega")))
-        self.phase = phase
-        self.phase_var = ("cpg.phi_r_hip" if mode == "position" else
-                          "human.intent_phase_r" if self.active else None)
+
+    def _observations(self):
+        """The native values read after each step (the observation's 22, then those of the
+        reward, then the phase) and the observation Box."""
         self.observe = ([f"exo.q_{j}" for j in JOINTS] + [f"exo.qd_{j}" for j in JOINTS]
                         + [f"exo.{s}" for s in SWITCHES] + [f"human.tau_int_{j}" for j in JOINTS]
                         + [f"human.tau_cns_{j}" for j in JOINTS]
                         + [f"human.intent_q_{j}" for j in JOINTS]
                         + [f"exo.tau_motor_{j}" for j in JOINTS]
-                        + ([self.phase_var] if phase and self.phase_var else []))
-        n = len(OBSERVATION_FIELDS) + (2 if phase else 0)
+                        + ([self.phase_var] if self.phase and self.phase_var else []))
+        n = len(OBSERVATION_FIELDS) + (2 if self.phase else 0)
         high = np.full(n, np.inf)
         high[12:16] = 1.0
-        low_obs = -high
-        low_obs[12:16] = 0.0
-        if phase:
-            high[-2:], low_obs[-2:] = 1.0, -1.0
-        self.observation_space = spaces.Box(low_obs, high, dtype=np.float64)
-        self.weights = dict(DEFAULT_WEIGHTS)
-        unknown = set(weights or {}) - set(DEFAULT_WEIGHTS)
-        if unknown:
-            raise ValueError(f"weights: unknown terms {sorted(unknown)}; "
-                             f"the terms are {sorted(DEFAULT_WEIGHTS)}")
-        self.weights.update(weights or {})
-        self.step = float(step)
-        self.episode_steps = max(1, int(round(episode_seconds / self.step)))
-        self.bounds = (float(tau_int_bound), float(qd_bound))
-        self.reset_mode = reset_mode
+        low = -high
+        low[12:16] = 0.0
+        if self.phase:
+            high[-2:], low[-2:] = 1.0, -1.0
+        self.observation_space = spaces.Box(low, high, dtype=np.float64)
 
     def native_args(self) -> dict[str, Any]:
         return dict(path=self.path, remove=self.remove, actions=self.actions,
