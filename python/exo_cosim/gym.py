@@ -48,7 +48,8 @@ master's message in ``info["message"]``), or a safety bound: some ``|tau_int|`` 
 episode's end (``episode_seconds``, default 10 s).
 
 ``reset(seed=...)`` restores the start state (FMU states taken once after initialization;
-``reset_mode="reinit"``: fmi2Reset and initialization again, bit for bit the same). With
+``reset_mode="reinit"``: fmi2Reset and initialization again, bit for bit the same; an
+episode whose parameters differ from the last one's always takes that path). With
 ``randomize_person=True`` each reset draws the person's parameters from ``person_ranges``
 (uniform, from the env's seeded ``np_random``; default: intended stride frequency and
 amplitude, strength of each leg; these matter for an active person such as in
