@@ -104,3 +104,37 @@ class Muscles:
     def activation_step(self, name: str, activation: float, excitation: float, dt: float,
                         substeps: int = 10) -> float: ...
     def activation_derivative(self, name: str, activation: float, excitation: float) -> float: ...
+
+class EnvTemplate:
+    """A scenario loaded once for step-level environments (exo_cosim.gym): `remove` components
+    taken out, `actions` (component.variable, "set" | "offset"), `observe` component.variable."""
+    def __init__(self, path: str | PathLike[str], remove: list[str],
+                 actions: list[tuple[str, str]], observe: list[str],
+                 params: dict[str, Any] | None = None, step: float | None = None,
+                 episode_steps: int = 1000, reset_mode: str = "state",
+                 cost: tuple[list[float], list[tuple[int, int, float]],
+                             list[tuple[int, float]]] | None = None,
+                 quiet: bool = True) -> None: ...
+    @property
+    def times(self) -> tuple[float, float, float]: ...
+
+
+class StepEnv:
+    """One step-level environment instance. step/reset return (observation as little-endian
+    float64 bytes, status 0 ok / 1 truncated / 2 non-finite / 3 failed, message, cost, out of
+    bounds)."""
+    def __init__(self, template: EnvTemplate) -> None: ...
+    def reset(self, params: dict[str, Any] | None = None
+              ) -> tuple[bytes, int, str, float, bool]: ...
+    def step(self, action: Any) -> tuple[bytes, int, str, float, bool]: ...
+
+
+class StepVecEnv:
+    """num_envs instances on threads; run steps (or, where resets[i] is a dict, resets) them
+    all: (observation bytes, status bytes, messages, cost bytes, out-of-bounds bytes)."""
+    def __init__(self, template: EnvTemplate, num_envs: int, threads: int = 1) -> None: ...
+    def run(self, actions: Any,
+            resets: list[dict[str, Any] | None]
+            ) -> tuple[bytes, bytes, list[str], bytes, bytes]: ...
+    @property
+    def threads(self) -> int: ...
