@@ -161,25 +161,54 @@ def active_scenarios():
     return out
 
 
-def main():
-    master = ROOT / "target" / "release" / "cosim-master"
+# --- The benchmark suite's body sizes (bench/standard.toml) -------------------------------
+# The built-in anthropometric model (human.model_file empty: de Leva's segments scaled from
+# body_mass and body_height) at a small and a large body, on paper_gait (the documented
+# wiring); the third size is the shipped Rajagopal subject, the default. The exoskeleton
+# carries each body's own segments (exo.add_* read from the human FMU so configured).
+BENCH_SIZES = {
+    "bench_small": {"model_file": "", "body_mass": 55.0, "body_height": 1.55},
+    "bench_large": {"model_file": "", "body_mass": 95.0, "body_height": 1.90},
+}
+
+
+def bench_scenarios():
+    """name -> (connections, parameters, human parameters) of the benchmark's body sizes."""
+    connections, params = SCENARIOS["paper_gait"]
+    out = {}
+    for name, human in BENCH_SIZES.items():
+        person = [f"human.{k}={v}" for k, v in human.items()]
+        out[name] = (connections, params + person, human)
+    return out
+
+
+def pack(name, connections, params, bindings):
+    """Packs target/ssp/<name>.ssp: the three FMUs, `connections`, the set-up parameters,
+    `bindings` (the rigid attachment) unless `params` choose a coupling, then `params`."""
     fmu = ROOT / "target" / "fmu"
     out = ROOT / "target" / "ssp"
-    out.mkdir(parents=True, exist_ok=True)
+    cmd = [str(ROOT / "target" / "release" / "cosim-master"), "pack", str(out / f"{name}.ssp"),
+           "--name", name,
+           "--component", f"exo={fmu / 'exo.fmu'}",
+           "--component", f"human={fmu / 'human.fmu'}",
+           "--component", f"cpg={fmu / 'cpg.fmu'}",
+           "--start-time", "0", "--stop-time", "20", "--step", "0.1"]
+    for c in connections:
+        cmd += ["--connect", c]
+    rigid = bindings if "exo.coupling" not in " ".join(params) else []
+    for p in scenario_params() + rigid + params:
+        cmd += ["--param", p]
+    subprocess.run(cmd, check=True)
+    print(f"packed target/ssp/{name}.ssp")
+
+
+def main():
+    (ROOT / "target" / "ssp").mkdir(parents=True, exist_ok=True)
     bindings = rigid_attachment()  # the default human's segments, read once
     for name, (connections, params) in {**SCENARIOS, **active_scenarios()}.items():
-        cmd = [str(master), "pack", str(out / f"{name}.ssp"), "--name", name,
-               "--component", f"exo={fmu / 'exo.fmu'}",
-               "--component", f"human={fmu / 'human.fmu'}",
-               "--component", f"cpg={fmu / 'cpg.fmu'}",
-               "--start-time", "0", "--stop-time", "20", "--step", "0.1"]
-        for c in connections:
-            cmd += ["--connect", c]
-        rigid = bindings if "exo.coupling" not in " ".join(params) else []
-        for p in scenario_params() + rigid + params:
-            cmd += ["--param", p]
-        subprocess.run(cmd, check=True)
-        print(f"packed target/ssp/{name}.ssp")
+        pack(name, connections, params, bindings)
+    for name, (connections, params, human) in bench_scenarios().items():
+        pack(name, connections, params, rigid_attachment(human))
     return 0
 
 

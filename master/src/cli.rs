@@ -100,6 +100,9 @@ pub enum Command {
     },
     /// Run a scenario once per row of a table of parameters; write parameters and metrics.
     Sweep(crate::sweep::SweepArgs),
+    /// Score controllers on a benchmark suite (controllers x scenarios x seeds), or check a
+    /// controller FMU against the controller contract (--check).
+    Bench(crate::bench::BenchArgs),
     /// Describe a scenario or FMU: components, variables, connections, parameters, experiment.
     Inspect {
         /// The .ssp, .ssd or .fmu file.
@@ -280,6 +283,7 @@ fn execute(cli: Cli) -> Result<(), Error> {
             run_command(&file, allow_external, &opts, &output, quiet)
         }
         Command::Sweep(args) => crate::sweep::execute(args),
+        Command::Bench(args) => crate::bench::execute(args),
         Command::Inspect { file, allow_external, causality, pattern } => {
             let filter = VariableFilter { causality, pattern };
             filter.check()?;

@@ -15,6 +15,7 @@
 pub mod algorithm;
 pub mod api;
 pub mod archive;
+pub mod bench;
 pub mod cli;
 pub mod error;
 pub mod execution;

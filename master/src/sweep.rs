@@ -256,23 +256,48 @@ pub fn run_all(
     jobs: usize,
     progress: bool,
 ) -> Vec<Outcome> {
-    let slots: Vec<Mutex<Option<Outcome>>> = runs.iter().map(|_| Mutex::new(None)).collect();
+    let outcomes = on_threads(runs.len(), jobs, progress, |i| {
+        let out = run_one(session, &runs[i], plan, settle);
+        let failed = out.error.is_some();
+        (out, failed)
+    });
+    let lost = || Outcome {
+        error: Some(("the run's thread stopped before it finished".into(), 1)),
+        end_time: f64::NAN,
+        steps: 0,
+        metrics: vec![f64::NAN; plan.names().len()],
+    };
+    outcomes.into_iter().map(|o| o.unwrap_or_else(lost)).collect()
+}
+
+/// The sweep engine: `work(i)` for every i in 0..n on `jobs` threads, taken in order; the
+/// results in index order whatever the thread count (`None` where a thread stopped first).
+/// `work` returns its result and whether it failed, for the progress line on a terminal.
+pub fn on_threads<T: Send>(
+    n: usize,
+    jobs: usize,
+    progress: bool,
+    work: impl Fn(usize) -> (T, bool) + Sync,
+) -> Vec<Option<T>> {
+    let slots: Vec<Mutex<Option<T>>> = (0..n).map(|_| Mutex::new(None)).collect();
     let (next, done, failed) = (AtomicUsize::new(0), AtomicUsize::new(0), AtomicUsize::new(0));
     let show = progress && std::io::stderr().is_terminal();
     std::thread::scope(|s| {
-        for _ in 0..jobs.clamp(1, runs.len().max(1)) {
+        for _ in 0..jobs.clamp(1, n.max(1)) {
             s.spawn(|| loop {
                 let i = next.fetch_add(1, Ordering::Relaxed);
-                let Some(opts) = runs.get(i) else { break };
-                let out = run_one(session, opts, plan, settle);
-                failed.fetch_add(out.error.is_some() as usize, Ordering::Relaxed);
+                if i >= n {
+                    break;
+                }
+                let (out, bad) = work(i);
+                failed.fetch_add(bad as usize, Ordering::Relaxed);
                 if let Ok(mut slot) = slots[i].lock() {
                     *slot = Some(out);
                 }
-                let n = done.fetch_add(1, Ordering::Relaxed) + 1;
+                let k = done.fetch_add(1, Ordering::Relaxed) + 1;
                 if show {
                     let f = failed.load(Ordering::Relaxed);
-                    eprint!("\r{n}/{} runs, {f} failed", runs.len());
+                    eprint!("\r{k}/{n} runs, {f} failed");
                 }
             });
         }
@@ -280,17 +305,7 @@ pub fn run_all(
     if show {
         eprintln!();
     }
-    slots
-        .into_iter()
-        .map(|m| {
-            m.into_inner().ok().flatten().unwrap_or(Outcome {
-                error: Some(("the run's thread stopped before it finished".into(), 1)),
-                end_time: f64::NAN,
-                steps: 0,
-                metrics: vec![f64::NAN; plan.names().len()],
-            })
-        })
-        .collect()
+    slots.into_iter().map(|m| m.into_inner().ok().flatten()).collect()
 }
 
 /// The declared types of the table's columns (checked to exist by [`plan_runs`]).
