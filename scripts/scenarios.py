@@ -182,6 +182,23 @@ def bench_scenarios():
     return out
 
 
+def build_python_example():
+    """The benchmark's python_example baseline: examples/python-controller/controller.py
+    (position mode, the gait of gait.py) built with pythonfmu into
+    target/fmu/python_example.fmu."""
+    import shutil
+    import tempfile
+    example = ROOT / "examples" / "python-controller"
+    gait = ROOT / "tests" / "data" / "gait" / "winter_normal_angles.csv"
+    with tempfile.TemporaryDirectory() as work:
+        subprocess.run([sys.executable, "-m", "pythonfmu", "build", "-f",
+                        str(example / "controller.py"), str(example / "gait.py"), str(gait),
+                        "-d", work], check=True, capture_output=True)
+        shutil.copyfile(pathlib.Path(work) / "Controller.fmu",
+                        ROOT / "target" / "fmu" / "python_example.fmu")
+    print("built target/fmu/python_example.fmu")
+
+
 def pack(name, connections, params, bindings):
     """Packs target/ssp/<name>.ssp: the three FMUs, `connections`, the set-up parameters,
     `bindings` (the rigid attachment) unless `params` choose a coupling, then `params`."""
@@ -209,6 +226,7 @@ def main():
         pack(name, connections, params, bindings)
     for name, (connections, params, human) in bench_scenarios().items():
         pack(name, connections, params, rigid_attachment(human))
+    build_python_example()
     return 0
 
 

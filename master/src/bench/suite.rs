@@ -321,6 +321,27 @@ also = { "exo.disturbance_stop" = 0.5 }
     }
 
     #[test]
+    fn the_standard_suite_has_the_six_baselines_and_the_issue_s_scenarios() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../bench/standard.toml");
+        let s = Suite::read(&path).unwrap();
+        let names: Vec<&str> = s.controllers.iter().map(|c| c.name.as_str()).collect();
+        let baselines = [
+            "transparent",
+            "fixed_trajectory",
+            "cpg_paper",
+            "cpg_tuned",
+            "assist_as_needed",
+            "python_example",
+        ];
+        assert_eq!(names, baselines);
+        let scenario = |n: &str| s.scenarios.iter().find(|x| x.name == n).unwrap();
+        assert_eq!(scenario("long_run").stop_time, Some(120.0));
+        assert_eq!(scenario("healthy_h10ms").step, Some(0.01));
+        assert_eq!(scenario("hip_pulse").seeds, [1, 2]);
+        assert!(s.scenarios.iter().all(|x| x.ssp.starts_with(path.parent().unwrap())));
+    }
+
+    #[test]
     fn bad_suites_are_refused_with_file_line_and_name() {
         let e = Suite::parse("[suite]\nname = \"a\"\nseedz = [1]\n", Path::new("s.toml"));
         let e = e.unwrap_err().to_string();

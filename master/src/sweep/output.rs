@@ -89,7 +89,10 @@ impl Results {
     fn rows(&self) -> usize {
         match self.columns.first() {
             Some(Cells::Int(v)) => v.len(),
-            _ => 0,
+            Some(Cells::Real(v)) => v.len(),
+            Some(Cells::Bool(v)) => v.len(),
+            Some(Cells::Text(v)) => v.len(),
+            None => 0,
         }
     }
 }

@@ -1,0 +1,226 @@
+"""cosim-master bench (docs/benchmark.md) end to end on a small suite: controller FMUs from
+outside the repository (built here with pythonfmu) scored beside a baseline, an echo
+controller that must not score well on gait, runs that diverge or go non-finite scored as
+failed, scores the same for any number of workers, the EUROBENCH files readable, and
+`bench --check` naming what a controller drives and reads.
+"""
+import csv
+import math
+import subprocess
+import sys
+
+import pytest
+import yaml
+
+from conftest import ROOT, fmu_path
+from test_master import master_binary
+from test_python_controller import venv_env
+
+JOINTS = ["r_hip", "r_knee", "r_ankle", "l_hip", "l_knee", "l_ankle"]
+SSP = ROOT / "target" / "ssp"
+
+# A controller that sends the measured angles back as its reference: the exoskeleton then
+# holds wherever the leg is.
+ECHO = '''
+from pythonfmu import Fmi2Causality, Fmi2Slave, Real
+
+JOINTS = {joints!r}
+
+
+class Echo(Fmi2Slave):
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        for j in JOINTS:
+            setattr(self, "q_" + j, 0.0)
+            setattr(self, "q_ref_" + j, 0.0)
+            self.register_variable(Real("q_" + j, causality=Fmi2Causality.input))
+            self.register_variable(Real("q_ref_" + j, causality=Fmi2Causality.output))
+
+    def do_step(self, current_time, step_size):
+        for j in JOINTS:
+            setattr(self, "q_ref_" + j, getattr(self, "q_" + j))
+        return True
+'''
+
+# A controller whose reference goes non-finite after 1 s.
+NAN = '''
+from pythonfmu import Fmi2Causality, Fmi2Slave, Real
+
+JOINTS = {joints!r}
+
+
+class Nan(Fmi2Slave):
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        for j in JOINTS:
+            setattr(self, "q_ref_" + j, 0.2)
+            self.register_variable(Real("q_ref_" + j, causality=Fmi2Causality.output))
+
+    def do_step(self, current_time, step_size):
+        if current_time >= 1.0:
+            for j in JOINTS:
+                setattr(self, "q_ref_" + j, float("nan"))
+        return True
+'''
+
+SUITE = '''
+[suite]
+name = "mini"
+
+[settings]
+settle = 2.0
+
+[[controller]]
+name = "fixed_trajectory"
+params = ["cpg.adaptation=false"]
+
+[[scenario]]
+name = "healthy"
+ssp = "{ssp}/paper_gait.ssp"
+params = ["human.active=true", "exo.ground_enabled=false"]
+stop_time = 12.0
+
+[[scenario]]
+name = "passive"
+ssp = "{ssp}/paper_gait.ssp"
+stop_time = 12.0
+
+[[scenario]]
+name = "torque_exchange_20ms"
+description = "the paper's torque exchange below its stable step: the coupling diverges"
+ssp = "{ssp}/paper_gait_torque.ssp"
+stop_time = 12.0
+step = 0.02
+'''
+
+
+def build(folder, name, template):
+    src = folder / f"{name.lower()}.py"
+    src.write_text(template.format(joints=JOINTS))
+    p = subprocess.run([sys.executable, "-m", "pythonfmu", "build", "-f", str(src),
+                        "-d", str(folder)], capture_output=True, text=True, env=venv_env())
+    assert p.returncode == 0, p.stdout + p.stderr
+    return folder / f"{name}.fmu"
+
+
+def bench(suite, out, *extra):
+    p = subprocess.run([str(master_binary()), "bench", str(suite), "-o", str(out), *extra],
+                       capture_output=True, text=True, env=venv_env(), timeout=600)
+    assert p.returncode == 0, p.stderr
+    return p
+
+
+def read_scores(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    return {(r["controller"], r["scenario"], int(r["seed"])): r for r in rows}
+
+
+@pytest.fixture(scope="module")
+def scored(tmp_path_factory):
+    work = tmp_path_factory.mktemp("bench")
+    suite = work / "mini.toml"
+    suite.write_text(SUITE.format(ssp=SSP))
+    echo, nan = build(work, "Echo", ECHO), build(work, "Nan", NAN)
+    out = work / "out"
+    ctl = ["--controller", f"echo={echo}", "--controller", f"nan={nan}"]
+    bench(suite, out, "-j", "2", *ctl)
+    return work, suite, ctl, echo, out, read_scores(out / "scores.csv")
+
+
+def test_every_controller_scenario_seed_is_a_row_with_a_status(scored):
+    *_, scores = scored
+    controllers = ["fixed_trajectory", "echo", "nan"]
+    scenarios = ["healthy", "passive", "torque_exchange_20ms"]
+    assert sorted(scores) == sorted((c, s, 0) for c in controllers for s in scenarios)
+    assert all(r["status"] in ("ok", "failed") for r in scores.values())
+
+
+def test_the_fmu_from_outside_is_scored_end_to_end(scored):
+    *_, scores = scored
+    for scenario in ("healthy", "passive"):
+        r = scores[("echo", scenario, 0)]
+        assert r["status"] == "ok", r["error"]
+        assert r["error"] == ""
+        for k in ("gait_rmse", "rms_tau_int", "rms_tau_motor", "time_near_joint_limit"):
+            assert math.isfinite(float(r[k])), (k, r[k])
+
+
+def test_an_echo_controller_does_not_score_well_on_gait(scored):
+    *_, scores = scored
+    for scenario in ("healthy", "passive"):
+        echo, fixed = scores[("echo", scenario, 0)], scores[("fixed_trajectory", scenario, 0)]
+        assert fixed["status"] == "ok", fixed["error"]
+        # The nominal path follows the normative gait (active: the person's own intention).
+        assert float(fixed["gait_rmse"]) < 0.06 and float(fixed["gait_corr"]) > 0.95, fixed
+        # The echo holds the leg wherever it is, a step late: far from the intended cycle.
+        assert float(echo["gait_rmse"]) > 3 * float(fixed["gait_rmse"]), (echo, fixed)
+        assert float(echo["gait_corr"]) < 0.8, echo
+    # A passive leg held still takes no stride at all ...
+    passive = scores[("echo", "passive", 0)]
+    assert float(passive["cadence_error"]) == 1.0 and float(passive["gait_corr"]) == 0.0
+    # ... and an active person drags it along at twice the own effort, limping.
+    echo, fixed = scores[("echo", "healthy", 0)], scores[("fixed_trajectory", "healthy", 0)]
+    assert float(echo["rms_tau_cns"]) > 2 * float(fixed["rms_tau_cns"]), (echo, fixed)
+    assert float(echo["step_time_si"]) > 10 * float(fixed["step_time_si"]) + 5, (echo, fixed)
+
+
+def test_diverging_or_non_finite_runs_score_as_failed_not_missing(scored):
+    *_, scores = scored
+    r = scores[("nan", "healthy", 0)]
+    assert r["status"] == "failed"
+    assert "q_ref_r_hip" in r["error"] and "not a finite number" in r["error"], r["error"]
+    d = scores[("fixed_trajectory", "torque_exchange_20ms", 0)]
+    assert d["status"] == "failed", d
+    assert d["error"], d
+    # A failed run has no indicator values that could rank it.
+    for row in (r, d):
+        assert row["gait_rmse"] == "" and row["rms_tau_int"] == "", row
+
+
+def test_scores_are_the_same_for_any_number_of_workers(scored):
+    work, suite, ctl, _, out, _ = scored
+    one = work / "one"
+    bench(suite, one, "-j", "1", *ctl)
+    assert (one / "scores.csv").read_bytes() == (out / "scores.csv").read_bytes()
+
+
+def test_the_eurobench_files_parse_and_match_the_scores(scored):
+    *_, out, scores = scored
+    d = out / "eurobench" / "fixed_trajectory" / "healthy_seed0"
+    stem = "subject_fixed_trajectory_cond_healthy_run_0"
+    row = scores[("fixed_trajectory", "healthy", 0)]
+    for name in ("gait_rmse", "rms_tau_int", "cadence_error", "positive_work"):
+        doc = yaml.safe_load((d / f"{name}.yaml").read_text())
+        assert doc["type"] == "scalar"
+        assert doc["value"] == float(row[name])
+    vec = yaml.safe_load((d / "rms_tau_int_per_joint.yaml").read_text())
+    assert vec["type"] == "vector" and vec["label"] == JOINTS
+    assert vec["value"] == [float(row[f"rms_tau_int_{j}"]) for j in JOINTS]
+    with open(d / f"{stem}_jointAngles.csv", newline="") as f:
+        angles = list(csv.reader(f, delimiter=";"))
+    assert angles[0] == ["time"] + JOINTS
+    t = [float(r[0]) for r in angles[1:]]
+    assert t[0] == 0.0 and t[-1] == pytest.approx(12.0) and all(b > a for a, b in zip(t, t[1:]))
+    hip = [float(r[1]) for r in angles[1:]]
+    # Degrees: the nominal hip swings over about 40 degrees.
+    assert 25 < max(hip) - min(hip) < 60
+    for kind, columns in (("jointTorques", JOINTS), ("grf", ["right_fy", "left_fy"])):
+        with open(d / f"{stem}_{kind}.csv", newline="") as f:
+            rows = list(csv.reader(f, delimiter=";"))
+        assert rows[0] == ["time"] + columns and len(rows) == len(angles)
+
+
+def test_check_names_what_a_controller_drives_reads_and_lacks(scored):
+    echo = scored[3]
+    p = subprocess.run([str(master_binary()), "bench", "--check", str(echo)],
+                       capture_output=True, text=True, env=venv_env())
+    assert p.returncode == 0, p.stderr
+    assert "fits the controller contract" in p.stdout
+    assert "mode: position" in p.stdout
+    assert "reads: exo.q_r_hip, exo.q_r_knee" in p.stdout
+    assert "missing: (none)" in p.stdout
+    p = subprocess.run([str(master_binary()), "bench", "--check", str(fmu_path("human"))],
+                       capture_output=True, text=True)
+    assert p.returncode == 2
+    assert "does NOT fit" in p.stderr and "missing: tau_cmd_r_hip" in p.stderr, p.stderr
