@@ -224,3 +224,56 @@ def test_check_names_what_a_controller_drives_reads_and_lacks(scored):
                        capture_output=True, text=True)
     assert p.returncode == 2
     assert "does NOT fit" in p.stderr and "missing: tau_cmd_r_hip" in p.stderr, p.stderr
+
+
+# Appended to a copy of the report: after load, counts the images and those that decoded, and
+# collects script errors, into the body's data-check attribute (read back with --dump-dom).
+PROBE = """<script>
+const errors = [];
+window.addEventListener('error', e => errors.push(String(e.message || e.type)), true);
+window.addEventListener('load', () => {
+  const imgs = [...document.images];
+  const ok = imgs.filter(i => i.complete && i.naturalWidth > 0 && i.naturalHeight > 0);
+  document.body.dataset.check = JSON.stringify({images: imgs.length, loaded: ok.length,
+                                                errors: errors, width: document.body.scrollWidth});
+});
+</script>"""
+
+
+def chromium():
+    import shutil
+    exe = shutil.which("chromium")
+    if exe is None:
+        pytest.fail("chromium is not installed: scripts/venv installs it (apt-get install chromium)")
+    return [exe, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
+            "--enable-logging=stderr", "--v=0", "--virtual-time-budget=5000"]
+
+
+def test_the_html_report_is_self_contained_and_renders_in_chromium(scored):
+    import json
+    import re
+    work, *_, out, _ = scored
+    page = (out / "report.html").read_text()
+    # Self-contained: nothing is fetched (the SVGs' xmlns is a name, not a request).
+    assert not re.search(r"""(src|href)\s*=\s*["']?(https?:|//)""", page), "a network reference"
+    assert "<script" not in page
+    probe = work / "probe.html"
+    probe.write_text(page.replace("</body>", PROBE + "</body>"))
+    p = subprocess.run(chromium() + ["--dump-dom", probe.as_uri()], capture_output=True,
+                       text=True, timeout=180)
+    assert p.returncode == 0, p.stderr[-2000:]
+    m = re.search(r'data-check="([^"]*)"', p.stdout)
+    assert m, p.stdout[-2000:]
+    check = json.loads(m.group(1).replace("&quot;", '"'))
+    # Per headline indicator a bar chart; the right hip and knee cycles of the two scenarios
+    # with successful runs; per scenario the interaction torque (n/a where every run failed).
+    assert check["images"] == 9 + 2 * 2 + 3, check
+    assert check["loaded"] == check["images"], check
+    assert check["errors"] == [], check
+    console = [ln for ln in p.stderr.splitlines() if "CONSOLE" in ln]
+    assert not console, console
+    shot = work / "report.png"
+    p = subprocess.run(chromium() + ["--window-size=1150,2000", f"--screenshot={shot}",
+                                     (out / "report.html").as_uri()],
+                       capture_output=True, text=True, timeout=180)
+    assert p.returncode == 0 and shot.stat().st_size > 20_000, p.stderr[-2000:]

@@ -199,24 +199,47 @@ fn range(x: &[f64]) -> f64 {
     hi - x.iter().fold(f64::INFINITY, |a, &b| a.min(b))
 }
 
-/// gait_rmse, gait_corr, cadence_error, step_time_si, rom_si.
-fn gait(m: &Motion, w: &Window) -> [f64; 5] {
+/// A run's mean gait cycles ([`CYCLE_BINS`] bins from each leg's stride event) and the
+/// reference's, shifted onto them by the phase alignment; each leg's stride events.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Cycles {
+    pub measured: Vec<Vec<f64>>,
+    pub reference: Vec<Vec<f64>>,
+    pub events: [Vec<f64>; 2],
+}
+
+/// The gait cycles of `m` over `t >= settle` against the person's intended gait.
+pub fn cycles(m: &Motion, settle: f64) -> Cycles {
+    let from = m.time.partition_point(|&t| t < settle - 1e-9);
+    cycles_in(m, &Window { t: &m.time[from..], from })
+}
+
+fn cycles_in(m: &Motion, w: &Window) -> Cycles {
     let reference = reference_cycles(m, w);
     let band = 0.1 * range(&reference[0]);
     let events: [Vec<f64>; 2] = [0, 3].map(|h| leg_events(w.t, w.of(&m.q[h]), band));
     let measured: Vec<Vec<f64>> =
         (0..6).map(|j| cycle_or_still(w.t, w.of(&m.q[j]), &events[j / 3])).collect();
-    let (mut sq, mut corr) = (0.0, 0.0);
+    let mut aligned = reference.clone();
     for leg in [0..3, 3..6] {
         let shift = signal::best_shift(
             &tails(&measured[leg.clone()], 0),
             &tails(&reference[leg.clone()], 0),
         );
-        for j in leg.clone() {
-            let r = signal::rotate(&reference[j], shift);
-            sq += measured[j].iter().zip(&r).map(|(a, b)| (a - b).powi(2)).sum::<f64>();
-            corr += signal::correlation(&measured[j], &r) / 6.0;
+        for j in leg {
+            aligned[j] = signal::rotate(&reference[j], shift);
         }
+    }
+    Cycles { measured, reference: aligned, events }
+}
+
+/// gait_rmse, gait_corr, cadence_error, step_time_si, rom_si.
+fn gait(m: &Motion, w: &Window) -> [f64; 5] {
+    let Cycles { measured, reference, events } = cycles_in(m, w);
+    let (mut sq, mut corr) = (0.0, 0.0);
+    for (a, r) in measured.iter().zip(&reference) {
+        sq += a.iter().zip(r).map(|(a, b)| (a - b).powi(2)).sum::<f64>();
+        corr += signal::correlation(a, r) / 6.0;
     }
     let rmse = (sq / (6 * CYCLE_BINS) as f64).sqrt();
     let strides: Vec<f64> = events.iter().flat_map(|e| e.windows(2).map(|p| p[1] - p[0])).collect();

@@ -8,9 +8,11 @@
 //! - [`contract`]: what a controller FMU may drive and read (`bench --check`);
 //! - [`swap`]: a controller FMU packed into a scenario in place of its controller;
 //! - [`runner`]: the runs on the sweep engine's threads;
-//! - [`output`]: `scores.csv` / `scores.parquet`, the EUROBENCH files, `report.md`.
+//! - [`output`]: `scores.csv` / `scores.parquet`, the EUROBENCH files, `report.md`;
+//! - [`html`]: `report.html`, self-contained, with SVG figures.
 
 pub mod contract;
+pub mod html;
 pub mod indicators;
 pub mod output;
 pub mod runner;
@@ -76,17 +78,7 @@ pub fn execute(a: BenchArgs) -> Result<(), Error> {
     };
     crate::fmu::QUIET.store(true, Ordering::Relaxed);
     let mut s = suite::Suite::read(file)?;
-    if !a.only.is_empty() {
-        if let Some(n) = a.only.iter().find(|n| !s.controllers.iter().any(|c| &c.name == *n)) {
-            return Err(Error::Usage(format!(
-                "--only {n}: the suite has no controller of that name"
-            )));
-        }
-        s.controllers.retain(|c| a.only.contains(&c.name));
-    }
-    for c in &a.controllers {
-        s.add_controller(c)?;
-    }
+    select(&mut s, &a.only, &a.controllers)?;
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
     let t0 = std::time::Instant::now();
     let plan = runner::plan(&s, dir)?;
@@ -105,13 +97,7 @@ pub fn execute(a: BenchArgs) -> Result<(), Error> {
     };
     let outcomes = runner::run_all(&plan, &s, jobs, !a.quiet, &keep);
     written.into_inner().unwrap_or(Ok(()))?;
-    let results = output::table(&s, &plan, &outcomes);
-    crate::sweep::output::write(&dir.join("scores.csv"), &results)?;
-    if cfg!(feature = "parquet") {
-        crate::sweep::output::write(&dir.join("scores.parquet"), &results)?;
-    }
-    let md = dir.join("report.md");
-    std::fs::write(&md, output::report_md(&s, &plan, &outcomes)).map_err(|e| Error::io(&md, e))?;
+    write_outputs(dir, &s, &plan, &outcomes)?;
     if !a.quiet {
         let failed = outcomes.iter().filter(|o| o.error.is_some()).count();
         eprintln!(
@@ -122,4 +108,34 @@ pub fn execute(a: BenchArgs) -> Result<(), Error> {
         );
     }
     Ok(())
+}
+
+/// Keeps the suite's controllers named in `only` (all when empty) and adds the command
+/// line's `NAME=PATH.fmu` ones.
+fn select(s: &mut suite::Suite, only: &[String], added: &[String]) -> Result<(), Error> {
+    if let Some(n) = only.iter().find(|n| !s.controllers.iter().any(|c| &c.name == *n)) {
+        return Err(Error::Usage(format!("--only {n}: the suite has no controller of that name")));
+    }
+    if !only.is_empty() {
+        s.controllers.retain(|c| only.contains(&c.name));
+    }
+    added.iter().try_for_each(|c| s.add_controller(c))
+}
+
+/// `scores.csv`, `scores.parquet` (when built with Parquet) and `report.md` in `dir`.
+fn write_outputs(
+    dir: &Path,
+    s: &suite::Suite,
+    plan: &runner::Plan,
+    outcomes: &[runner::Outcome],
+) -> Result<(), Error> {
+    let results = output::table(s, plan, outcomes);
+    crate::sweep::output::write(&dir.join("scores.csv"), &results)?;
+    if cfg!(feature = "parquet") {
+        crate::sweep::output::write(&dir.join("scores.parquet"), &results)?;
+    }
+    let md = dir.join("report.md");
+    std::fs::write(&md, output::report_md(s, plan, outcomes)).map_err(|e| Error::io(&md, e))?;
+    let html = dir.join("report.html");
+    std::fs::write(&html, html::report_html(s, plan, outcomes)).map_err(|e| Error::io(&html, e))
 }

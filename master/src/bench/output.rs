@@ -3,6 +3,7 @@
 
 use super::indicators::{self, Motion, Scores};
 use super::runner::{Outcome, Plan, Run};
+use super::signal;
 use super::suite::Suite;
 use crate::api::Columns;
 use crate::error::Error;
@@ -53,9 +54,20 @@ fn stem(suite: &Suite, r: &Run) -> String {
     format!("subject_{c}_cond_{s}_run_{}", r.seed)
 }
 
-/// Semicolon-separated columns with a header, one row per sample.
+/// Semicolon-separated columns with a header, one row per sample of `time`: a column
+/// `time` (s) first.
 fn write_table(path: &Path, header: &[String], cols: &[&[f64]], time: &[f64]) -> Result<(), Error> {
-    let mut o = format!("time;{}\n", header.join(";"));
+    write_columns(path, "time", header, cols, time)
+}
+
+fn write_columns(
+    path: &Path,
+    first: &str,
+    header: &[String],
+    cols: &[&[f64]],
+    x: &[f64],
+) -> Result<(), Error> {
+    let (time, mut o) = (x, format!("{first};{}\n", header.join(";")));
     for (i, t) in time.iter().enumerate() {
         let _ = write!(o, "{t:?}");
         for c in cols {
@@ -105,7 +117,20 @@ pub fn write_eurobench(
         &refs(&grf),
         &m.time,
     )?;
+    write_cycles(&d.join("gait_cycle.csv"), &indicators::cycles(m, suite.settings.settle))?;
     write_indicator_yamls(&d, s)
+}
+
+/// `gait_cycle.csv` beside the EUROBENCH files: per bin of the cycle (percent), each joint's
+/// mean cycle and the intended one aligned onto it, in degrees (the report's figures).
+fn write_cycles(path: &Path, c: &indicators::Cycles) -> Result<(), Error> {
+    let mut header: Vec<String> = JOINTS.iter().map(|j| format!("q_{j}")).collect();
+    header.extend(JOINTS.iter().map(|j| format!("intended_{j}")));
+    let deg = |v: &Vec<f64>| v.iter().map(|x| x.to_degrees()).collect::<Vec<f64>>();
+    let curves: Vec<Vec<f64>> = c.measured.iter().chain(&c.reference).map(deg).collect();
+    let bins: Vec<f64> =
+        (0..signal::CYCLE_BINS).map(|b| 100.0 * b as f64 / signal::CYCLE_BINS as f64).collect();
+    write_columns(path, "percent", &header, &indicators::tails(&curves, 0), &bins)
 }
 
 fn yaml_number(x: f64) -> String {
@@ -154,84 +179,88 @@ pub const HEADLINE: [(&str, &str, bool); 9] = [
     ("time_near_joint_limit", "s", true),
 ];
 
-/// `report.md`: per controller the mean of the headline indicators over its successful runs
-/// and the failed-run count (the leaderboard, sorted by gait_rmse), then one table per
-/// scenario.
-pub fn report_md(suite: &Suite, plan: &Plan, outcomes: &[Outcome]) -> String {
-    let names = indicators::names();
-    let idx = |n: &str| names.iter().position(|x| x == n).unwrap_or(0);
-    let mut o = format!("# Benchmark `{}`\n\n", suite.name);
-    let _ = writeln!(o, "{} runs ({} controllers × {} scenarios × seeds), {} failed. Indicators: `docs/benchmark.md`.\n",
-        outcomes.len(), suite.controllers.len(), suite.scenarios.len(), outcomes.iter().filter(|o| o.error.is_some()).count());
+/// The header and separator of a headline table.
+fn table_head() -> String {
     let head: Vec<String> = HEADLINE
         .iter()
         .map(|(n, u, _)| if u.is_empty() { n.to_string() } else { format!("{n} ({u})") })
         .collect();
-    let row = |sel: &dyn Fn(&Run) -> bool| -> (String, usize, usize) {
-        let mine: Vec<&Outcome> =
-            plan.runs.iter().zip(outcomes).filter(|(r, _)| sel(r)).map(|(_, o)| o).collect();
-        let ok: Vec<&&Outcome> = mine.iter().filter(|o| o.error.is_none()).collect();
-        let cells: Vec<String> = HEADLINE
-            .iter()
-            .map(|(n, _, _)| {
-                let v: Vec<f64> = ok.iter().filter_map(|o| o.scores.values[idx(n)]).collect();
-                if v.is_empty() {
-                    "–".into()
-                } else {
-                    format!("{:.3}", v.iter().sum::<f64>() / v.len() as f64)
-                }
-            })
-            .collect();
-        (cells.join(" | "), mine.len() - ok.len(), mine.len())
+    format!(
+        "| controller | failed | {} |\n|---|---|{}\n",
+        head.join(" | "),
+        "---|".repeat(HEADLINE.len())
+    )
+}
+
+/// The headline cells of a group of runs: the mean of each indicator over its successful
+/// runs; the failed count and the runs.
+fn cells(runs: &[&Outcome]) -> (Vec<Option<f64>>, usize, usize) {
+    let names = indicators::names();
+    let ok: Vec<&&Outcome> = runs.iter().filter(|o| o.error.is_none()).collect();
+    let mean = |n: &str| {
+        let k = names.iter().position(|x| x == n)?;
+        let v: Vec<f64> = ok.iter().filter_map(|o| o.scores.values[k]).collect();
+        (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
     };
-    let _ = writeln!(o, "## Leaderboard (means over every scenario and seed)\n\n| controller | failed | {} |\n|---|---|{}", head.join(" | "), "---|".repeat(HEADLINE.len()));
-    let mut board: Vec<(f64, String)> = (0..suite.controllers.len())
+    (HEADLINE.iter().map(|(n, _, _)| mean(n)).collect(), runs.len() - ok.len(), runs.len())
+}
+
+fn row(name: &str, (values, failed, n): &(Vec<Option<f64>>, usize, usize)) -> String {
+    let v: Vec<String> =
+        values.iter().map(|v| v.map_or("–".into(), |x| format!("{x:.3}"))).collect();
+    format!("| {name} | {failed}/{n} | {} |\n", v.join(" | "))
+}
+
+/// The outcomes of the runs `sel` picks.
+fn picked<'a>(
+    plan: &Plan,
+    outcomes: &'a [Outcome],
+    sel: &dyn Fn(&Run) -> bool,
+) -> Vec<&'a Outcome> {
+    plan.runs.iter().zip(outcomes).filter(|(r, _)| sel(r)).map(|(_, o)| o).collect()
+}
+
+/// The leaderboard: one row per controller, fewest failures first, then by gait_rmse.
+pub fn leaderboard(suite: &Suite, plan: &Plan, outcomes: &[Outcome]) -> String {
+    let mut rows: Vec<(usize, f64, String)> = (0..suite.controllers.len())
         .map(|ci| {
-            let (cells, failed, n) = row(&|r| r.controller == ci);
-            let key =
-                cells.split(" | ").next().and_then(|c| c.parse().ok()).unwrap_or(f64::INFINITY);
-            (
-                key + failed as f64 * 1e6,
-                format!("| {} | {failed}/{n} | {cells} |", suite.controllers[ci].name),
-            )
+            let c = cells(&picked(plan, outcomes, &|r| r.controller == ci));
+            (c.1, c.0[0].unwrap_or(f64::INFINITY), row(&suite.controllers[ci].name, &c))
         })
         .collect();
-    board.sort_by(|a, b| a.0.total_cmp(&b.0));
-    board.iter().for_each(|(_, l)| {
-        let _ = writeln!(o, "{l}");
-    });
+    rows.sort_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    table_head() + &rows.into_iter().map(|r| r.2).collect::<String>()
+}
+
+/// `report.md`: the leaderboard (means over each controller's successful runs, failures
+/// counted), a table per scenario, the failed runs and why.
+pub fn report_md(suite: &Suite, plan: &Plan, outcomes: &[Outcome]) -> String {
+    let failed = outcomes.iter().filter(|o| o.error.is_some()).count();
+    let mut o = format!(
+        "# Benchmark `{}`\n\n{} runs ({} controllers × {} scenarios × seeds), {failed} failed. \
+         Indicators: `docs/benchmark.md`.\n\n## Leaderboard (means over every scenario and \
+         seed)\n\n{}",
+        suite.name,
+        outcomes.len(),
+        suite.controllers.len(),
+        suite.scenarios.len(),
+        leaderboard(suite, plan, outcomes)
+    );
     for (si, s) in suite.scenarios.iter().enumerate() {
-        let _ = writeln!(
-            o,
-            "\n## {}\n\n{}\n\n| controller | failed | {} |\n|---|---|{}",
-            s.name,
-            s.description,
-            head.join(" | "),
-            "---|".repeat(HEADLINE.len())
-        );
+        let _ = write!(o, "\n## {}\n\n{}\n\n{}", s.name, s.description, table_head());
         for (ci, c) in suite.controllers.iter().enumerate() {
-            let (cells, failed, n) = row(&|r| r.controller == ci && r.scenario == si);
-            let _ = writeln!(o, "| {} | {failed}/{n} | {cells} |", c.name);
+            let sel = |r: &Run| r.controller == ci && r.scenario == si;
+            o += &row(&c.name, &cells(&picked(plan, outcomes, &sel)));
         }
     }
-    let failed: Vec<String> = plan
-        .runs
-        .iter()
-        .zip(outcomes)
-        .filter_map(|(r, o)| {
-            o.error.as_ref().map(|e| {
-                format!(
-                    "- {} × {} seed {}: {}",
-                    suite.controllers[r.controller].name,
-                    suite.scenarios[r.scenario].name,
-                    r.seed,
-                    e.lines().next().unwrap_or("")
-                )
-            })
-        })
-        .collect();
-    if !failed.is_empty() {
-        let _ = writeln!(o, "\n## Failed runs\n\n{}", failed.join("\n"));
+    let why = plan.runs.iter().zip(outcomes).filter_map(|(r, out)| {
+        let (c, s) = (&suite.controllers[r.controller].name, &suite.scenarios[r.scenario].name);
+        let first = |e: &String| e.lines().next().unwrap_or("").to_string();
+        out.error.as_ref().map(|e| format!("- {c} × {s} seed {}: {}\n", r.seed, first(e)))
+    });
+    let why: String = why.collect();
+    if !why.is_empty() {
+        let _ = write!(o, "\n## Failed runs\n\n{why}");
     }
     o
 }

@@ -120,6 +120,8 @@ pub struct Outcome {
     pub error: Option<String>,
     pub end_time: f64,
     pub scores: Scores,
+    /// The gait cycles against the intended ones (successful runs; the report's figures).
+    pub cycles: Option<indicators::Cycles>,
 }
 
 /// Opens the sessions and plans every run; a controller FMU is packed into each scenario in
@@ -200,6 +202,7 @@ pub fn run_one(
         error: Some(why),
         end_time,
         scores: Scores { values: vec![None; indicators::names().len()], failure: None },
+        cycles: None,
     };
     if let Err(e) = result {
         return failed(e.to_string());
@@ -213,7 +216,8 @@ pub fn run_one(
         return failed(why);
     }
     keep(&cols, &m, &scores);
-    Outcome { error: None, end_time, scores }
+    let cycles = Some(indicators::cycles(&m, suite.settings.settle));
+    Outcome { error: None, end_time, scores, cycles }
 }
 
 /// Every run of `plan` on `jobs` threads; outcomes in plan order.
@@ -234,6 +238,7 @@ pub fn run_all(
         error: Some("the run's thread stopped before it finished".into()),
         end_time: f64::NAN,
         scores: Scores { values: vec![None; indicators::names().len()], failure: None },
+        cycles: None,
     };
     outcomes.into_iter().map(|o| o.unwrap_or_else(lost)).collect()
 }

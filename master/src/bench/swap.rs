@@ -5,7 +5,7 @@ use super::contract::Fit;
 use super::suite::Components;
 use crate::error::Error;
 use crate::modeldesc::Value;
-use crate::ssp::writer::{pack, PackSpec};
+use crate::ssp::writer::{pack, PackConnection, PackSpec};
 use crate::ssp::Scenario;
 use std::path::Path;
 
@@ -38,24 +38,7 @@ pub fn swap_controller(
         .components
         .iter()
         .map(|k| (k.name.clone(), if k.name == ctrl { fmu.to_path_buf() } else { k.path.clone() }));
-    let kept =
-        scenario.connections.iter().filter(|k| k.start_element != ctrl && k.end_element != ctrl);
-    let mut connections: Vec<_> = kept
-        .map(|k| {
-            let t = k.transform.as_ref().map(|t| (t.factor, t.offset));
-            (
-                format!("{}.{}", k.start_element, k.start_connector),
-                format!("{}.{}", k.end_element, k.end_connector),
-                t,
-            )
-        })
-        .collect();
-    connections
-        .extend(fit.drives.iter().map(|d| (format!("{ctrl}.{d}"), format!("{}.{d}", c.exo), None)));
-    for (input, from) in &fit.reads {
-        let from = if *from == "exo" { &c.exo } else { &c.human };
-        connections.push((format!("{from}.{input}"), format!("{ctrl}.{input}"), None));
-    }
+    let connections = wiring(scenario, c, &fit);
     let text = |v: &Value| match v {
         Value::String(s) => s.clone(),
         v => v.to_string(),
@@ -74,4 +57,25 @@ pub fn swap_controller(
     };
     pack(out, &spec)?;
     Ok(fit)
+}
+
+/// The connections of `scenario` that do not touch the controller, then the contract's to and
+/// from the controller FMU of `fit`.
+fn wiring(scenario: &Scenario, c: &Components, fit: &Fit) -> Vec<PackConnection> {
+    let ctrl = c.controller.as_str();
+    let kept =
+        scenario.connections.iter().filter(|k| k.start_element != ctrl && k.end_element != ctrl);
+    let mut out: Vec<PackConnection> = kept
+        .map(|k| {
+            let t = k.transform.as_ref().map(|t| (t.factor, t.offset));
+            let from = format!("{}.{}", k.start_element, k.start_connector);
+            (from, format!("{}.{}", k.end_element, k.end_connector), t)
+        })
+        .collect();
+    out.extend(fit.drives.iter().map(|d| (format!("{ctrl}.{d}"), format!("{}.{d}", c.exo), None)));
+    for (input, from) in &fit.reads {
+        let from = if *from == "exo" { &c.exo } else { &c.human };
+        out.push((format!("{from}.{input}"), format!("{ctrl}.{input}"), None));
+    }
+    out
 }
