@@ -67,3 +67,14 @@ class Session:
 
 def inspect(path: str | PathLike[str]) -> dict[str, Any]:
     """The scenario's experiment, variables, connections and parameter bindings."""
+
+def bench_run(suite: str | PathLike[str], output: str | PathLike[str],
+              controllers: list[str] = ..., jobs: int | None = None,
+              only: list[str] = ...) -> None:
+    """``cosim-master bench SUITE -o OUTPUT`` (controllers as NAME=PATH.fmu), GIL released."""
+
+def bench_check(fmu: str | PathLike[str]) -> str:
+    """``cosim-master bench --check FMU``: the controller-contract report."""
+
+def bench_indicators() -> list[str]:
+    """The indicator columns of the benchmark's scores, in order."""

@@ -20,6 +20,8 @@ use std::sync::mpsc::{self, RecvTimeoutError};
 use std::sync::Arc;
 use std::time::Duration;
 
+mod bench;
+
 create_exception!(_native, CosimError, PyException, "An error of the co-simulation master.");
 create_exception!(_native, SimulationError, CosimError, "The simulation started and failed.");
 create_exception!(_native, UsageError, CosimError, "A bad option or parameter.");
@@ -390,6 +392,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Session>()?;
     m.add_class::<RunResult>()?;
     m.add_function(wrap_pyfunction!(inspect, m)?)?;
+    bench::register(m)?;
     m.add("CosimError", py.get_type::<CosimError>())?;
     m.add("SimulationError", py.get_type::<SimulationError>())?;
     m.add("UsageError", py.get_type::<UsageError>())?;

@@ -277,3 +277,22 @@ def test_the_html_report_is_self_contained_and_renders_in_chromium(scored):
                                      (out / "report.html").as_uri()],
                        capture_output=True, text=True, timeout=180)
     assert p.returncode == 0 and shot.stat().st_size > 20_000, p.stderr[-2000:]
+
+
+def test_exo_cosim_bench_is_the_same_runner_and_indicators(scored):
+    import exo_cosim.bench
+    import pandas as pd
+    work, suite, _, echo, out, scores = scored
+    nan = work / "Nan.fmu"
+    got = exo_cosim.bench.run(suite, work / "py", controllers={"echo": echo, "nan": nan}, jobs=2)
+    # The same scores, byte for byte, as the command line's.
+    assert (work / "py" / "scores.csv").read_bytes() == (out / "scores.csv").read_bytes()
+    assert list(got.columns[6:]) == exo_cosim.bench.INDICATORS
+    assert len(got) == len(scores) == 9
+    row = got[(got.controller == "echo") & (got.scenario == "healthy")].iloc[0]
+    assert row.status == "ok" and pd.isna(row.error)
+    assert row.gait_rmse == float(scores[("echo", "healthy", 0)]["gait_rmse"])
+    assert math.isnan(row.sum_a2)
+    assert "fits the controller contract" in exo_cosim.bench.check(echo)
+    with pytest.raises(exo_cosim.UsageError, match="does NOT fit"):
+        exo_cosim.bench.check(fmu_path("human"))

@@ -97,11 +97,12 @@ fn bounds(values: impl Iterator<Item = f64>) -> [f64; 2] {
     }
 }
 
-/// A line plot over the gait cycle (percent); the first series dashed black (the intention).
-fn lines(title: &str, ylabel: &str, series: &[(String, Vec<f64>)]) -> String {
+/// A line plot over the gait cycle (percent); each series with the color of its controller's
+/// index (`None`: dashed black, the intention).
+fn lines(title: &str, ylabel: &str, series: &[(String, Vec<f64>, Option<usize>)]) -> String {
     let y = bounds(series.iter().flat_map(|s| s.1.iter().copied()));
     let (mut s, map) = frame(title, [0.0, 100.0], y, ylabel);
-    for (i, (name, v)) in series.iter().enumerate() {
+    for (i, (name, v, who)) in series.iter().enumerate() {
         let pts: Vec<String> = v
             .iter()
             .enumerate()
@@ -110,10 +111,9 @@ fn lines(title: &str, ylabel: &str, series: &[(String, Vec<f64>)]) -> String {
                 format!("{px:.1},{py:.1}")
             })
             .collect();
-        let (color, dash) = if i == 0 {
-            ("black", " stroke-dasharray=\"5,3\"")
-        } else {
-            (COLORS[(i - 1) % 10], "")
+        let (color, dash) = match who {
+            None => ("black", " stroke-dasharray=\"5,3\""),
+            Some(k) => (COLORS[k % 10], ""),
         };
         let _ = write!(
             s,
@@ -187,15 +187,16 @@ fn scenario_section(suite: &Suite, plan: &Plan, outcomes: &[Outcome], si: usize)
     let mut o =
         format!("<h2 id=\"{}\">{}</h2><p>{}</p>", esc(&s.name), esc(&s.name), esc(&s.description));
     for j in [0, 1] {
-        let runs =
-            suite.controllers.iter().enumerate().filter_map(|(ci, c)| {
-                Some((c, first_ok(plan, outcomes, ci, si)?.cycles.as_ref()?))
-            });
+        let runs = suite.controllers.iter().enumerate().filter_map(|(ci, c)| {
+            Some((ci, c, first_ok(plan, outcomes, ci, si)?.cycles.as_ref()?))
+        });
         let runs: Vec<_> = runs.collect();
-        let Some((_, first)) = runs.first() else { continue };
+        let Some((_, _, first)) = runs.first() else { continue };
         let deg = |v: &Vec<f64>| v.iter().map(|x| x.to_degrees()).collect::<Vec<_>>();
-        let mut series = vec![("intended".to_string(), deg(&first.reference[j]))];
-        series.extend(runs.iter().map(|(c, cy)| (c.name.clone(), deg(&cy.measured[j]))));
+        let mut series = vec![("intended".to_string(), deg(&first.reference[j]), None)];
+        series.extend(
+            runs.iter().map(|(ci, c, cy)| (c.name.clone(), deg(&cy.measured[j]), Some(*ci))),
+        );
         o += &img(
             &lines(&format!("{}: {} over the gait cycle", s.name, JOINTS[j]), "deg", &series),
             &format!("{} {}", s.name, JOINTS[j]),
@@ -277,8 +278,11 @@ mod tests {
         assert!(b.starts_with("<svg") && b.ends_with("</svg>"));
         assert_eq!(b.matches("<rect").count(), 2, "the background and one bar");
         assert!(b.contains("n/a"));
-        let l =
-            lines("t", "deg", &[("intended".into(), vec![0.0, 1.0]), ("x".into(), vec![1.0, 0.0])]);
+        let l = lines(
+            "t",
+            "deg",
+            &[("intended".into(), vec![0.0, 1.0], None), ("x".into(), vec![1.0, 0.0], Some(0))],
+        );
         assert_eq!(l.matches("<polyline").count(), 2);
         assert_eq!(
             md_to_html("| a | b |\n|---|---|\n| 1 | 2 |\n"),

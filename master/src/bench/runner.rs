@@ -124,6 +124,14 @@ pub struct Outcome {
     pub cycles: Option<indicators::Cycles>,
 }
 
+impl Outcome {
+    /// A failed run: the reason, no indicator values.
+    fn failed(why: String, end_time: f64) -> Outcome {
+        let scores = Scores { values: vec![None; indicators::names().len()], failure: None };
+        Outcome { error: Some(why), end_time, scores, cycles: None }
+    }
+}
+
 /// Opens the sessions and plans every run; a controller FMU is packed into each scenario in
 /// `dir/ssp/`. Every run's parameters are checked before any run starts.
 pub fn plan(suite: &Suite, dir: &Path) -> Result<Plan, Error> {
@@ -198,12 +206,7 @@ pub fn run_one(
 ) -> Outcome {
     let (cols, result) = session.run_columns(opts);
     let end_time = cols.time.last().copied().unwrap_or(f64::NAN);
-    let failed = |why: String| Outcome {
-        error: Some(why),
-        end_time,
-        scores: Scores { values: vec![None; indicators::names().len()], failure: None },
-        cycles: None,
-    };
+    let failed = |why: String| Outcome::failed(why, end_time);
     if let Err(e) = result {
         return failed(e.to_string());
     }
@@ -234,11 +237,6 @@ pub fn run_all(
         let bad = out.error.is_some();
         (out, bad)
     });
-    let lost = || Outcome {
-        error: Some("the run's thread stopped before it finished".into()),
-        end_time: f64::NAN,
-        scores: Scores { values: vec![None; indicators::names().len()], failure: None },
-        cycles: None,
-    };
+    let lost = || Outcome::failed("the run's thread stopped before it finished".into(), f64::NAN);
     outcomes.into_iter().map(|o| o.unwrap_or_else(lost)).collect()
 }
