@@ -182,21 +182,26 @@ def bench_scenarios():
     return out
 
 
-def build_python_example():
-    """The benchmark's python_example baseline: examples/python-controller/controller.py
-    (position mode, the gait of gait.py) built with pythonfmu into
-    target/fmu/python_example.fmu."""
+def build_controllers():
+    """The benchmark's baseline controller FMUs, built with pythonfmu into target/fmu/:
+    python_example.fmu (examples/python-controller/controller.py, position mode, the gait of
+    gait.py) and assist_as_needed.fmu (bench/controllers/assist_as_needed.py, the virtual
+    tunnel around the same gait)."""
     import shutil
     import tempfile
     example = ROOT / "examples" / "python-controller"
-    gait = ROOT / "tests" / "data" / "gait" / "winter_normal_angles.csv"
-    with tempfile.TemporaryDirectory() as work:
-        subprocess.run([sys.executable, "-m", "pythonfmu", "build", "-f",
-                        str(example / "controller.py"), str(example / "gait.py"), str(gait),
-                        "-d", work], check=True, capture_output=True)
-        shutil.copyfile(pathlib.Path(work) / "Controller.fmu",
-                        ROOT / "target" / "fmu" / "python_example.fmu")
-    print("built target/fmu/python_example.fmu")
+    data = [example / "gait.py", ROOT / "tests" / "data" / "gait" / "winter_normal_angles.csv"]
+    for script, built, name in [(example / "controller.py", "Controller.fmu", "python_example"),
+                                (ROOT / "bench" / "controllers" / "assist_as_needed.py",
+                                 "AssistAsNeeded.fmu", "assist_as_needed")]:
+        with tempfile.TemporaryDirectory() as work:
+            # pythonfmu imports the script at build time with its own folder on sys.path, so
+            # the gait module goes beside it.
+            src = [shutil.copy(f, work) for f in [script, *data]]
+            subprocess.run([sys.executable, "-m", "pythonfmu", "build", "-f", *src, "-d", work],
+                           check=True, capture_output=True)
+            shutil.copyfile(pathlib.Path(work) / built, ROOT / "target" / "fmu" / f"{name}.fmu")
+        print(f"built target/fmu/{name}.fmu")
 
 
 def pack(name, connections, params, bindings):
@@ -226,7 +231,7 @@ def main():
         pack(name, connections, params, bindings)
     for name, (connections, params, human) in bench_scenarios().items():
         pack(name, connections, params, rigid_attachment(human))
-    build_python_example()
+    build_controllers()
     return 0
 
 

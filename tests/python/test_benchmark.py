@@ -296,3 +296,41 @@ def test_exo_cosim_bench_is_the_same_runner_and_indicators(scored):
     assert "fits the controller contract" in exo_cosim.bench.check(echo)
     with pytest.raises(exo_cosim.UsageError, match="does NOT fit"):
         exo_cosim.bench.check(fmu_path("human"))
+
+
+def test_the_assist_as_needed_tunnel_is_free_inside_and_pulls_to_its_wall_outside():
+    """bench/controllers/assist_as_needed.py, as scripts/build packs it: inside the tunnel the
+    reference carries the measured motion over the step; outside it is the nearest wall."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+    sys.path.insert(0, str(ROOT / "examples" / "python-controller"))
+    from gait import read_gait, references
+    path = fmu_path("assist_as_needed")
+    md = read_model_description(str(path))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)),
+                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="aan")
+    fmu.instantiate()
+    try:
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        h, width, omega = 0.1, fmu.getReal([vr["width"]])[0], fmu.getReal([vr["Omega"]])[0]
+        nominal = references(read_gait(ROOT / "tests" / "data" / "gait" / "winter_normal_angles.csv"),
+                             h, omega, 1.0)
+        offsets = {"r_hip": 0.02, "r_knee": -0.02, "r_ankle": 0.3, "l_hip": -0.3,
+                   "l_knee": 0.0, "l_ankle": 0.5 * width}
+        for j, e in offsets.items():
+            fmu.setReal([vr[f"q_{j}"], vr[f"qd_{j}"]], [nominal[j][0] + e, 0.4])
+        fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=h)
+        for j, e in offsets.items():
+            q_ref, qd_ref = fmu.getReal([vr[f"q_ref_{j}"], vr[f"qd_ref_{j}"]])
+            qn, qdn = nominal[j]
+            if abs(e) <= width:
+                assert q_ref == pytest.approx(qn + e + 0.4 * h) and qd_ref == pytest.approx(0.4), j
+            else:
+                wall = qn + (width if e > 0 else -width)
+                assert q_ref == pytest.approx(wall) and qd_ref == pytest.approx(qdn), j
+    finally:
+        fmu.terminate()
+        fmu.freeInstance()
