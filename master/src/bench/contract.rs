@@ -121,3 +121,64 @@ impl Fit {
         )
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A model description with these (name, causality) Real variables.
+    fn md(vars: &[(&str, &str)]) -> ModelInfo {
+        let mut xml = String::from(
+            "<?xml version=\"1.0\"?><fmiModelDescription fmiVersion=\"2.0\" modelName=\"c\" \
+             guid=\"{g}\"><CoSimulation modelIdentifier=\"c\"/><ModelVariables>",
+        );
+        for (i, (name, causality)) in vars.iter().enumerate() {
+            let start = if *causality == "input" { " start=\"0\"" } else { "" };
+            xml += &format!(
+                "<ScalarVariable name=\"{name}\" valueReference=\"{i}\" causality=\"{causality}\"><Real{start}/></ScalarVariable>"
+            );
+        }
+        let outs: Vec<String> = (1..=vars.len())
+            .filter(|&i| vars[i - 1].1 == "output")
+            .map(|i| format!("<Unknown index=\"{i}\"/>"))
+            .collect();
+        xml += &format!(
+            "</ModelVariables><ModelStructure><Outputs>{}</Outputs></ModelStructure></fmiModelDescription>",
+            outs.concat()
+        );
+        ModelInfo::parse(&xml, "c.fmu").unwrap()
+    }
+
+    #[test]
+    fn a_torque_controller_missing_a_joint_is_named_with_what_it_reads_and_lacks() {
+        let mut vars: Vec<(String, &str)> =
+            JOINTS[..5].iter().map(|j| (format!("tau_cmd_{j}"), "output")).collect();
+        vars.extend([("q_r_hip".into(), "input"), ("tau_int_l_knee".into(), "input")]);
+        vars.extend([("intent_q_r_hip".into(), "input"), ("gain".into(), "parameter")]);
+        let vars: Vec<(&str, &str)> = vars.iter().map(|(n, c)| (n.as_str(), *c)).collect();
+        let fit = Fit::of(&md(&vars));
+        assert_eq!(fit.mode, Mode::Torque);
+        assert_eq!(fit.missing, ["tau_cmd_l_ankle"]);
+        assert_eq!(fit.reads, [("q_r_hip".into(), "exo"), ("tau_int_l_knee".into(), "human")]);
+        // The person's intention is not something a device can sense.
+        assert_eq!(fit.unread, ["intent_q_r_hip"]);
+        assert!(!fit.ok());
+        let report = fit.report("c.fmu");
+        assert!(report.starts_with("c.fmu: does NOT fit the controller contract"), "{report}");
+        assert!(report.contains("missing: tau_cmd_l_ankle"), "{report}");
+    }
+
+    #[test]
+    fn position_wins_over_torque_and_nothing_driven_is_no_mode() {
+        let mut vars: Vec<(String, &str)> =
+            JOINTS.iter().map(|j| (format!("q_ref_{j}"), "output")).collect();
+        vars.push(("tau_cmd_r_hip".into(), "output"));
+        let vars: Vec<(&str, &str)> = vars.iter().map(|(n, c)| (n.as_str(), *c)).collect();
+        let fit = Fit::of(&md(&vars));
+        assert_eq!((fit.mode, fit.ok()), (Mode::Position, true));
+        assert_eq!(fit.drives.len(), 7);
+        let none = Fit::of(&md(&[("y", "output")]));
+        assert_eq!(none.mode, Mode::None);
+        assert_eq!(none.missing.len(), 6);
+    }
+}
