@@ -33,6 +33,7 @@ fn gait_at(f: f64, lag: f64, amp_l: f64, offset: f64) -> Motion {
         tau_int: zeros.clone(),
         tau_cns: zeros,
         time,
+        person_q: None,
         intent: None,
         straps: None,
         cadence_hz: F,
@@ -109,6 +110,18 @@ fn a_still_leg_scores_its_reference_swing_as_error() {
     close(&still, "gait_corr", 0.0, 0.0);
     close(&still, "cadence_error", 1.0, 0.0);
     assert_eq!(compute(&still, &Settings::default()).get("step_time_si"), None);
+}
+
+#[test]
+fn in_compliant_straps_the_gait_is_the_person_s_own_motion() {
+    // The exoskeleton holds still while the person in the straps walks the normative gait.
+    let mut m = nominal();
+    m.person_q = Some(m.q.clone());
+    for (j, q) in m.q.iter_mut().enumerate() {
+        q.iter_mut().for_each(|v| *v = fourier::XI0[j % 3]);
+    }
+    close(&m, "gait_rmse", 0.0, 2e-3);
+    close(&m, "cadence_error", 0.0, 1e-3);
 }
 
 #[test]

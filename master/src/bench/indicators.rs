@@ -20,6 +20,10 @@ pub struct Motion {
     /// The human's interaction torque and own (CNS) torque.
     pub tau_int: Joints,
     pub tau_cns: Joints,
+    /// The human's own joint angles when it hangs in compliant straps (`human.q_h_*`); `None`
+    /// for a rigid coupling, where they are the exoskeleton's. The gait indicators and the
+    /// recovery read these (the person's motion); the device and safety ones `q`.
+    pub person_q: Option<Joints>,
     /// The active human's intended joint angles (`human.intent_q_*`); `None` for a passive
     /// human, whose intention is the normative gait.
     pub intent: Option<Joints>,
@@ -134,6 +138,13 @@ pub(crate) fn tails(x: &[Vec<f64>], from: usize) -> Vec<&[f64]> {
     x.iter().map(|x| &x[from.min(x.len())..]).collect()
 }
 
+impl Motion {
+    /// The person's joint angles: their own in compliant straps, else the exoskeleton's.
+    pub fn person(&self) -> &Joints {
+        self.person_q.as_ref().unwrap_or(&self.q)
+    }
+}
+
 /// The indicators' window: its times and the index of its first sample in the run.
 struct Window<'a> {
     t: &'a [f64],
@@ -217,9 +228,10 @@ pub fn cycles(m: &Motion, settle: f64) -> Cycles {
 fn cycles_in(m: &Motion, w: &Window) -> Cycles {
     let reference = reference_cycles(m, w);
     let band = 0.1 * range(&reference[0]);
-    let events: [Vec<f64>; 2] = [0, 3].map(|h| leg_events(w.t, w.of(&m.q[h]), band));
+    let q = m.person();
+    let events: [Vec<f64>; 2] = [0, 3].map(|h| leg_events(w.t, w.of(&q[h]), band));
     let measured: Vec<Vec<f64>> =
-        (0..6).map(|j| cycle_or_still(w.t, w.of(&m.q[j]), &events[j / 3])).collect();
+        (0..6).map(|j| cycle_or_still(w.t, w.of(&q[j]), &events[j / 3])).collect();
     let mut aligned = reference.clone();
     for leg in [0..3, 3..6] {
         let shift = signal::best_shift(
@@ -246,9 +258,9 @@ fn gait(m: &Motion, w: &Window) -> [f64; 5] {
     let cadence = if strides.is_empty() { 0.0 } else { 1.0 / signal::mean(&strides) };
     let cadence_error = (cadence - m.cadence_hz).abs() / m.cadence_hz;
     let rom = |j: usize| {
-        let r = signal::stride_ranges(w.t, w.of(&m.q[j]), &events[j / 3]);
+        let r = signal::stride_ranges(w.t, w.of(&m.person()[j]), &events[j / 3]);
         if r.is_empty() {
-            range(w.of(&m.q[j]))
+            range(w.of(&m.person()[j]))
         } else {
             signal::mean(&r)
         }
@@ -324,7 +336,7 @@ fn recovery_time(m: &Motion, w: &Window, s: &Settings) -> Option<f64> {
     let [start, stop] = m.perturbation?;
     let before: Vec<f64> = {
         let band = 0.1 * range(&normative_cycle(0));
-        let e = leg_events(w.t, w.of(&m.q[0]), band);
+        let e = leg_events(w.t, w.of(&m.person()[0]), band);
         e.into_iter().filter(|&t| t < start).collect()
     };
     let stride = match before.len() {
@@ -334,7 +346,7 @@ fn recovery_time(m: &Motion, w: &Window, s: &Settings) -> Option<f64> {
     let t = &m.time;
     let deviation = |at: f64| {
         let back = stride * ((at - start) / stride).floor().max(0.0) + stride;
-        let q = |j: usize, x: f64| signal::interp(t, &m.q[j], x);
+        let q = |j: usize, x: f64| signal::interp(t, &m.person()[j], x);
         (0..6).map(|j| (q(j, at) - q(j, at - back)).abs()).fold(0.0, f64::max)
     };
     let end = *t.last()?;

@@ -28,7 +28,7 @@ pub fn record_patterns(c: &Components) -> Vec<String> {
         for v in ["q", "qd", "qdd", "tau_motor"] {
             out.push(format!("{e}.{v}_{j}"));
         }
-        for v in ["tau_int", "tau_cns", "intent_q"] {
+        for v in ["tau_int", "tau_cns", "intent_q", "q_h"] {
             out.push(format!("{h}.{v}_{j}"));
         }
     }
@@ -86,6 +86,7 @@ pub fn motion(cols: &Columns, c: &Components) -> Result<Motion, String> {
         tau_motor: joints(cols, e, "tau_motor")?,
         tau_int: joints(cols, h, "tau_int")?,
         tau_cns: joints(cols, h, "tau_cns")?,
+        person_q: if compliant { Some(joints(cols, h, "q_h")?) } else { None },
         intent: if active { Some(joints(cols, h, "intent_q")?) } else { None },
         straps: if compliant { Some(straps.collect::<Result<_, _>>()?) } else { None },
         cadence_hz: match active {
