@@ -16,6 +16,7 @@
 pub mod algorithm;
 pub mod api;
 pub mod archive;
+pub mod bench;
 pub mod cli;
 pub mod env;
 pub mod error;

@@ -24,6 +24,7 @@ use std::time::Duration;
 
 mod osim;
 mod muscles;
+mod bench;
 
 create_exception!(_native, CosimError, PyException, "An error of the co-simulation master.");
 create_exception!(_native, SimulationError, CosimError, "The simulation started and failed.");
@@ -406,6 +407,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<env::StepVecEnv>()?;
     m.add_function(wrap_pyfunction!(inspect, m)?)?;
     osim::register(m)?;
+    bench::register(m)?;
     m.add("CosimError", py.get_type::<CosimError>())?;
     m.add("SimulationError", py.get_type::<SimulationError>())?;
     m.add("UsageError", py.get_type::<UsageError>())?;
