@@ -22,9 +22,9 @@ use std::sync::mpsc::{self, RecvTimeoutError};
 use std::sync::Arc;
 use std::time::Duration;
 
-mod osim;
-mod muscles;
 mod bench;
+mod muscles;
+mod osim;
 
 create_exception!(_native, CosimError, PyException, "An error of the co-simulation master.");
 create_exception!(_native, SimulationError, CosimError, "The simulation started and failed.");
