@@ -5,21 +5,22 @@ use fmi2_export::{Env, InternalStep, Log, Model, ModelError, ModelResult, ModelS
 use serde::{Deserialize, Serialize};
 
 use crate::barrier::{Barrier, Mapped};
+use crate::rk4::Stepper;
 use crate::variables::{self, Vars, NJ, S};
 
 /// State layout: omega, omega', then per joint [phi, z_rho, z_rho', z_xi, z_xi', E, T].
 pub const NX: usize = 2 + 7 * NJ;
-const OM: usize = 0;
-const OMD: usize = 1;
-const PHI: usize = 0;
-const ZR: usize = 1;
-const ZRD: usize = 2;
-const ZX: usize = 3;
-const ZXD: usize = 4;
-const EE: usize = 5;
-const TT: usize = 6;
+pub(crate) const OM: usize = 0;
+pub(crate) const OMD: usize = 1;
+pub(crate) const PHI: usize = 0;
+pub(crate) const ZR: usize = 1;
+pub(crate) const ZRD: usize = 2;
+pub(crate) const ZX: usize = 3;
+pub(crate) const ZXD: usize = 4;
+pub(crate) const EE: usize = 5;
+pub(crate) const TT: usize = 6;
 
-fn ix(j: usize, k: usize) -> usize {
+pub(crate) fn ix(j: usize, k: usize) -> usize {
     2 + 7 * j + k
 }
 
@@ -219,10 +220,10 @@ impl Reader<'_> {
 
 /// Inputs as the laws use them, fixed over a communication step.
 #[derive(Clone, Copy, Debug)]
-struct Held {
-    qd: [f64; NJ],
+pub(crate) struct Held {
+    pub(crate) qd: [f64; NJ],
     /// dz(-tau_int): the human's torque on the exoskeleton, dead-zoned.
-    tau_h: [f64; NJ],
+    pub(crate) tau_h: [f64; NJ],
 }
 
 /// Everything eq. 9 needs at one instant, for one joint.
@@ -244,7 +245,7 @@ pub struct Cpg {
 }
 
 /// Critically damped second-order law: x'' = g ((g/4)(target - x) - x').
-fn law(g: f64, target: f64, x: f64, xd: f64) -> f64 {
+pub(crate) fn law(g: f64, target: f64, x: f64, xd: f64) -> f64 {
     g * (0.25 * g * (target - x) - xd)
 }
 
@@ -254,7 +255,7 @@ impl Cpg {
     }
 
     /// Phase rates phi_j' = omega + sum_k eta_jk sin(phi_j - phi_k - dphi_jk).
-    fn phase_rates(p: &Params, x: &X, omega: f64) -> [f64; NJ] {
+    pub(crate) fn phase_rates(p: &Params, x: &X, omega: f64) -> [f64; NJ] {
         let mut r = [omega; NJ];
         for (j, rj) in r.iter_mut().enumerate() {
             for k in 0..NJ {
@@ -281,53 +282,6 @@ impl Cpg {
             }
         }
         a
-    }
-
-    /// The right-hand side of the state equation.
-    fn deriv(p: &Params, x: &X, u: &Held) -> X {
-        let mut dx = [0.0; NX];
-        let omega = if p.adaptation {
-            let target = p.omega0 + (0..NJ).map(|k| p.psi[k] * x[ix(k, EE)]).sum::<f64>();
-            dx[OM] = x[OMD];
-            dx[OMD] = law(p.gamma_omega, target, x[OM], x[OMD]);
-            x[OM]
-        } else {
-            p.omega0
-        };
-        let rates = Self::phase_rates(p, x, omega);
-        for j in 0..NJ {
-            dx[ix(j, PHI)] = rates[j];
-            if p.adaptation {
-                let e = x[ix(j, EE)];
-                let t = x[ix(j, TT)];
-                dx[ix(j, ZR)] = x[ix(j, ZRD)];
-                dx[ix(j, ZRD)] =
-                    law(p.gamma_rho, p.a_rho[j] + p.lambda[j] * e, x[ix(j, ZR)], x[ix(j, ZRD)]);
-                dx[ix(j, ZX)] = x[ix(j, ZXD)];
-                dx[ix(j, ZXD)] =
-                    law(p.gamma_xi, p.a_xi[j] + p.beta[j] * t, x[ix(j, ZX)], x[ix(j, ZXD)]);
-            }
-            dx[ix(j, EE)] = u.tau_h[j] * u.qd[j];
-            dx[ix(j, TT)] = u.tau_h[j];
-        }
-        dx
-    }
-
-    fn rk4(p: &Params, x: &mut X, u: &Held, h: f64) {
-        let axpy = |x: &X, a: f64, k: &X| {
-            let mut y = *x;
-            for i in 0..NX {
-                y[i] += a * k[i];
-            }
-            y
-        };
-        let k1 = Self::deriv(p, x, u);
-        let k2 = Self::deriv(p, &axpy(x, 0.5 * h, &k1), u);
-        let k3 = Self::deriv(p, &axpy(x, 0.5 * h, &k2), u);
-        let k4 = Self::deriv(p, &axpy(x, h, &k3), u);
-        for i in 0..NX {
-            x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-        }
     }
 
     fn state(&self) -> ModelResult<X> {
@@ -473,13 +427,14 @@ impl Model for Cpg {
         }
         DT_INTERNAL.check_steps(p.dt, h)?;
         let (n, rest) = InternalStep::split_whole(h, p.dt);
-        let mut x = self.state()?;
+        let mut stepper = Stepper::new(p, &held, &self.state()?);
         for _ in 0..n {
-            Self::rk4(p, &mut x, &held, p.dt);
+            stepper.step(p.dt);
         }
         if rest > 0.0 {
-            Self::rk4(p, &mut x, &held, rest);
+            stepper.step(rest);
         }
+        let x = stepper.state();
         let mut bad: Vec<String> = Vec::new();
         for (i, xi) in x.iter().enumerate() {
             if !xi.is_finite() {
