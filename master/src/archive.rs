@@ -106,6 +106,30 @@ impl Archive {
         &self.shown
     }
 
+    pub fn limits(&self) -> Limits {
+        self.limits
+    }
+
+    /// Bounds the rest of the extraction by `limits` (the bytes written so far count).
+    pub fn set_limits(&mut self, limits: Limits) {
+        self.limits = limits;
+    }
+
+    /// The uncompressed size the archive declares for the file entries `wanted` selects.
+    pub fn declared_size(&mut self, wanted: &mut dyn FnMut(&Path) -> bool) -> Result<u64, Error> {
+        let mut total = 0u64;
+        for (i, rel) in self.files()? {
+            if wanted(&rel) {
+                let e = self
+                    .zip
+                    .by_index_raw(i)
+                    .map_err(|e| archive_error(&self.shown, format!("entry {i}: {e}")))?;
+                total = total.saturating_add(e.size());
+            }
+        }
+        Ok(total)
+    }
+
     /// The file entries (index, normalized name), in archive order; an entry whose name leaves
     /// the archive's directory is an error (zip slip).
     pub fn files(&mut self) -> Result<Vec<(usize, PathBuf)>, Error> {
@@ -253,10 +277,15 @@ fn temp_prefix() -> String {
 
 /// A new temporary directory `cosim-master-<pid>-<random>` (removed when the handle drops).
 pub fn temp_dir() -> Result<tempfile::TempDir, Error> {
+    temp_dir_in(&std::env::temp_dir())
+}
+
+/// [`temp_dir`] in `parent` (the FMU cache's private directories).
+pub fn temp_dir_in(parent: &Path) -> Result<tempfile::TempDir, Error> {
     tempfile::Builder::new()
         .prefix(&temp_prefix())
-        .tempdir()
-        .map_err(|e| Error::io(std::env::temp_dir(), e))
+        .tempdir_in(parent)
+        .map_err(|e| Error::io(parent, e))
 }
 
 /// The process id in a name `cosim-master-<pid>-…`.

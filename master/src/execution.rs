@@ -613,16 +613,26 @@ fn check_step_count(
     }
 }
 
+/// Per recorded variable, a connection it is the source of: its value is then the one the
+/// exchange read at the communication point, not read from the FMU again.
+fn recorded_sources(master: &Master, vars: &[VarRef]) -> Vec<Option<usize>> {
+    let conns = &master.system.connections;
+    vars.iter().map(|&r| conns.iter().position(|c| c.from == r)).collect()
+}
+
 fn record(
     master: &mut Master,
-    vars: &[VarRef],
+    vars: &[(VarRef, Option<usize>)],
     buf: &mut Vec<Value>,
     observers: &mut [&mut dyn Observer],
 ) -> Result<Option<Error>, Error> {
     buf.clear();
     let mut bad = None;
-    for &r in vars {
-        let v = master.get(r)?;
+    for &(r, source) in vars {
+        let v = match source.and_then(|i| master.read_at_point(i)) {
+            Some(v) => v.clone(),
+            None => master.get(r)?,
+        };
         if let Value::Real(x) = v {
             if !x.is_finite() && bad.is_none() {
                 bad = Some(Error::NotFinite {
@@ -685,6 +695,9 @@ fn simulate(
     progress: &mut Progress,
 ) -> Result<(), Error> {
     let mut buf = Vec::with_capacity(vars.len());
+    let sources = recorded_sources(master, vars);
+    let vars: Vec<(VarRef, Option<usize>)> = vars.iter().copied().zip(sources).collect();
+    let vars = vars.as_slice();
     let bad = master.initialize()?;
     let bad_rec = record(master, vars, &mut buf, observers)?;
     if let Some(e) = bad.or(bad_rec) {

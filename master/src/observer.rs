@@ -40,49 +40,114 @@ pub fn format_value(v: &Value) -> String {
 /// row, i.e. once initialization succeeded: a scenario found invalid before that (exit 3, also
 /// an initialization exchange that never settles) or an FMU failing to initialize leaves no
 /// results file behind, not even an empty one.
+///
+/// The rows are formatted and written by a thread of their own, off the step loop: a row is
+/// handed over as its values (at most [`ROWS_IN_FLIGHT`] rows wait), `finish` (and dropping
+/// the observer) waits until every row is written and flushed. A write error is returned by
+/// the next `row` or by `finish`.
 pub struct CsvObserver {
     path: PathBuf,
-    out: Option<std::io::BufWriter<std::fs::File>>,
     /// The header line, written when the file is created.
     header: String,
-    last_flush: Instant,
-    line: String,
+    created: bool,
+    /// The file while no writer thread runs (after `finish`).
+    idle: Option<Out>,
+    writer: Option<Writer>,
+}
+
+type Out = std::io::BufWriter<std::fs::File>;
+type Row = (f64, Vec<Value>);
+
+/// Rows handed to the writer thread and not yet written, at most.
+pub const ROWS_IN_FLIGHT: usize = 1024;
+
+/// The writer thread and the channel to it.
+struct Writer {
+    tx: std::sync::mpsc::SyncSender<Row>,
+    thread: std::thread::JoinHandle<Result<Out, Error>>,
+}
+
+/// The writer thread: formats and writes every row it receives, then flushes.
+fn write_rows(path: &Path, mut out: Out, rx: std::sync::mpsc::Receiver<Row>) -> Result<Out, Error> {
+    let (mut line, mut last_flush) = (String::new(), Instant::now());
+    for (time, values) in rx {
+        line.clear();
+        format_row(&mut line, time, &values);
+        out.write_all(line.as_bytes()).map_err(|e| Error::io(path, e))?;
+        if last_flush.elapsed() >= Duration::from_millis(100) {
+            out.flush().map_err(|e| Error::io(path, e))?;
+            last_flush = Instant::now();
+        }
+    }
+    out.flush().map_err(|e| Error::io(path, e))?;
+    Ok(out)
+}
+
+/// One CSV line: the time and the values, Reals at full precision.
+fn format_row(line: &mut String, time: f64, values: &[Value]) {
+    use std::fmt::Write as _;
+    let _ = write!(line, "{time:?}");
+    for v in values {
+        line.push(',');
+        line.push_str(&format_value(v));
+    }
+    line.push('\n');
 }
 
 impl CsvObserver {
     pub fn create(path: &Path) -> Result<Self, Error> {
-        Ok(CsvObserver {
-            path: path.to_path_buf(),
-            out: None,
-            header: String::new(),
-            last_flush: Instant::now(),
-            line: String::new(),
-        })
+        let path = path.to_path_buf();
+        Ok(CsvObserver { path, header: String::new(), created: false, idle: None, writer: None })
     }
 
     /// Whether the results file has been created (a first row was recorded).
     pub fn created(&self) -> bool {
-        self.out.is_some()
+        self.created
     }
 
-    fn write_line(&mut self) -> Result<(), Error> {
-        self.line.push('\n');
-        let out = match self.out.as_mut() {
-            Some(out) => out,
-            None => {
-                let f = std::fs::File::create(&self.path).map_err(|e| Error::io(&self.path, e))?;
-                let mut w = std::io::BufWriter::new(f);
-                w.write_all(self.header.as_bytes()).map_err(|e| Error::io(&self.path, e))?;
-                self.out.insert(w)
-            }
-        };
-        out.write_all(self.line.as_bytes()).map_err(|e| Error::io(&self.path, e))?;
-        self.line.clear();
-        if self.last_flush.elapsed() >= Duration::from_millis(100) {
-            out.flush().map_err(|e| Error::io(&self.path, e))?;
-            self.last_flush = Instant::now();
+    /// The writer thread, started (and the file created with its header) if need be.
+    fn writer(&mut self) -> Result<&Writer, Error> {
+        if self.writer.is_none() {
+            let out = match self.idle.take() {
+                Some(out) => out,
+                None => {
+                    let f =
+                        std::fs::File::create(&self.path).map_err(|e| Error::io(&self.path, e))?;
+                    self.created = true;
+                    let mut w = std::io::BufWriter::new(f);
+                    w.write_all(self.header.as_bytes()).map_err(|e| Error::io(&self.path, e))?;
+                    w
+                }
+            };
+            let (tx, rx) = std::sync::mpsc::sync_channel(ROWS_IN_FLIGHT);
+            let path = self.path.clone();
+            let thread = std::thread::Builder::new()
+                .name("csv-writer".into())
+                .spawn(move || write_rows(&path, out, rx))
+                .map_err(|e| Error::io(&self.path, e))?;
+            self.writer = Some(Writer { tx, thread });
         }
-        Ok(())
+        Ok(self.writer.as_ref().expect("started above"))
+    }
+
+    /// Waits for the writer thread to write and flush every row; its error, if it had one.
+    fn stop(&mut self) -> Result<(), Error> {
+        let Some(Writer { tx, thread }) = self.writer.take() else { return Ok(()) };
+        drop(tx);
+        match thread.join() {
+            Ok(Ok(out)) => {
+                self.idle = Some(out);
+                Ok(())
+            }
+            Ok(Err(e)) => Err(e),
+            Err(_) => Err(Error::io(&self.path, std::io::Error::other("the CSV writer failed"))),
+        }
+    }
+}
+
+impl Drop for CsvObserver {
+    fn drop(&mut self) {
+        let _ = self.stop();
     }
 }
 
@@ -99,24 +164,18 @@ impl Observer for CsvObserver {
     }
 
     fn row(&mut self, time: f64, values: &[Value]) -> Result<(), Error> {
-        use std::fmt::Write as _;
-        let _ = write!(self.line, "{time:?}");
-        for v in values {
-            self.line.push(',');
-            self.line.push_str(&format_value(v));
+        if self.writer()?.tx.send((time, values.to_vec())).is_err() {
+            // The thread stopped at a write error: that error.
+            return self.stop();
         }
-        self.write_line()
+        Ok(())
     }
 
     fn finish(&mut self) -> Result<(), Error> {
-        match self.out.as_mut() {
-            Some(out) => out.flush().map_err(|e| Error::io(&self.path, e)),
-            None => Ok(()),
-        }
+        self.stop()
     }
 }
 
-/// Keeps every row in memory.
 #[derive(Debug, Default, Clone)]
 pub struct MemoryObserver {
     pub columns: Vec<String>,

@@ -18,7 +18,8 @@ fn temp_dirs(tmp: &Path) -> Vec<String> {
 }
 
 /// Starts `cosim-master run` of the loop scenario with `args` (stderr piped, `TMPDIR` in
-/// `dir`) and waits until `ready(tmp, results)`; kills it if that takes more than 30 s.
+/// `dir`, the cache of unpacked FMUs off so that the FMU, too, is unpacked to a temporary
+/// directory) and waits until `ready(tmp, results)`; kills it if that takes more than 30 s.
 /// Returns the child, the `TMPDIR` and the results file.
 fn start_run(
     dir: &Path,
@@ -33,6 +34,7 @@ fn start_run(
         .args(["run", ssp.to_str().unwrap(), "-o", out.to_str().unwrap()])
         .args(args)
         .env("TMPDIR", &tmp)
+        .env("COSIM_MASTER_CACHE", "off")
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();

@@ -62,6 +62,10 @@ pub struct Master {
     /// Messages of Warning statuses and other non-fatal events, in order.
     pub warnings: Vec<String>,
     quiet: bool,
+    /// Per connection, its source's value as read in the exchange that ended the latest
+    /// communication point (`None` where that exchange did not read it), so that recording
+    /// need not read it again ([`Master::read_at_point`]).
+    read: Vec<Option<Value>>,
 }
 
 fn vr(sys: &System, r: VarRef) -> u32 {
@@ -226,6 +230,7 @@ impl Master {
             Err(e) => return Err(e),
         };
         let step_order = order(&system, Phase::Step, &to_input)?;
+        let n_connections = system.connections.len();
         let mut gs_inputs = vec![Vec::new(); system.components.len()];
         for &i in &step_order {
             gs_inputs[system.connections[i].to.comp].push(i);
@@ -246,6 +251,7 @@ impl Master {
             gs_inputs,
             warnings,
             quiet: crate::fmu::QUIET.load(std::sync::atomic::Ordering::Relaxed),
+            read: vec![None; n_connections],
         })
     }
 
@@ -345,6 +351,14 @@ impl Master {
         Ok(value)
     }
 
+    /// The value of connection `i`'s source as the exchange at the current communication point
+    /// read it (before the connection's transformation): what [`Master::get`] would return
+    /// now, since nothing was stepped or set on its FMU after it was read but inputs its value
+    /// does not depend on (the exchange runs in direct-feedthrough order).
+    pub fn read_at_point(&self, i: usize) -> Option<&Value> {
+        self.read.get(i)?.as_ref()
+    }
+
     /// Writes one variable.
     pub fn set(&mut self, r: VarRef, value: &Value) -> Result<(), Error> {
         let t = self.time();
@@ -369,6 +383,7 @@ impl Master {
     fn propagate(&mut self, i: usize, bad: &mut Option<Error>) -> Result<Value, Error> {
         let c = self.system.connections[i].clone();
         let mut value = self.get(c.from)?;
+        self.read[i] = Some(value.clone());
         if let Value::Real(x) = &mut value {
             if !x.is_finite() && bad.is_none() {
                 *bad = Some(Error::NotFinite {
@@ -396,6 +411,8 @@ impl Master {
             Phase::Initialization => std::mem::take(&mut self.init_order),
             Phase::Step => std::mem::take(&mut self.step_order),
         };
+        // Only what this exchange reads counts as read at the communication point.
+        self.read.iter_mut().for_each(|v| *v = None);
         let mut bad = None;
         let mut result = Ok(());
         for &i in &order {

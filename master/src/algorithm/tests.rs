@@ -93,12 +93,26 @@ fn integrator(name: &str, x0: f64, calls: &Calls) -> (ModelInfo, MockSlave) {
 
 /// Direct feedthrough y = k·u: vars u (input), y (output depends on u).
 fn gain(name: &str, k: f64, calls: &Calls) -> (ModelInfo, MockSlave) {
+    counted_gain(name, k, calls, &Default::default())
+}
+
+/// [`gain`], counting its evaluations (one per read) in `reads`.
+fn counted_gain(
+    name: &str,
+    k: f64,
+    calls: &Calls,
+    reads: &Arc<std::sync::atomic::AtomicUsize>,
+) -> (ModelInfo, MockSlave) {
     let m = model(name, &[("u", Causality::Input), ("y", Causality::Output)], &[(1, vec![0])]);
+    let reads = Arc::clone(reads);
     let s = MockSlave::new(
         name,
         MockState { real: vec![0.0, 0.0], ..Default::default() },
         |_, _, _| Status::Ok,
-        move |st| st.real[1] = k * st.real[0],
+        move |st| {
+            reads.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            st.real[1] = k * st.real[0]
+        },
         Arc::clone(calls),
     );
     (m, s)
@@ -142,7 +156,8 @@ fn feedthrough_is_propagated_in_dependency_order() {
     // when b.y is read after b.u is set. Connections are declared in the wrong order on purpose.
     let calls = Calls::default();
     let (ma, sa) = integrator("a", 1.0, &calls);
-    let (mb, sb) = gain("b", -1.0, &calls);
+    let reads = Arc::default();
+    let (mb, sb) = counted_gain("b", -1.0, &calls, &reads);
     let h = 0.1;
     let (r, mem) = run(
         vec![("a", ma, sa), ("b", mb, sb)],
@@ -151,6 +166,16 @@ fn feedthrough_is_propagated_in_dependency_order() {
         (0.0, 1.0, h),
     );
     r.unwrap();
+    assert_negative_feedback(&mem, h);
+    // The recorded b.y is the value the exchange read: b.y is read by the initialization
+    // exchange, the exchange after it and the one after each of the 10 steps, 12 times, and
+    // not again for the 11 recorded rows.
+    assert_eq!(reads.load(std::sync::atomic::Ordering::Relaxed), 12);
+}
+
+/// a.y and b.y of the loop a.y → b.u, b.y = -b.u → a.u: x_{n+1} = (1 - h)·x_n from x_0 = 1,
+/// b.y the negated a.y of the same point, bit for bit at 11 points.
+fn assert_negative_feedback(mem: &MemoryObserver, h: f64) {
     let ya = mem.series("a.y").unwrap();
     let yb = mem.series("b.y").unwrap();
     let mut x = 1.0f64;

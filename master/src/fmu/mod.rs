@@ -1,7 +1,9 @@
-//! FMU handling: unpack the archive into a temporary directory (removed on drop), read and check
+//! FMU handling: unpack the archive (through the cache of unpacked FMUs, [`cache`], or into a
+//! temporary directory removed on drop), read and check
 //! the model description, load `binaries/linux64/<modelIdentifier>.so`, resolve every fmi2
 //! symbol, and create instances. All unsafe code of the master is in this module.
 
+pub mod cache;
 pub mod ffi;
 pub mod loader;
 mod python;
@@ -114,9 +116,10 @@ pub struct Fmu {
     /// The archive, for loading it again after a Fatal, and that copy once loaded.
     path: PathBuf,
     reloaded: Mutex<Option<Arc<Fmu>>>,
-    // Closed in `Drop` (unless fatal), before the directory is removed with the fields.
+    // Closed in `Drop` (unless fatal), before the directory is removed (or the cache entry
+    // released) with the fields.
     lib: ManuallyDrop<libloading::Library>,
-    dir: tempfile::TempDir,
+    dir: cache::Unpacked,
 }
 
 impl Drop for Fmu {
@@ -159,16 +162,32 @@ impl Fmu {
     /// [`Fmu::open`], naming the FMU `shown` in errors and in [`Fmu::file`]; a path inside the
     /// temporary directory it is unpacked to is shown as `shown:path/in/the/fmu`.
     pub fn open_as(path: &Path, shown: &str) -> Result<Arc<Fmu>, Error> {
+        Fmu::open_with(path, shown, false)
+    }
+
+    /// `fresh`: unpacked into a temporary directory of its own, not taken from the cache, so
+    /// that its library is a copy of its own in the process (a cached one is the same file for
+    /// every load, which the dynamic loader loads once).
+    fn open_with(path: &Path, shown: &str, fresh: bool) -> Result<Arc<Fmu>, Error> {
         let file = shown.to_string();
         if !path.is_file() {
             return Err(Error::Fmu { file, message: "file not found".into() });
         }
-        let dir = crate::archive::unpack_fmu(path).map_err(as_fmu_error)?;
+        let dir = if fresh {
+            cache::Unpacked::Temp(crate::archive::unpack_fmu(path).map_err(as_fmu_error)?)
+        } else {
+            cache::unpack(path, shown).map_err(as_fmu_error)?
+        };
         let unpacked = format!("{}/", dir.path().display());
-        Fmu::load(dir, file, path).map_err(|e| hide_dir(e, &unpacked, shown))
+        let fmu = Fmu::load(dir, file, path).map_err(|e| hide_dir(e, &unpacked, shown))?;
+        // Such an FMU's library must not be shared with another load of it.
+        if fmu.dir.is_cached() && fmu.model.can_be_instantiated_only_once_per_process {
+            return Fmu::open_with(path, shown, true);
+        }
+        Ok(fmu)
     }
 
-    fn load(dir: tempfile::TempDir, file: String, path: &Path) -> Result<Arc<Fmu>, Error> {
+    fn load(dir: cache::Unpacked, file: String, path: &Path) -> Result<Arc<Fmu>, Error> {
         let md_path = dir.path().join("modelDescription.xml");
         let text = std::fs::read_to_string(&md_path).map_err(|_| Error::Fmu {
             file: file.clone(),
@@ -242,7 +261,7 @@ impl Fmu {
         if let Some(f) = copy.as_ref() {
             return Ok(Arc::clone(f));
         }
-        let f = Fmu::open_as(&self.path, &self.file)?;
+        let f = Fmu::open_with(&self.path, &self.file, true)?;
         *copy = Some(Arc::clone(&f));
         Ok(f)
     }
