@@ -46,6 +46,7 @@ MASTER = ROOT / "target" / "release" / "cosim-master"
 SSP_DIR = ROOT / "target" / "ssp"
 sys.path.insert(0, str(ROOT / "scripts"))
 from ssp_model import Model, Scenario  # noqa: E402
+import bench_targets  # noqa: E402
 # name[@step]: an SSP in target/ssp, optionally at another communication step.
 SCENARIOS = ["paper_gait", "paper_gait_added_mass", "paper_gait_torque", "paper_gait@0.001"]
 PAPER_WALL_S, PAPER_SIM_S = 1407.0, 20.0
@@ -473,6 +474,8 @@ def markdown(res, runs, mach):
     rig = res["scenarios"].get("paper_gait") or next(iter(res["scenarios"].values()))
     L = ["## Benchmark", ""] + master_table(res, runs, mach, rig)
     L += engine_table(res) + torque_note(res) + cost_paragraphs(res, rig) + time_breakdown(rig)
+    if "targets" in res:
+        L += bench_targets.markdown(res["targets"], res["startup"])
     a = rig["agreement"]
     L += ["", "**Agreement**: " + (
         f"cosim-master and the FMPy loop give identical results (all {a['values']} recorded "
@@ -552,6 +555,20 @@ def exo_engine_times(ssp, a, tmp):
     return {k: statistics.median(v) for k, v in times.items()}
 
 
+def add_targets(res, a, tmp):
+    """Issue 25's targets (bench_targets): the 0.1 s and 20 s runs of paper_gait interleaved,
+    the Session row, and every target with met / not met."""
+    sc = res["scenarios"]
+    rig = sc.get("paper_gait")
+    if rig is None or a.stop_time is not None:
+        return
+    print("start-up and per-step targets (issue 25):", flush=True)
+    m = bench_targets.measure(run_master, SSP_DIR / "paper_gait.ssp", tmp, a.runs)
+    rows = bench_targets.targets(rig, sc.get("paper_gait@0.001"), m)
+    bench_targets.print_rows(rows, m)
+    res["startup"], res["targets"] = m, rows
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--runs", type=int, default=5)
@@ -596,6 +613,7 @@ def main(argv=None):
                   f"({r['fmpy']['rtf']:.0f}x), ratio {r['ratio_wall']:.2f}; results "
                   + ("identical" if agree["identical"] else
                      f"differ by up to {agree['max_abs_diff']:.2e}"), flush=True)
+        add_targets(res, a, tmp)
     (out / "benchmark.json").write_text(json.dumps(res, indent=2) + "\n")
     (out / "benchmark.md").write_text(markdown(res, a.runs, mach))
     print(f"wrote {out / 'benchmark.md'} and {out / 'benchmark.json'}")

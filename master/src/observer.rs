@@ -41,10 +41,11 @@ pub fn format_value(v: &Value) -> String {
 /// an initialization exchange that never settles) or an FMU failing to initialize leaves no
 /// results file behind, not even an empty one.
 ///
-/// The rows are formatted and written by a thread of their own, off the step loop: a row is
-/// handed over as its values (at most [`ROWS_IN_FLIGHT`] rows wait), `finish` (and dropping
-/// the observer) waits until every row is written and flushed. A write error is returned by
-/// the next `row` or by `finish`.
+/// The rows are formatted and written by a thread of their own, off the step loop: rows are
+/// handed over as their values in batches of [`BATCH_ROWS`] (or fewer, at least every 50 ms;
+/// at most [`BATCHES_IN_FLIGHT`] batches wait), `finish` (and dropping the observer) waits
+/// until every row is written and flushed. A write error is returned by the next `row` that
+/// hands over a batch, or by `finish`.
 pub struct CsvObserver {
     path: PathBuf,
     /// The header line, written when the file is created.
@@ -53,26 +54,37 @@ pub struct CsvObserver {
     /// The file while no writer thread runs (after `finish`).
     idle: Option<Out>,
     writer: Option<Writer>,
+    /// Rows not yet handed over, and when the last batch was.
+    batch: Vec<Row>,
+    sent: Instant,
 }
 
 type Out = std::io::BufWriter<std::fs::File>;
 type Row = (f64, Vec<Value>);
 
-/// Rows handed to the writer thread and not yet written, at most.
-pub const ROWS_IN_FLIGHT: usize = 1024;
+/// Rows handed to the writer thread at once (one wake-up of it per batch, not per row).
+pub const BATCH_ROWS: usize = 256;
+/// Batches handed to the writer thread and not yet written, at most.
+pub const BATCHES_IN_FLIGHT: usize = 4;
 
 /// The writer thread and the channel to it.
 struct Writer {
-    tx: std::sync::mpsc::SyncSender<Row>,
+    tx: std::sync::mpsc::SyncSender<Vec<Row>>,
     thread: std::thread::JoinHandle<Result<Out, Error>>,
 }
 
 /// The writer thread: formats and writes every row it receives, then flushes.
-fn write_rows(path: &Path, mut out: Out, rx: std::sync::mpsc::Receiver<Row>) -> Result<Out, Error> {
+fn write_rows(
+    path: &Path,
+    mut out: Out,
+    rx: std::sync::mpsc::Receiver<Vec<Row>>,
+) -> Result<Out, Error> {
     let (mut line, mut last_flush) = (String::new(), Instant::now());
-    for (time, values) in rx {
+    for batch in rx {
         line.clear();
-        format_row(&mut line, time, &values);
+        for (time, values) in batch {
+            format_row(&mut line, time, &values);
+        }
         out.write_all(line.as_bytes()).map_err(|e| Error::io(path, e))?;
         if last_flush.elapsed() >= Duration::from_millis(100) {
             out.flush().map_err(|e| Error::io(path, e))?;
@@ -97,7 +109,9 @@ fn format_row(line: &mut String, time: f64, values: &[Value]) {
 impl CsvObserver {
     pub fn create(path: &Path) -> Result<Self, Error> {
         let path = path.to_path_buf();
-        Ok(CsvObserver { path, header: String::new(), created: false, idle: None, writer: None })
+        let (batch, sent) = (Vec::new(), Instant::now());
+        let header = String::new();
+        Ok(CsvObserver { path, header, created: false, idle: None, writer: None, batch, sent })
     }
 
     /// Whether the results file has been created (a first row was recorded).
@@ -119,7 +133,7 @@ impl CsvObserver {
                     w
                 }
             };
-            let (tx, rx) = std::sync::mpsc::sync_channel(ROWS_IN_FLIGHT);
+            let (tx, rx) = std::sync::mpsc::sync_channel(BATCHES_IN_FLIGHT);
             let path = self.path.clone();
             let thread = std::thread::Builder::new()
                 .name("csv-writer".into())
@@ -130,8 +144,23 @@ impl CsvObserver {
         Ok(self.writer.as_ref().expect("started above"))
     }
 
+    /// Hands the rows waiting over to the writer thread; its error if it stopped at one.
+    fn send(&mut self) -> Result<(), Error> {
+        let batch = std::mem::take(&mut self.batch);
+        self.sent = Instant::now();
+        if self.writer()?.tx.send(batch).is_err() {
+            // The thread stopped at a write error: that error.
+            return self.stop();
+        }
+        Ok(())
+    }
+
     /// Waits for the writer thread to write and flush every row; its error, if it had one.
     fn stop(&mut self) -> Result<(), Error> {
+        if !self.batch.is_empty() && self.writer.is_some() {
+            let batch = std::mem::take(&mut self.batch);
+            let _ = self.writer.as_ref().map(|w| w.tx.send(batch));
+        }
         let Some(Writer { tx, thread }) = self.writer.take() else { return Ok(()) };
         drop(tx);
         match thread.join() {
@@ -164,9 +193,13 @@ impl Observer for CsvObserver {
     }
 
     fn row(&mut self, time: f64, values: &[Value]) -> Result<(), Error> {
-        if self.writer()?.tx.send((time, values.to_vec())).is_err() {
-            // The thread stopped at a write error: that error.
-            return self.stop();
+        // The first row creates the file at once (and so reports a file that cannot be made).
+        if self.writer.is_none() {
+            self.writer()?;
+        }
+        self.batch.push((time, values.to_vec()));
+        if self.batch.len() >= BATCH_ROWS || self.sent.elapsed() >= Duration::from_millis(50) {
+            return self.send();
         }
         Ok(())
     }
@@ -246,5 +279,33 @@ mod tests {
         o.finish().unwrap();
         let text = std::fs::read_to_string(&p).unwrap();
         assert_eq!(text, "time,a.x,b.n\n0.0,0.5,3\n0.1,-1e-7,4\n");
+    }
+
+    #[test]
+    fn every_row_handed_to_the_writer_thread_is_written_in_order() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("r.csv");
+        let n = 3 * BATCH_ROWS + 7;
+        let mut expected = String::from("time,x\n");
+        {
+            let mut o = CsvObserver::create(&p).unwrap();
+            o.header(&["x".into()]).unwrap();
+            for k in 0..n {
+                let x = (k as f64).sqrt();
+                o.row(k as f64, &[Value::Real(x)]).unwrap();
+                expected.push_str(&format!("{:?},{x:?}\n", k as f64));
+                if k == BATCH_ROWS + 3 {
+                    // A finish in between writes what came so far; later rows follow it.
+                    o.finish().unwrap();
+                    assert_eq!(std::fs::read_to_string(&p).unwrap(), expected);
+                }
+            }
+            // Dropped without finish (a failed run): every row still reaches the file.
+        }
+        assert_eq!(std::fs::read_to_string(&p).unwrap(), expected);
+        // A file that cannot be created is reported at the first row.
+        let mut bad = CsvObserver::create(&dir.path().join("no/such/dir/r.csv")).unwrap();
+        let e = bad.row(0.0, &[Value::Real(1.0)]).unwrap_err().to_string();
+        assert!(e.contains("no/such/dir/r.csv"), "{e}");
     }
 }
