@@ -13,6 +13,7 @@ use crate::error::Error;
 use std::fs::File;
 use std::io::{Read, Write};
 use std::path::{Component, Path, PathBuf};
+use twox_hash::XxHash3_128;
 
 /// Bounds on what one archive may unpack to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -166,6 +167,17 @@ impl Archive {
         dir: &Path,
         wanted: &mut dyn FnMut(&Path) -> bool,
     ) -> Result<usize, Error> {
+        self.extract_noting(dir, wanted, false)
+    }
+
+    /// [`Archive::extract`]; with `note`, the digest of every file written is noted for
+    /// [`extracted_digest`] (hashed as it is written, not read again).
+    fn extract_noting(
+        &mut self,
+        dir: &Path,
+        wanted: &mut dyn FnMut(&Path) -> bool,
+        note: bool,
+    ) -> Result<usize, Error> {
         let mut n = 0;
         for (i, rel) in self.files()? {
             if !wanted(&rel) {
@@ -175,9 +187,13 @@ impl Archive {
             if let Some(p) = out.parent() {
                 std::fs::create_dir_all(p).map_err(|e| Error::io(p, e))?;
             }
-            let mut w = File::create(&out).map_err(|e| Error::io(&out, e))?;
+            let file = File::create(&out).map_err(|e| Error::io(&out, e))?;
+            let mut w = Hashing { inner: file, hash: note.then(XxHash3_128::new), len: 0 };
             self.copy_entry(i, &mut w)?;
             w.flush().map_err(|e| Error::io(&out, e))?;
+            if let Some(h) = w.hash {
+                note_digest(&out, &w.inner, h.finish_128(), w.len);
+            }
             n += 1;
         }
         Ok(n)
@@ -267,7 +283,49 @@ pub fn extract_sources<'a>(
 ) -> Result<usize, Error> {
     let wanted: std::collections::HashSet<PathBuf> =
         sources.filter_map(|p| p.strip_prefix(dir).ok().and_then(normalize)).collect();
-    zip.extract(dir, &mut |rel| wanted.contains(rel))
+    zip.extract_noting(dir, &mut |rel| wanted.contains(rel), true)
+}
+
+/// A writer that hashes what it writes (when `hash` is set).
+struct Hashing {
+    inner: File,
+    hash: Option<XxHash3_128>,
+    len: u64,
+}
+
+impl Write for Hashing {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        let k = self.inner.write(buf)?;
+        if let Some(h) = self.hash.as_mut() {
+            h.write(&buf[..k]);
+        }
+        self.len += k as u64;
+        Ok(k)
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.inner.flush()
+    }
+}
+
+/// What this process extracted: file → (digest, length, modification time when written).
+type Noted = std::collections::HashMap<PathBuf, (u128, u64, std::time::SystemTime)>;
+static EXTRACTED: std::sync::Mutex<Option<Noted>> = std::sync::Mutex::new(None);
+
+fn note_digest(path: &Path, file: &File, digest: u128, len: u64) {
+    let Ok(mtime) = file.metadata().and_then(|m| m.modified()) else { return };
+    if let Ok(mut m) = EXTRACTED.lock() {
+        m.get_or_insert_with(Default::default).insert(path.to_path_buf(), (digest, len, mtime));
+    }
+}
+
+/// The XXH3-128 digest and length of a file this process extracted with [`extract_sources`]
+/// (an FMU out of an `.ssp`), if it is still as written; the FMU cache then need not read it
+/// again.
+pub fn extracted_digest(path: &Path) -> Option<(u128, u64)> {
+    let meta = std::fs::metadata(path).ok()?;
+    let m = EXTRACTED.lock().ok()?;
+    let &(digest, len, mtime) = m.as_ref()?.get(path)?;
+    (meta.len() == len && meta.modified().ok()? == mtime).then_some((digest, len))
 }
 
 /// The prefix of this process's temporary directories.

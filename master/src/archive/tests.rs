@@ -119,3 +119,25 @@ fn stale_directories_of_dead_processes_are_removed() {
     assert_eq!(owner_pid("cosim-master-12-"), None);
     assert_eq!(owner_pid("cosim-master-x1-y"), None);
 }
+
+#[test]
+fn sources_extracted_from_an_ssp_have_their_digest_noted_while_still_as_written() {
+    let d = tempfile::tempdir().unwrap();
+    let p = d.path().join("s.ssp");
+    let fmu: Vec<u8> = (0..200_000u32).map(|i| (i * 7 % 251) as u8).collect();
+    zip_with(
+        &p,
+        &[("SystemStructure.ssd", b"<x/>".to_vec()), ("resources/a.fmu", fmu.clone())],
+        zip::CompressionMethod::Stored,
+    );
+    let mut z = Archive::open(&p, LIMITS).unwrap();
+    let out = tempfile::tempdir().unwrap();
+    let a = out.path().join("resources/a.fmu");
+    assert_eq!(extract_sources(&mut z, out.path(), [a.as_path()].into_iter()).unwrap(), 1);
+    let digest = XxHash3_128::oneshot(&fmu);
+    assert_eq!(extracted_digest(&a), Some((digest, fmu.len() as u64)));
+    // Not for other files, nor once the file is no longer the one written.
+    assert_eq!(extracted_digest(&out.path().join("SystemStructure.ssd")), None);
+    std::fs::write(&a, b"other").unwrap();
+    assert_eq!(extracted_digest(&a), None);
+}

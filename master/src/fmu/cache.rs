@@ -107,9 +107,14 @@ pub fn unpack(path: &Path, shown: &str) -> Result<Unpacked, Error> {
 
 /// The entry of `path` in the cache at `root`, made if need be.
 fn cached(path: &Path, root: &Path, max: u64) -> Result<Unpacked, String> {
-    let bytes = std::fs::read(path).map_err(|e| format!("cannot read the FMU: {e}"))?;
-    let key = format!("{:032x}-{}", XxHash3_128::oneshot(&bytes), bytes.len());
-    drop(bytes);
+    let (digest, len) = match archive::extracted_digest(path) {
+        Some(known) => known,
+        None => {
+            let bytes = std::fs::read(path).map_err(|e| format!("cannot read the FMU: {e}"))?;
+            (XxHash3_128::oneshot(&bytes), bytes.len() as u64)
+        }
+    };
+    let key = format!("{digest:032x}-{len}");
     check_root(root)?;
     let entry = root.join(&key);
     if let Some(u) = use_entry(&entry) {
