@@ -3,7 +3,7 @@ measured in the same run (the machine is shared: absolute times move with its lo
 of interleaved runs much less) and, where the issue sets one, the absolute figure beside it.
 
 - the whole cosim-master process for the 20 s paper scenario against the sum of the FMUs' own
-  doStep times (FMPy runs of the same scenario): at most 1.5x;
+  doStep times (the FMPy runs interleaved with it): at most 1.5x;
 - a 0.1 s run (`--stop-time 0.1`: start-up, unpacking, one step) against the 20 s run: at most
   0.4x, and at most 15 ms;
 - FMPy against cosim-master at the 0.1 s and 1 ms communication steps: at least 1.4x and 4x,
@@ -62,14 +62,16 @@ def targets(rig, fine, m):
     `measure` returned."""
     fm = rig["fmpy"]["do_step_median"]
     fmus = sum(fm.values())
-    proc = m["full_median"]
+    # The process against the doStep times of the FMPy runs it was interleaved with; the 0.1 s
+    # run against the 20 s runs it was interleaved with.
+    proc, full = rig["master"]["wall_median"], m["full_median"]
     rows = [
         _row("whole process, paper_gait 20 s", f"{1e3 * proc:.1f} ms ({20 / proc:.0f}× real time)",
              "≤ 40 ms (≥ 500×)", proc <= 0.040),
         _row("process / sum of the FMUs' own doStep times",
              f"{proc / fmus:.2f} ({1e3 * fmus:.1f} ms in doStep)", "≤ 1.5", proc / fmus <= 1.5),
-        _row("0.1 s run / 20 s run", f"{m['short_median'] / proc:.2f}", "≤ 0.4",
-             m["short_median"] / proc <= 0.4),
+        _row("0.1 s run / 20 s run", f"{m['short_median'] / full:.2f}", "≤ 0.4",
+             m["short_median"] / full <= 0.4),
         _row("0.1 s run (`--stop-time 0.1`)", f"{1e3 * m['short_median']:.1f} ms", "≤ 15 ms",
              m["short_median"] <= 0.015),
         _row("FMPy / cosim-master at H = 0.1 s", f"{rig['ratio_wall']:.2f}", "≥ 1.4",

@@ -12,9 +12,10 @@ sys.path.insert(0, str(ROOT / "scripts"))
 import bench_targets  # noqa: E402
 
 
-def rig(exo, cpg, human, ratio, identical=True):
+def rig(exo, cpg, human, ratio, identical=True, process=0.025):
     return dict(fmpy=dict(do_step_median=dict(exo=exo, cpg=cpg, human=human)),
-                ratio_wall=ratio, agreement=dict(identical=identical))
+                master=dict(wall_median=process), ratio_wall=ratio,
+                agreement=dict(identical=identical))
 
 
 def rows_by_name(rows):
@@ -41,7 +42,8 @@ def test_each_target_is_met_exactly_within_its_bound():
                                      dict(full_median=0.025, short_median=0.009))
         assert [x["name"] for x in rows if not x["met"]] == [failing]
     slow = rows_by_name(bench_targets.targets(
-        rig(0.0165, 0.0019, 0.0016, 1.5), None, dict(full_median=0.045, short_median=0.02)))
+        rig(0.0165, 0.0019, 0.0016, 1.5, process=0.045), None,
+        dict(full_median=0.045, short_median=0.02)))
     assert not slow["whole process, paper_gait 20 s"]["met"]
     assert not slow["process / sum of the FMUs' own doStep times"]["met"]  # 2.25x
     assert not slow["0.1 s run (`--stop-time 0.1`)"]["met"]
