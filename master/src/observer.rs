@@ -40,49 +40,143 @@ pub fn format_value(v: &Value) -> String {
 /// row, i.e. once initialization succeeded: a scenario found invalid before that (exit 3, also
 /// an initialization exchange that never settles) or an FMU failing to initialize leaves no
 /// results file behind, not even an empty one.
+///
+/// The rows are formatted and written by a thread of their own, off the step loop: rows are
+/// handed over as their values in batches of [`BATCH_ROWS`] (or fewer, at least every 50 ms;
+/// at most [`BATCHES_IN_FLIGHT`] batches wait), `finish` (and dropping the observer) waits
+/// until every row is written and flushed. A write error is returned by the next `row` that
+/// hands over a batch, or by `finish`.
 pub struct CsvObserver {
     path: PathBuf,
-    out: Option<std::io::BufWriter<std::fs::File>>,
     /// The header line, written when the file is created.
     header: String,
-    last_flush: Instant,
-    line: String,
+    created: bool,
+    /// The file while no writer thread runs (after `finish`).
+    idle: Option<Out>,
+    writer: Option<Writer>,
+    /// Rows not yet handed over, and when the last batch was.
+    batch: Vec<Row>,
+    sent: Instant,
+}
+
+type Out = std::io::BufWriter<std::fs::File>;
+type Row = (f64, Vec<Value>);
+
+/// Rows handed to the writer thread at once (one wake-up of it per batch, not per row).
+pub const BATCH_ROWS: usize = 256;
+/// Batches handed to the writer thread and not yet written, at most.
+pub const BATCHES_IN_FLIGHT: usize = 4;
+
+/// The writer thread and the channel to it.
+struct Writer {
+    tx: std::sync::mpsc::SyncSender<Vec<Row>>,
+    thread: std::thread::JoinHandle<Result<Out, Error>>,
+}
+
+/// The writer thread: formats and writes every row it receives, then flushes.
+fn write_rows(
+    path: &Path,
+    mut out: Out,
+    rx: std::sync::mpsc::Receiver<Vec<Row>>,
+) -> Result<Out, Error> {
+    let (mut line, mut last_flush) = (String::new(), Instant::now());
+    for batch in rx {
+        line.clear();
+        for (time, values) in batch {
+            format_row(&mut line, time, &values);
+        }
+        out.write_all(line.as_bytes()).map_err(|e| Error::io(path, e))?;
+        if last_flush.elapsed() >= Duration::from_millis(100) {
+            out.flush().map_err(|e| Error::io(path, e))?;
+            last_flush = Instant::now();
+        }
+    }
+    out.flush().map_err(|e| Error::io(path, e))?;
+    Ok(out)
+}
+
+/// One CSV line: the time and the values, Reals at full precision.
+fn format_row(line: &mut String, time: f64, values: &[Value]) {
+    use std::fmt::Write as _;
+    let _ = write!(line, "{time:?}");
+    for v in values {
+        line.push(',');
+        line.push_str(&format_value(v));
+    }
+    line.push('\n');
 }
 
 impl CsvObserver {
     pub fn create(path: &Path) -> Result<Self, Error> {
-        Ok(CsvObserver {
-            path: path.to_path_buf(),
-            out: None,
-            header: String::new(),
-            last_flush: Instant::now(),
-            line: String::new(),
-        })
+        let path = path.to_path_buf();
+        let (batch, sent) = (Vec::new(), Instant::now());
+        let header = String::new();
+        Ok(CsvObserver { path, header, created: false, idle: None, writer: None, batch, sent })
     }
 
     /// Whether the results file has been created (a first row was recorded).
     pub fn created(&self) -> bool {
-        self.out.is_some()
+        self.created
     }
 
-    fn write_line(&mut self) -> Result<(), Error> {
-        self.line.push('\n');
-        let out = match self.out.as_mut() {
-            Some(out) => out,
-            None => {
-                let f = std::fs::File::create(&self.path).map_err(|e| Error::io(&self.path, e))?;
-                let mut w = std::io::BufWriter::new(f);
-                w.write_all(self.header.as_bytes()).map_err(|e| Error::io(&self.path, e))?;
-                self.out.insert(w)
-            }
-        };
-        out.write_all(self.line.as_bytes()).map_err(|e| Error::io(&self.path, e))?;
-        self.line.clear();
-        if self.last_flush.elapsed() >= Duration::from_millis(100) {
-            out.flush().map_err(|e| Error::io(&self.path, e))?;
-            self.last_flush = Instant::now();
+    /// The writer thread, started (and the file created with its header) if need be.
+    fn writer(&mut self) -> Result<&Writer, Error> {
+        if self.writer.is_none() {
+            let out = match self.idle.take() {
+                Some(out) => out,
+                None => {
+                    let f =
+                        std::fs::File::create(&self.path).map_err(|e| Error::io(&self.path, e))?;
+                    self.created = true;
+                    let mut w = std::io::BufWriter::new(f);
+                    w.write_all(self.header.as_bytes()).map_err(|e| Error::io(&self.path, e))?;
+                    w
+                }
+            };
+            let (tx, rx) = std::sync::mpsc::sync_channel(BATCHES_IN_FLIGHT);
+            let path = self.path.clone();
+            let thread = std::thread::Builder::new()
+                .name("csv-writer".into())
+                .spawn(move || write_rows(&path, out, rx))
+                .map_err(|e| Error::io(&self.path, e))?;
+            self.writer = Some(Writer { tx, thread });
+        }
+        Ok(self.writer.as_ref().expect("started above"))
+    }
+
+    /// Hands the rows waiting over to the writer thread; its error if it stopped at one.
+    fn send(&mut self) -> Result<(), Error> {
+        let batch = std::mem::take(&mut self.batch);
+        self.sent = Instant::now();
+        if self.writer()?.tx.send(batch).is_err() {
+            // The thread stopped at a write error: that error.
+            return self.stop();
         }
         Ok(())
+    }
+
+    /// Waits for the writer thread to write and flush every row; its error, if it had one.
+    fn stop(&mut self) -> Result<(), Error> {
+        if !self.batch.is_empty() && self.writer.is_some() {
+            let batch = std::mem::take(&mut self.batch);
+            let _ = self.writer.as_ref().map(|w| w.tx.send(batch));
+        }
+        let Some(Writer { tx, thread }) = self.writer.take() else { return Ok(()) };
+        drop(tx);
+        match thread.join() {
+            Ok(Ok(out)) => {
+                self.idle = Some(out);
+                Ok(())
+            }
+            Ok(Err(e)) => Err(e),
+            Err(_) => Err(Error::io(&self.path, std::io::Error::other("the CSV writer failed"))),
+        }
+    }
+}
+
+impl Drop for CsvObserver {
+    fn drop(&mut self) {
+        let _ = self.stop();
     }
 }
 
@@ -99,24 +193,22 @@ impl Observer for CsvObserver {
     }
 
     fn row(&mut self, time: f64, values: &[Value]) -> Result<(), Error> {
-        use std::fmt::Write as _;
-        let _ = write!(self.line, "{time:?}");
-        for v in values {
-            self.line.push(',');
-            self.line.push_str(&format_value(v));
+        // The first row creates the file at once (and so reports a file that cannot be made).
+        if self.writer.is_none() {
+            self.writer()?;
         }
-        self.write_line()
+        self.batch.push((time, values.to_vec()));
+        if self.batch.len() >= BATCH_ROWS || self.sent.elapsed() >= Duration::from_millis(50) {
+            return self.send();
+        }
+        Ok(())
     }
 
     fn finish(&mut self) -> Result<(), Error> {
-        match self.out.as_mut() {
-            Some(out) => out.flush().map_err(|e| Error::io(&self.path, e)),
-            None => Ok(()),
-        }
+        self.stop()
     }
 }
 
-/// Keeps every row in memory.
 #[derive(Debug, Default, Clone)]
 pub struct MemoryObserver {
     pub columns: Vec<String>,
@@ -187,5 +279,33 @@ mod tests {
         o.finish().unwrap();
         let text = std::fs::read_to_string(&p).unwrap();
         assert_eq!(text, "time,a.x,b.n\n0.0,0.5,3\n0.1,-1e-7,4\n");
+    }
+
+    #[test]
+    fn every_row_handed_to_the_writer_thread_is_written_in_order() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("r.csv");
+        let n = 3 * BATCH_ROWS + 7;
+        let mut expected = String::from("time,x\n");
+        {
+            let mut o = CsvObserver::create(&p).unwrap();
+            o.header(&["x".into()]).unwrap();
+            for k in 0..n {
+                let x = (k as f64).sqrt();
+                o.row(k as f64, &[Value::Real(x)]).unwrap();
+                expected.push_str(&format!("{:?},{x:?}\n", k as f64));
+                if k == BATCH_ROWS + 3 {
+                    // A finish in between writes what came so far; later rows follow it.
+                    o.finish().unwrap();
+                    assert_eq!(std::fs::read_to_string(&p).unwrap(), expected);
+                }
+            }
+            // Dropped without finish (a failed run): every row still reaches the file.
+        }
+        assert_eq!(std::fs::read_to_string(&p).unwrap(), expected);
+        // A file that cannot be created is reported at the first row.
+        let mut bad = CsvObserver::create(&dir.path().join("no/such/dir/r.csv")).unwrap();
+        let e = bad.row(0.0, &[Value::Real(1.0)]).unwrap_err().to_string();
+        assert!(e.contains("no/such/dir/r.csv"), "{e}");
     }
 }
