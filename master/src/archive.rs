@@ -311,10 +311,15 @@ impl Write for Hashing {
 type Noted = std::collections::HashMap<PathBuf, (u128, u64, std::time::SystemTime)>;
 static EXTRACTED: std::sync::Mutex<Option<Noted>> = std::sync::Mutex::new(None);
 
+/// Notes a file just extracted. Files that no longer exist (their run's temporary directory is
+/// gone) are forgotten first, so the map holds only the live runs' files and a process that
+/// runs many scenarios does not grow.
 fn note_digest(path: &Path, file: &File, digest: u128, len: u64) {
     let Ok(mtime) = file.metadata().and_then(|m| m.modified()) else { return };
     if let Ok(mut m) = EXTRACTED.lock() {
-        m.get_or_insert_with(Default::default).insert(path.to_path_buf(), (digest, len, mtime));
+        let m = m.get_or_insert_with(Default::default);
+        m.retain(|p, _| p.exists());
+        m.insert(path.to_path_buf(), (digest, len, mtime));
     }
 }
 
