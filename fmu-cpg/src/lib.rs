@@ -12,6 +12,7 @@ pub mod barrier;
 /// The default gait coefficients, defined once in `exo_conventions` (fmu-human uses them too).
 pub use exo_conventions::fourier;
 pub mod model;
+pub mod params;
 mod rk4;
 pub mod variables;
 

@@ -1,6 +1,6 @@
 //! The classic RK4 step of the CPG's state equation, laid out for speed.
 //!
-//! The model keeps its state joint by joint ([`crate::model::NX`] entries: omega, omega', then
+//! The model keeps its state joint by joint ([`crate::params::NX`] entries: omega, omega', then
 //! per joint phi, z_rho, z_rho', z_xi, z_xi', E, T). Here the state is kind by kind (every
 //! phi, then every z_rho, ...), so that each stage is a handful of loops over six contiguous
 //! joints which the compiler vectorizes, with no copy of the whole state per stage and the
@@ -9,7 +9,7 @@
 //! + k4)`, the same sums in the same order), so the results are bit for bit those of
 //! [`reference`], which the tests keep as the specification.
 
-use crate::model::{law, Held, Params, NX};
+use crate::params::{law, Held, Params, NX};
 use crate::variables::NJ;
 
 // Offsets of the kinds in the kind-major layout.
@@ -313,7 +313,8 @@ fn deriv(p: &Params, pairs: &[(usize, usize, f64, f64)], x: &X, dx: &mut X) {
 #[cfg(test)]
 pub mod reference {
     use super::{law, Held, Params, NJ, NX, X};
-    use crate::model::{ix, Cpg, EE, PHI, TT, ZR, ZRD, ZX, ZXD};
+    use crate::model::Cpg;
+    use crate::params::{ix, EE, PHI, TT, ZR, ZRD, ZX, ZXD};
 
     fn deriv(p: &Params, x: &X, u: &Held) -> X {
         let mut dx = [0.0; NX];

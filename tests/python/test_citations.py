@@ -14,6 +14,8 @@ CITED = re.compile(r"(?<![\w./-])((?:[\w.-]+/)*[\w-]+\.(?:md|py|rs|toml))(?![\w/
 PLACEHOLDER = re.compile(r"\bREFERENCE\b|…[A-Za-z]")
 # What the scripts write into their output folder: `(out / "name.md").write_text(...)`.
 WRITTEN = re.compile(r"/ \"([\w.-]+\.md)\"\)\.write_text")
+# What the master writes into an output folder (`cosim-master bench`): `dir.join("name.md")`.
+WRITTEN_RS = re.compile(r"\.join\(\"([\w.-]+\.md)\"\)")
 
 
 def tracked():
@@ -34,6 +36,8 @@ def written_by_scripts(files):
     for p in files:
         if p.startswith("scripts/") and p.endswith(".py"):
             names.update(WRITTEN.findall((ROOT / p).read_text()))
+        if p.startswith("master/src/") and p.endswith(".rs"):
+            names.update(WRITTEN_RS.findall((ROOT / p).read_text()))
     return names
 
 

@@ -74,7 +74,8 @@ def module_imports(src):
         mod = rel[0].removesuffix(".rs")
         if mod in ("lib", "main"):
             continue
-        text = re.sub(r"#\[cfg\(test\)\]\s*mod tests \{.*", "", f.read_text(), flags=re.S)
+        # Test-only modules (at the end of their file) may use anything of the crate.
+        text = re.sub(r"#\[cfg\(test\)\]\s*(pub )?mod \w+ \{.*", "", f.read_text(), flags=re.S)
         text = re.sub(r"//[^\n]*", "", text)
         deps.setdefault(mod, set()).update(
             m for m in re.findall(r"\bcrate::(\w+)", text) if m != mod)
