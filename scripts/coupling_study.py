@@ -96,7 +96,7 @@ def run(coupling, step, stop_time, variant):
     wall, msg = r.wall, "" if r.ok else r.error.strip().splitlines()[0]
     d = r.data
     t = d["time"]
-    q, tau, energy = (np.stack([d[f"{c}_{j}"] for j in JOINTS], axis=1).reshape(len(t), -1)
+    q, tau, energy = (np.stack([d[f"{c}_{j}"] for j in JOINTS], axis=1)
                       for c in ("exo.q", "human.tau_int", "cpg.E"))
     omega = d["cpg.omega"]
     t_end = float(t[-1]) if len(t) else 0.0
