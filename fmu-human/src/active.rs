@@ -124,21 +124,26 @@ impl AdaptParams {
     pub fn bins(&self) -> usize {
         self.bins as usize
     }
+
+    /// The phase lead in bins, modulo the number of bins.
+    pub fn lead(&self) -> usize {
+        self.lead as usize % self.bins()
+    }
 }
 
 /// The learned feed-forward: per joint, `bins` nodes over the own phase of its leg (node k at
 /// 2 pi k / bins, linear interpolation, periodic), and the running sums of the tracking error
-/// over the current stride of each leg, per node's bin. The error is a torque (N.m): minus
-/// the impedance's correction torque, e = -(K (q_int - q) + D (qd_int - qd)) on the delayed
-/// sample (the intrinsic share on the current one), so e = 0 where the device keeps the
-/// person on their intention.
+/// over the current stride of each leg, per node's bin. The error is kinematic (rad): the gait
+/// error e = q - q_int of the delayed sample the person senses, so e = 0 where the device
+/// keeps the person on their intention, and the learning does not depend on how stiff the
+/// person's impedance is.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Adaptation {
     /// The rule's constants.
     pub params: AdaptParams,
     /// `u[j][k]`: the feed-forward of joint j at node k (N.m).
     pub profile: Vec<[f64; NJ]>,
-    /// Per bin k: the time integral of e_j over the current stride within the bin.
+    /// Per bin k: the time integral of e_j (rad) over the current stride within the bin.
     error_time: Vec<[f64; NJ]>,
     /// Per bin k and leg: the time spent in the bin in the current stride.
     time: Vec<[f64; LEGS]>,
@@ -165,7 +170,7 @@ impl Adaptation {
         (1.0 - w) * self.profile[k][j] + w * self.profile[(k + 1) % b][j]
     }
 
-    /// Adds the tracking error `e` (N.m, per joint) of `leg`, held for `h` at its
+    /// Adds the gait error `e` (rad, per joint) of `leg`, held for `h` at its
     /// own phase `phase`, to the bin the phase lies in.
     pub fn record(&mut self, leg: usize, phase: f64, e: &[f64; NJ], h: f64) {
         let (k, _) = bin_of(phase, self.params.bins());
@@ -175,22 +180,48 @@ impl Adaptation {
         self.time[k][leg] += h;
     }
 
-    /// The end of a stride of `leg`: every bin the stride visited learns u <- f u - g e with e
-    /// the stride's time-mean error in the bin; bins not visited keep their value. The sums
-    /// restart.
+    /// The end of a stride of `leg`: node k learns u <- f u - g e with e the stride's smoothed
+    /// time-mean error at bin k + lead (modulo the bins, [`Adaptation::stride_errors`]); a
+    /// node with no error there keeps its value. The sums restart.
     pub fn end_stride(&mut self, leg: usize) {
         let AdaptParams { retention: f, rate: g, .. } = self.params;
-        for k in 0..self.params.bins() {
-            let dt = self.time[k][leg];
-            for j in 3 * leg..3 * leg + 3 {
-                if dt > 0.0 {
-                    let e = self.error_time[k][j] / dt;
+        let (b, lead) = (self.params.bins(), self.params.lead());
+        let errors = self.stride_errors(leg);
+        for k in 0..b {
+            if let Some(e) = errors[(k + lead) % b] {
+                for (j, e) in (3 * leg..3 * leg + 3).zip(e) {
                     self.profile[k][j] = f * self.profile[k][j] - g * e;
                 }
-                self.error_time[k][j] = 0.0;
             }
+        }
+        for k in 0..b {
+            self.error_time[k][3 * leg..3 * leg + 3].fill(0.0);
             self.time[k][leg] = 0.0;
         }
+    }
+
+    /// The stride's mean error of `leg`'s joints per bin, smoothed over the bins: the error's
+    /// time integral and the time, each filtered `smoothing` times by the periodic binomial
+    /// kernel (1/4, 1/2, 1/4), then divided (a zero-phase low-pass of the error over the
+    /// phase, gain cos(pi h / bins)^(2 smoothing) at harmonic h); None where no time is left.
+    fn stride_errors(&self, leg: usize) -> Vec<Option<[f64; 3]>> {
+        let b = self.params.bins();
+        let mut rows: Vec<[f64; 4]> = (0..b)
+            .map(|k| {
+                let e = &self.error_time[k][3 * leg..3 * leg + 3];
+                [e[0], e[1], e[2], self.time[k][leg]]
+            })
+            .collect();
+        for _ in 0..self.params.smoothing {
+            rows = (0..b)
+                .map(|k| {
+                    let (l, c, r) = (&rows[(k + b - 1) % b], &rows[k], &rows[(k + 1) % b]);
+                    std::array::from_fn(|i| 0.25 * l[i] + 0.5 * c[i] + 0.25 * r[i])
+                })
+                .collect();
+        }
+        let mean = |r: &[f64; 4]| (r[3] > 0.0).then(|| [r[0] / r[3], r[1] / r[3], r[2] / r[3]]);
+        rows.iter().map(mean).collect()
     }
 
     /// Whether the profile and the sums are finite (a restored state must be).
@@ -373,7 +404,7 @@ impl ActiveState {
         let now = self.current(q, qd);
         let d = self.delayed(&now);
         let sensed = self.sensed(&d);
-        self.learn(h, &d, &now);
+        self.learn(h, &d);
         let p = &self.params;
         // Between sensory updates the person predicts the actual phase to advance at the own
         // frequency, so the phase error e = theta - sensed obeys e' = -k sin(e), solved exactly.
@@ -398,14 +429,14 @@ impl ActiveState {
 }
 
 impl ActiveState {
-    /// The adapting person records the tracking error of the step (held for `h`) as a torque:
-    /// e = -(the impedance's correction torque), from the delayed sample `d` and the current
-    /// one `now` exactly as `outputs` applies it over the step (the sign of q - intent_q).
-    fn learn(&mut self, h: f64, d: &Sample, now: &Sample) {
+    /// The adapting person records the gait error of the step (held for `h`): e = q - q_int of
+    /// the delayed sample `d`, the motion as the person senses it against their intention at
+    /// that time.
+    fn learn(&mut self, h: f64, d: &Sample) {
         let Some(mut a) = self.adaptation.take() else {
             return;
         };
-        let e = std::array::from_fn(|j| -self.params.impedance(j, d, now));
+        let e = std::array::from_fn(|j| d.q[j] - self.params.intended(j, d.theta[j / 3])[0]);
         for s in 0..LEGS {
             a.record(s, self.theta[s], &e, h);
         }

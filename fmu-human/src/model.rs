@@ -579,7 +579,8 @@ mod tests {
 
     #[test]
     fn a_state_with_a_non_finite_learned_profile_is_refused() {
-        let params = AdaptParams { person: true, retention: 0.8, rate: 0.2, bins: 3 };
+        let params =
+            AdaptParams { person: true, retention: 0.8, rate: 0.2, bins: 3, lead: 0, smoothing: 0 };
         let mut state = ActiveState::new(crate::active::test_params());
         state.adaptation = Some(Adaptation::new(params, vec![[1.0; NJ]; 3]));
         let mut model = HumanModel { active: Some(state), ..Default::default() };

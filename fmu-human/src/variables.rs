@@ -53,11 +53,14 @@ pub struct Vars {
 /// Retention f of the stride-to-stride error-effort rule u_{i+1} = f u_i - g e_i (Emken et al.,
 /// J Neurophysiol 97:3997, 2007). Not verified against the paper's table here: see
 /// fmu-human/README.md, "The adapting person".
-pub const ADAPTATION_RETENTION_DEFAULT: f64 = 0.8;
-/// Learning rate g of the rule per stride (dimensionless: e is the impedance's correction
-/// torque): exo-cosim's assumption, g / (1 - f) = 1, at the fixed point the learned
-/// feed-forward takes over the whole correction; see fmu-human/README.md.
-pub const ADAPTATION_RATE_DEFAULT: f64 = 0.2;
+pub const ADAPTATION_RETENTION_DEFAULT: f64 = 0.92;
+/// Learning rate g of the rule per stride (N.m per rad of gait error q - intent_q): chosen by
+/// measurement, see fmu-human/README.md ("The adapting person").
+pub const ADAPTATION_RATE_DEFAULT: f64 = 18.0;
+/// Phase lead of the rule (bins): bin k learns from the error of bin k + lead.
+pub const ADAPTATION_LEAD_DEFAULT: i32 = 2;
+/// Passes of the binomial smoothing of the stride's error over the phase bins.
+pub const ADAPTATION_SMOOTHING_DEFAULT: i32 = 12;
 /// Phase bins of the learned feed-forward profile per joint.
 pub const ADAPTATION_BINS_DEFAULT: i32 = 20;
 
@@ -743,8 +746,8 @@ fmi2_export::declare! {
             description: "true (with active = true): the feed-forward of tau_cns is a profile \
                           learned stride by stride over each leg's own phase, u <- \
                           adaptation_retention u - adaptation_rate e, e the stride's mean per \
-                          phase bin of minus the impedance's correction torque (N.m), starting \
-                          from the internal model; false: the fixed internal model",
+                          phase bin of the gait error q - intent_q (rad), starting from the \
+                          internal model; false: the fixed internal model",
         },
         /// Retention f of the stride-to-stride rule u_{i+1} = f u_i - g e_i.
         pub retention: f64 = parameter {
@@ -753,12 +756,30 @@ fmi2_export::declare! {
                           stride-to-stride model; default not verified against the paper's \
                           table, see fmu-human/README.md)",
         },
-        /// Learning rate g per stride (dimensionless: the error e is a torque).
+        /// Learning rate g per stride on the gait error (N.m/rad).
         pub rate: f64 = parameter {
-            name: "adaptation_rate", start: ADAPTATION_RATE_DEFAULT, range: (0.0, 100.0),
-            description: "Learning rate g per stride on the bin's mean tracking error, a torque \
-                          (default an assumption, see fmu-human/README.md; a slower learner such \
-                          as after stroke: 0.1, also an assumption)",
+            name: "adaptation_rate", start: ADAPTATION_RATE_DEFAULT, unit: "N.m/rad",
+            range: (0.0, 1000.0),
+            description: "Learning rate g per stride on the bin's mean gait error q - intent_q \
+                          (rad) as the person senses it (delayed); chosen by measurement, see \
+                          fmu-human/README.md",
+        },
+        /// Phase lead of the rule in bins ([`AdaptParams::lead`]).
+        pub lead: i32 = parameter {
+            name: "adaptation_lead", start: ADAPTATION_LEAD_DEFAULT, range: (0.0, 1000.0),
+            description: "Phase lead of the learning in bins: node k learns from the stride's \
+                          gait error in bin k + adaptation_lead (modulo adaptation_bins), the \
+                          iterative-learning remedy for the lag between a torque and the motion \
+                          it causes",
+        },
+        /// Passes of the periodic binomial smoothing of the stride's error over the bins.
+        pub smoothing: i32 = parameter {
+            name: "adaptation_smoothing", start: ADAPTATION_SMOOTHING_DEFAULT,
+            range: (0.0, 1000.0),
+            description: "Passes of the periodic binomial kernel (1/4, 1/2, 1/4) over the bins \
+                          applied to the stride's gait error before the update: a zero-phase \
+                          low-pass, gain cos(pi h / adaptation_bins)^(2 passes) at harmonic h \
+                          of the stride (iterative learning's Q-filter)",
         },
         /// Phase bins of the learned profile per joint ([`AdaptParams::bins`]).
         pub bins: i32 = parameter {

@@ -87,11 +87,12 @@ fn constant_error_strides(a: &mut Adaptation, e: &[f64; 6], strides: usize) {
 #[test]
 fn the_rule_converges_to_its_fixed_point_at_the_rate_of_the_retention() {
     let (f, g) = (0.8, 0.2);
-    let params = AdaptParams { person: true, retention: f, rate: g, bins: 7 };
+    let params =
+        AdaptParams { person: true, retention: f, rate: g, lead: 0, smoothing: 0, bins: 7 };
     let u0: Vec<[f64; 6]> =
         (0..7).map(|k| std::array::from_fn(|j| 20.0 * (k as f64 + 1.0) - 7.0 * j as f64)).collect();
-    // A constant error torque (N.m) per joint.
-    let e = [2.5, -5.0, 1.0, 15.0, -0.5, 0.0];
+    // A constant gait error (rad) per joint.
+    let e = [0.025, -0.05, 0.01, 0.15, -0.005, 0.0];
     let fixed = e.map(|x| -g * x / (1.0 - f));
     let mut a = Adaptation::new(params, u0.clone());
     for n in 1..=10 {
@@ -113,8 +114,43 @@ fn the_rule_converges_to_its_fixed_point_at_the_rate_of_the_retention() {
 }
 
 #[test]
+fn the_lead_shifts_and_the_smoothing_filters_the_error_harmonic_by_harmonic() {
+    // A gait error that is one harmonic h of the stride, e_k = a cos(2 pi h (k + 1/2) / bins)
+    // (its value at bin k's centre, the same time in every bin): the smoothing multiplies it by
+    // cos(pi h / bins)^(2 passes), the lead moves it by `lead` bins, so node k converges to
+    // -g / (1 - f) cos(pi h / bins)^(2 passes) a cos(2 pi h (k + lead + 1/2) / bins).
+    let (f, g, bins, lead, passes) = (0.9, 15.0, 20, 3, 5);
+    let params = AdaptParams { person: true, retention: f, rate: g, lead, smoothing: passes, bins };
+    let tau = 2.0 * std::f64::consts::PI;
+    let at = |h: f64, k: f64| (tau * h * (k + 0.5) / bins as f64).cos();
+    for h in [1.0, 2.0, 5.0] {
+        let a = [0.1, -0.2, 0.05, 0.3, 0.0, -0.1];
+        let mut u = Adaptation::new(params, vec![[0.0; 6]; bins as usize]);
+        for _ in 0..300 {
+            for k in 0..bins as usize {
+                let e = a.map(|x| x * at(h, k as f64));
+                for leg in 0..2 {
+                    u.record(leg, tau * (k as f64 + 0.5) / bins as f64, &e, 0.01);
+                }
+            }
+            u.end_stride(0);
+            u.end_stride(1);
+        }
+        let gain = (std::f64::consts::PI * h / bins as f64).cos().powi(2 * passes);
+        for k in 0..bins as usize {
+            for j in 0..6 {
+                let want = -g / (1.0 - f) * gain * a[j] * at(h, (k + lead as usize) as f64);
+                let got = u.profile[k][j];
+                assert!((got - want).abs() < 1e-9, "harmonic {h} node {k} joint {j}: {got} {want}");
+            }
+        }
+    }
+}
+
+#[test]
 fn between_the_nodes_the_profile_is_interpolated_and_periodic() {
-    let params = AdaptParams { person: true, retention: 0.8, rate: 0.2, bins: 4 };
+    let params =
+        AdaptParams { person: true, retention: 0.8, rate: 0.2, lead: 0, smoothing: 0, bins: 4 };
     let profile = (0..4).map(|k| [k as f64; 6]).collect();
     let a = Adaptation::new(params, profile);
     let quarter = std::f64::consts::FRAC_PI_2;
@@ -233,9 +269,10 @@ fn rms_tau_cns_per_stride_on_the_intention(adapt: bool) -> Vec<f64> {
 
 #[test]
 fn a_device_that_keeps_the_person_on_their_intention_makes_them_slack_at_the_rate_f() {
-    // The impedance's correction torque, the error of the rule, is about zero: the learned
-    // feed-forward decays by f = 0.8 per stride and the person's effort with it; the fixed
-    // internal model keeps its effort.
+    // The gait error, the error of the rule, is about zero: the learned feed-forward decays by
+    // the default f per stride and the person's effort with it; the fixed internal model keeps
+    // its effort.
+    let f = fmu_human::variables::ADAPTATION_RETENTION_DEFAULT;
     let (fixed, adapting) = (
         rms_tau_cns_per_stride_on_the_intention(false),
         rms_tau_cns_per_stride_on_the_intention(true),
@@ -246,17 +283,18 @@ fn a_device_that_keeps_the_person_on_their_intention_makes_them_slack_at_the_rat
     }
     for w in adapting[1..].windows(2) {
         let ratio = w[1] / w[0];
-        assert!((ratio - 0.8).abs() < 0.01, "{ratio}: {adapting:?}");
+        assert!((ratio - f).abs() < 0.01, "{ratio} against f = {f}: {adapting:?}");
     }
 }
 
 #[test]
-fn held_off_the_intention_by_a_constant_angle_the_learned_feed_forward_takes_the_impedance_share() {
+fn held_off_the_intention_by_a_constant_angle_the_learned_feed_forward_pushes_back() {
     // q = intent_q + delta at every step (no damping, no entrainment: the impedance's correction
-    // is -K delta exactly). The rule's error is that torque, e = K delta, so every node converges
-    // to u* = -g K delta / (1 - f) and tau_cns = u* - K delta = -K delta (1 + g / (1 - f)) at
-    // every phase: per joint in proportion to its own stiffness.
-    let (f, g) = (0.5, 0.25);
+    // is -K delta exactly). The rule's error is the gait error, e = delta, the same in every bin
+    // (so neither the lead nor the smoothing changes it): every node converges to
+    // u* = -g delta / (1 - f), and tau_cns = u* - K delta = -delta (K + g / (1 - f)) at every
+    // phase, the learned share the same on every joint however stiff its impedance.
+    let (f, g) = (0.5, 12.5);
     let mut params = vec![
         ("active", Value::Boolean(true)),
         ("adaptation_person", Value::Boolean(true)),
@@ -283,7 +321,7 @@ fn held_off_the_intention_by_a_constant_angle_the_learned_feed_forward_takes_the
         if i >= 3900 {
             let cns = common::reals(&mut inst, &common::each("tau_cns"));
             for j in 0..6 {
-                let want = -k[j] * delta[j] * (1.0 + g / (1.0 - f));
+                let want = -delta[j] * (k[j] + g / (1.0 - f));
                 assert!((cns[j] - want).abs() < 1e-6, "step {i} joint {j}: {} vs {want}", cns[j]);
             }
         }
