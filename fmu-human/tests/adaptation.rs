@@ -327,3 +327,55 @@ fn held_off_the_intention_by_a_constant_angle_the_learned_feed_forward_pushes_ba
         }
     }
 }
+
+/// The active person on their own (`dynamics = 1`: no device, the legs hanging from the held
+/// pelvis, 70 % of the impedance intrinsic) with a constant extra load `load` (N.m) on both
+/// knees, from the intended pose at rest, at communication step 0.1 s: per stride of the
+/// right leg's own phase, sqrt(mean_t sum_j (q_h_j - intent_q_j)^2) (rad).
+fn gait_error_per_stride_under_a_load(adapt: bool, load: f64, strides: usize) -> Vec<f64> {
+    let mut inst = common::begin(&[
+        ("active", Value::Boolean(true)),
+        ("adaptation_person", Value::Boolean(adapt)),
+        ("dynamics", Value::Integer(1)),
+        ("impedance_intrinsic_fraction", Value::Real(0.7)),
+        ("dt_internal", Value::Real(5e-3)),
+    ]);
+    let q = common::reals(&mut inst, &common::each("intent_q"));
+    common::set_each(&mut inst, "q", &q);
+    assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+    let tau = [0.0, load, 0.0, 0.0, load, 0.0];
+    common::set_each(&mut inst, "tau_ext", &tau);
+    let (h, phase) = (0.1, ["intent_phase_r".to_string()]);
+    let (mut out, mut sum, mut n, mut stride) = (Vec::new(), 0.0, 0, 0);
+    let mut i = 0;
+    while out.len() <= strides {
+        assert_eq!(inst.do_step(i as f64 * h, h, true), Status::Ok);
+        i += 1;
+        let k = (common::reals(&mut inst, &phase)[0] / (2.0 * std::f64::consts::PI)).floor();
+        if k as i64 != stride {
+            out.push((sum / n as f64).sqrt());
+            (sum, n, stride) = (0.0, 0, k as i64);
+        }
+        let q = common::reals(&mut inst, &common::each("q_h"));
+        let want = common::reals(&mut inst, &common::each("intent_q"));
+        sum += q.iter().zip(&want).map(|(a, b)| (a - b).powi(2)).sum::<f64>();
+        n += 1;
+    }
+    out.remove(0); // the first stride started before the run
+    out
+}
+
+#[test]
+fn a_person_pushed_off_their_gait_by_a_load_learns_back_toward_it() {
+    // 2 N.m on each knee, whose impedance is only 2 N.m/rad stiff: the fixed internal model
+    // walks about 0.3 rad off the intention, stride after stride. The adapting person learns
+    // the feed-forward the load needs from the gait error (not from the impedance's small
+    // correction torque), and walks closer to the intention stride by stride.
+    let fixed = gait_error_per_stride_under_a_load(false, 2.0, 2);
+    let adapting = gait_error_per_stride_under_a_load(true, 2.0, 7);
+    println!("gait error per stride (rad), fixed {fixed:.3?}, adapting {adapting:.3?}");
+    assert!((fixed[1] / fixed[0] - 1.0).abs() < 0.05 && fixed[1] > 0.2, "{fixed:?}");
+    let last = adapting[adapting.len() - 1];
+    assert!(last < 0.55 * fixed[1], "adapting {adapting:?}, fixed {fixed:?}");
+    assert!(adapting[4..].iter().all(|e| *e < 0.75 * fixed[1]), "{adapting:?}");
+}
