@@ -5,12 +5,12 @@ device (kp = kd = 0, gravity compensation on) in the middle of the run (exo_cosi
 master's --at). Per stride of the person's own right-leg phase: the effort (RMS |tau_cns|) and
 the gait error against the intention (sqrt(mean_t sum_j (q_j - intent_q_j)^2)).
 
-Three runs with the same settings: the adapting person with the switch, the fixed internal
-model with the same switch (which cannot show an after-effect: its feed-forward never changed),
-and the adapting person in the transparent device from the start (the level an adapted,
-unassisted person settles to). The person's undelayed impedance acts inside the exoskeleton's
-step, as in the benchmark's scenarios (bench/standard.toml), without which the transparent
-device is unstable with an active person (docs/benchmark.md). Used by adaptation_study.py."""
+Four runs of adaptation_study.py's cases: the adapting person with the switch, the fixed
+internal model with the same switch (which cannot show an after-effect: its feed-forward never
+changed), and both in the transparent device from the start (the level each settles to
+unassisted). The person's undelayed impedance acts inside the exoskeleton's step, as in the
+benchmark's scenarios (bench/standard.toml), without which the transparent device is unstable
+with an active person (docs/benchmark.md)."""
 import math
 
 import numpy as np
@@ -23,10 +23,12 @@ RECORD = ["human.tau_cns_*", "human.intent_phase_r", "human.intent_q_*", "exo.q_
 REMOVED = {"exo.kp_*": 0.0, "exo.kd_*": 0.0, "exo.gravity_compensation": True}
 #: fmu-human's default joint impedance (hip, knee, ankle) and the share that acts undelayed.
 STIFFNESS, DAMPING, INTRINSIC = (50.0, 2.0, 85.0), (3.0, 0.1, 1.2), 0.7
-#: (name, legend, adapting person, when the device is removed: "half" or "start").
-RUNS = [("adapting", "adapting person, device removed", True, "half"),
-        ("fixed", "fixed internal model, device removed", False, "half"),
-        ("transparent", "adapting person, transparent throughout", True, "start")]
+#: (name, legend, adaptation_study's case and model).
+RUNS = [("adapting", "adapting person, device removed", "removed", "adapting"),
+        ("fixed", "fixed internal model, device removed", "removed", "fixed"),
+        ("transparent", "adapting person, transparent throughout", "transparent", "adapting"),
+        ("fixed_transparent", "fixed internal model, transparent throughout", "transparent",
+         "fixed")]
 
 
 def person_impedance():
@@ -57,16 +59,9 @@ def strides(d):
     return rows
 
 
-def run_all(stop, extra, omega):
-    """{run name: strides} of the three runs; the device is removed at stop / 2."""
-    base = {"cpg.adaptation": False, "human.intent_omega": omega, **person_impedance(), **extra}
-    out = {}
-    for name, _, adapt, when in RUNS:
-        at = [(stop / 2 if when == "half" else 0.0, REMOVED)]
-        r = study.run(study.SSP / "active_cadence.ssp", stop=stop, record=RECORD, at=at,
-                      params={**base, "human.adaptation_person": adapt})
-        out[name] = strides(r.expect_ok(f"after-effect run {name}"))
-    return out
+def runs(results):
+    """{run name: strides} of the four runs, from adaptation_study's {case: {model: strides}}."""
+    return {name: results[case][model] for name, _, case, model in RUNS}
 
 
 def decay_strides(gap):
@@ -146,7 +141,7 @@ def section(s):
         f"**After-effect** (`after_effect.png`, `after_effect_strides.csv`): the device guides "
         f"the person along their intention for {s['switch_s']:g} s, then is the benchmark's "
         "transparent device (kp = kd = 0, gravity compensation on, set in the run with `at=`); "
-        "the person's undelayed impedance acts inside the exoskeleton's step in all three runs.",
+        "the person's undelayed impedance acts inside the exoskeleton's step in all four runs.",
         "", "| per stride | " + " | ".join(legend for _, legend, _, _ in RUNS) + " |",
         "| --- |" + " --- |" * len(RUNS)]
     for title, when, key, fmt in rows:
