@@ -67,7 +67,9 @@ def assist_as_needed_ssp(out):
 def run_case(case, stop, extra, omega, aan):
     """{fixed, adapting: per-stride rows (after_effect.strides)} of one case."""
     _, _, when, controller = case
-    base = {"human.intent_omega": omega, **after_effect.person_impedance()}
+    # The muscle layer shares tau_cns among Rajagopal's muscles (muscles = 1, output only: the
+    # motion is the same bit for bit) for the per-stride Σa².
+    base = {"human.intent_omega": omega, "human.muscles": 1, **after_effect.person_impedance()}
     if controller == "cpg":
         base["cpg.adaptation"] = False
     at = None if when is None else [(0.0 if when == "start" else stop / 2, after_effect.REMOVED)]
@@ -85,8 +87,9 @@ def summarize(rows):
     five strides, per model."""
     s = {}
     for model, rs in rows.items():
-        e = [r["effort_Nm"] for r in rs]
+        e, a2 = [r["effort_Nm"] for r in rs], [r["sum_a2"] for r in rs]
         s[model] = {"strides": len(rs), "effort_first_Nm": e[0], "effort_last_Nm": e[-1],
+                    "sum_a2_first": a2[0], "sum_a2_last": a2[-1],
                     "effort_last5_Nm": float(np.mean(e[-5:])),
                     "error_last5_rad": float(np.mean([r["error_rad"] for r in rs[-5:]])),
                     "effort_falls_every_stride": all(b < a for a, b in zip(e, e[1:]))}
@@ -99,20 +102,22 @@ def figure(path, results, extra):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(2, len(CASES), figsize=(3.6 * len(CASES), 6.0), sharex=True)
+    keys = ("effort_Nm", "error_rad", "sum_a2")
+    fig, axes = plt.subplots(len(keys), len(CASES), figsize=(3.6 * len(CASES), 8.4), sharex=True)
     for col, (name, title, _, _) in enumerate(CASES):
         for model, style in (("fixed", "o-"), ("adapting", "s-")):
             rs = results[name][model]
             label = "fixed internal model" if model == "fixed" else "adapting person"
-            for row, key in enumerate(("effort_Nm", "error_rad")):
+            for row, key in enumerate(keys):
                 axes[row, col].plot([r["t0"] for r in rs], [r[key] for r in rs], style, ms=3,
                                     label=label)
         axes[0, col].set_title(title, fontsize=9)
-        axes[1, col].set_xlabel("start of the stride (s)")
+        axes[-1, col].set_xlabel("start of the stride (s)")
         for ax in axes[:, col]:
             ax.set_ylim(bottom=0)
     axes[0, 0].set_ylabel("RMS |tau_cns| per stride (N.m)")
     axes[1, 0].set_ylabel("RMS |q - intent_q| per stride (rad)")
+    axes[2, 0].set_ylabel("mean sum a^2 per stride (muscle layer)")
     axes[0, 0].legend(fontsize=8)
     given = ", ".join(f"{k}={v:.4g}" for k, v in extra.items())
     fig.suptitle("the adapting person in active_cadence" + (f", {given}" if given else ""),
@@ -132,29 +137,34 @@ def section(summary, results, stop, after):
              "`slacking.png`.", "",
              "| case | strides | fixed model, first → last (N·m) | adapting, first → last (N·m) "
              "| adapting / fixed, last 5 strides | gait error, last 5 strides, fixed / adapting "
-             "(rad) |", "| --- | --- | --- | --- | --- | --- |"]
+             "(rad) | Σa², fixed first → last / adapting first → last |",
+             "| --- | --- | --- | --- | --- | --- | --- |"]
     for name, title, _, _ in CASES:
         s = summary[name]
         f, a = s["fixed"], s["adapting"]
         lines.append(f"| {title} | {a['strides']} | {f['effort_first_Nm']:.2f} → "
                      f"{f['effort_last_Nm']:.2f} | {a['effort_first_Nm']:.2f} → "
                      f"{a['effort_last_Nm']:.2f} | {s['adapting_last5_over_fixed_last5']:.2f} "
-                     f"| {f['error_last5_rad']:.3f} / {a['error_last5_rad']:.3f} |")
+                     f"| {f['error_last5_rad']:.3f} / {a['error_last5_rad']:.3f} "
+                     f"| {f['sum_a2_first']:.4f} → {f['sum_a2_last']:.4f} / "
+                     f"{a['sum_a2_first']:.4f} → {a['sum_a2_last']:.4f} |")
     m = ", ".join(f"{r['effort_Nm']:.2f}" for r in results["guided"]["adapting"])
     lines += ["", f"Adapting person, fixed-trajectory device, per stride (N·m): {m}.", "",
               *after_effect.section(after), "",
-              "Not studied here: Σa² with the muscle layer."]
+              "Σa²: the stride's time mean of the muscle layer's sum of squared activations "
+              "(human.muscles = 1: tau_cns shared among Rajagopal's muscles by static "
+              "optimization; the layer only reads the motion, which stays the same)."]
     return "\n".join(lines) + "\n"
 
 
 def write_strides(path, results):
     with open(path, "w") as f:
-        f.write("case,model,stride,t0_s,effort_Nm,error_rad\n")
+        f.write("case,model,stride,t0_s,effort_Nm,error_rad,sum_a2\n")
         for name, _, _, _ in CASES:
             for model, _ in MODELS:
                 for r in results[name][model]:
                     f.write(f"{name},{model},{r['stride']},{r['t0']:.6g},{r['effort_Nm']:.6g},"
-                            f"{r['error_rad']:.6g}\n")
+                            f"{r['error_rad']:.6g},{r['sum_a2']:.6g}\n")
 
 
 def main(argv=None):

@@ -18,7 +18,7 @@ import numpy as np
 import study
 from study import JOINTS
 
-RECORD = ["human.tau_cns_*", "human.intent_phase_r", "human.intent_q_*", "exo.q_*"]
+RECORD = ["human.tau_cns_*", "human.intent_phase_r", "human.intent_q_*", "exo.q_*", "human.effort"]
 #: The benchmark's transparent controller (bench/standard.toml), as a change in the run.
 REMOVED = {"exo.kp_*": 0.0, "exo.kd_*": 0.0, "exo.gravity_compensation": True}
 #: fmu-human's default joint impedance (hip, knee, ankle) and the share that acts undelayed.
@@ -43,19 +43,22 @@ def person_impedance():
 
 
 def strides(d):
-    """[{stride, t0, effort_Nm, error_rad}] over the complete strides of the right leg's own
-    phase (the first, partial stride and the last, unfinished one left out)."""
+    """[{stride, t0, effort_Nm, error_rad, sum_a2}] over the complete strides of the right leg's
+    own phase (the first, partial stride and the last, unfinished one left out); sum_a2 is the
+    stride's time mean of the muscle layer's Σa² (human.effort), None if not recorded."""
     phase, t = np.asarray(d["human.intent_phase_r"]), np.asarray(d["time"])
     k = np.floor(phase / (2.0 * math.pi)).astype(int)
     tau = (np.stack([d[f"human.tau_cns_{j}"] for j in JOINTS]) ** 2).sum(axis=0)
     err = (np.stack([d[f"exo.q_{j}"] - d[f"human.intent_q_{j}"] for j in JOINTS]) ** 2).sum(axis=0)
+    a2 = d.get("human.effort")
     rows = []
     for s in range(k.min() + 1, k.max()):
         w = k == s
         if w.any():
             rows.append({"stride": int(s), "t0": float(t[w][0]),
                          "effort_Nm": float(np.sqrt(tau[w].mean())),
-                         "error_rad": float(np.sqrt(err[w].mean()))})
+                         "error_rad": float(np.sqrt(err[w].mean())),
+                         "sum_a2": None if a2 is None else float(np.asarray(a2)[w].mean())})
     return rows
 
 

@@ -24,12 +24,14 @@ def test_strides_are_the_rms_effort_and_gait_error_over_each_complete_stride():
         d[f"human.tau_cns_{j}"] = np.where(stride == 1, 3.0, 1.0) * (i == 0)
         d[f"exo.q_{j}"] = np.where(stride == 1, 0.2, 0.1) * (i < 4)
         d[f"human.intent_q_{j}"] = np.zeros_like(phase)
+    d["human.effort"] = np.where(stride == 2, 0.5, 0.25)
     rows = after_effect.strides(d)
     # Stride -1 (partial, first) and 3 (unfinished, last) are left out.
     assert [r["stride"] for r in rows] == [0, 1, 2]
     assert rows[1]["effort_Nm"] == pytest.approx(3.0, rel=1e-12)
     assert rows[0]["error_rad"] == pytest.approx(0.2, rel=1e-12)
     assert rows[1]["error_rad"] == pytest.approx(0.4, rel=1e-12)
+    assert [r["sum_a2"] for r in rows] == [0.25, 0.25, 0.5]
 
 
 @pytest.fixture(scope="module")
@@ -48,6 +50,8 @@ def test_with_the_device_doing_the_work_the_person_slacks_stride_by_stride(short
     assert abs(fixed["effort_last_Nm"] / fixed["effort_first_Nm"] - 1.0) < 0.05
     assert adapting["effort_falls_every_stride"]
     assert adapting["effort_last_Nm"] < 0.7 * fixed["effort_last_Nm"]
+    # So do the muscles' activations (Σa², measured 0.107 against 0.073 at 60 s).
+    assert adapting["sum_a2_last"] < 0.85 * fixed["sum_a2_last"]
 
 
 def test_in_the_transparent_device_the_person_keeps_walking_their_gait(short):
@@ -64,7 +68,7 @@ def test_the_study_writes_its_figures_table_and_section(short):
     out, s = short
     assert (out / "slacking.png").stat().st_size > 0
     rows = (out / "adaptation_strides.csv").read_text().splitlines()
-    assert rows[0] == "case,model,stride,t0_s,effort_Nm,error_rad"
+    assert rows[0] == "case,model,stride,t0_s,effort_Nm,error_rad,sum_a2"
     cases = {r.split(",")[0] for r in rows[1:]}
     assert cases == {name for name, _, _, _ in adaptation_study.CASES}
     text = (out / "adaptation_person.md").read_text()
