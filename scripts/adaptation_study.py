@@ -53,14 +53,10 @@ def nominal_omega():
 
 def assist_as_needed_ssp(out):
     """active_cadence with the benchmark's assist-as-needed FMU in the controller's place,
-    packed by the benchmark's planner from a one-run suite written into `out`."""
+    packed into `out` by the benchmark's planner from the one-run suite
+    bench/adaptation_study.toml."""
     from exo_cosim import _native
-    suite = out / "assist_as_needed_suite.toml"
-    suite.write_text("[suite]\nname = \"adaptation_study\"\nseeds = [0]\n\n"
-                     "[components]\nexo = \"exo\"\nhuman = \"human\"\ncontroller = \"cpg\"\n\n"
-                     f"[[controller]]\nname = \"assist_as_needed\"\nfmu = \"{AAN_FMU}\"\n\n"
-                     f"[[scenario]]\nname = \"active_cadence\"\nssp = \"{SSP}\"\n")
-    _native.BenchPlan(str(suite), str(out / "bench"), [], [])
+    _native.BenchPlan(str(ROOT / "bench" / "adaptation_study.toml"), str(out / "bench"), [], [])
     return out / "bench" / "ssp" / "assist_as_needed__active_cadence.ssp"
 
 
