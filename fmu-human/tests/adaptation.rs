@@ -208,6 +208,8 @@ fn an_invalid_adaptation_parameter_is_refused_naming_it() {
         ("adaptation_retention", Value::Real(1.5)),
         ("adaptation_rate", Value::Real(f64::NAN)),
         ("adaptation_bins", Value::Integer(1)),
+        ("adaptation_lead", Value::Integer(-1)),
+        ("adaptation_smoothing", Value::Integer(-1)),
     ] {
         assert_ne!(inst.set(&[spec().vr(name)], vec![v]), Status::Ok, "{name}");
     }
