@@ -16,6 +16,7 @@ pub mod legs;
 pub mod model;
 pub mod params;
 pub mod planar;
+pub mod strap;
 pub mod variables;
 pub mod world;
 

@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 use crate::dynamics::{self, Inertia, Terms, Vec7, NDOF};
 use crate::engine::Engine;
 use crate::params::{Params, COUPLING_RIGID, COUPLING_TORQUE, DT_INTERNAL, JOINTS};
+use crate::strap;
 use crate::variables::{
     mass_matrix_entries, name, spec, vars, Calculated, InputValues, OutputValues,
 };
@@ -29,6 +30,9 @@ pub struct Inputs {
     /// The joint angles and velocities at the communication point, where the person's
     /// undelayed impedance in tau_cns was evaluated (rigid coupling with person_* set).
     pub person_anchor: Option<([f64; 6], [f64; 6])>,
+    /// The exoskeleton's state at the communication point, from which the human in compliant
+    /// straps extrapolated its motion (couplings 0 and 1 with strap_* set).
+    pub strap_anchor: Option<strap::Anchor>,
 }
 
 impl Inputs {
@@ -238,7 +242,8 @@ impl Running {
     pub fn internal_step(&mut self, u: &Inputs, t: f64, dt: f64) -> ModelResult {
         let q = self.engine.q();
         let v = self.engine.qd();
-        let shifted = person_impedance(u, &self.params, &q, &v);
+        let shifted = person_impedance(u, &self.params, &q, &v)
+            .or_else(|| strap_response(u, &self.params, &self.engine, &v, dt));
         let u = shifted.as_ref().unwrap_or(u);
         let vy0 = self.engine.pelvis_y().1;
         // The controller's prediction and the engine's step share one evaluation of the
@@ -392,6 +397,24 @@ fn person_impedance(u: &Inputs, p: &Params, q: &[f64; 6], v: &[f64; 6]) -> Optio
     Some(shifted)
 }
 
+/// The compliant straps' response inside the step ([`strap`]) at the native engine's midpoint
+/// of the step, where it evaluates its forces (it then takes the straps' torque implicitly to
+/// the end of the step, `planar::add_straps`). `None` when not in use: the held tau_int, bit
+/// for bit.
+fn strap_response(
+    u: &Inputs,
+    p: &Params,
+    engine: &Engine,
+    v: &[f64; 6],
+    dt: f64,
+) -> Option<Inputs> {
+    let a = u.strap_anchor.as_ref()?;
+    let Engine::Native(s) = engine else { return None };
+    let mut shifted = *u;
+    strap::respond(a, p, &s.midpoint(dt).0, v, &mut shifted.tau_int);
+    Some(shifted)
+}
+
 /// The communication point's joint state, when the rigid coupling applies the person's
 /// undelayed impedance inside the step ([`person_impedance`]).
 fn person_anchor(run: &Running) -> Option<([f64; 6], [f64; 6])> {
@@ -539,6 +562,7 @@ impl Model for ExoModel {
             u.qdd_comm = run.ctrl.qdd;
             apply_coupling(&mut u, run.params.coupling, h, &mut self.warned, log);
             u.person_anchor = person_anchor(run);
+            u.strap_anchor = strap::anchor(&run.params, run.engine.q(), run.engine.qd());
         }
         self.advance(&u, t, h)?;
         if let Some(run) = &self.running {

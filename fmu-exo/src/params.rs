@@ -120,6 +120,15 @@ impl Params {
                 ));
             }
         }
+        if crate::strap::in_use(self) && self.engine != 0 {
+            return err(format!(
+                "strap_stiffness_* / strap_damping_* are set with {} = {}: the straps' \
+                 response inside the step is solved implicitly by the native engine only \
+                 (engine = 0)",
+                name(v.engine),
+                self.engine
+            ));
+        }
         for j in 0..6 {
             let (limit, vr) = (&self.limits[j % 3], &v.limits[j % 3]);
             if self.q0[j] < limit.min || self.q0[j] > limit.max {

@@ -182,6 +182,9 @@ impl Planar {
         let v = self.velocity7();
         let mass = with_human_mass(t.mass, m_h);
         let (mut sys, known) = self.smooth_system(m, t, &mass, tau, pelvis_force, dt);
+        if crate::strap::in_use(p) {
+            add_straps(p, &mut sys, &v, dt);
+        }
         let (q_half, y_half) = self.midpoint(dt);
         let contacts =
             if p.ground_enabled { self.add_contacts(p, kin, &mut sys, &v, dt) } else { [None; 4] };
@@ -351,6 +354,19 @@ struct ContactLin {
     fn0: f64,
     k: f64,
     d: f64,
+}
+
+/// The compliant straps' joint stiffness and damping (`strap_stiffness_*`, `strap_damping_*`,
+/// [`crate::strap`]) implicit in the step: their torque, in `tau` at the midpoint and the
+/// velocity at the start of the step, is taken at the end of the step (q⁺, v⁺), as the joint
+/// limits' springs are. Explicit, the hip straps' 330 N·m·s/rad on the exoskeleton's thigh
+/// alone would exceed twice its inertia per 1 ms step.
+fn add_straps(p: &Params, sys: &mut System, v: &Vec7, dt: f64) {
+    for j in 0..6 {
+        let mut jac = [0.0; NDOF];
+        jac[1 + j] = 1.0;
+        sys.add_rank1(&jac, p.strap_stiffness[j], p.strap_damping[j], dt, v);
+    }
 }
 
 impl Planar {

@@ -422,6 +422,13 @@ fn attached_default(l: usize) -> AttachedSegment {
 /// The hard joint limits' defaults (deg): hip, knee, ankle.
 const LIMITS_DEG: [(f64, f64); 3] = [(-25.0, 100.0), (0.0, 100.0), (-25.0, 25.0)];
 
+/// The compliant straps' stiffness inside the step (strap.rs).
+const STRAP_STIFFNESS: &str = "{0}: the compliant straps' joint-space stiffness (the diagonal \
+    of J^T k J over the straps, fmu-human's dynamics = 2); with coupling 0 or 1 the \
+    exoskeleton adds to the held tau_int_* the straps' response to its motion away from its \
+    angle at the communication point, the human held there (native engine only; 0: tau_int_* \
+    held)";
+
 /// The person's undelayed joint stiffness, for the rigid coupling's step (model.rs,
 /// `person_impedance`): tau_cns_* is the person's torque at the communication point, and its
 /// share that acts on the current motion (intrinsic muscle stiffness and damping, no neural
@@ -599,6 +606,17 @@ fmi2_export::declare! {
             per: JOINTS, unit: "N.m.s/rad", min: 0.0,
             description: "{0}: the person's own joint damping that acts without delay (as \
                           person_stiffness_*, on the joint velocity)",
+        },
+        /// The compliant straps' joint-space stiffness and damping applied inside the step
+        /// (`crate::strap`).
+        pub strap_stiffness: [f64; 6] = parameter {
+            per: JOINTS, unit: "N.m/rad", min: 0.0, description: STRAP_STIFFNESS,
+        },
+        pub strap_damping: [f64; 6] = parameter {
+            per: JOINTS, unit: "N.m.s/rad", min: 0.0,
+            description: "{0}: the compliant straps' joint-space damping (the diagonal of \
+                          J^T b J), applied as strap_stiffness_* on the joint velocity's \
+                          change since the communication point (0: none)",
         },
         /// The hard limits of hip, knee, ankle (both sides).
         pub limits: [JointLimit; 3] = group {
