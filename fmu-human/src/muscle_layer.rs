@@ -12,7 +12,7 @@ use std::path::Path;
 use exo_muscles::activation::{stretch_reflex, ActivationDynamics};
 use exo_muscles::metabolics::{self, Bhargava2004, MuscleConstants, MuscleState, Umberger2010};
 use exo_muscles::static_opt::StaticOptimization;
-use exo_muscles::{FiberState, Muscle, MuscleSet};
+use exo_muscles::{FiberState, Muscle, MuscleSet, RigidTendon};
 use fmi2_export::{Log, ModelError, ModelResult, Values};
 use serde::{Deserialize, Serialize};
 
@@ -76,6 +76,9 @@ struct Scratch {
     qd: Vec<f64>,
     qdd: Vec<f64>,
     arms: Vec<f64>,
+    /// Each muscle's rigid-tendon fibre at the geometry's lengths and speeds (its curves
+    /// evaluated once per frame, for the optimization, the probes and the reflex alike).
+    fibers: Vec<RigidTendon>,
     so: Option<StaticOptimization>,
     /// The multipliers of the last solution, committed at the end of a doStep.
     last_warm: Vec<f64>,
@@ -249,6 +252,7 @@ impl MuscleLayer {
         let r = self.paths.compute(model, &s.q, &s.qd, &mut s.ws);
         r.map_err(|e| error(format!("muscles: {e}")))?;
         self.fill_arms(n);
+        self.fill_fibers();
         self.scratch.kin = Some(key);
         Ok(())
     }
@@ -299,6 +303,14 @@ impl MuscleLayer {
         }
     }
 
+    fn fill_fibers(&mut self) {
+        let s = &mut self.scratch;
+        s.fibers.clear();
+        for (m, &p) in self.muscles.iter().zip(&self.path_of) {
+            s.fibers.push(m.rigid_tendon(s.ws.length[p], s.ws.speed[p]));
+        }
+    }
+
     fn lengths_speeds(&self) -> (Vec<f64>, Vec<f64>) {
         let ws = &self.scratch.ws;
         (
@@ -310,7 +322,7 @@ impl MuscleLayer {
     /// Static optimization of the joint torques `tau` (joint convention).
     fn optimize(&mut self, tau: &[f64; NJ]) -> ModelResult<Frame> {
         let (length, speed) = self.lengths_speeds();
-        let reflex = self.reflex_excitations(&length, &speed);
+        let reflex = self.reflex_excitations();
         let tau_c: Vec<f64> = (0..NJ).map(|j| self.signs[j] * tau[j]).collect();
         let muscles = &self.muscles;
         let so = self.scratch.so.get_or_insert_with(|| StaticOptimization::new(muscles, NJ));
@@ -319,8 +331,9 @@ impl MuscleLayer {
             so.set_bounds(i, lower, m.max_control);
         }
         so.set_warm_start(&self.warm);
+        let (arms, fibers) = (&self.scratch.arms, &self.scratch.fibers);
         let sol = so
-            .solve_frame(muscles, &self.scratch.arms, &tau_c, (&length, &speed))
+            .solve_fibers(muscles, arms, &tau_c, (&length, &speed), fibers)
             .map_err(|e| error(format!("muscles: {e}")))?;
         self.scratch.last_warm = so.warm_start().to_vec();
         let f_so = so.forces_per_activation().to_vec();
@@ -333,11 +346,10 @@ impl MuscleLayer {
     /// Mode 3: the rigid-tendon forces of the current activations and their joint torques.
     fn driven(&mut self, values: &Values) -> ModelResult<Frame> {
         let (length, speed) = self.lengths_speeds();
-        let u = self.excitations(values, &length, &speed)?;
+        let u = self.excitations(values)?;
         let a = self.activation.clone();
-        let f_so: Vec<f64> = (self.muscles.iter().enumerate())
-            .map(|(i, m)| m.so_force_per_activation(length[i], speed[i]))
-            .collect();
+        let fibers = self.muscles.iter().zip(&self.scratch.fibers);
+        let f_so: Vec<f64> = fibers.map(|(m, f)| f.so_force_per_activation(m)).collect();
         let mut frame = self.frame(a, &u, length, speed, &f_so);
         frame.torque = self.joint_torques(&frame.force);
         Ok(frame)
@@ -358,7 +370,7 @@ impl MuscleLayer {
         let basal = metabolics::basal_rate(self.body_mass);
         let mut frame = Frame { umberger: basal, bhargava: basal, ..Frame::default() };
         for (i, m) in self.muscles.iter().enumerate() {
-            let fiber: FiberState = m.rigid_tendon_state(length[i], speed[i], a[i]);
+            let fiber: FiberState = self.scratch.fibers[i].state(m, a[i]);
             let state = MuscleState::of(&fiber, u[i], a[i]);
             frame.umberger += umb.rate(&self.constants[i], &state);
             frame.bhargava += bha.rate(&self.constants[i], &state);
@@ -381,14 +393,13 @@ impl MuscleLayer {
         })
     }
 
-    /// Each muscle's stretch-reflex excitation at MTU lengths and speeds (0 without a gain).
-    fn reflex_excitations(&self, length: &[f64], speed: &[f64]) -> Vec<f64> {
+    /// Each muscle's stretch-reflex excitation at the geometry's fibres (0 without a gain).
+    fn reflex_excitations(&self) -> Vec<f64> {
         let mut out = vec![0.0; self.muscles.len()];
-        for (i, m) in self.muscles.iter().enumerate() {
+        for (i, f) in self.scratch.fibers.iter().enumerate() {
             let (gain, threshold) = self.reflex[i];
             if gain > 0.0 {
-                let v_n = m.rigid_tendon_state(length[i], speed[i], 1.0).norm_fiber_velocity;
-                out[i] = stretch_reflex(gain, threshold, v_n);
+                out[i] = stretch_reflex(gain, threshold, f.norm_fiber_velocity());
             }
         }
         out
@@ -396,9 +407,9 @@ impl MuscleLayer {
 
     /// Mode 3: the excitations, input plus reflex, clamped to [0, 1]; a non-finite input is
     /// an error naming it.
-    fn excitations(&self, values: &Values, length: &[f64], speed: &[f64]) -> ModelResult<Vec<f64>> {
+    fn excitations(&self, values: &Values) -> ModelResult<Vec<f64>> {
         let v = &variables::vars().muscles;
-        let reflex = self.reflex_excitations(length, speed);
+        let reflex = self.reflex_excitations();
         let mut u = reflex;
         for (i, k) in self.slot.iter().enumerate() {
             if let Some(k) = *k {
@@ -423,8 +434,7 @@ impl MuscleLayer {
         h: f64,
     ) -> ModelResult<Vec<f64>> {
         self.geometry(engine, kin.0, kin.1)?;
-        let (length, speed) = self.lengths_speeds();
-        let u = self.excitations(values, &length, &speed)?;
+        let u = self.excitations(values)?;
         let substeps = (h / ACTIVATION_DT).ceil().max(1.0) as usize;
         let step = |(d, a): (&ActivationDynamics, &f64), u: f64| d.step(*a, u, h, substeps);
         let pairs = self.dynamics.iter().zip(&self.activation);

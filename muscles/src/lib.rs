@@ -21,7 +21,7 @@ pub mod static_opt;
 pub mod thelen;
 
 pub use error::{InputError, Interval, Limit, ParamError, ReadError};
-pub use muscle::{Curves, FiberState, Muscle};
+pub use muscle::{Curves, FiberState, Muscle, RigidTendon};
 
 use std::path::Path;
 

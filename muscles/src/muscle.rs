@@ -228,16 +228,6 @@ impl Muscle {
         a.clamp(self.minimum_activation, 1.0)
     }
 
-    fn multipliers(&self, lce_n: f64, v_n: f64, a: f64) -> (f64, f64, f64) {
-        match &self.curves {
-            Curves::Millard(c) => (c.fal.value(lce_n), c.fv.value(v_n), c.fpe.value(lce_n)),
-            Curves::Thelen(t) => {
-                let fal = t.active_force_length(lce_n);
-                (fal, t.force_velocity(v_n, a, fal), t.passive_force_length(lce_n))
-            }
-        }
-    }
-
     /// The rigid-tendon state as Millard2012 computes it with `ignore_tendon_compliance`:
     /// tendon at slack length, fibre length from the constant-thickness pennation model
     /// (clamped at the minimum fibre length), fibre velocity (MTU speed)·cos φ (zero when the
@@ -250,11 +240,17 @@ impl Muscle {
         mtu_speed: f64,
         activation: f64,
     ) -> FiberState {
-        let a = self.clamp_activation(activation);
-        let lce = self
-            .pennation
-            .fiber_length(mtu_length, self.tendon_slack_length)
-            .max(self.min_fiber_length);
+        self.rigid_tendon(mtu_length, mtu_speed).state(self, activation)
+    }
+
+    /// What the rigid-tendon state at MTU length and speed is made of before the activation
+    /// enters (each of the muscle's curves evaluated once): [`RigidTendon::state`] gives the
+    /// state at any activation, [`RigidTendon::so_force_per_activation`] the force static
+    /// optimization buys, both bit for bit what [`Self::rigid_tendon_state`] and
+    /// [`Self::so_force_per_activation`] return.
+    pub fn rigid_tendon(&self, mtu_length: f64, mtu_speed: f64) -> RigidTendon {
+        let lce_free = self.pennation.fiber_length(mtu_length, self.tendon_slack_length);
+        let lce = lce_free.max(self.min_fiber_length);
         let phi = self.pennation.angle(lce);
         let lopt = self.optimal_fiber_length;
         let buckling = mtu_length - lce * phi.cos() < self.tendon_slack_length - SIGNIFICANT_REAL;
@@ -264,35 +260,24 @@ impl Muscle {
             vce = 0.0;
         }
         let (lce_n, v_n) = (lce / lopt, vce / (lopt * self.max_contraction_velocity));
-        let (fal, mut fv, fpe) = self.multipliers(lce_n, v_n, a);
-        if buckling || clamped {
-            fv = 1.0;
-        }
-        let fiso = self.max_isometric_force;
-        let beta = match &self.curves {
-            Curves::Millard(c) => c.fiber_damping,
-            Curves::Thelen(_) => 0.0,
+        let (fal, fv, fpe) = match &self.curves {
+            Curves::Millard(c) => (c.fal.value(lce_n), c.fv.value(v_n), c.fpe.value(lce_n)),
+            Curves::Thelen(t) => {
+                (t.active_force_length(lce_n), f64::NAN, t.passive_force_length(lce_n))
+            }
         };
-        let (active, mut passive) =
-            if clamped { (0.0, 0.0) } else { (fiso * a * fal * fv, fiso * (fpe + beta * v_n)) };
-        if active + passive < 0.0 {
-            passive = -active;
-        }
-        let cos = phi.cos();
-        FiberState {
-            fiber_length: lce,
-            fiber_velocity: vce,
-            norm_fiber_length: lce_n,
-            norm_fiber_velocity: v_n,
-            pennation_angle: phi,
-            active_force_length: fal,
-            force_velocity: fv,
-            passive_force_length: fpe,
-            active_fiber_force: active,
-            passive_fiber_force: passive,
-            active_force: active * cos,
-            passive_force: passive * cos,
-            tendon_force: (active + passive) * cos,
+        RigidTendon {
+            mtu_speed,
+            lce_free,
+            lce,
+            phi,
+            vce,
+            lce_n,
+            v_n,
+            fal,
+            fv,
+            fpe,
+            buckling,
             clamped,
         }
     }
@@ -304,20 +289,97 @@ impl Muscle {
     /// passes `lceN` to `calcPennationAngle`). For Thelen2003 it is the rigid-tendon active
     /// force at activation 1.
     pub fn so_force_per_activation(&self, mtu_length: f64, mtu_speed: f64) -> f64 {
-        let lce = self.pennation.fiber_length(mtu_length, self.tendon_slack_length);
-        match &self.curves {
-            Curves::Millard(c) => {
-                let phi = self.pennation.angle(lce);
-                let vce = mtu_speed * phi.cos();
-                if lce <= self.min_fiber_length {
-                    return 0.0;
-                }
-                let lopt = self.optimal_fiber_length;
-                let (lce_n, v_n) = (lce / lopt, vce / (lopt * self.max_contraction_velocity));
-                let (fal, fv) = (c.fal.value(lce_n), c.fv.value(v_n));
-                self.max_isometric_force * fal * fv * self.pennation.angle(lce_n).cos()
-            }
-            Curves::Thelen(_) => self.rigid_tendon_state(mtu_length, mtu_speed, 1.0).active_force,
+        self.rigid_tendon(mtu_length, mtu_speed).so_force_per_activation(self)
+    }
+}
+
+/// A muscle's rigid-tendon fibre at one MTU length and speed, its curves evaluated once
+/// ([`Muscle::rigid_tendon`]); the activation enters in [`RigidTendon::state`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RigidTendon {
+    mtu_speed: f64,
+    /// The pennation model's fibre length before the clamp at the minimum fibre length.
+    lce_free: f64,
+    lce: f64,
+    phi: f64,
+    vce: f64,
+    lce_n: f64,
+    v_n: f64,
+    fal: f64,
+    /// Millard2012's force-velocity multiplier at `v_n` (Thelen2003's depends on activation).
+    fv: f64,
+    fpe: f64,
+    buckling: bool,
+    clamped: bool,
+}
+
+impl RigidTendon {
+    /// Fibre velocity in max contraction velocities (l_opt·v_max).
+    pub fn norm_fiber_velocity(&self) -> f64 {
+        self.v_n
+    }
+
+    /// The state at `activation` (clamped as the activation model clamps it) of muscle `m`,
+    /// the muscle this was computed for.
+    pub fn state(&self, m: &Muscle, activation: f64) -> FiberState {
+        let a = m.clamp_activation(activation);
+        let (fal, fpe) = (self.fal, self.fpe);
+        let mut fv = match &m.curves {
+            Curves::Millard(_) => self.fv,
+            Curves::Thelen(t) => t.force_velocity(self.v_n, a, fal),
+        };
+        if self.buckling || self.clamped {
+            fv = 1.0;
         }
+        let fiso = m.max_isometric_force;
+        let beta = match &m.curves {
+            Curves::Millard(c) => c.fiber_damping,
+            Curves::Thelen(_) => 0.0,
+        };
+        let (active, mut passive) = if self.clamped {
+            (0.0, 0.0)
+        } else {
+            (fiso * a * fal * fv, fiso * (fpe + beta * self.v_n))
+        };
+        if active + passive < 0.0 {
+            passive = -active;
+        }
+        let cos = self.phi.cos();
+        FiberState {
+            fiber_length: self.lce,
+            fiber_velocity: self.vce,
+            norm_fiber_length: self.lce_n,
+            norm_fiber_velocity: self.v_n,
+            pennation_angle: self.phi,
+            active_force_length: fal,
+            force_velocity: fv,
+            passive_force_length: fpe,
+            active_fiber_force: active,
+            passive_fiber_force: passive,
+            active_force: active * cos,
+            passive_force: passive * cos,
+            tendon_force: (active + passive) * cos,
+            clamped: self.clamped,
+        }
+    }
+
+    /// The force per unit activation static optimization takes for muscle `m`
+    /// ([`Muscle::so_force_per_activation`]).
+    pub fn so_force_per_activation(&self, m: &Muscle) -> f64 {
+        let Curves::Millard(c) = &m.curves else {
+            return self.state(m, 1.0).active_force;
+        };
+        // OpenSim's unclamped fibre: no force at or below the minimum length; above it the
+        // fibre is the rigid-tendon state's, its velocity too unless the tendon buckles.
+        if !(self.lce_free > m.min_fiber_length) {
+            return if self.lce_free.is_nan() { f64::NAN } else { 0.0 };
+        }
+        let fv = if self.buckling {
+            let vce = self.mtu_speed * self.phi.cos();
+            c.fv.value(vce / (m.optimal_fiber_length * m.max_contraction_velocity))
+        } else {
+            self.fv
+        };
+        m.max_isometric_force * self.fal * fv * m.pennation.angle(self.lce_n).cos()
     }
 }

@@ -11,7 +11,7 @@
 //! no passive fibre force.
 
 use crate::so::{Qp, Solver};
-use crate::{InputError, Muscle};
+use crate::{InputError, Muscle, RigidTendon};
 
 /// The solution of one frame.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -105,20 +105,70 @@ impl StaticOptimization {
         tau: &[f64],
         (lengths, speeds): (&[f64], &[f64]),
     ) -> Result<Frame, InputError> {
+        self.check_dimensions([
+            muscles.len(),
+            moment_arms.len(),
+            tau.len(),
+            lengths.len(),
+            speeds.len(),
+        ])?;
+        let force = |i: usize| muscles[i].so_force_per_activation(lengths[i], speeds[i]);
+        self.solve_with(muscles, moment_arms, tau, (lengths, speeds), force)
+    }
+
+    /// [`Self::solve_frame`] with each muscle's rigid-tendon fibre already computed at its MTU
+    /// length and speed (`fibers[i] = muscles[i].rigid_tendon(lengths[i], speeds[i])`): the
+    /// same result, without evaluating the curves again.
+    pub fn solve_fibers(
+        &mut self,
+        muscles: &[Muscle],
+        moment_arms: &[f64],
+        tau: &[f64],
+        (lengths, speeds): (&[f64], &[f64]),
+        fibers: &[RigidTendon],
+    ) -> Result<Frame, InputError> {
+        // A fibre count that is not the speeds' is reported as theirs.
+        let speeds_n = if fibers.len() == speeds.len() { speeds.len() } else { fibers.len() };
+        self.check_dimensions([
+            muscles.len(),
+            moment_arms.len(),
+            tau.len(),
+            lengths.len(),
+            speeds_n,
+        ])?;
+        let force = |i: usize| fibers[i].so_force_per_activation(&muscles[i]);
+        self.solve_with(muscles, moment_arms, tau, (lengths, speeds), force)
+    }
+
+    /// The problem's sizes against the frame's: muscles, moment arms, torques, lengths and
+    /// speeds (or fibres).
+    fn check_dimensions(&self, sizes: [usize; 5]) -> Result<(), InputError> {
         let (nm, nc) = (self.bounds.len(), self.qp.m);
-        let fits = muscles.len() == nm && moment_arms.len() == nm * nc && tau.len() == nc;
-        if !fits || lengths.len() != nm || speeds.len() != nm {
-            return Err(InputError::FrameDimensions {
-                muscles: muscles.len(),
-                moment_arms: moment_arms.len(),
-                torques: tau.len(),
-                lengths: lengths.len(),
-                speeds: speeds.len(),
-                expected_muscles: nm,
-                coordinates: nc,
-            });
+        let [muscles, moment_arms, torques, lengths, speeds] = sizes;
+        if [muscles, moment_arms, torques, lengths, speeds] == [nm, nm * nc, nc, nm, nm] {
+            return Ok(());
         }
-        self.fill(muscles, moment_arms, tau, lengths, speeds)?;
+        Err(InputError::FrameDimensions {
+            muscles,
+            moment_arms,
+            torques,
+            lengths,
+            speeds,
+            expected_muscles: nm,
+            coordinates: nc,
+        })
+    }
+
+    fn solve_with(
+        &mut self,
+        muscles: &[Muscle],
+        moment_arms: &[f64],
+        tau: &[f64],
+        mtu: (&[f64], &[f64]),
+        force: impl Fn(usize) -> f64,
+    ) -> Result<Frame, InputError> {
+        let nm = self.bounds.len();
+        self.fill(muscles, moment_arms, tau, mtu, force)?;
         let sol = self.solver.solve(&self.qp)?;
         if !sol.converged {
             return Err(InputError::NotConverged { residual: sol.residual });
@@ -143,8 +193,8 @@ impl StaticOptimization {
         muscles: &[Muscle],
         r: &[f64],
         tau: &[f64],
-        lengths: &[f64],
-        speeds: &[f64],
+        (lengths, speeds): (&[f64], &[f64]),
+        force: impl Fn(usize) -> f64,
     ) -> Result<(), InputError> {
         let (nm, nc) = (self.bounds.len(), self.qp.m);
         let qp = &mut self.qp;
@@ -152,7 +202,7 @@ impl StaticOptimization {
         qp.lb.clear();
         qp.ub.clear();
         for (i, m) in muscles.iter().enumerate() {
-            let f = m.so_force_per_activation(lengths[i], speeds[i]);
+            let f = force(i);
             if !f.is_finite() {
                 return Err(InputError::NonFiniteForce {
                     muscle: m.name.clone(),

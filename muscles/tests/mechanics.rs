@@ -292,3 +292,71 @@ fn parameter_errors_carry_the_parameter_its_value_and_the_allowed_interval() {
     );
     assert!(e.to_string().contains("max_isometric_force = -5 must be finite and > 0"), "{e}");
 }
+
+/// The fibre of [`Muscle::rigid_tendon`], computed once per length and speed, gives the state
+/// at every activation and the force static optimization buys, bit for bit what OpenSim's
+/// formulas give from scratch; static optimization on it is static optimization from lengths.
+#[test]
+fn one_fibre_evaluation_serves_every_activation_and_static_optimization() {
+    use exo_muscles::static_opt::StaticOptimization;
+    let raj = MuscleSet::from_file(&osim("Rajagopal2016.osim"), false).unwrap();
+    let g23 = MuscleSet::from_file(&osim("gait2392_thelen2003muscle.osim"), false).unwrap();
+    for set in [&raj, &g23] {
+        for m in &set.muscles {
+            // From well below the shortest fibre (clamped, no force) to a long, passive one.
+            for k in 0..14 {
+                let l = m.tendon_slack_length + m.optimal_fiber_length * (0.12 * k as f64 - 0.1);
+                let v = m.optimal_fiber_length * (0.9 * ((k % 5) as f64 - 2.0));
+                let fibre = m.rigid_tendon(l, v);
+                for a in [0.0, 0.37, 1.0] {
+                    let s = fibre.state(m, a);
+                    let lce = m.pennation.fiber_length(l, m.tendon_slack_length);
+                    assert_eq!(s.fiber_length, lce.max(m.min_fiber_length), "{} at {l}", m.name);
+                    let active = m.max_isometric_force
+                        * m.clamp_activation(a)
+                        * s.active_force_length
+                        * s.force_velocity;
+                    let expected = if s.clamped { 0.0 } else { active };
+                    assert_eq!(s.active_fiber_force.to_bits(), expected.to_bits(), "{}", m.name);
+                }
+                let so = fibre.so_force_per_activation(m);
+                assert_eq!(so.to_bits(), opensim_so_force(m, l, v).to_bits(), "{} at {l}", m.name);
+            }
+        }
+    }
+    // The same frame solved from the fibres and from the lengths: the same bits.
+    let n = raj.muscles.len();
+    let lengths: Vec<f64> =
+        raj.muscles.iter().map(|m| m.tendon_slack_length + 0.9 * m.optimal_fiber_length).collect();
+    let speeds: Vec<f64> = (0..n).map(|i| 0.04 * ((i % 5) as f64 - 2.0)).collect();
+    let arms: Vec<f64> = (0..6 * n).map(|k| 0.03 * (((k * 7) % 11) as f64 / 11.0 - 0.4)).collect();
+    let tau = [30.0, -20.0, 45.0, -12.0, 8.0, 60.0];
+    let fibres: Vec<_> =
+        (0..n).map(|i| raj.muscles[i].rigid_tendon(lengths[i], speeds[i])).collect();
+    let mut so = StaticOptimization::new(&raj.muscles, 6);
+    let a = so.solve_frame(&raj.muscles, &arms, &tau, (&lengths, &speeds)).unwrap();
+    let mut so = StaticOptimization::new(&raj.muscles, 6);
+    let b = so.solve_fibers(&raj.muscles, &arms, &tau, (&lengths, &speeds), &fibres).unwrap();
+    assert_eq!(a, b);
+    let short = &fibres[..n - 1];
+    let err = so.solve_fibers(&raj.muscles, &arms, &tau, (&lengths, &speeds), short).unwrap_err();
+    assert!(err.to_string().contains(&format!("{}", n - 1)), "{err}");
+}
+
+/// OpenSim 4.6's `calcInextensibleTendonActiveFiberForce(s, 1.0)` for Millard2012, written out
+/// from its source: the unclamped fibre, no force at or below the minimum length, and the
+/// pennation angle taken at the normalized fibre length (its quirk). Thelen2003: the
+/// rigid-tendon active force at activation 1.
+fn opensim_so_force(m: &exo_muscles::Muscle, l: f64, v: f64) -> f64 {
+    let Curves::Millard(c) = &m.curves else {
+        return m.rigid_tendon_state(l, v, 1.0).active_force;
+    };
+    let lce = m.pennation.fiber_length(l, m.tendon_slack_length);
+    let vce = v * m.pennation.angle(lce).cos();
+    if lce <= m.min_fiber_length {
+        return 0.0;
+    }
+    let lopt = m.optimal_fiber_length;
+    let (lce_n, v_n) = (lce / lopt, vce / (lopt * m.max_contraction_velocity));
+    m.max_isometric_force * c.fal.value(lce_n) * c.fv.value(v_n) * m.pennation.angle(lce_n).cos()
+}
