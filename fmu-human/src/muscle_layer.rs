@@ -140,10 +140,14 @@ impl MuscleLayer {
         };
         let skip = values.boolean(v.skip_unsupported);
         let options = MuscleOptions { skip_unsupported: skip };
-        let (_, paths) = osim::load_with_muscles(path, osim::Kinematics::OpenSim, options)
-            .map_err(|e| error(format!("{}: {e}", model_file())))?;
-        let set = MuscleSet::from_file(path, skip)
-            .map_err(|e| error(format!("{}: {e}", model_file())))?;
+        // One parse of the file serves the paths and the mechanics.
+        let file_error = |e: &dyn std::fmt::Display| error(format!("{}: {e}", model_file()));
+        let (file, root) = osim::read_tree(path).map_err(|e| file_error(&e))?;
+        let kinematics = osim::Kinematics::OpenSim;
+        let (_, paths) = osim::tree_with_muscles(&root, &file, kinematics, options)
+            .map_err(|e| file_error(&e))?;
+        let set = MuscleSet::from_tree(&root, &file, skip).map_err(|e| file_error(&e))?;
+        drop(root);
         for s in &paths.skipped {
             log.log("logStatusWarning", &format!("muscles: left out: {s}"));
         }

@@ -82,7 +82,16 @@ impl MuscleSet {
             muscle: String::new(),
             kind: Box::new(ReadError::Xml(e.message.clone())),
         })?;
-        let (muscles, skipped) = osim::read_muscles(&root, &file, skip_unsupported)?;
+        Self::from_tree(&root, &file, skip_unsupported)
+    }
+
+    /// Reads the muscles of an `.osim` file's element tree (`file` names it in errors).
+    pub fn from_tree(
+        root: &xml_tree::Element,
+        file: &str,
+        skip_unsupported: bool,
+    ) -> Result<Self, Error> {
+        let (muscles, skipped) = osim::read_muscles(root, file, skip_unsupported)?;
         Ok(MuscleSet { muscles, skipped })
     }
 

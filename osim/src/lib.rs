@@ -162,6 +162,15 @@ pub fn load_with_muscles(
     parse_bytes_with_muscles(&bytes, &file, kinematics, options)
 }
 
+/// The element tree of a model file and the file's name (for errors), read once for several
+/// readers: [`tree_with_muscles`] here, and the muscles' mechanics (`exo-muscles`' reader)
+/// from the same tree.
+pub fn read_tree(path: &Path) -> Result<(String, Element), OsimError> {
+    let (file, bytes) = read_model_file(path)?;
+    let root = xml_tree::parse_bytes(&bytes, &file, &xml_tree::Limits::default())?;
+    Ok((file, root))
+}
+
 /// The file's name (for errors) and bytes.
 fn read_model_file(path: &Path) -> Result<(String, Vec<u8>), OsimError> {
     let file = path.display().to_string();
@@ -181,8 +190,18 @@ pub fn parse_bytes_with_muscles(
     options: MuscleOptions,
 ) -> Result<(OsimModel, Muscles), OsimError> {
     let root = xml_tree::parse_bytes(bytes, file, &xml_tree::Limits::default())?;
+    tree_with_muscles(&root, file, kinematics, options)
+}
+
+/// [`parse_bytes_with_muscles`] from the file's element tree (see [`read_tree`]).
+pub fn tree_with_muscles(
+    root: &Element,
+    file: &str,
+    kinematics: Kinematics,
+    options: MuscleOptions,
+) -> Result<(OsimModel, Muscles), OsimError> {
     let parser = Parser::new(file, kinematics);
-    let (model, frames, model_el) = parser.model_parts(&root)?;
+    let (model, frames, model_el) = parser.model_parts(root)?;
     let muscles = parser.muscles(model_el, &model, &frames, options)?;
     Ok((model, muscles))
 }

@@ -354,3 +354,22 @@ fn a_wrap_range_beyond_the_path_is_refused() {
     assert!(msg.contains("range 1 3 must be two point numbers 1…2"), "{msg}");
     assert_eq!(muscles.skipped.len(), 1, "{:?}", muscles.skipped);
 }
+
+/// One element tree read by `read_tree` gives the model and paths `load_with_muscles` reads
+/// from the file; a missing file is an error naming it.
+#[test]
+fn a_tree_read_once_gives_what_loading_the_file_gives() {
+    for file in ["Rajagopal2016.osim", "gait2392_thelen2003muscle.osim"] {
+        let (model, muscles) = load(file);
+        let (name, root) = exo_osim::read_tree(&data(file)).unwrap();
+        assert_eq!(name, data(file).display().to_string());
+        let options = MuscleOptions::default();
+        let (m2, p2) =
+            exo_osim::tree_with_muscles(&root, &name, Kinematics::OpenSim, options).unwrap();
+        assert_eq!(p2, muscles, "{file}");
+        assert_eq!((m2.tree.nq(), m2.tree.default_q()), (model.tree.nq(), model.tree.default_q()));
+    }
+    let missing = data("no_such_model.osim");
+    let err = exo_osim::read_tree(&missing).unwrap_err().to_string();
+    assert!(err.contains("no_such_model.osim"), "{err}");
+}
