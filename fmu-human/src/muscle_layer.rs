@@ -253,7 +253,9 @@ impl MuscleLayer {
             s.qd[self.coords[j]] = self.signs[j] * qd[j];
         }
         model.apply_couplers(&mut s.q, &mut s.qd, &mut s.qdd);
-        let r = self.paths.compute(model, &s.q, &s.qd, &mut s.ws);
+        // Moment arms about the six driven coordinates only (and the coordinates coupled to
+        // them): the same numbers as about all of them.
+        let r = self.paths.compute_for(model, &s.q, &s.qd, &self.coords, &mut s.ws);
         r.map_err(|e| error(format!("muscles: {e}")))?;
         self.fill_arms(n);
         self.fill_fibers();

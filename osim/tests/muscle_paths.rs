@@ -373,3 +373,43 @@ fn a_tree_read_once_gives_what_loading_the_file_gives() {
     let err = exo_osim::read_tree(&missing).unwrap_err().to_string();
     assert!(err.contains("no_such_model.osim"), "{err}");
 }
+
+/// Moment arms about a few coordinates (the human FMU's six) are those about all of them, bit
+/// for bit, with lengths and speeds unchanged, when only those coordinates (and the ones
+/// coupled to them) move; the other moment arms are left at zero.
+#[test]
+fn moment_arms_about_some_coordinates_are_those_about_all() {
+    let legs = ["hip_flexion", "knee_angle", "ankle_angle"];
+    for file in ["Rajagopal2016.osim", "gait2392_thelen2003muscle.osim", "gait10dof18musc.osim"] {
+        let (model, muscles) = load(file);
+        let names = legs.iter().flat_map(|c| [format!("{c}_r"), format!("{c}_l")]);
+        let coords: Vec<usize> =
+            names.map(|n| model.tree.coordinate_index(&n).expect("leg coordinate")).collect();
+        let nq = model.tree.nq();
+        let (mut all, mut some) = (PathWorkspace::default(), PathWorkspace::default());
+        for k in 0..8 {
+            let (mut q, qd_all) = pose(&model, &muscles, 0.7 * k as f64);
+            let mut qd = vec![0.0; nq];
+            // At rest every other pose: then nothing but the coupling says which forces count.
+            for &c in coords.iter().filter(|_| k % 2 == 1) {
+                qd[c] = qd_all[c];
+            }
+            model.apply_couplers(&mut q, &mut qd, &mut vec![0.0; nq]);
+            muscles.compute(&model, &q, &qd, &mut all).unwrap();
+            muscles.compute_for(&model, &q, &qd, &coords, &mut some).unwrap();
+            for m in 0..muscles.paths.len() {
+                let name = &muscles.paths[m].name;
+                assert_eq!(all.length[m].to_bits(), some.length[m].to_bits(), "{file} {name}");
+                assert!(all.speed[m] == some.speed[m], "{file} {name}: speed");
+                for c in 0..nq {
+                    let (a, s) = (all.moment_arm[m * nq + c], some.moment_arm[m * nq + c]);
+                    let expected = if coords.contains(&c) { a } else { 0.0 };
+                    assert_eq!(s.to_bits(), expected.to_bits(), "{file} {name} about {c}");
+                }
+            }
+        }
+        let (q, qd) = pose(&model, &muscles, 0.0);
+        let err = muscles.compute_for(&model, &q, &qd, &[nq], &mut some).unwrap_err();
+        assert!(err.to_string().contains(&nq.to_string()), "{err}");
+    }
+}

@@ -22,6 +22,10 @@ pub(crate) struct BodyKinematics {
     /// The current joint's velocity (ω in its child frame, v in its parent frame) for a unit
     /// speed of each of its coordinates, in `Joint::coords` order.
     columns: Vec<(V3, V3)>,
+    /// The columns [`Self::columns`] visits per body: every one of `moving` (None), or those
+    /// of the coordinates selected by `selected_mask` ([`Self::select`]).
+    selected: Option<Vec<Vec<usize>>>,
+    selected_mask: Vec<bool>,
 }
 
 /// A joint's transform and, into `columns`, its velocity for a unit speed of each coordinate
@@ -86,9 +90,27 @@ impl BodyKinematics {
         }
     }
 
-    /// The Jacobian columns of body `b` that can be non-zero: (coordinate, (ω, v)).
+    /// The Jacobian columns of body `b` that can be non-zero, (coordinate, (ω, v)), of the
+    /// selected coordinates only after [`Self::select`].
     pub fn columns(&self, b: usize) -> impl Iterator<Item = (usize, &(V3, V3))> {
-        self.moving[b].iter().map(move |&c| (c, &self.jac[b * self.nq + c]))
+        let list = self.selected.as_ref().map_or(&self.moving[b], |s| &s[b]);
+        list.iter().map(move |&c| (c, &self.jac[b * self.nq + c]))
+    }
+
+    /// Restricts [`Self::columns`] to the coordinates whose `mask` entry is true (None: every
+    /// coordinate). Call after [`Self::update`]; the lists are rebuilt only when the mask
+    /// changes.
+    pub fn select(&mut self, mask: Option<&[bool]>) {
+        let Some(mask) = mask else {
+            self.selected = None;
+            return;
+        };
+        if self.selected.is_some() && self.selected_mask == mask {
+            return;
+        }
+        self.selected_mask = mask.to_vec();
+        let keep = |m: &Vec<usize>| m.iter().copied().filter(|&c| mask[c]).collect();
+        self.selected = Some(self.moving.iter().map(keep).collect());
     }
 
     /// A point given in body `b`'s tree frame (None: the ground), in ground.

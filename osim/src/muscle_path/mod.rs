@@ -105,6 +105,8 @@ pub struct PathWorkspace {
     coupling: Vec<Vec<(usize, f64)>>,
     /// The coordinates that a coupler involves (their coupling vectors have several entries).
     coupled: Vec<usize>,
+    /// [`Muscles::compute_for`]: the coordinates whose generalized forces are needed.
+    mask: Vec<bool>,
     path: path::PathScratch,
 }
 
@@ -146,6 +148,41 @@ impl Muscles {
         qd: &[f64],
         ws: &mut PathWorkspace,
     ) -> Result<(), multibody::MultibodyError> {
+        self.compute_with(model, q, qd, None, ws)
+    }
+
+    /// [`Self::compute`] with the moment arms about `coords` only (every other entry of
+    /// `moment_arm` is 0): the generalized forces of the other coordinates are not formed,
+    /// except of those moving at a non-zero speed, which the lengthening speed needs. Lengths,
+    /// the moment arms about `coords` and the speeds are those of [`Self::compute`], bit for
+    /// bit (a speed that is exactly zero may differ in the sign of the zero).
+    pub fn compute_for(
+        &self,
+        model: &OsimModel,
+        q: &[f64],
+        qd: &[f64],
+        coords: &[usize],
+        ws: &mut PathWorkspace,
+    ) -> Result<(), multibody::MultibodyError> {
+        let nq = model.tree.nq();
+        if let Some(&c) = coords.iter().find(|&&c| c >= nq) {
+            return Err(multibody::MultibodyError::Length {
+                what: "coordinate",
+                expected: nq,
+                got: c,
+            });
+        }
+        self.compute_with(model, q, qd, Some(coords), ws)
+    }
+
+    fn compute_with(
+        &self,
+        model: &OsimModel,
+        q: &[f64],
+        qd: &[f64],
+        coords: Option<&[usize]>,
+        ws: &mut PathWorkspace,
+    ) -> Result<(), multibody::MultibodyError> {
         let tree = &model.tree;
         let nq = tree.nq();
         check_vector("q", q, nq)?;
@@ -154,6 +191,7 @@ impl Muscles {
         kinematics::coupling_into(model, q, &mut ws.coupling);
         ws.coupled.clear();
         ws.coupled.extend((0..nq).filter(|&c| ws.coupling[c].len() > 1));
+        ws.select(coords, qd);
         let n = self.paths.len();
         ws.length.resize(n, 0.0);
         ws.speed.resize(n, 0.0);
@@ -163,13 +201,41 @@ impl Muscles {
             ws.length[m] = g.length;
             ws.speed[m] = -g.speed.iter().zip(qd).map(|(a, b)| a * b).sum::<f64>();
             let row = &mut ws.moment_arm[m * nq..(m + 1) * nq];
-            // A coordinate that no coupler involves moves alone: its moment arm is its force.
-            row.copy_from_slice(g.force);
-            for &c in &ws.coupled {
-                row[c] = ws.coupling[c].iter().map(|&(k, w)| w * g.force[k]).sum();
+            let coupled = |c: usize| ws.coupling[c].iter().map(|&(k, w)| w * g.force[k]).sum();
+            let Some(coords) = coords else {
+                // A coordinate that no coupler involves moves alone: its moment arm is its
+                // force.
+                row.copy_from_slice(g.force);
+                for &c in &ws.coupled {
+                    row[c] = coupled(c);
+                }
+                continue;
+            };
+            row.fill(0.0);
+            for &c in coords {
+                row[c] = if ws.coupling[c].len() > 1 { coupled(c) } else { g.force[c] };
             }
         }
         Ok(())
+    }
+}
+
+impl PathWorkspace {
+    /// Which generalized forces the paths form: all (None), or those of the coordinates
+    /// coupled to one of `coords` and of those with a non-zero speed.
+    fn select(&mut self, coords: Option<&[usize]>, qd: &[f64]) {
+        let Some(coords) = coords else {
+            self.kin.select(None);
+            return;
+        };
+        self.mask.clear();
+        self.mask.extend(qd.iter().map(|&v| v != 0.0));
+        for &c in coords {
+            for &(k, _) in &self.coupling[c] {
+                self.mask[k] = true;
+            }
+        }
+        self.kin.select(Some(&self.mask));
     }
 }
 
