@@ -77,7 +77,7 @@ impl Cylinder {
     ) -> (WrapAction, Option<WrapResult>) {
         let r = self.radius;
         let r2 = r * r;
-        if dist2_point_line(p1, P0, DN) < r2 || dist2_point_line(p2, P0, DN) < r2 {
+        if dist2_from_axis(p1) < r2 || dist2_from_axis(p2) < r2 {
             return (WrapAction::InsideRadius, None);
         }
         let half = 0.5 * self.length;
@@ -310,7 +310,7 @@ fn adjust_tangent_point(p: V3, r: &mut V3, w: V3) -> bool {
     let rp = if pr_mag >= f64::EPSILON { -pr } else { V3::zeros() };
     let pa = *r + DN * (rp.dot(&DN) * pr_mag);
     let wa = *r + DN * (rw.dot(&DN) * rw_mag);
-    let target = intersect_lines(p, w, pa, wa).map_or(V3::repeat(f64::NAN), |(_, _, b, _)| b);
+    let target = nearest_on_second_line(p, w, pa, wa).unwrap_or(V3::repeat(f64::NAN));
     *r += (target - *r) * 1.5;
     true
 }
@@ -330,11 +330,11 @@ fn unit(v: V3) -> V3 {
     v / v.norm()
 }
 
-/// Squared distance of `p` from the line through `at` along `dir`.
-fn dist2_point_line(p: V3, at: V3, dir: V3) -> f64 {
-    let d = at - p;
-    let n = unit(dir);
-    (d - n * d.dot(&n)).norm_squared()
+/// Squared distance of `p` from the cylinder's axis (OpenSim's distance from the line through
+/// `P0` along `DN`, whose unit vector is `DN` itself: dividing by its norm 1 changes no bit).
+fn dist2_from_axis(p: V3) -> f64 {
+    let d = P0 - p;
+    (d - DN * d.dot(&DN)).norm_squared()
 }
 
 /// The point of the line through `at` along `dir` nearest to `p`, and its parameter along
@@ -350,18 +350,47 @@ fn closest_point_on_line(p: V3, at: V3, dir: V3) -> (V3, f64) {
 /// The mutually nearest points of lines p1–p2 and p3–p4 and their parameters (fractions of
 /// p1→p2 and p3→p4), or None for parallel lines (`WrapMath::IntersectLines`).
 fn intersect_lines(p1: V3, p2: V3, p3: V3, p4: V3) -> Option<(V3, f64, V3, f64)> {
-    let (vec1, mag1) = normalize_or_zero(p2 - p1);
-    let (vec2, mag2) = normalize_or_zero(p4 - p3);
-    let cross = vec1.cross(&vec2);
-    let denom = cross.norm_squared();
-    if denom.abs() <= ROUNDOFF_ERROR {
-        return None;
+    let l = LinePair::new(p1, p2, p3, p4)?;
+    let t = det(p3 - p1, l.vec1, l.cross) / l.denom;
+    let s = det(p3 - p1, l.vec2, l.cross) / l.denom;
+    Some((p1 + l.vec1 * s, s / l.mag1, p3 + l.vec2 * t, t / l.mag2))
+}
+
+/// The point of line p3–p4 nearest to line p1–p2: the third result of [`intersect_lines`],
+/// bit for bit, without computing the others.
+fn nearest_on_second_line(p1: V3, p2: V3, p3: V3, p4: V3) -> Option<V3> {
+    let l = LinePair::new(p1, p2, p3, p4)?;
+    let t = det(p3 - p1, l.vec1, l.cross) / l.denom;
+    Some(p3 + l.vec2 * t)
+}
+
+/// The determinant of the matrix with rows a, b, c, expanded along a as SimTK's det().
+fn det(a: V3, b: V3, c: V3) -> f64 {
+    a.dot(&b.cross(&c))
+}
+
+/// What `WrapMath::IntersectLines` computes of two lines before their nearest points: unit
+/// directions, lengths, their cross product and its squared norm (None: parallel lines).
+struct LinePair {
+    vec1: V3,
+    mag1: f64,
+    vec2: V3,
+    mag2: f64,
+    cross: V3,
+    denom: f64,
+}
+
+impl LinePair {
+    fn new(p1: V3, p2: V3, p3: V3, p4: V3) -> Option<LinePair> {
+        let (vec1, mag1) = normalize_or_zero(p2 - p1);
+        let (vec2, mag2) = normalize_or_zero(p4 - p3);
+        let cross = vec1.cross(&vec2);
+        let denom = cross.norm_squared();
+        if denom.abs() <= ROUNDOFF_ERROR {
+            return None;
+        }
+        Some(LinePair { vec1, mag1, vec2, mag2, cross, denom })
     }
-    // The determinant of the matrix with rows a, b, c, expanded along a as SimTK's det().
-    let det = |a: V3, b: V3, c: V3| a.dot(&b.cross(&c));
-    let t = det(p3 - p1, vec1, cross) / denom;
-    let s = det(p3 - p1, vec2, cross) / denom;
-    Some((p1 + vec1 * s, s / mag1, p3 + vec2 * t, t / mag2))
 }
 
 /// Where segment a–b meets the plane n·x + d = 0, within [`LINE_EPSILON`] of its ends.
