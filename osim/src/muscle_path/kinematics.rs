@@ -29,17 +29,23 @@ pub(crate) struct BodyKinematics {
 }
 
 /// A joint's transform and, into `columns`, its velocity for a unit speed of each coordinate
-/// it reads: one evaluation per coordinate (the transform does not depend on the speeds, so
-/// any of them gives it; a joint without coordinates is evaluated once for it).
+/// it reads that `keep` selects (zero for the others): one evaluation per coordinate kept (the
+/// transform does not depend on the speeds, so any of them gives it; a joint with no
+/// coordinate kept is evaluated once for it).
 fn joint_motion(
     joint: &multibody::Joint,
     q: &[f64],
     unit: &mut [f64],
     columns: &mut Vec<(V3, V3)>,
+    keep: impl Fn(usize) -> bool,
 ) -> (nalgebra::Matrix3<f64>, V3) {
     columns.clear();
     let mut transform = None;
     for &c in joint.coords() {
+        if !keep(c) {
+            columns.push((V3::zeros(), V3::zeros()));
+            continue;
+        }
         unit[c] = 1.0;
         let (rot, pos, w, v) = joint.motion(q, unit);
         unit[c] = 0.0;
@@ -53,8 +59,10 @@ fn joint_motion(
 }
 
 impl BodyKinematics {
-    /// Recomputes poses and Jacobians at `q` (parents come before children in the tree).
-    pub fn update(&mut self, tree: &Tree, q: &[f64]) {
+    /// Recomputes poses and Jacobians at `q` (parents come before children in the tree), the
+    /// Jacobians' columns of the coordinates whose `mask` entry is true only (None: all), and
+    /// restricts [`Self::columns`] to those.
+    pub fn update(&mut self, tree: &Tree, q: &[f64], mask: Option<&[bool]>) {
         let nq = tree.nq();
         let nb = tree.bodies().len();
         self.nq = nq;
@@ -65,9 +73,12 @@ impl BodyKinematics {
         self.unit.resize(nq, 0.0);
         if self.moving.len() != nb {
             self.moving = moving_coordinates(tree);
+            self.selected = None;
         }
+        self.select(mask);
         for (b, body) in tree.bodies().iter().enumerate() {
-            let (rot, pos) = joint_motion(&body.joint, q, &mut self.unit, &mut self.columns);
+            let keep = |c: usize| mask.is_none_or(|m| m[c]);
+            let (rot, pos) = joint_motion(&body.joint, q, &mut self.unit, &mut self.columns, keep);
             let parent_pose = match body.parent {
                 Parent::Ground => Pose::identity(),
                 Parent::Body(p) => self.pose[p],
@@ -76,7 +87,8 @@ impl BodyKinematics {
             let pose = f.compose(&Pose { rot, pos });
             if let Parent::Body(p) = body.parent {
                 let shift = pose.pos - parent_pose.pos;
-                for &c in &self.moving[p] {
+                let parent_columns = self.selected.as_ref().map_or(&self.moving[p], |s| &s[p]);
+                for &c in parent_columns {
                     let (w, v) = self.jac[p * nq + c];
                     self.jac[b * nq + c] = (w, v + w.cross(&shift));
                 }
@@ -98,9 +110,8 @@ impl BodyKinematics {
     }
 
     /// Restricts [`Self::columns`] to the coordinates whose `mask` entry is true (None: every
-    /// coordinate). Call after [`Self::update`]; the lists are rebuilt only when the mask
-    /// changes.
-    pub fn select(&mut self, mask: Option<&[bool]>) {
+    /// coordinate); the lists are rebuilt only when the mask changes.
+    fn select(&mut self, mask: Option<&[bool]>) {
         let Some(mask) = mask else {
             self.selected = None;
             return;

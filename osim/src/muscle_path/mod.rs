@@ -187,11 +187,12 @@ impl Muscles {
         let nq = tree.nq();
         check_vector("q", q, nq)?;
         check_vector("qd", qd, nq)?;
-        ws.kin.update(tree, q);
         kinematics::coupling_into(model, q, &mut ws.coupling);
         ws.coupled.clear();
         ws.coupled.extend((0..nq).filter(|&c| ws.coupling[c].len() > 1));
         ws.select(coords, qd);
+        let mask = coords.map(|_| ws.mask.as_slice());
+        ws.kin.update(tree, q, mask);
         let n = self.paths.len();
         ws.length.resize(n, 0.0);
         ws.speed.resize(n, 0.0);
@@ -221,13 +222,10 @@ impl Muscles {
 }
 
 impl PathWorkspace {
-    /// Which generalized forces the paths form: all (None), or those of the coordinates
-    /// coupled to one of `coords` and of those with a non-zero speed.
+    /// Into `mask` (with `coords` only): which generalized forces the paths form, those of
+    /// the coordinates coupled to one of `coords` and of those with a non-zero speed.
     fn select(&mut self, coords: Option<&[usize]>, qd: &[f64]) {
-        let Some(coords) = coords else {
-            self.kin.select(None);
-            return;
-        };
+        let Some(coords) = coords else { return };
         self.mask.clear();
         self.mask.extend(qd.iter().map(|&v| v != 0.0));
         for &c in coords {
@@ -235,7 +233,6 @@ impl PathWorkspace {
                 self.mask[k] = true;
             }
         }
-        self.kin.select(Some(&self.mask));
     }
 }
 
