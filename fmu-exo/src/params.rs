@@ -53,6 +53,13 @@ impl AttachedSegment {
 }
 
 impl Params {
+    /// True when a strap stiffness or damping is set and the coupling takes tau_int from the
+    /// human (every coupling but the rigid one): the straps' response acts inside the step.
+    pub fn straps_in_use(&self) -> bool {
+        let set = self.strap_stiffness.iter().chain(&self.strap_damping).any(|&x| x != 0.0);
+        set && self.coupling != COUPLING_RIGID
+    }
+
     /// The height of the hip axis above the ground.
     pub fn pelvis_height(&self) -> f64 {
         self.thigh_length + self.shank_length + self.ankle_height + self.pelvis_clearance
@@ -120,7 +127,7 @@ impl Params {
                 ));
             }
         }
-        if crate::strap::in_use(self) && self.engine != 0 {
+        if self.straps_in_use() && self.engine != 0 {
             return err(format!(
                 "strap_stiffness_* / strap_damping_* are set with {} = {}: the straps' \
                  response inside the step is solved implicitly by the native engine only \

@@ -182,7 +182,7 @@ impl Planar {
         let v = self.velocity7();
         let mass = with_human_mass(t.mass, m_h);
         let (mut sys, known) = self.smooth_system(m, t, &mass, tau, pelvis_force, dt);
-        if crate::strap::in_use(p) {
+        if p.straps_in_use() {
             add_straps(p, &mut sys, &v, dt);
         }
         let (q_half, y_half) = self.midpoint(dt);

@@ -19,21 +19,14 @@
 //! docs/benchmark.md); anchored on an extrapolation of the exoskeleton's own motion instead it
 //! did not stabilise the exchange.
 
-use crate::params::{Params, COUPLING_RIGID};
+use crate::params::Params;
 
 /// The exoskeleton's joint angles and velocities at the communication point.
 pub type Anchor = ([f64; 6], [f64; 6]);
 
-/// True when a strap stiffness or damping is set and the coupling takes tau_int from the human
-/// (every coupling but the rigid one).
-pub fn in_use(p: &Params) -> bool {
-    let set = p.strap_stiffness.iter().chain(&p.strap_damping).any(|&x| x != 0.0);
-    set && p.coupling != COUPLING_RIGID
-}
-
 /// The anchor of a step starting from (q, q̇), when the straps' response is in use.
 pub fn anchor(p: &Params, q: [f64; 6], qd: [f64; 6]) -> Option<Anchor> {
-    in_use(p).then_some((q, qd))
+    p.straps_in_use().then_some((q, qd))
 }
 
 /// Adds to `tau_int` (the torque on the human; the exoskeleton feels its negative) the straps'
