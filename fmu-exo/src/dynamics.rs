@@ -103,11 +103,18 @@ impl Kin {
 
     /// Columns of the linear (x, y) and angular Jacobians of a world point `p` fixed to `link`.
     pub fn jacobian(&self, link: usize, p: [f64; 2]) -> ([f64; NDOF], [f64; NDOF], [f64; NDOF]) {
+        self.jacobian_over(ANCESTORS[link], p)
+    }
+
+    /// [`Kin::jacobian`] for the link whose ancestor joints are `anc` (a fixed-size list in
+    /// [`terms`], so that the loop has a known length).
+    #[inline(always)]
+    fn jacobian_over(&self, anc: &[usize], p: [f64; 2]) -> ([f64; NDOF], [f64; NDOF], [f64; NDOF]) {
         let mut jx = [0.0; NDOF];
         let mut jy = [0.0; NDOF];
         let mut jw = [0.0; NDOF];
         jy[0] = 1.0;
-        for &j in ANCESTORS[link] {
+        for &j in anc {
             let o = self.origin[JOINT_CHILD[j]];
             let sg = AXIS_SIGN[j];
             jx[1 + j] = -sg * (p[1] - o[1]);
@@ -130,59 +137,99 @@ pub struct Terms {
     pub velocity: Vec7,
 }
 
+/// Link `L`'s ancestor joints ([`ANCESTORS`]) as an array of their count `N` (checked when
+/// the constants below are evaluated, at compile time).
+const fn ancestors<const N: usize>(link: usize) -> [usize; N] {
+    assert!(ANCESTORS[link].len() == N);
+    let mut a = [0; N];
+    let mut i = 0;
+    while i < N {
+        a[i] = ANCESTORS[link][i];
+        i += 1;
+    }
+    a
+}
+
+const ANC0: [usize; 0] = ancestors(0);
+const ANC1: [usize; 1] = ancestors(1);
+const ANC2: [usize; 2] = ancestors(2);
+const ANC3: [usize; 3] = ancestors(3);
+const ANC4: [usize; 1] = ancestors(4);
+const ANC5: [usize; 2] = ancestors(5);
+const ANC6: [usize; 3] = ancestors(6);
+
 /// Mass matrix, gravity and velocity-product terms at the poses `k` and joint velocities `qd`
-/// (rad/s).
+/// (rad/s). The links are visited in [`LINKS`] order, each with its ancestors as a constant
+/// array: every loop then has a known length and every index is a constant, with the same
+/// operations in the same order as a loop over [`ANCESTORS`].
 pub fn terms(k: &Kin, m: &Inertia, qd: &[f64; 6]) -> Terms {
-    let mut mass = Mat::zeros();
-    let mut gravity = Vec7::zeros();
-    let mut gravity_own = Vec7::zeros();
-    let mut velocity = Vec7::zeros();
-    let g = m.gravity;
-    for (l, anc) in ANCESTORS.iter().enumerate() {
-        let s = &m.segments[l];
-        let c = k.point(l, s.com);
-        let (jx, jy, jw) = k.jacobian(l, c);
-        // Velocity-product acceleration of the centre of mass: every segment vector of the
-        // chain turns at its absolute angular velocity ω, contributing −ω² r.
-        let mut acc = [0.0; 2];
-        let mut omega = 0.0;
-        for (i, &j) in anc.iter().enumerate() {
-            omega += AXIS_SIGN[j] * qd[j];
-            let from = k.origin[JOINT_CHILD[j]];
-            let end = match anc.get(i + 1) {
-                Some(&next) => k.origin[JOINT_CHILD[next]],
-                None => c,
-            };
-            acc[0] -= omega * omega * (end[0] - from[0]);
-            acc[1] -= omega * omega * (end[1] - from[1]);
-        }
-        // Only the slider and this link's ancestor joints move it.
-        let mut cols = [0usize; 4];
-        for (i, &j) in anc.iter().enumerate() {
-            cols[1 + i] = 1 + j;
-        }
-        let cols = &cols[..1 + anc.len()];
-        for &a in cols {
-            let (xa, ya, wa) = (s.mass * jx[a], s.mass * jy[a], s.inertia * jw[a]);
-            for &b in cols {
-                mass[(a, b)] += xa * jx[b] + ya * jy[b] + wa * jw[b];
-            }
-            gravity[a] -= g * ya;
-            velocity[a] -= xa * acc[0] + ya * acc[1];
-        }
-        // Own links: their centre of mass differs from the combined one when mass is attached.
-        let o = &m.own[l];
-        let co = k.point(l, o.com);
-        gravity_own[0] -= o.mass * g;
-        for &j in anc.iter() {
-            let from = k.origin[JOINT_CHILD[j]];
-            gravity_own[1 + j] -= o.mass * g * AXIS_SIGN[j] * (co[0] - from[0]);
-        }
-    }
+    let mut t = Terms {
+        mass: Mat::zeros(),
+        gravity: Vec7::zeros(),
+        gravity_own: Vec7::zeros(),
+        velocity: Vec7::zeros(),
+    };
+    add_link(&mut t, k, m, qd, 0, &ANC0);
+    add_link(&mut t, k, m, qd, 1, &ANC1);
+    add_link(&mut t, k, m, qd, 2, &ANC2);
+    add_link(&mut t, k, m, qd, 3, &ANC3);
+    add_link(&mut t, k, m, qd, 4, &ANC4);
+    add_link(&mut t, k, m, qd, 5, &ANC5);
+    add_link(&mut t, k, m, qd, 6, &ANC6);
     for j in 0..6 {
-        mass[(1 + j, 1 + j)] += m.armature[j];
+        t.mass[(1 + j, 1 + j)] += m.armature[j];
     }
-    Terms { mass, gravity, gravity_own, velocity }
+    t
+}
+
+/// Adds link `l`'s share (its ancestor joints `anc`) to the terms.
+#[inline(always)]
+fn add_link<const N: usize>(
+    t: &mut Terms,
+    k: &Kin,
+    m: &Inertia,
+    qd: &[f64; 6],
+    l: usize,
+    anc: &[usize; N],
+) {
+    let g = m.gravity;
+    let s = &m.segments[l];
+    let c = k.point(l, s.com);
+    let (jx, jy, jw) = k.jacobian_over(anc, c);
+    // Velocity-product acceleration of the centre of mass: every segment vector of the
+    // chain turns at its absolute angular velocity ω, contributing −ω² r.
+    let mut acc = [0.0; 2];
+    let mut omega = 0.0;
+    for (i, &j) in anc.iter().enumerate() {
+        omega += AXIS_SIGN[j] * qd[j];
+        let from = k.origin[JOINT_CHILD[j]];
+        let end = match anc.get(i + 1) {
+            Some(&next) => k.origin[JOINT_CHILD[next]],
+            None => c,
+        };
+        acc[0] -= omega * omega * (end[0] - from[0]);
+        acc[1] -= omega * omega * (end[1] - from[1]);
+    }
+    // Only the slider and this link's ancestor joints move it: columns 0, then 1 + anc.
+    let col = |i: usize| if i == 0 { 0 } else { 1 + anc[i - 1] };
+    for ia in 0..=N {
+        let a = col(ia);
+        let (xa, ya, wa) = (s.mass * jx[a], s.mass * jy[a], s.inertia * jw[a]);
+        for ib in 0..=N {
+            let b = col(ib);
+            t.mass[(a, b)] += xa * jx[b] + ya * jy[b] + wa * jw[b];
+        }
+        t.gravity[a] -= g * ya;
+        t.velocity[a] -= xa * acc[0] + ya * acc[1];
+    }
+    // Own links: their centre of mass differs from the combined one when mass is attached.
+    let o = &m.own[l];
+    let co = k.point(l, o.com);
+    t.gravity_own[0] -= o.mass * g;
+    for &j in anc.iter() {
+        let from = k.origin[JOINT_CHILD[j]];
+        t.gravity_own[1 + j] -= o.mass * g * AXIS_SIGN[j] * (co[0] - from[0]);
+    }
 }
 
 /// Kinetic plus gravitational potential energy (zero at y = 0) of the moving links; the
@@ -202,4 +249,84 @@ pub fn energy(k: &Kin, m: &Inertia, v: &[f64; 6], vy: f64, slider: bool) -> f64 
         e += s.mass * m.gravity * c[1];
     }
     e
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// [`terms`] as first written, a loop over [`ANCESTORS`]: the specification the unrolled
+    /// form must reproduce bit for bit.
+    fn terms_loop(k: &Kin, m: &Inertia, qd: &[f64; 6]) -> Terms {
+        let (mut mass, mut gravity) = (Mat::zeros(), Vec7::zeros());
+        let (mut gravity_own, mut velocity) = (Vec7::zeros(), Vec7::zeros());
+        let g = m.gravity;
+        for (l, anc) in ANCESTORS.iter().enumerate() {
+            let s = &m.segments[l];
+            let c = k.point(l, s.com);
+            let (jx, jy, jw) = k.jacobian(l, c);
+            let (mut acc, mut omega) = ([0.0; 2], 0.0);
+            for (i, &j) in anc.iter().enumerate() {
+                omega += AXIS_SIGN[j] * qd[j];
+                let from = k.origin[JOINT_CHILD[j]];
+                let end = anc.get(i + 1).map_or(c, |&next| k.origin[JOINT_CHILD[next]]);
+                acc[0] -= omega * omega * (end[0] - from[0]);
+                acc[1] -= omega * omega * (end[1] - from[1]);
+            }
+            let mut cols = [0usize; 4];
+            for (i, &j) in anc.iter().enumerate() {
+                cols[1 + i] = 1 + j;
+            }
+            let cols = &cols[..1 + anc.len()];
+            for &a in cols {
+                let (xa, ya, wa) = (s.mass * jx[a], s.mass * jy[a], s.inertia * jw[a]);
+                for &b in cols {
+                    mass[(a, b)] += xa * jx[b] + ya * jy[b] + wa * jw[b];
+                }
+                gravity[a] -= g * ya;
+                velocity[a] -= xa * acc[0] + ya * acc[1];
+            }
+            let o = &m.own[l];
+            let co = k.point(l, o.com);
+            gravity_own[0] -= o.mass * g;
+            for &j in anc.iter() {
+                let from = k.origin[JOINT_CHILD[j]];
+                gravity_own[1 + j] -= o.mass * g * AXIS_SIGN[j] * (co[0] - from[0]);
+            }
+        }
+        for j in 0..6 {
+            mass[(1 + j, 1 + j)] += m.armature[j];
+        }
+        Terms { mass, gravity, gravity_own, velocity }
+    }
+
+    fn bits(t: &Terms) -> Vec<u64> {
+        let all = t.mass.iter().chain(&t.gravity).chain(&t.gravity_own).chain(&t.velocity);
+        all.map(|v| v.to_bits()).collect()
+    }
+
+    #[test]
+    fn the_unrolled_terms_are_the_loop_form_bit_for_bit() {
+        assert_eq!(ANC6, [3, 4, 5]);
+        let mut s = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let spec = crate::variables::spec();
+        let p = Params::from_values(&fmi2_export::Values::from_spec(spec)).unwrap();
+        for case in 0..2_000 {
+            let mut m = Inertia::new(&p);
+            for seg in m.segments.iter_mut().chain(m.own.iter_mut()) {
+                seg.mass *= 1.0 + next();
+                seg.com = [seg.com[0] + 0.1 * next(), seg.com[1] + 0.1 * next()];
+            }
+            let q: [f64; 6] = std::array::from_fn(|_| 3.0 * next());
+            let qd: [f64; 6] = std::array::from_fn(|_| 20.0 * next());
+            let k = Kin::planar(&p, &q, 0.9 + next());
+            assert_eq!(bits(&terms(&k, &m, &qd)), bits(&terms_loop(&k, &m, &qd)), "case {case}");
+        }
+    }
 }
