@@ -41,8 +41,15 @@
 //! - `kind` is `parameter`, `calculated_parameter`, `input`, `output`, `local`, or `group` for a
 //!   field whose type is a declared struct (its own fields carry their kinds).
 //! - the keys are the methods of [`Decl`]: `name`, `description`, `unit`, `min`, `max`,
-//!   `range`, `enumeration`, `variability`, `initial`, `per`, `prefix`, `start` and, for a
-//!   family, `starts` (the start of element `i`).
+//!   `range`, `enumeration`, `variability`, `initial`, `per`, `prefix`, `start`, for a
+//!   family `starts` (the start of element `i`), and for an output `depends_on` (the inputs
+//!   it depends on directly, its `<ModelStructure>` dependencies) and
+//!   `initially_depends_on_all`.
+//!
+//! An output's dependencies are value references of inputs declared before it, usually in
+//! another struct: a struct names what its keys refer to as a context,
+//! `struct Outs => OutVrs (inputs: InputVrs) { ... }`, and is declared with
+//! `Outs::declare_all(&mut b, &input_vrs)`; its keys then say `depends_on: inputs.u`.
 //!
 //! Names: a variable is named `<prefixes><name>` followed by `_<key>` for every family key in
 //! its scope, outer to inner (`name` defaults to the field's name), unless `name` holds a
@@ -128,6 +135,8 @@ pub struct Attrs {
     initial: Option<Initial>,
     keys: Option<Vec<Key>>,
     prefix: String,
+    depends_on: Vec<Vr>,
+    initial_depends_on_all: bool,
 }
 
 impl Attrs {
@@ -201,6 +210,9 @@ impl<T> Decl<T> {
         initial(i: Initial) => attrs.initial = Some(i);
         /// Put before the name of every variable in the field (a group's members, for example).
         prefix(p: &str) => attrs.prefix = p.to_string();
+        /// At initialization the output depends on every known (every exact parameter and
+        /// every input): its `<InitialUnknowns>` entry lists none, FMI 2.0's "depends on all".
+        initially_depends_on_all(all: bool) => attrs.initial_depends_on_all = all;
         /// The start value.
         start(v: T) => start = Some(v);
     }
@@ -211,6 +223,13 @@ impl<T> Decl<T> {
     /// A family's keys, one per element of the array.
     pub fn per(mut self, keys: impl IntoKeys) -> Self {
         self.attrs.keys = Some(keys.into_keys());
+        self
+    }
+    /// The inputs an output depends on directly (its direct feedthrough, the `Dependencies`
+    /// of its `<ModelStructure>` entry), as value references of inputs declared before it;
+    /// every member of a family gets the same list.
+    pub fn depends_on(mut self, inputs: impl AsRef<[Vr]>) -> Self {
+        self.attrs.depends_on = inputs.as_ref().to_vec();
         self
     }
 }
@@ -305,14 +324,24 @@ pub trait Declared: Sized {
     /// Its value references: a [`Vr`], an array of them, or the struct's value-reference
     /// struct.
     type Vrs: Clone + std::fmt::Debug;
+    /// What its declaration refers to besides its own fields: `()`, or for a struct declared
+    /// with a context (`struct Outs => OutVrs (ctx: Type)`), that type, typically the value
+    /// references of the inputs its outputs depend on.
+    type Context;
     /// Adds its rows to `b`, in order, starting at `start`, and returns their references.
-    fn declare(b: &mut SpecBuilder, attrs: &Attrs, scope: &Scope, start: &Self) -> Self::Vrs;
+    fn declare(
+        b: &mut SpecBuilder,
+        attrs: &Attrs,
+        scope: &Scope,
+        start: &Self,
+        context: &Self::Context,
+    ) -> Self::Vrs;
     /// Its value in `values`.
     fn read(values: &Values, vrs: &Self::Vrs) -> Self;
     /// Writes it into `values`.
     fn write(&self, values: &mut Values, vrs: &Self::Vrs);
     /// The start values the declaration gives (zero, false, empty where it gives none).
-    fn declared_start() -> Self;
+    fn declared_start(context: &Self::Context) -> Self;
     /// The first Real that is not finite: its value reference and value.
     fn first_non_finite(&self, vrs: &Self::Vrs) -> Option<(Vr, f64)>;
 }
@@ -348,6 +377,13 @@ fn declare_scalar(b: &mut SpecBuilder, attrs: &Attrs, scope: &Scope, start: Valu
     if let Some(i) = attrs.initial {
         v = v.initial(i);
     }
+    if !attrs.depends_on.is_empty() {
+        assert!(causality == Causality::Output, "{name}: only an output has `depends_on`");
+        v = v.depends_on(&attrs.depends_on);
+    }
+    if attrs.initial_depends_on_all {
+        v = v.initially_depends_on_all();
+    }
     v.vr()
 }
 
@@ -356,7 +392,14 @@ macro_rules! scalar {
     ($t:ty, $variant:ident, $zero:expr, $get:ident, $set:ident, $non_finite:expr) => {
         impl Declared for $t {
             type Vrs = Vr;
-            fn declare(b: &mut SpecBuilder, attrs: &Attrs, scope: &Scope, start: &Self) -> Vr {
+            type Context = ();
+            fn declare(
+                b: &mut SpecBuilder,
+                attrs: &Attrs,
+                scope: &Scope,
+                start: &Self,
+                _: &(),
+            ) -> Vr {
                 declare_scalar(b, attrs, scope, Value::$variant(*start))
             }
             fn read(values: &Values, vr: &Vr) -> Self {
@@ -365,7 +408,7 @@ macro_rules! scalar {
             fn write(&self, values: &mut Values, vr: &Vr) {
                 values.$set(*vr, *self)
             }
-            fn declared_start() -> Self {
+            fn declared_start(_: &()) -> Self {
                 $zero
             }
             fn first_non_finite(&self, vr: &Vr) -> Option<(Vr, f64)> {
@@ -382,7 +425,8 @@ scalar!(bool, Boolean, false, boolean, set_boolean, |_| None);
 
 impl Declared for String {
     type Vrs = Vr;
-    fn declare(b: &mut SpecBuilder, attrs: &Attrs, scope: &Scope, start: &Self) -> Vr {
+    type Context = ();
+    fn declare(b: &mut SpecBuilder, attrs: &Attrs, scope: &Scope, start: &Self, _: &()) -> Vr {
         declare_scalar(b, attrs, scope, Value::String(start.clone()))
     }
     fn read(values: &Values, vr: &Vr) -> Self {
@@ -391,7 +435,7 @@ impl Declared for String {
     fn write(&self, values: &mut Values, vr: &Vr) {
         values.set_string(*vr, self)
     }
-    fn declared_start() -> Self {
+    fn declared_start(_: &()) -> Self {
         String::new()
     }
     fn first_non_finite(&self, _: &Vr) -> Option<(Vr, f64)> {
@@ -399,10 +443,18 @@ impl Declared for String {
     }
 }
 
-/// A family: element `i` is declared in the scope of key `i` of `per`.
+/// A family: element `i` is declared in the scope of key `i` of `per`, with the family's
+/// context.
 impl<T: Declared, const N: usize> Declared for [T; N] {
     type Vrs = [T::Vrs; N];
-    fn declare(b: &mut SpecBuilder, attrs: &Attrs, scope: &Scope, start: &Self) -> Self::Vrs {
+    type Context = T::Context;
+    fn declare(
+        b: &mut SpecBuilder,
+        attrs: &Attrs,
+        scope: &Scope,
+        start: &Self,
+        context: &T::Context,
+    ) -> Self::Vrs {
         let keys = attrs.keys.as_ref().unwrap_or_else(|| {
             panic!("the family {} of {N} variables has no `per` list", attrs.name)
         });
@@ -414,7 +466,9 @@ impl<T: Declared, const N: usize> Declared for [T; N] {
             keys.len()
         );
         let inner = Attrs { keys: None, ..attrs.clone() };
-        std::array::from_fn(|i| T::declare(b, &inner, &scope.with_key(&keys[i]), &start[i]))
+        std::array::from_fn(|i| {
+            T::declare(b, &inner, &scope.with_key(&keys[i]), &start[i], context)
+        })
     }
     fn read(values: &Values, vrs: &Self::Vrs) -> Self {
         std::array::from_fn(|i| T::read(values, &vrs[i]))
@@ -424,8 +478,8 @@ impl<T: Declared, const N: usize> Declared for [T; N] {
             x.write(values, vr);
         }
     }
-    fn declared_start() -> Self {
-        std::array::from_fn(|_| T::declared_start())
+    fn declared_start(context: &T::Context) -> Self {
+        std::array::from_fn(|_| T::declared_start(context))
     }
     fn first_non_finite(&self, vrs: &Self::Vrs) -> Option<(Vr, f64)> {
         self.iter().zip(vrs).find_map(|(x, vr)| x.first_non_finite(vr))
@@ -455,9 +509,10 @@ pub fn check_finite<T: Declared>(value: &T, vrs: &T::Vrs, spec: &ModelSpec) -> M
 /// ```text
 /// declare! {
 ///     /// docs, derives
-///     pub struct Values => ValueReferences {
+///     pub struct Values => ValueReferences (context: Context) {
 ///         /// docs
 ///         pub field: Type = kind { key: value, ... },
+///         pub group_field: Group = group(expression) { key: value, ... },
 ///     }
 /// }
 /// ```
@@ -466,14 +521,21 @@ pub fn check_finite<T: Declared>(value: &T, vrs: &T::Vrs, spec: &ModelSpec) -> M
 /// field names) and `impl Declared for Values`, plus `Values::declare_all(&mut SpecBuilder)`
 /// (adds the rows in field order at the declared starts), `Values::read(&Values, &Vrs)` and
 /// `value.write(&mut Values, &Vrs)`.
+///
+/// The context `(name: Type)` is optional: with it, `declare_all` takes a `&Type` too, and the
+/// fields' keys may use `name` (a `&Type`), typically an output's
+/// `depends_on: name.q` on the value references of inputs declared before. A group field
+/// whose struct has a context is given it as `group(expression) { ... }`, the expression a
+/// `Type` evaluated where the enclosing struct's keys are.
 #[macro_export]
 macro_rules! declare {
     ($(
         $(#[$smeta:meta])*
-        $svis:vis struct $name:ident => $vrs:ident {
+        $svis:vis struct $name:ident => $vrs:ident $( ( $ctx:ident : $cty:ty ) )? {
             $(
                 $(#[$fmeta:meta])*
-                $fvis:vis $field:ident : $ty:ty = $kind:ident { $($key:ident : $val:expr),* $(,)? }
+                $fvis:vis $field:ident : $ty:ty = $kind:ident $( ( $fctx:expr ) )?
+                    { $($key:ident : $val:expr),* $(,)? }
             ),* $(,)?
         }
     )*) => {$(
@@ -493,19 +555,26 @@ macro_rules! declare {
 
         impl $crate::declare::Declared for $name {
             type Vrs = $vrs;
+            type Context = $crate::__declare_context_type!($($cty)?);
             fn declare(
                 b: &mut $crate::SpecBuilder,
                 attrs: &$crate::declare::Attrs,
                 scope: &$crate::declare::Scope,
                 start: &Self,
+                context: &Self::Context,
             ) -> $vrs {
+                $( let $ctx: &$cty = context; let _ = $ctx; )?
+                let _ = context;
                 let scope = scope.with_prefix(attrs.prefix_of_members());
                 $vrs { $(
                     $field: {
                         let d = $crate::declare::Decl::<$ty>::new(
                             $crate::declare::kind::$kind, stringify!($field)
                         ) $(.$key($val))*;
-                        <$ty as $crate::declare::Declared>::declare(b, &d.attrs, &scope, &start.$field)
+                        <$ty as $crate::declare::Declared>::declare(
+                            b, &d.attrs, &scope, &start.$field,
+                            $crate::__declare_context_ref!($($fctx)?),
+                        )
                     },
                 )* }
             }
@@ -517,13 +586,17 @@ macro_rules! declare {
             fn write(&self, values: &mut $crate::Values, vrs: &$vrs) {
                 $( $crate::declare::Declared::write(&self.$field, values, &vrs.$field); )*
             }
-            fn declared_start() -> Self {
+            fn declared_start(context: &Self::Context) -> Self {
+                $( let $ctx: &$cty = context; let _ = $ctx; )?
+                let _ = context;
                 $name { $(
                     $field: $crate::declare::Decl::<$ty>::new(
                         $crate::declare::kind::$kind, stringify!($field)
                     ) $(.$key($val))*
                     .start
-                    .unwrap_or_else(<$ty as $crate::declare::Declared>::declared_start),
+                    .unwrap_or_else(|| <$ty as $crate::declare::Declared>::declared_start(
+                        $crate::__declare_context_ref!($($fctx)?),
+                    )),
                 )* }
             }
             fn first_non_finite(&self, vrs: &$vrs) -> Option<($crate::Vr, f64)> {
@@ -537,11 +610,12 @@ macro_rules! declare {
             /// Adds every field's variables to the table, in field order, at their declared
             /// start values; returns their value references.
             #[allow(dead_code)]
-            $svis fn declare_all(b: &mut $crate::SpecBuilder) -> $vrs {
-                let start = <Self as $crate::declare::Declared>::declared_start();
+            $svis fn declare_all(b: &mut $crate::SpecBuilder $(, $ctx: &$cty)?) -> $vrs {
+                let context = $crate::__declare_context_ref!($(*$ctx)?);
+                let start = <Self as $crate::declare::Declared>::declared_start(context);
                 let attrs = $crate::declare::Attrs::default();
                 let scope = $crate::declare::Scope::default();
-                <Self as $crate::declare::Declared>::declare(b, &attrs, &scope, &start)
+                <Self as $crate::declare::Declared>::declare(b, &attrs, &scope, &start, context)
             }
             /// Every field's value as `values` holds it.
             #[allow(dead_code)]
@@ -555,4 +629,28 @@ macro_rules! declare {
             }
         }
     )*};
+}
+
+/// The context type of a declared struct: the one it names, `()` without one.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __declare_context_type {
+    () => {
+        ()
+    };
+    ($t:ty) => {
+        $t
+    };
+}
+
+/// A field's context: a reference to the expression it is given, `&()` without one.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __declare_context_ref {
+    () => {
+        &()
+    };
+    ($e:expr) => {
+        &$e
+    };
 }

@@ -148,7 +148,7 @@ fn the_typed_read_gives_the_values_the_table_holds() {
     let (spec, p, _) = build();
     let mut values = Values::from_spec(&spec);
     let start = Params::read(&values, &p);
-    assert_eq!(start, <Params as Declared>::declared_start());
+    assert_eq!(start, <Params as Declared>::declared_start(&()));
     assert_eq!(start.segs[1], Seg { mass: 3.0, lo: -1.0 });
     values.set_real(p.kp[1], 7.5);
     values.set_real(p.segs[0].lo, 0.25);
@@ -225,4 +225,111 @@ fn a_family_needs_one_key_per_member() {
 #[should_panic(expected = "the family x of 2 variables has no `per` list")]
 fn a_family_needs_its_keys() {
     Unkeyed::declare_all(&mut SpecBuilder::new(common::info("t")));
+}
+
+fmi2_export::declare! {
+    /// Inputs that outputs elsewhere depend on.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Ins => InVrs {
+        pub u: [f64; 2] = input { per: SIDES, unit: "rad", description: "input at {0}" },
+        pub flag: bool = input { description: "a switch" },
+    }
+
+    /// One leg's outputs, declared in the context of the inputs.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Leg => LegVrs (ins: InVrs) {
+        pub y: f64 = output { description: "{0}: y", depends_on: ins.u },
+    }
+
+    /// Outputs that depend on the inputs: direct feedthrough declared with the outputs.
+    #[derive(Clone, Debug, PartialEq)]
+    pub struct Feed => FeedVrs (ins: InVrs) {
+        pub all: [f64; 2] = output { per: SIDES, description: "{0}: all", unit: "N.m",
+                                     depends_on: [ins.u[0], ins.u[1], ins.flag] },
+        pub one: f64 = output { description: "one", depends_on: [ins.u[1]],
+                                initially_depends_on_all: true },
+        pub none: f64 = output { description: "none" },
+        pub legs: [Leg; 2] = group(*ins) { per: SIDES, prefix: "leg_" },
+        pub gain: f64 = parameter { description: "a parameter in the same struct", start: 2.0 },
+    }
+}
+
+/// The same table as `Ins` and `Feed`, written row by row with the builder.
+fn feed_by_hand() -> ModelSpec {
+    let mut b = SpecBuilder::new(common::info("t"));
+    let r = Value::Real(0.0);
+    let u = SIDES
+        .map(|s| b.input(&format!("u_{s}"), r.clone(), &format!("input at {s}")).unit("rad").vr());
+    let flag = b.input("flag", Value::Boolean(false), "a switch").vr();
+    for s in SIDES {
+        b.output(&format!("all_{s}"), r.clone(), &format!("{s}: all"))
+            .unit("N.m")
+            .depends_on(&[u[0], u[1], flag]);
+    }
+    b.output("one", r.clone(), "one").depends_on(&[u[1]]).initially_depends_on_all();
+    b.output("none", r.clone(), "none");
+    for s in SIDES {
+        b.output(&format!("leg_y_{s}"), r.clone(), &format!("{s}: y")).depends_on(&u);
+    }
+    b.parameter("gain", Value::Real(2.0), "a parameter in the same struct");
+    b.build()
+}
+
+fn feed() -> (ModelSpec, InVrs, FeedVrs) {
+    let mut b = SpecBuilder::new(common::info("t"));
+    let ins = Ins::declare_all(&mut b);
+    let feed = Feed::declare_all(&mut b, &ins);
+    (b.build(), ins, feed)
+}
+
+#[test]
+fn an_output_depends_on_the_inputs_its_declaration_names() {
+    let (spec, ins, f) = feed();
+    let deps = |vr| &spec.var(vr).unwrap().depends_on;
+    assert_eq!(deps(f.all[1]), &vec![ins.u[0], ins.u[1], ins.flag]);
+    assert_eq!(deps(f.one), &vec![ins.u[1]]);
+    assert!(deps(f.none).is_empty());
+    assert_eq!(deps(f.legs[0].y), &ins.u.to_vec(), "a group is given its context");
+    assert!(spec.var(f.one).unwrap().initial_depends_on_all);
+    assert!(!spec.var(f.all[0]).unwrap().initial_depends_on_all);
+    assert_eq!(spec.var(f.legs[1].y).unwrap().name, "leg_y_l");
+    let start = <Feed as Declared>::declared_start(&ins);
+    assert_eq!((start.gain, start.legs), (2.0, [Leg { y: 0.0 }; 2]));
+}
+
+#[test]
+fn a_declared_table_describes_the_model_as_the_builder_does() {
+    let (declared, _, _) = feed();
+    let by_hand = feed_by_hand();
+    let xml = fmi2_export::xml::model_description_xml(&declared);
+    assert_eq!(xml, fmi2_export::xml::model_description_xml(&by_hand));
+    assert_eq!(declared.guid, by_hand.guid);
+    assert!(xml.contains("<Unknown index=\"4\" dependencies=\"1 2 3\""), "{xml}");
+}
+
+fmi2_export::declare! {
+    struct NotAnOutput => NotAnOutputVrs (ins: InVrs) {
+        p: f64 = parameter { depends_on: ins.u },
+    }
+    struct OnAnOutput => OnAnOutputVrs (outs: FeedVrs) {
+        y: f64 = output { depends_on: [outs.none] },
+    }
+}
+
+#[test]
+#[should_panic(expected = "p: only an output has `depends_on`")]
+fn only_an_output_depends_on_inputs() {
+    let mut b = SpecBuilder::new(common::info("t"));
+    let ins = Ins::declare_all(&mut b);
+    NotAnOutput::declare_all(&mut b, &ins);
+}
+
+#[test]
+#[should_panic(expected = "y depends on none, which is not an input")]
+fn an_output_depends_on_inputs_only() {
+    let mut b = SpecBuilder::new(common::info("t"));
+    let ins = Ins::declare_all(&mut b);
+    let outs = Feed::declare_all(&mut b, &ins);
+    OnAnOutput::declare_all(&mut b, &outs);
+    b.build();
 }
