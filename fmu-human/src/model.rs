@@ -13,8 +13,8 @@ use crate::muscle_layer::{Mode, MuscleLayer};
 use crate::osim;
 use crate::state::JointState;
 use crate::variables::{
-    self, model_file, CuffOutputs, CuffParams, Kinematics, ModelParams, OwnState, Segments,
-    TorqueInputs, NJ,
+    self, model_file, ActiveOut, CuffOutputs, CuffParams, Kinematics, ModelParams, OwnState,
+    Segments, TorqueInputs, NJ,
 };
 
 /// The parameters an engine is built from.
@@ -152,16 +152,14 @@ fn built(engine: &mut Option<(Params, Engine)>) -> ModelResult<&mut Engine> {
 
 /// Writes the active human's outputs.
 fn write_active(values: &mut Values, out: &ActiveOutputs) {
-    let a = &variables::vars().active_out;
-    for j in 0..NJ {
-        values.set_real(a.tau_cns[j], out.tau_cns[j]);
-        values.set_real(a.intent_q[j], out.intent_q[j]);
-    }
-    for s in 0..crate::active::LEGS {
-        values.set_real(a.intent_phase[s], out.theta[s]);
-        values.set_real(a.intent_rate[s], out.rate[s]);
-        values.set_real(a.sensed_phase[s], out.sensed[s]);
-    }
+    let declared = ActiveOut {
+        tau_cns: out.tau_cns,
+        intent_q: out.intent_q,
+        intent_phase: out.theta,
+        intent_rate: out.rate,
+        sensed_phase: out.sensed,
+    };
+    declared.write(values, &variables::vars().active_out);
 }
 
 /// Writes the straps' outputs.

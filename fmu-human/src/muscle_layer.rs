@@ -17,7 +17,7 @@ use fmi2_export::{Log, ModelError, ModelResult, Values};
 use serde::{Deserialize, Serialize};
 
 use crate::engine::Engine;
-use crate::muscle_vars::{MuscleVars, MUSCLES, PER_MUSCLE};
+use crate::muscle_vars::{MuscleVrs, MUSCLES};
 use crate::osim::{self, MuscleOptions, PathWorkspace};
 use crate::variables::model_file;
 use crate::variables::{self, NJ};
@@ -161,7 +161,7 @@ impl MuscleLayer {
 
     fn assemble(
         values: &Values,
-        v: &MuscleVars,
+        v: &MuscleVrs,
         engine: &Engine,
         mode: Mode,
         paths: osim::Muscles,
@@ -472,13 +472,12 @@ impl MuscleLayer {
 
 /// A per-muscle parameter set away from its default for a muscle the model does not have is
 /// an error naming it (it would otherwise be ignored without a word).
-fn check_unused_impairment(values: &Values, v: &MuscleVars, slot: &[Option<usize>]) -> ModelResult {
+fn check_unused_impairment(values: &Values, v: &MuscleVrs, slot: &[Option<usize>]) -> ModelResult {
     for (k, name) in MUSCLES.iter().enumerate().filter(|(k, _)| !slot.contains(&Some(*k))) {
-        let set = v.impairment(values, Some(k));
-        if let Some(f) = (0..PER_MUSCLE.len()).find(|&f| set[f] != PER_MUSCLE[f].default) {
+        if let Some(vr) = v.set_impairment(values, k) {
             return Err(error(format!(
-                "{}_{name} is set, but the model has no muscle {name} (or it was left out)",
-                PER_MUSCLE[f].name
+                "{} is set, but the model has no muscle {name} (or it was left out)",
+                variables::name(vr)
             )));
         }
     }

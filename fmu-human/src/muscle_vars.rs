@@ -3,7 +3,7 @@
 //! Rajagopal2016 model ([`MUSCLES`]), and the totals. Appended after the rest of the table, so
 //! the earlier variables keep their value references.
 
-use fmi2_export::{EnumItem, Enumeration, SpecBuilder, Value, Vr};
+use fmi2_export::{EnumItem, Enumeration, Values, Vr};
 
 // The default coordinates from the built-in model's list (as `variables::DEFAULT_COORDS`
 // is), so that this table does not import the one it is part of.
@@ -122,120 +122,125 @@ pub static MUSCLE_MODE: Enumeration = Enumeration {
     ],
 };
 
-/// Value references of the muscle layer; the per-muscle arrays are in [`MUSCLES`]' order.
-#[derive(Debug)]
-pub struct MuscleVars {
-    /// `muscles`: the layer's mode (enumeration).
-    pub mode: Vr,
-    /// `muscles_skip_unsupported` (Boolean).
-    pub skip_unsupported: Vr,
-    /// `strength_<m>`: max isometric force scale.
-    pub strength: Vec<Vr>,
-    /// `optimal_fiber_length_scale_<m>`.
-    pub optimal_fiber_length_scale: Vec<Vr>,
-    /// `activation_time_<m>` (s; 0: the file's).
-    pub activation_time: Vec<Vr>,
-    /// `deactivation_time_<m>` (s; 0: the file's).
-    pub deactivation_time: Vec<Vr>,
-    /// `spasticity_gain_<m>`: stretch-reflex gain.
-    pub spasticity_gain: Vec<Vr>,
-    /// `spasticity_threshold_<m>`: stretch-reflex threshold (normalized fibre velocity).
-    pub spasticity_threshold: Vec<Vr>,
-    /// `excitation_<m>`: input in [0, 1] (mode `emg`).
-    pub excitation: Vec<Vr>,
-    /// `activation_<m>` (output).
-    pub activation: Vec<Vr>,
-    /// `force_<m>`: tendon force (output, N).
-    pub force: Vec<Vr>,
-    /// `mtu_length_<m>`: path length (output, m).
-    pub mtu_length: Vec<Vr>,
-    /// `mtu_speed_<m>`: lengthening speed (output, m/s).
-    pub mtu_speed: Vec<Vr>,
-    /// `effort`: Σ a² (output).
-    pub effort: Vr,
-    /// `metabolic_rate`: Umberger 2010, whole body (output, W).
-    pub metabolic_rate: Vr,
-    /// `metabolic_rate_bhargava`: Bhargava 2004, whole body (output, W).
-    pub metabolic_rate_bhargava: Vr,
-    /// Per joint: the reserve on the coordinate it drives, named by the default coordinate.
-    pub reserve: [Vr; NJ],
+fmi2_export::declare! {
+    /// The muscle layer's variables (appended after the rest of the table); the per-muscle
+    /// families are in [`MUSCLES`]' order. The context is the inputs the outputs depend on
+    /// directly.
+    #[derive(Clone, Debug, PartialEq)]
+    pub struct Muscles => MuscleVrs (deps: Vec<Vr>) {
+        /// The layer's mode.
+        pub mode: i32 = parameter {
+            name: "muscles", enumeration: &MUSCLE_MODE,
+            description: "Muscle layer: 0 off; 1 static optimization of the person's own \
+                          torque tau_cns; 2 of the net joint torque of the motion; 3 EMG-driven \
+                          (excitation_<muscle> inputs)",
+        },
+        /// Leave out what the layer does not support instead of refusing the model.
+        pub skip_unsupported: bool = parameter {
+            name: "muscles_skip_unsupported",
+            description: "true: a muscle of an unsupported class or path element is left out \
+                          (and listed in the log) instead of refused",
+        },
+        /// Max isometric force scale.
+        pub strength: [f64; NM] = parameter {
+            per: MUSCLES, starts: |_| 1.0, unit: "1", range: (1e-3, 10.0),
+            description: "{0}: scale of the max isometric force (muscle weakness below 1)",
+        },
+        /// Optimal fibre length scale.
+        pub optimal_fiber_length_scale: [f64; NM] = parameter {
+            per: MUSCLES, starts: |_| 1.0, unit: "1", range: (0.2, 5.0),
+            description: "{0}: scale of the optimal fibre length (altered force-length \
+                          relationship)",
+        },
+        /// Activation time constant (s; 0: the file's).
+        pub activation_time: [f64; NM] = parameter {
+            per: MUSCLES, unit: "s", range: (0.0, 1.0),
+            description: "{0}: activation time constant (muscles = 3); 0: the muscle's own from \
+                          the model file",
+        },
+        /// Deactivation time constant (s; 0: the file's).
+        pub deactivation_time: [f64; NM] = parameter {
+            per: MUSCLES, unit: "s", range: (0.0, 2.0),
+            description: "{0}: deactivation time constant (muscles = 3); 0: the muscle's own \
+                          from the model file",
+        },
+        /// Stretch-reflex gain.
+        pub spasticity_gain: [f64; NM] = parameter {
+            per: MUSCLES, unit: "1", range: (0.0, 100.0),
+            description: "{0}: stretch-reflex gain: excitation added per max contraction \
+                          velocity of fibre lengthening above the threshold (muscles = 3 adds it \
+                          to the excitation; 1 and 2 raise the activation's lower bound to it)",
+        },
+        /// Stretch-reflex threshold (normalized fibre velocity).
+        pub spasticity_threshold: [f64; NM] = parameter {
+            per: MUSCLES, unit: "1", range: (0.0, 10.0),
+            description: "{0}: stretch-reflex threshold: normalized fibre lengthening velocity \
+                          (max contraction velocities) above which the reflex acts",
+        },
+        /// Excitation in [0, 1] (mode `emg`).
+        pub excitation: [f64; NM] = input {
+            per: MUSCLES, unit: "1", range: (0.0, 1.0),
+            description: "{0}: excitation (muscles = 3)",
+        },
+        /// Activation.
+        pub activation: [f64; NM] = output {
+            per: MUSCLES, unit: "1", depends_on: deps, initially_depends_on_all: true,
+            description: "{0}: activation (0 unless muscles >= 1)",
+        },
+        /// Tendon force (N).
+        pub force: [f64; NM] = output {
+            per: MUSCLES, unit: "N", depends_on: deps, initially_depends_on_all: true,
+            description: "{0}: tendon force as OpenSim's StaticOptimization counts it: activation \
+                          times the rigid-tendon active fibre force per activation along the \
+                          tendon (passive fibre force left out, in every mode) (0 unless muscles \
+                          >= 1)",
+        },
+        /// Path length (m).
+        pub mtu_length: [f64; NM] = output {
+            per: MUSCLES, unit: "m", depends_on: deps, initially_depends_on_all: true,
+            description: "{0}: musculotendon (path) length, OpenSim's GeometryPath length (0 \
+                          unless muscles >= 1)",
+        },
+        /// Lengthening speed (m/s).
+        pub mtu_speed: [f64; NM] = output {
+            per: MUSCLES, unit: "m/s", depends_on: deps, initially_depends_on_all: true,
+            description: "{0}: musculotendon lengthening speed (0 unless muscles >= 1)",
+        },
+        /// Σ a² over every muscle of the model.
+        pub effort: f64 = output {
+            unit: "1", depends_on: deps, initially_depends_on_all: true,
+            description: "Sum of the squared activations of every muscle of the model (0 unless \
+                          muscles >= 1)",
+        },
+        /// Whole-body metabolic rate, Umberger 2010 (W).
+        pub metabolic_rate: f64 = output {
+            unit: "W", depends_on: deps, initially_depends_on_all: true,
+            description: "Whole-body metabolic rate, Umberger 2010 (OpenSim's probe with its \
+                          defaults, basal rate included) (0 unless muscles >= 1)",
+        },
+        /// Whole-body metabolic rate, Bhargava 2004 (W).
+        pub metabolic_rate_bhargava: f64 = output {
+            unit: "W", depends_on: deps, initially_depends_on_all: true,
+            description: "Whole-body metabolic rate, Bhargava 2004 (OpenSim's probe with its \
+                          defaults, basal rate included) (0 unless muscles >= 1)",
+        },
+        /// Per joint: the reserve on the coordinate it drives, named by the default coordinate
+        /// (N·m).
+        pub reserve: [f64; NJ] = output {
+            per: DEFAULT_COORDS, unit: "N.m", depends_on: deps, initially_depends_on_all: true,
+            description: "Reserve torque (optimal force 1 N.m) on the coordinate the joint of \
+                          default coordinate {0} drives, in the coordinate's sense (0 unless \
+                          muscles >= 1)",
+        },
+    }
 }
 
-/// One per-muscle parameter family, declared once: `<name>_<muscle>` for every muscle.
-pub(crate) struct PerMuscle {
-    pub(crate) name: &'static str,
-    pub(crate) default: f64,
-    unit: &'static str,
-    range: (f64, f64),
-    desc: &'static str,
-}
+/// The number of per-muscle parameter families ([`MuscleVrs::impairment`]'s order).
+const IMPAIRMENTS: usize = 6;
 
-/// The per-muscle parameters, in the order of [`MuscleVars`]' parameter arrays.
-pub(crate) const PER_MUSCLE: [PerMuscle; 6] = [
-    PerMuscle {
-        name: "strength",
-        default: 1.0,
-        unit: "1",
-        range: (1e-3, 10.0),
-        desc: "scale of the max isometric force (muscle weakness below 1)",
-    },
-    PerMuscle {
-        name: "optimal_fiber_length_scale",
-        default: 1.0,
-        unit: "1",
-        range: (0.2, 5.0),
-        desc: "scale of the optimal fibre length (altered force-length relationship)",
-    },
-    PerMuscle {
-        name: "activation_time",
-        default: 0.0,
-        unit: "s",
-        range: (0.0, 1.0),
-        desc: "activation time constant (muscles = 3); 0: the muscle's own from the model file",
-    },
-    PerMuscle {
-        name: "deactivation_time",
-        default: 0.0,
-        unit: "s",
-        range: (0.0, 2.0),
-        desc: "deactivation time constant (muscles = 3); 0: the muscle's own from the model file",
-    },
-    PerMuscle {
-        name: "spasticity_gain",
-        default: 0.0,
-        unit: "1",
-        range: (0.0, 100.0),
-        desc: "stretch-reflex gain: excitation added per max contraction velocity of fibre \
-               lengthening above the threshold (muscles = 3 adds it to the excitation; 1 and 2 \
-               raise the activation's lower bound to it)",
-    },
-    PerMuscle {
-        name: "spasticity_threshold",
-        default: 0.0,
-        unit: "1",
-        range: (0.0, 10.0),
-        desc: "stretch-reflex threshold: normalized fibre lengthening velocity (max contraction \
-               velocities) above which the reflex acts",
-    },
-];
-
-/// The per-muscle outputs: (name, unit, description).
-const PER_MUSCLE_OUT: [(&str, &str, &str); 4] = [
-    ("activation", "1", "activation"),
-    (
-        "force",
-        "N",
-        "tendon force as OpenSim's StaticOptimization counts it: activation times the \
-         rigid-tendon active fibre force per activation along the tendon (passive fibre force \
-         left out, in every mode)",
-    ),
-    ("mtu_length", "m", "musculotendon (path) length, OpenSim's GeometryPath length"),
-    ("mtu_speed", "m/s", "musculotendon lengthening speed"),
-];
-
-impl MuscleVars {
-    /// The per-muscle parameter families' value references, in [`PER_MUSCLE`]'s order.
-    fn parameters(&self) -> [&[Vr]; 6] {
+impl MuscleVrs {
+    /// The per-muscle parameter families' value references, in the order of the fields.
+    fn parameters(&self) -> [&[Vr; NM]; IMPAIRMENTS] {
         [
             &self.strength,
             &self.optimal_fiber_length_scale,
@@ -246,110 +251,25 @@ impl MuscleVars {
         ]
     }
 
-    /// Muscle slot `k`'s value of each per-muscle parameter, in [`PER_MUSCLE`]'s order (the
-    /// families' defaults for a muscle without variables, `None`).
-    pub(crate) fn impairment(&self, values: &fmi2_export::Values, k: Option<usize>) -> [f64; 6] {
-        let vrs = self.parameters();
-        std::array::from_fn(|f| k.map_or(PER_MUSCLE[f].default, |k| values.real(vrs[f][k])))
+    /// Muscle slot `k`'s value of each per-muscle parameter, in [`Self::parameters`]' order
+    /// (the families' declared starts for a muscle without variables, `None`).
+    pub(crate) fn impairment(&self, values: &Values, k: Option<usize>) -> [f64; IMPAIRMENTS] {
+        match k {
+            Some(k) => self.parameters().map(|vrs| values.real(vrs[k])),
+            None => self.defaults(),
+        }
     }
-}
 
-/// The muscle layer's variables (appended after the rest of the table). `deps` are the inputs
-/// the outputs depend on directly.
-pub fn muscle_table(b: &mut SpecBuilder, deps: &[Vr]) -> MuscleVars {
-    let mode = b
-        .parameter(
-            "muscles",
-            Value::Integer(0),
-            "Muscle layer: 0 off; 1 static optimization of the person's own torque tau_cns; 2 of \
-             the net joint torque of the motion; 3 EMG-driven (excitation_<muscle> inputs)",
-        )
-        .enumeration(&MUSCLE_MODE)
-        .vr();
-    let skip_unsupported = b
-        .parameter(
-            "muscles_skip_unsupported",
-            Value::Boolean(false),
-            "true: a muscle of an unsupported class or path element is left out (and listed in \
-             the log) instead of refused",
-        )
-        .vr();
-    let [strength, optimal_fiber_length_scale, activation_time, deactivation_time, spasticity_gain, spasticity_threshold] =
-        PER_MUSCLE.map(|p| per_muscle_parameter(b, &p));
-    let excitation = MUSCLES
-        .iter()
-        .map(|m| {
-            b.input(
-                &format!("excitation_{m}"),
-                Value::Real(0.0),
-                &format!("{m}: excitation (muscles = 3)"),
-            )
-            .unit("1")
-            .range(0.0, 1.0)
-            .vr()
-        })
-        .collect();
-    let [activation, force, mtu_length, mtu_speed] = PER_MUSCLE_OUT.map(|(name, unit, desc)| {
-        let out = |m: &&str| {
-            let desc = format!("{m}: {desc} (0 unless muscles >= 1)");
-            b.output(&format!("{name}_{m}"), Value::Real(0.0), &desc)
-                .unit(unit)
-                .depends_on(deps)
-                .initially_depends_on_all()
-                .vr()
-        };
-        MUSCLES.iter().map(out).collect::<Vec<Vr>>()
-    });
-    let mut total = |name: &str, unit: &str, desc: &str| {
-        b.output(name, Value::Real(0.0), &format!("{desc} (0 unless muscles >= 1)"))
-            .unit(unit)
-            .depends_on(deps)
-            .initially_depends_on_all()
-            .vr()
-    };
-    let effort =
-        total("effort", "1", "Sum of the squared activations of every muscle of the model");
-    let metabolic_rate = total(
-        "metabolic_rate",
-        "W",
-        "Whole-body metabolic rate, Umberger 2010 (OpenSim's probe with its defaults, basal rate included)",
-    );
-    let metabolic_rate_bhargava = total(
-        "metabolic_rate_bhargava",
-        "W",
-        "Whole-body metabolic rate, Bhargava 2004 (OpenSim's probe with its defaults, basal rate included)",
-    );
-    let reserve = DEFAULT_COORDS.map(|c| {
-        total(
-            &format!("reserve_{c}"),
-            "N.m",
-            &format!(
-                "Reserve torque (optimal force 1 N.m) on the coordinate the joint of default \
-                 coordinate {c} drives, in the coordinate's sense"
-            ),
-        )
-    });
-    #[rustfmt::skip]
-    let vars = MuscleVars {
-        mode, skip_unsupported, strength, optimal_fiber_length_scale, activation_time,
-        deactivation_time, spasticity_gain, spasticity_threshold, excitation, activation, force,
-        mtu_length, mtu_speed, effort, metabolic_rate, metabolic_rate_bhargava, reserve,
-    };
-    vars
-}
+    /// The families' declared starts (every member of a family starts alike).
+    fn defaults(&self) -> [f64; IMPAIRMENTS] {
+        let start = Values::from_spec(crate::variables::spec());
+        self.parameters().map(|vrs| start.real(vrs[0]))
+    }
 
-fn per_muscle_parameter(b: &mut SpecBuilder, p: &PerMuscle) -> Vec<Vr> {
-    MUSCLES
-        .iter()
-        .map(|m| {
-            b.parameter(
-                &format!("{}_{m}", p.name),
-                Value::Real(p.default),
-                &format!("{m}: {}", p.desc),
-            )
-            .unit(p.unit)
-            .range(p.range.0, p.range.1)
-            .vr()
-        })
-        .collect()
+    /// The first per-muscle parameter of muscle `k` set away from its declared start.
+    pub(crate) fn set_impairment(&self, values: &Values, k: usize) -> Option<Vr> {
+        let defaults = self.defaults();
+        let set = self.impairment(values, Some(k));
+        (0..IMPAIRMENTS).find(|&f| set[f] != defaults[f]).map(|f| self.parameters()[f][k])
+    }
 }

@@ -1,9 +1,7 @@
 //! The variable table of the human FMU: the single hand-written description of its interface.
 
-use fmi2_export::declare::Key;
-use fmi2_export::{
-    EnumItem, Enumeration, InternalStep, ModelInfo, ModelSpec, SpecBuilder, Value, Vr,
-};
+use fmi2_export::declare::{pairs, Key};
+use fmi2_export::{EnumItem, Enumeration, InternalStep, ModelInfo, ModelSpec, SpecBuilder, Vr};
 use serde::{Deserialize, Serialize};
 
 pub use exo_conventions::JOINTS;
@@ -41,13 +39,13 @@ pub struct Vars {
     /// The active human's parameters.
     pub active: ActiveParamVrs,
     /// The active human's outputs.
-    pub active_out: ActiveOutputVars,
+    pub active_out: ActiveOutputVrs,
     /// The human's own dynamics (`dynamics` ≥ 1).
     pub forward: ForwardVars,
     /// The adapting person.
     pub adapt: AdaptParamVrs,
     /// The muscle layer.
-    pub muscles: crate::muscle_vars::MuscleVars,
+    pub muscles: crate::muscle_vars::MuscleVrs,
 }
 
 /// Retention f of the stride-to-stride error-effort rule u_{i+1} = f u_i - g e_i (Emken et al.,
@@ -91,21 +89,6 @@ pub const CUFF_STIFFNESS_DEFAULT: f64 = 5e3;
 /// Default strap damping (N.s/m): exo-cosim's choice, critical damping 2 sqrt(K m) of a
 /// thigh-sized 4.5 kg mass on one default strap; see fmu-human/README.md.
 pub const CUFF_DAMPING_DEFAULT: f64 = 300.0;
-
-/// Value references of the active human's outputs.
-#[derive(Debug)]
-pub struct ActiveOutputVars {
-    /// `tau_cns_<j>`: the person's own joint torque (N·m).
-    pub tau_cns: [Vr; NJ],
-    /// `intent_q_<j>`: the intended joint angle (rad).
-    pub intent_q: [Vr; NJ],
-    /// `intent_phase_<r/l>`: intended phase per leg, unwrapped (rad).
-    pub intent_phase: [Vr; 2],
-    /// `intent_rate_<r/l>`: its rate, own frequency plus entrainment (rad/s).
-    pub intent_rate: [Vr; 2],
-    /// `sensed_phase_<r/l>`: the phase of the actual motion as the person senses it (rad).
-    pub sensed_phase: [Vr; 2],
-}
 
 /// The person's own stride frequency by default: the CPG's nominal 0.2 Hz.
 pub const INTENT_OMEGA_DEFAULT: f64 = 2.0 * std::f64::consts::PI * 0.2;
@@ -259,25 +242,6 @@ fn info() -> ModelInfo {
     }
 }
 
-/// The torque output, which depends on every kinematic input.
-fn torque_output(b: &mut SpecBuilder, kin: &KinematicVrs) -> [Vr; NJ] {
-    let all: Vec<Vr> = kin.q.iter().chain(&kin.qd).chain(&kin.qdd).copied().collect();
-    JOINTS.map(|j| {
-        b.output(
-            &format!("tau_int_{j}"),
-            Value::Real(0.0),
-            &format!(
-                "Torque the exoskeleton applies to the human at {j}: the inverse-dynamics \
-                 generalized force of the mapped coordinate (dynamics = 0); with dynamics = 1 the \
-                 torque tau_ext_{j} applied over the last communication step"
-            ),
-        )
-        .unit("N.m")
-        .depends_on(&all)
-        .vr()
-    })
-}
-
 /// `sign_<j>`: how a joint's angle counts on the model's coordinate.
 pub static SIGN: Enumeration = Enumeration {
     name: "human.Sign",
@@ -311,55 +275,20 @@ pub static DYNAMICS: Enumeration = Enumeration {
     ],
 };
 
-/// The within-leg mass-matrix outputs, upper triangle row by row, right leg then left.
-fn mass_matrix(b: &mut SpecBuilder, q: &[Vr; NJ]) -> Vec<(usize, usize, Vr)> {
-    let q_all = q.to_vec();
-    let mut mass_matrix = Vec::new();
-    for leg in [0, 3] {
-        for a in leg..leg + 3 {
-            for c in a..leg + 3 {
-                let vr = b
-                    .output(
-                        &format!("M_{}_{}", JOINTS[a], JOINTS[c]),
-                        Value::Real(0.0),
-                        &format!(
-                            "Human joint-space mass matrix entry ({}, {}) at q (0 unless \
-                             mass_matrix_outputs)",
-                            JOINTS[a], JOINTS[c]
-                        ),
-                    )
-                    .unit("kg.m2")
-                    .depends_on(&q_all)
-                    .vr();
-                mass_matrix.push((a, c, vr));
-            }
-        }
-    }
-    mass_matrix
-}
-
 /// The whole table, its parts added in the order that fixes the value references.
 fn build() -> (ModelSpec, Vars) {
     let mut b = SpecBuilder::new(info());
     let kin = Kinematics::declare_all(&mut b);
-    let tau_int = torque_output(&mut b, &kin);
+    let tau_int = TorqueOutput::declare_all(&mut b, &kin).tau_int;
     let model = ModelParams::declare_all(&mut b);
-    let mass_matrix = mass_matrix(&mut b, &kin.q);
+    let mass_matrix = MassMatrix::declare_all(&mut b, &kin).entries();
     let segments = Segments::declare_all(&mut b);
-    let q_qd: Vec<Vr> = kin.q.iter().chain(&kin.qd).copied().collect();
     let active = ActiveParams::declare_all(&mut b);
-    let active_out = active_outputs(&mut b, &q_qd);
+    let active_out = ActiveOut::declare_all(&mut b, &kin);
     let forward = forward_table(&mut b);
     let adapt = AdaptParams::declare_all(&mut b);
-    let deps: Vec<Vr> = kin
-        .q
-        .iter()
-        .chain(&kin.qd)
-        .chain(&kin.qdd)
-        .chain(&forward.torque.tau_ext)
-        .copied()
-        .collect();
-    let muscles = crate::muscle_vars::muscle_table(&mut b, &deps);
+    let deps = [kin.all(), forward.torque.tau_ext.to_vec()].concat();
+    let muscles = crate::muscle_vars::Muscles::declare_all(&mut b, &deps);
     #[rustfmt::skip]
     let vars = Vars {
         kin, tau_int, model, mass_matrix, segments, active, active_out, forward, adapt,
@@ -368,73 +297,13 @@ fn build() -> (ModelSpec, Vars) {
     (b.build(), vars)
 }
 
-fn active_outputs(b: &mut SpecBuilder, kin: &[Vr]) -> ActiveOutputVars {
-    let mut out = |name: String, unit: &str, desc: &str, deps: &[Vr]| {
-        b.output(&name, Value::Real(0.0), &format!("{desc} (0 unless active)"))
-            .unit(unit)
-            .depends_on(deps)
-            .vr()
-    };
-    let legs = ["r", "l"];
-    ActiveOutputVars {
-        tau_cns: JOINTS.map(|j| {
-            out(
-                format!("tau_cns_{j}"),
-                "N.m",
-                &format!("The person's own joint torque at {j}"),
-                kin,
-            )
-        }),
-        intent_q: JOINTS.map(|j| {
-            out(format!("intent_q_{j}"), "rad", &format!("The person's intended angle at {j}"), &[])
-        }),
-        intent_phase: legs.map(|s| {
-            out(
-                format!("intent_phase_{s}"),
-                "rad",
-                &format!("Intended phase of leg {s}, unwrapped"),
-                &[],
-            )
-        }),
-        intent_rate: legs.map(|s| {
-            out(
-                format!("intent_rate_{s}"),
-                "rad/s",
-                &format!("Rate of the intended phase of leg {s}: own frequency plus entrainment"),
-                kin,
-            )
-        }),
-        sensed_phase: legs.map(|s| {
-            out(
-                format!("sensed_phase_{s}"),
-                "rad",
-                &format!("Phase of the actual motion of leg {s} as the person senses it"),
-                kin,
-            )
-        }),
-    }
-}
-
 /// The human's own dynamics: the mode switch, its internal step, the applied torques and the
 /// joint state (appended, so the earlier table keeps its value references).
 fn forward_table(b: &mut SpecBuilder) -> ForwardVars {
-    let r = Value::Real;
     let params = ForwardParams::declare_all(b);
     let torque = TorqueInputs::declare_all(b);
     let state = OwnState::declare_all(b);
-    let qdd_h = JOINTS.map(|j| {
-        b.output(
-            &format!("qdd_h_{j}"),
-            r(0.0),
-            &format!(
-                "The human's joint angular acceleration at its state under the current tau_ext \
-                 at {j} (0 unless dynamics >= 1)"
-            ),
-        )
-        .unit("rad/s2")
-        .depends_on(&torque.tau_ext)
-        .vr()
-    });
+    let qdd_h = OwnAcceleration::declare_all(b, &torque).qdd_h;
     ForwardVars { params, torque, state, qdd_h, cuff: cuff_table(b) }
 }
 
@@ -460,6 +329,36 @@ pub fn name(vr: Vr) -> &'static str {
 /// The value references of the table, grouped for the model.
 pub fn vars() -> &'static Vars {
     &TABLE.get().1
+}
+
+/// Whether the mass-matrix entry (row joint `i`, column joint `k`) is an output: the within-leg
+/// upper triangle (with the pelvis held the legs do not couple).
+fn within_leg(i: usize, k: usize) -> bool {
+    i / 3 == k / 3 && k >= i
+}
+
+/// The number of mass-matrix outputs: six per leg.
+const MASS_MATRIX_ENTRIES: usize = 12;
+
+impl KinematicVrs {
+    /// The angles and velocities, what the person's sensing depends on.
+    fn q_qd(&self) -> Vec<Vr> {
+        [self.q, self.qd].concat()
+    }
+
+    /// Every kinematic input: angles, velocities, accelerations.
+    fn all(&self) -> Vec<Vr> {
+        [self.q, self.qd, self.qdd].concat()
+    }
+}
+
+impl MassMatrixVrs {
+    /// (row joint, column joint, value reference) of each entry, in the table's order.
+    fn entries(&self) -> Vec<(usize, usize, Vr)> {
+        let rows = (0..NJ).flat_map(|i| (0..NJ).map(move |k| (i, k)));
+        let kept = rows.filter(|&(i, k)| within_leg(i, k));
+        kept.zip(self.m).map(|((i, k), vr)| (i, k, vr)).collect()
+    }
 }
 
 /// The keys of `knee_misalignment_<axis>_<leg>`: per leg (r, l) the axes x and y, with the
@@ -488,6 +387,75 @@ fmi2_export::declare! {
         /// Joint angular accelerations (rad/s²).
         pub qdd: [f64; NJ] = input {
             per: JOINTS, unit: "rad/s2", description: "Joint angular acceleration at {0}",
+        },
+    }
+
+    /// The torque on the human, which depends on every kinematic input.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct TorqueOutput => TorqueOutputVrs (kin: KinematicVrs) {
+        /// Torque of the exoskeleton on the human per joint (N·m).
+        pub tau_int: [f64; NJ] = output {
+            per: JOINTS, unit: "N.m", depends_on: kin.all(),
+            description: "Torque the exoskeleton applies to the human at {0}: the \
+                          inverse-dynamics generalized force of the mapped coordinate \
+                          (dynamics = 0); with dynamics = 1 the torque tau_ext_{0} applied over \
+                          the last communication step",
+        },
+    }
+
+    /// The human's joint-space mass matrix at q, its within-leg upper triangle row by row,
+    /// right leg then left (`mass_matrix_outputs`).
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct MassMatrix => MassMatrixVrs (kin: KinematicVrs) {
+        /// `M_<j>_<k>` (kg·m²).
+        pub m: [f64; MASS_MATRIX_ENTRIES] = output {
+            name: "M", per: pairs(&JOINTS, within_leg), unit: "kg.m2", depends_on: kin.q,
+            description: "Human joint-space mass matrix entry ({0.0}, {0.1}) at q (0 unless \
+                          mass_matrix_outputs)",
+        },
+    }
+
+    /// The active human's outputs (0 unless `active`).
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct ActiveOut => ActiveOutputVrs (kin: KinematicVrs) {
+        /// The person's own joint torque (N·m).
+        pub tau_cns: [f64; NJ] = output {
+            per: JOINTS, unit: "N.m", depends_on: kin.q_qd(),
+            description: "The person's own joint torque at {0} (0 unless active)",
+        },
+        /// The intended joint angle (rad).
+        pub intent_q: [f64; NJ] = output {
+            per: JOINTS, unit: "rad",
+            description: "The person's intended angle at {0} (0 unless active)",
+        },
+        /// The intended phase per leg, unwrapped (rad).
+        pub intent_phase: [f64; LEGS] = output {
+            per: ["r", "l"], unit: "rad",
+            description: "Intended phase of leg {0}, unwrapped (0 unless active)",
+        },
+        /// Its rate, own frequency plus entrainment (rad/s).
+        pub intent_rate: [f64; LEGS] = output {
+            per: ["r", "l"], unit: "rad/s", depends_on: kin.q_qd(),
+            description: "Rate of the intended phase of leg {0}: own frequency plus entrainment \
+                          (0 unless active)",
+        },
+        /// The phase of the actual motion as the person senses it (rad).
+        pub sensed_phase: [f64; LEGS] = output {
+            per: ["r", "l"], unit: "rad", depends_on: kin.q_qd(),
+            description: "Phase of the actual motion of leg {0} as the person senses it (0 \
+                          unless active)",
+        },
+    }
+
+    /// The human's own joint accelerations (`dynamics` >= 1), which depend on the applied
+    /// torque.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct OwnAcceleration => OwnAccelerationVrs (torque: TorqueInputVrs) {
+        /// Joint angular accelerations (rad/s²).
+        pub qdd_h: [f64; NJ] = output {
+            per: JOINTS, unit: "rad/s2", depends_on: torque.tau_ext,
+            description: "The human's joint angular acceleration at its state under the current \
+                          tau_ext at {0} (0 unless dynamics >= 1)",
         },
     }
 

@@ -194,6 +194,30 @@ fn model_with_an_unsupported_muscle(dir: &std::path::Path) -> PathBuf {
     path
 }
 
+/// The log an instance writes, shared with the test.
+type LogLines = std::sync::Arc<std::sync::Mutex<Vec<String>>>;
+
+/// An instance on `model_file` with these parameters set and the test motion at 0.3 s, still
+/// in initialization mode, and its log.
+fn logged(file: &Value, params: &[(&str, Value)]) -> (Instance<HumanModel>, LogLines) {
+    let log = LogLines::default();
+    let sink = log.clone();
+    let env = Env { instance_name: "human".into(), resources: Some(resources()) };
+    let logger =
+        Box::new(move |_s: Status, _c: &str, m: &str| sink.lock().unwrap().push(m.to_string()));
+    let mut inst =
+        Instance::<HumanModel>::instantiate("human", &spec().guid, env, Some(logger), true)
+            .unwrap();
+    assert_eq!(inst.setup_experiment(0.0, None), Status::Ok);
+    assert_eq!(inst.enter_initialization_mode(), Status::Ok);
+    let file = [("model_file", file.clone())];
+    for (name, v) in file.iter().chain(params) {
+        assert_eq!(inst.set(&[spec().vr(name)], vec![v.clone()]), Status::Ok, "{name}");
+    }
+    set_motion(&mut inst, 0.3);
+    (inst, log)
+}
+
 #[test]
 fn an_unsupported_muscle_class_is_refused_naming_it_or_left_out_when_asked() {
     let dir = std::env::temp_dir().join(format!("fmu-human-muscles-{}", std::process::id()));
@@ -201,25 +225,9 @@ fn an_unsupported_muscle_class_is_refused_naming_it_or_left_out_when_asked() {
     let path = model_with_an_unsupported_muscle(&dir);
     let file = Value::String(path.display().to_string());
     for skip in [false, true] {
-        let log = std::sync::Arc::new(std::sync::Mutex::new(Vec::<String>::new()));
-        let sink = log.clone();
-        let env = Env { instance_name: "human".into(), resources: Some(resources()) };
-        let logger =
-            Box::new(move |_s: Status, _c: &str, m: &str| sink.lock().unwrap().push(m.to_string()));
-        let mut inst =
-            Instance::<HumanModel>::instantiate("human", &spec().guid, env, Some(logger), true)
-                .unwrap();
-        assert_eq!(inst.setup_experiment(0.0, None), Status::Ok);
-        assert_eq!(inst.enter_initialization_mode(), Status::Ok);
-        let params = [
-            ("model_file", file.clone()),
-            ("muscles", Value::Integer(2)),
-            ("muscles_skip_unsupported", Value::Boolean(skip)),
-        ];
-        for (name, v) in params {
-            assert_eq!(inst.set(&[spec().vr(name)], vec![v]), Status::Ok, "{name}");
-        }
-        set_motion(&mut inst, 0.3);
+        let params =
+            [("muscles", Value::Integer(2)), ("muscles_skip_unsupported", Value::Boolean(skip))];
+        let (mut inst, log) = logged(&file, &params);
         let st = inst.exit_initialization_mode();
         let text = log.lock().unwrap().join("\n");
         assert!(text.contains("soleus_r") && text.contains("RigidTendonMuscle"), "{text}");
@@ -230,6 +238,28 @@ fn an_unsupported_muscle_class_is_refused_naming_it_or_left_out_when_asked() {
         } else {
             assert_ne!(st, Status::Ok);
         }
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// A per-muscle parameter set for a muscle the model left out is refused, naming the
+/// variable; set for a muscle the model has, it is taken.
+#[test]
+fn an_impairment_of_a_muscle_the_model_lacks_is_refused_naming_the_variable() {
+    let dir = std::env::temp_dir().join(format!("fmu-human-impair-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = Value::String(model_with_an_unsupported_muscle(&dir).display().to_string());
+    let base = [("muscles", Value::Integer(2)), ("muscles_skip_unsupported", Value::Boolean(true))];
+    for (name, refused) in
+        [("deactivation_time_soleus_r", true), ("deactivation_time_soleus_l", false)]
+    {
+        let params: Vec<(&str, Value)> =
+            base.iter().cloned().chain([(name, Value::Real(0.1))]).collect();
+        let (mut inst, log) = logged(&file, &params);
+        let st = inst.exit_initialization_mode();
+        let text = log.lock().unwrap().join("\n");
+        let named = format!("{name} is set, but the model has no muscle soleus_r");
+        assert_eq!((st != Status::Ok, text.contains(&named)), (refused, refused), "{text}");
     }
     std::fs::remove_dir_all(&dir).ok();
 }
