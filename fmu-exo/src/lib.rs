@@ -4,6 +4,7 @@
 //! compliant contact and rapier3d (f64, the default).
 
 #![deny(unsafe_code)]
+#![warn(missing_docs)]
 // `!(x > 0.0)` is deliberate: it also rejects NaN. Joint-indexed loops over several parallel
 // arrays read better with an index.
 #![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)]

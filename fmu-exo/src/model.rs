@@ -15,9 +15,13 @@ use fmi2_export::InternalStep;
 /// Inputs held over one communication step.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Inputs {
+    /// Position reference per joint (rad).
     pub q_ref: [f64; 6],
+    /// Velocity reference per joint (rad/s).
     pub qd_ref: [f64; 6],
+    /// Torque command or feed-forward per joint (N·m).
     pub tau_cmd: [f64; 6],
+    /// Torque of the exoskeleton on the human per joint (N·m); the device feels its negative.
     pub tau_int: [f64; 6],
     /// The human's own joint torque (applied with the rigid coupling only).
     pub tau_cns: [f64; 6],
@@ -49,6 +53,7 @@ pub struct Controller {
     pub tau_act: [f64; 6],
     /// Delivered torque of the last internal step.
     pub tau_motor: [f64; 6],
+    /// Joint accelerations of the last internal step (velocity difference over the step).
     pub qdd: [f64; 6],
     /// Generalized force of the contact, friction and joint-limit forces of the last internal
     /// step (index 0 the pelvis slider, 1..=6 the joints), N·m: what the engine's contacts
@@ -59,13 +64,18 @@ pub struct Controller {
 /// Everything that evolves after initialization.
 #[derive(Serialize, Deserialize)]
 pub struct Running {
+    /// The parameters, as read and checked at initialization.
     pub params: Params,
+    /// The links' mass properties the dynamics use, derived from the parameters.
     pub inertia: Inertia,
+    /// The physics engine with the device's state.
     pub engine: Engine,
+    /// The controller's state between internal steps.
     pub ctrl: Controller,
 }
 
 impl Running {
+    /// The device at its initial state for `params`, with its engine built.
     pub fn new(params: Params) -> ModelResult<Running> {
         let engine = Engine::new(&params).map_err(ModelError::error)?;
         Ok(Running { inertia: Inertia::new(&params), params, engine, ctrl: Controller::default() })
@@ -479,6 +489,7 @@ fn apply_coupling(u: &mut Inputs, coupling: i32, h: f64, warned: &mut u8, log: &
 /// The exo FMU.
 #[derive(Serialize, Deserialize)]
 pub struct ExoModel {
+    /// The running device, from initialization on (`None` before).
     pub running: Option<Running>,
     /// Warnings already logged (`WARN_*` bits; a log matter, not model state).
     #[serde(skip)]

@@ -15,7 +15,9 @@ pub use crate::variables::{
 /// anterior, y along the segment (the segment extends towards −y), z lateral.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Segment {
+    /// Mass (kg).
     pub mass: f64,
+    /// Centre of mass in the segment's frame: x anterior, y along the segment (m).
     pub com: [f64; 2],
     /// Sagittal moment of inertia about the centre of mass.
     pub inertia: f64,
@@ -84,6 +86,8 @@ impl Params {
         self.own(link).combine(&self.attached(link))
     }
 
+    /// The mass of every link with what is attached to it (kg): the device and, in the rigid
+    /// coupling, the human segments it carries.
     pub fn total_mass(&self) -> f64 {
         (0..LINKS.len()).map(|l| self.total(l).mass).sum()
     }

@@ -25,18 +25,24 @@ pub const DT_INTERNAL: InternalStep =
 
 /// Every value reference the model uses.
 pub struct Vars {
+    /// The inputs' value references.
     pub inputs: InputVrs,
+    /// The outputs' value references.
     pub outputs: OutputVrs,
+    /// The parameters' value references.
     pub params: ParamVrs,
+    /// The calculated parameters' value references.
     pub calculated: CalculatedVrs,
 }
 
 static SPEC: fmi2_export::Lazy<(ModelSpec, Vars)> = fmi2_export::Lazy::new(build);
 
+/// The FMU's variable table, built once.
 pub fn spec() -> &'static ModelSpec {
     &SPEC.get().0
 }
 
+/// The table's value references, grouped for the model.
 pub fn vars() -> &'static Vars {
     &SPEC.get().1
 }
@@ -322,16 +328,22 @@ fmi2_export::declare! {
     /// The inputs, held over a communication step.
     #[derive(Clone, Copy, Debug, PartialEq)]
     pub struct InputValues => InputVrs {
+        /// Position reference per joint (rad), tracked in position mode.
         pub q_ref: [f64; 6] = input {
             per: JOINTS, unit: "rad", description: "{0}: position reference (control_mode 1)",
         },
+        /// Velocity reference per joint (rad/s), tracked in position mode.
         pub qd_ref: [f64; 6] = input {
             per: JOINTS, unit: "rad/s", description: "{0}: velocity reference (control_mode 1)",
         },
+        /// Torque command per joint (N·m): the actuator torque in torque mode, the feed-forward in
+        /// position mode.
         pub tau_cmd: [f64; 6] = input {
             per: JOINTS, unit: "N.m",
             description: "{0}: torque command (control_mode 0) or feed-forward (control_mode 1)",
         },
+        /// Torque of the exoskeleton on the human per joint (N·m); the exoskeleton feels its
+        /// negative.
         pub tau_int: [f64; 6] = input {
             per: JOINTS, unit: "N.m",
             description: "{0}: torque the exoskeleton applies to the human; the exoskeleton \
@@ -356,15 +368,20 @@ fmi2_export::declare! {
     /// The outputs, written after initialization and every step.
     #[derive(Clone, Copy, Debug, PartialEq)]
     pub struct OutputValues => OutputVrs {
+        /// Joint angles at the end of the step (rad).
         pub q: [f64; 6] = output { per: JOINTS, unit: "rad", description: "{0}: joint angle" },
+        /// Joint velocities at the end of the step (rad/s).
         pub qd: [f64; 6] = output {
             per: JOINTS, unit: "rad/s", description: "{0}: joint velocity",
         },
+        /// Joint accelerations over the last internal step (rad/s²).
         pub qdd: [f64; 6] = output {
             per: JOINTS, unit: "rad/s2",
             description: "{0}: joint acceleration over the last internal step (velocity \
                           difference)",
         },
+        /// Actuator torque delivered over the last internal step (N·m), after saturation, rate
+        /// limit and disturbance.
         pub tau_motor: [f64; 6] = output {
             per: JOINTS, unit: "N.m",
             description: "{0}: actuator torque delivered over the last internal step, after \
@@ -386,9 +403,11 @@ fmi2_export::declare! {
             ],
             description: "{0.0}: normal force above switch_threshold",
         },
+        /// Height of the hip axis above the ground (m).
         pub pelvis_y: f64 = output {
             unit: "m", description: "height of the hip axis above the ground",
         },
+        /// Deepest foot-ground penetration at the end of the step (m; 0 without contact).
         pub penetration: f64 = output {
             unit: "m",
             description: "deepest foot-ground penetration at the end of the step (0 when none)",
@@ -436,13 +455,17 @@ fmi2_export::declare! {
     /// mass and inertia of its own: the engines divide by them.
     #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
     pub struct OwnSegment => OwnSegmentVrs {
+        /// Mass (kg).
         pub mass: f64 = parameter {
             unit: "kg", min: 1e-6, description: "{0.0}: mass (unverified)",
         },
+        /// Centre of mass from the segment's origin, anterior (m).
         pub com_x: f64 = parameter { unit: "m", description: "{0.0}: centre of mass, anterior" },
+        /// Centre of mass from the segment's origin, along the segment, up (m).
         pub com_y: f64 = parameter {
             unit: "m", description: "{0.0}: centre of mass, along the segment (up)",
         },
+        /// Sagittal moment of inertia about the centre of mass (kg·m²).
         pub inertia: f64 = parameter {
             unit: "kg.m2", min: 1e-9,
             description: "{0.0}: sagittal moment of inertia about the centre of mass",
@@ -452,16 +475,20 @@ fmi2_export::declare! {
     /// Mass properties attached to a link (a strapped human segment), in the link's frame.
     #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
     pub struct AttachedSegment => AttachedSegmentVrs {
+        /// Attached mass (kg; 0: nothing attached).
         pub mass: f64 = parameter {
             unit: "kg", min: 0.0, description: "{0}: attached mass (e.g. a strapped human segment)",
         },
+        /// Its centre of mass in the link frame, anterior (m).
         pub com_x: f64 = parameter {
             unit: "m", description: "{0}: attached centre of mass, anterior, in the link frame",
         },
+        /// Its centre of mass in the link frame, along the segment (m).
         pub com_y: f64 = parameter {
             unit: "m",
             description: "{0}: attached centre of mass, along the segment, in the link frame",
         },
+        /// Its sagittal moment of inertia about its own centre of mass (kg·m²).
         pub inertia: f64 = parameter {
             unit: "kg.m2", min: 0.0,
             description: "{0}: attached sagittal moment of inertia about its own centre of mass",
@@ -471,9 +498,11 @@ fmi2_export::declare! {
     /// The hard limits of one joint kind (hip, knee, ankle), both sides.
     #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
     pub struct JointLimit => JointLimitVrs {
+        /// Lower hard limit (rad).
         pub min: f64 = parameter {
             name: "{0}_min", unit: "rad", description: "{0} lower hard limit (both sides)",
         },
+        /// Upper hard limit (rad).
         pub max: f64 = parameter {
             name: "{0}_max", unit: "rad", description: "{0} upper hard limit (both sides)",
         },
@@ -506,72 +535,90 @@ fmi2_export::declare! {
             start: 0, enumeration: &PELVIS_MODE,
             description: "0 pelvis fixed to the world, 1 vertical slider with body-weight support",
         },
+        /// Internal physics and controller step (s).
         pub dt_internal: f64 = parameter {
             name: DT_INTERNAL.parameter, unit: "s", start: 1e-3,
             range: (DT_INTERNAL.min, DT_INTERNAL.max),
             description: "internal physics and controller step (at most 1e6 internal steps per \
                           doStep)",
         },
+        /// Gravitational acceleration (m/s²).
         pub gravity: f64 = parameter {
             unit: "m/s2", start: 9.81, min: 0.0, description: "gravitational acceleration",
         },
+        /// Height of the soles above the ground with straight legs at the initial pelvis height
+        /// (m).
         pub pelvis_clearance: f64 = parameter {
             unit: "m", start: 0.01,
             description: "height of the soles above the ground with straight legs (q = 0) at the \
                           pelvis height",
         },
+        /// Body-weight support of the pelvis slider, as a fraction of the total weight.
         pub bws_fraction: f64 = parameter {
             range: (0.0, 1.0),
             description: "body-weight support in pelvis_mode 1: upward pelvis force as a fraction \
                           of the total weight",
         },
+        /// Treadmill belt speed (m/s; the ground surface moves backwards).
         pub belt_speed: f64 = parameter {
             unit: "m/s",
             description: "treadmill belt speed (the ground surface moves backwards)",
         },
+        /// Foot-ground contact on.
         pub ground_enabled: bool = parameter { start: true, description: "foot-ground contact on" },
+        /// Foot-ground Coulomb friction coefficient (the native engine's static one).
         pub friction: f64 = parameter {
             start: 0.8, min: 0.0,
             description: "foot-ground Coulomb friction coefficient (engine 0: the coefficient of \
                           static friction)",
         },
+        /// Radius of the heel and toe contact spheres (m).
         pub contact_radius: f64 = parameter {
             unit: "m", start: 0.02, min: 1e-4,
             description: "radius of the heel and toe contact spheres",
         },
+        /// Rapier: natural frequency of the contact constraint's softness (Hz).
         pub contact_frequency: f64 = parameter {
             unit: "Hz", start: 200.0, min: 1e-3,
             description: "engine 1 (rapier): natural frequency of the contact constraint softness \
                           (stiffer = less penetration)",
         },
+        /// Normal force above which a foot switch reads true (N).
         pub switch_threshold: f64 = parameter {
             unit: "N", start: 5.0, min: 0.0,
             description: "normal force above which a foot switch reads true",
         },
+        /// Rapier: constraint solver substeps per internal step.
         pub solver_substeps: i32 = parameter {
             start: 2, range: (1.0, 50.0),
             description: "engine 1 (rapier): constraint solver substeps per internal step",
         },
+        /// Actuator torque saturation (N·m).
         pub tau_max: f64 = parameter {
             unit: "N.m", start: 40.0, min: 1e-3, description: "actuator torque saturation",
         },
+        /// Actuator torque rate limit (N·m/s; 0: none).
         pub tau_rate_max: f64 = parameter {
             unit: "N.m/s", min: 0.0, description: "actuator torque rate limit (0 = none)",
         },
+        /// Position mode adds the gravity torque of the exoskeleton's own links (tunable).
         pub gravity_compensation: bool = parameter {
             variability: Variability::Tunable,
             description: "position mode adds the gravity torque of the exoskeleton's own links",
         },
+        /// Position mode evaluates the PD at the end of the internal step (false: at its start).
         pub pd_implicit: bool = parameter {
             start: true,
             description: "position mode evaluates the PD at the end of the internal step (false: \
                           at its start)",
         },
+        /// PD stiffness per joint (N·m/rad, tunable).
         pub kp: [f64; 6] = parameter {
             per: JOINTS, unit: "N.m/rad", start: [400.0; 6], min: 0.0,
             variability: Variability::Tunable,
             description: "{0}: PD stiffness",
         },
+        /// PD damping per joint (N·m·s/rad, tunable).
         pub kd: [f64; 6] = parameter {
             per: JOINTS, unit: "N.m.s/rad", start: [40.0; 6], min: 0.0,
             variability: Variability::Tunable,
@@ -587,7 +634,9 @@ fmi2_export::declare! {
         pub viscous: [f64; 6] = parameter {
             per: JOINTS, unit: "N.m.s/rad", min: 0.0, description: "{0}: viscous joint friction",
         },
+        /// Initial joint angles (rad).
         pub q0: [f64; 6] = parameter { per: JOINTS, unit: "rad", description: "{0}: initial angle" },
+        /// Initial joint velocities (rad/s).
         pub qd0: [f64; 6] = parameter {
             per: JOINTS, unit: "rad/s", description: "{0}: initial velocity",
         },
@@ -595,6 +644,8 @@ fmi2_export::declare! {
         pub person_stiffness: [f64; 6] = parameter {
             per: JOINTS, unit: "N.m/rad", min: 0.0, description: PERSON_STIFFNESS,
         },
+        /// The person's undelayed joint damping applied inside the rigid coupling's step
+        /// (N·m·s/rad).
         pub person_damping: [f64; 6] = parameter {
             per: JOINTS, unit: "N.m.s/rad", min: 0.0,
             description: "{0}: the person's own joint damping that acts without delay (as \
@@ -605,39 +656,49 @@ fmi2_export::declare! {
             per: ["hip", "knee", "ankle"],
             starts: |k| JointLimit { min: LIMITS_DEG[k].0 * DEG, max: LIMITS_DEG[k].1 * DEG },
         },
+        /// Joint (1..=6 in `JOINTS` order, 0 none) whose actuator receives the disturbance torque.
         pub disturbance_joint: i32 = parameter {
             range: (0.0, 6.0),
             description: "joint receiving the disturbance torque: 1..6 = r_hip r_knee r_ankle \
                           l_hip l_knee l_ankle, 0 = none",
         },
+        /// Disturbance torque added to that actuator after saturation (N·m).
         pub disturbance_torque: f64 = parameter {
             unit: "N.m", start: -20.0,
             description: "disturbance torque added to that actuator after saturation",
         },
+        /// Disturbance start time (s, inclusive).
         pub disturbance_start: f64 = parameter {
             unit: "s", start: 13.0, description: "disturbance start time (inclusive)",
         },
+        /// Disturbance stop time (s, exclusive).
         pub disturbance_stop: f64 = parameter {
             unit: "s", start: 13.5, description: "disturbance stop time (exclusive)",
         },
+        /// Lateral distance between the hip joints (m).
         pub hip_width: f64 = parameter {
             unit: "m", start: 0.36, min: 1e-3,
             description: "lateral distance between the hip joints",
         },
+        /// Hip to knee axis distance (m).
         pub thigh_length: f64 = parameter {
             unit: "m", start: 0.42, min: 1e-3, description: "hip to knee axis distance",
         },
+        /// Knee to ankle axis distance (m).
         pub shank_length: f64 = parameter {
             unit: "m", start: 0.43, min: 1e-3, description: "knee to ankle axis distance",
         },
+        /// Ankle axis height above the sole (m).
         pub ankle_height: f64 = parameter {
             unit: "m", start: 0.07, min: 1e-4,
             description: "ankle axis height above the sole (at least contact_radius)",
         },
+        /// Heel sphere centre behind the ankle axis (m).
         pub heel_offset: f64 = parameter {
             unit: "m", start: 0.05, min: 0.0,
             description: "heel sphere centre behind the ankle axis",
         },
+        /// Toe sphere centre in front of the ankle axis (m).
         pub toe_offset: f64 = parameter {
             unit: "m", start: 0.17, min: 0.0,
             description: "toe sphere centre in front of the ankle axis",
@@ -664,32 +725,38 @@ fmi2_export::declare! {
             description: "engine 0: normal stiffness of each contact sphere (Simscape Spatial \
                           Contact Force default)",
         },
+        /// Native engine: normal damping of each contact sphere (N·s/m).
         pub contact_damping: f64 = parameter {
             unit: "N.s/m", start: 1e3, min: 0.0,
             description: "engine 0: normal damping of each contact sphere (Simscape Spatial \
                           Contact Force default)",
         },
+        /// Native engine: penetration over which the normal force ramps in (m).
         pub contact_transition_width: f64 = parameter {
             unit: "m", start: 1e-4, min: 1e-9,
             description: "engine 0: penetration over which the normal force ramps in smoothly \
                           (Simscape Spatial Contact Force default)",
         },
+        /// Native engine: coefficient of dynamic friction.
         pub friction_dynamic: f64 = parameter {
             start: 0.8, min: 0.0,
             description: "engine 0: coefficient of dynamic friction (OpenSim \
                           SmoothSphereHalfSpaceForce value of the Moco gait examples; friction \
                           is the static one)",
         },
+        /// Native engine: slip speed at which friction reaches its static value (m/s).
         pub friction_critical_velocity: f64 = parameter {
             unit: "m/s", start: 1e-3, min: 1e-9,
             description: "engine 0: slip speed at which the friction coefficient reaches its \
                           static value (Simscape smooth stick-slip default)",
         },
+        /// Native engine: stiffness of the one-sided joint-limit springs (N·m/rad).
         pub limit_stiffness: f64 = parameter {
             unit: "N.m/rad", start: 1e6, min: 0.0,
             description: "engine 0: stiffness of the one-sided joint-limit springs (40 N.m \
                           deflects a limit by 0.002 deg)",
         },
+        /// Native engine: damping of the one-sided joint-limit springs (N·m·s/rad).
         pub limit_damping: f64 = parameter {
             unit: "N.m.s/rad", start: 20.0, min: 0.0,
             description: "engine 0: damping of the one-sided joint-limit springs",
@@ -699,6 +766,7 @@ fmi2_export::declare! {
     /// The parameters the model computes at initialization.
     #[derive(Clone, Debug, PartialEq)]
     pub struct Calculated => CalculatedVrs {
+        /// Initial height of the hip axis above the ground (m).
         pub pelvis_height: f64 = calculated_parameter {
             unit: "m", start: 0.92,
             description: "initial height of the hip axis above the ground",
