@@ -90,6 +90,7 @@ impl Session {
         self.notes.lock().map(|n| n.clone()).unwrap_or_default()
     }
 
+    /// The scenario as loaded: the SSP read and resolved against its FMUs' descriptions.
     pub fn loaded(&self) -> &Loaded {
         &self.loaded
     }
@@ -239,16 +240,22 @@ fn reset_all<'a>(
 /// What [`Session::check`] found: the experiment's (start, stop, step) and the recorded columns.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Checked {
+    /// The experiment's (start, stop, step) times (s).
     pub times: (f64, f64, f64),
+    /// The recorded columns, `component.variable` each.
     pub columns: Vec<String>,
 }
 
 /// One recorded variable over time.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Column {
+    /// Real values.
     Real(Vec<f64>),
+    /// Integer (and enumeration) values.
     Integer(Vec<i32>),
+    /// Boolean values.
     Boolean(Vec<bool>),
+    /// String values.
     String(Vec<String>),
 }
 
@@ -297,7 +304,9 @@ impl Column {
 /// Results in memory: `time` and one column per recorded `component.variable`.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Columns {
+    /// The recorded columns' names, `component.variable` each.
     pub names: Vec<String>,
+    /// The communication times of the rows (s).
     pub time: Vec<f64>,
     /// Empty until the first row (types are taken from the first values).
     pub data: Vec<Column>,

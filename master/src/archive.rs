@@ -32,7 +32,9 @@ pub const RATIO_FLOOR: u64 = 1 << 20;
 
 /// The environment variables that override [`Limits::DEFAULT`].
 pub const ENV_TOTAL: &str = "COSIM_MASTER_MAX_UNPACKED_BYTES";
+/// Overrides [`Limits::entries`].
 pub const ENV_ENTRIES: &str = "COSIM_MASTER_MAX_ENTRIES";
+/// Overrides [`Limits::ratio`].
 pub const ENV_RATIO: &str = "COSIM_MASTER_MAX_RATIO";
 
 impl Limits {
@@ -103,10 +105,12 @@ impl Archive {
         Ok(Archive { shown, zip, limits, written: 0 })
     }
 
+    /// The archive's name as messages show it.
     pub fn shown(&self) -> &str {
         &self.shown
     }
 
+    /// The limits its entries are unpacked under.
     pub fn limits(&self) -> Limits {
         self.limits
     }

@@ -21,12 +21,15 @@ non-finite output; the results up to that point are in the output file); 2 comma
 interrupted by SIGINT / SIGTERM (stopped at a communication point, results up to it written, \
 temporary files removed)."
 )]
+/// The command line of `cosim-master`.
 pub struct Cli {
     #[command(subcommand)]
+    /// The command to run.
     pub command: Command,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
+/// The co-simulation algorithm, as `--algorithm` names it.
 pub enum Algorithm {
     /// Every FMU steps from the values exchanged at the start of the step.
     Jacobi,
@@ -35,6 +38,7 @@ pub enum Algorithm {
 }
 
 #[derive(Subcommand, Debug)]
+/// The commands of `cosim-master`.
 pub enum Command {
     /// Simulate a scenario: an .ssp archive, an unpacked .ssd, or a single .fmu.
     Run {
@@ -146,8 +150,10 @@ pub enum Command {
         #[arg(long)]
         name: Option<String>,
         #[arg(long, value_name = "SECONDS", default_value_t = 0.0, allow_negative_numbers = true)]
+        /// Start time of the experiment.
         start_time: f64,
         #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+        /// Stop time of the experiment.
         stop_time: f64,
         /// Communication step, written as osp:FixedStepAlgorithm and oms:FixedStepMaster.
         #[arg(long, value_name = "SECONDS")]
@@ -382,7 +388,9 @@ fn run_command(
 /// glob `pattern` over `component.variable`.
 #[derive(Clone, Debug, Default)]
 pub struct VariableFilter {
+    /// Causalities to list (`input`, `output`, ...).
     pub causality: Vec<String>,
+    /// Glob pattern (`*`, `?`) over `component.variable`.
     pub pattern: Option<String>,
 }
 

@@ -3,6 +3,7 @@
 
 use std::path::PathBuf;
 
+/// A result whose error is the master's [`Error`].
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
 /// A number for a message: as `{}` prints it, but in exponent form when that would be long.
@@ -16,23 +17,46 @@ pub fn article(word: &str) -> &'static str {
     }
 }
 
+/// Everything that can go wrong in the master, from reading a scenario to the end of a run.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
     /// Malformed XML or an XML document that does not follow its schema.
     #[error("{file}:{line}: {message}")]
-    Xml { file: String, line: usize, message: String },
+    Xml {
+        /// The document's file (or its name inside an archive).
+        file: String,
+        /// The line the fault is on (1-based).
+        line: usize,
+        /// What is wrong.
+        message: String,
+    },
 
     /// A well-formed SSP whose content is inconsistent (unknown component, type mismatch, …).
     #[error("{file}: {message}")]
-    Scenario { file: String, message: String },
+    Scenario {
+        /// The SSP, SSD or SSV file.
+        file: String,
+        /// What is inconsistent.
+        message: String,
+    },
 
     /// A file that is not the archive it should be, or lacks an entry.
     #[error("{file}: {message}")]
-    Archive { file: String, message: String },
+    Archive {
+        /// The archive's path.
+        file: String,
+        /// What is wrong with it.
+        message: String,
+    },
 
     /// An FMU that cannot be used (wrong version, no Co-Simulation, missing binary or symbol).
     #[error("FMU {file}: {message}")]
-    Fmu { file: String, message: String },
+    Fmu {
+        /// The FMU's path (or its name in the scenario).
+        file: String,
+        /// Why it cannot be used.
+        message: String,
+    },
 
     /// A bad --param / --parameter-set / --record / option value.
     #[error("{0}")]
@@ -45,29 +69,58 @@ pub enum Error {
     /// An FMU call failed during the run.
     #[error("{component}: {call} returned {status} at t = {}{}", num(*time), message.as_ref().map(|m| format!(": {m}")).unwrap_or_default())]
     Simulation {
+        /// The component (FMU instance) whose call failed.
         component: String,
+        /// The FMI call (`fmi2DoStep`, `fmi2SetReal`, ...).
         call: String,
+        /// The status it returned.
         status: crate::slave::Status,
+        /// The simulation time of the call (s).
         time: f64,
+        /// The FMU's last logged error, when it logged one.
         message: Option<String>,
     },
 
     /// An FMU output became NaN or infinite.
     #[error("{component}.{variable} is {} at t = {}", num(*value), num(*time))]
-    NotFinite { component: String, variable: String, value: f64, time: f64 },
+    NotFinite {
+        /// The component whose output it is.
+        component: String,
+        /// The output's name.
+        variable: String,
+        /// The value read (NaN or ±inf).
+        value: f64,
+        /// The simulation time of the read (s).
+        time: f64,
+    },
 
     /// An FMU asked to stop (fmi2Discard); results up to `time` are valid.
     #[error("{component}: doStep returned Discard at t = {}; simulation stopped at the last successful time {}{}", num(*time), num(*time), message.as_ref().map(|m| format!(": {m}")).unwrap_or_default())]
-    Discard { component: String, time: f64, message: Option<String> },
+    Discard {
+        /// The component that discarded the step.
+        component: String,
+        /// The last successful communication time (s).
+        time: f64,
+        /// The FMU's logged reason, when it logged one.
+        message: Option<String>,
+    },
 
     /// SIGINT or SIGTERM arrived; the run stopped at the communication point `time`, whose
     /// results are recorded.
     #[error("interrupted by {}: stopped at t = {}", crate::fmu::signals::name(*signal), num(*time))]
-    Interrupted { signal: i32, time: f64 },
+    Interrupted {
+        /// The signal's number (2 SIGINT, 15 SIGTERM).
+        signal: i32,
+        /// The communication point the run stopped at (s).
+        time: f64,
+    },
 
+    /// Reading or writing a file failed.
     #[error("{}: {source}", path.display())]
     Io {
+        /// The file.
         path: PathBuf,
+        /// The operating system's error.
         #[source]
         source: std::io::Error,
     },
@@ -98,6 +151,7 @@ impl From<xml_tree::Error> for Error {
 }
 
 impl Error {
+    /// The process exit code `cosim-master` ends with for this error ([`exit_code`]).
     pub fn exit_code(&self) -> i32 {
         match self {
             Error::Simulation { .. } | Error::NotFinite { .. } | Error::Discard { .. } => {
@@ -114,10 +168,12 @@ impl Error {
         }
     }
 
+    /// An [`Error::Io`] on `path`.
     pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
         Error::Io { path: path.into(), source }
     }
 
+    /// An [`Error::Scenario`] in `file`.
     pub fn scenario(file: impl Into<String>, message: impl Into<String>) -> Self {
         Error::Scenario { file: file.into(), message: message.into() }
     }

@@ -14,6 +14,8 @@
 //! - [`api`] loads a scenario once for many in-memory runs, [`metrics`] reduces a run to the
 //!   built-in metrics, [`sweep`] runs a table of parameter sets (`cosim-master sweep`).
 
+#![warn(missing_docs)]
+
 pub mod algorithm;
 pub mod api;
 pub mod archive;

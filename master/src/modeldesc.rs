@@ -11,40 +11,63 @@ use model_description as md;
 pub use model_description::{Causality, Initial, Value, VarType, Variability};
 
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+/// One `<ScalarVariable>`.
 pub struct Variable {
+    /// Its name.
     pub name: String,
+    /// Its value reference.
     pub value_reference: u32,
+    /// Its causality.
     pub causality: Causality,
+    /// Its variability.
     pub variability: Variability,
+    /// Its `initial` attribute, when the description gives one.
     pub initial: Option<Initial>,
+    /// Its type.
     pub ty: VarType,
+    /// Its start value, when the description gives one.
     pub start: Option<Value>,
+    /// The unit of a Real, when given.
     pub unit: Option<String>,
+    /// The description, when given.
     pub description: Option<String>,
 }
 
 /// One `<Unknown>` of the ModelStructure, with 0-based variable indices.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Unknown {
+    /// The 0-based index of the unknown in the variable list.
     pub index: usize,
     /// `None`: the attribute is absent, so the unknown depends on all knowns.
     pub dependencies: Option<Vec<usize>>,
 }
 
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+/// What the master reads from an FMU's `modelDescription.xml`.
 pub struct ModelInfo {
+    /// `fmiVersion` (the master takes `2.0`).
     pub fmi_version: String,
+    /// `modelName`.
     pub model_name: String,
+    /// `guid`, handed to `fmi2Instantiate`.
     pub guid: String,
     /// From `<CoSimulation modelIdentifier=…>`; `None` when the FMU is not for Co-Simulation.
     pub model_identifier: Option<String>,
+    /// Whether the FMU can save and restore its state (`canGetAndSetFMUstate`).
     pub can_get_and_set_fmu_state: bool,
+    /// Whether a process may hold only one instance of it (`canBeInstantiatedOnlyOncePerProcess`).
     pub can_be_instantiated_only_once_per_process: bool,
+    /// The default experiment's start time (s), when given.
     pub default_start: Option<f64>,
+    /// Its stop time (s), when given.
     pub default_stop: Option<f64>,
+    /// Its step size (s), when given.
     pub default_step: Option<f64>,
+    /// The variables, in document order (index = position).
     pub variables: Vec<Variable>,
+    /// The `<Outputs>` of the ModelStructure.
     pub outputs: Vec<Unknown>,
+    /// The `<InitialUnknowns>` of the ModelStructure.
     pub initial_unknowns: Vec<Unknown>,
     /// The names of `<LogCategories>`, in document order.
     pub log_categories: Vec<String>,

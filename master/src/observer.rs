@@ -6,6 +6,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
+/// Receives a run's results, row by row: the CSV writer, the in-memory recorder.
 pub trait Observer {
     /// Called once with the recorded columns (`component.variable`), before any row.
     fn header(&mut self, columns: &[String]) -> Result<(), Error>;
@@ -107,6 +108,7 @@ fn format_row(line: &mut String, time: f64, values: &[Value]) {
 }
 
 impl CsvObserver {
+    /// A CSV observer writing to `path`.
     pub fn create(path: &Path) -> Result<Self, Error> {
         let path = path.to_path_buf();
         let (batch, sent) = (Vec::new(), Instant::now());
@@ -210,9 +212,13 @@ impl Observer for CsvObserver {
 }
 
 #[derive(Debug, Default, Clone)]
+/// An observer that keeps every row in memory (tests, the library API).
 pub struct MemoryObserver {
+    /// The recorded columns, `component.variable` each.
     pub columns: Vec<String>,
+    /// Each row: its time and the columns' values.
     pub rows: Vec<(f64, Vec<Value>)>,
+    /// Whether the run called `finish`.
     pub finished: bool,
 }
 
@@ -231,6 +237,7 @@ impl MemoryObserver {
                 .collect(),
         )
     }
+    /// The rows' times.
     pub fn times(&self) -> Vec<f64> {
         self.rows.iter().map(|(t, _)| *t).collect()
     }

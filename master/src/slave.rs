@@ -6,15 +6,22 @@ use std::sync::{Arc, Mutex};
 /// fmi2Status.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Status {
+    /// The call succeeded.
     Ok,
+    /// It succeeded, with something to look at in the log.
     Warning,
+    /// The FMU cannot go on from here; the results up to now are valid (doStep only).
     Discard,
+    /// The call failed; the instance may be freed or reset.
     Error,
+    /// The instance is unusable; no further call may be made to it.
     Fatal,
+    /// An asynchronous doStep is still running (never, as cosim-master steps synchronously).
     Pending,
 }
 
 impl Status {
+    /// The status an FMU returned as its C value (an out-of-range value counts as fatal).
     pub fn from_raw(s: i32) -> Status {
         match s {
             0 => Status::Ok,
@@ -27,6 +34,7 @@ impl Status {
             _ => Status::Fatal,
         }
     }
+    /// The status as FMI spells it (`fmi2OK` without the prefix): "OK", "Warning", ...
     pub fn name(self) -> &'static str {
         match self {
             Status::Ok => "OK",
@@ -48,18 +56,31 @@ impl std::fmt::Display for Status {
 /// One FMU instance in Co-Simulation, as the algorithm sees it. `Send`: with `--parallel`,
 /// Jacobi steps each instance on a thread of its own (one call at a time per instance).
 pub trait Slave: Send {
+    /// fmi2SetupExperiment: the start time and, when known, the stop time of the run.
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status;
+    /// fmi2EnterInitializationMode.
     fn enter_initialization_mode(&mut self) -> Status;
+    /// fmi2ExitInitializationMode: initialization done, ready to step.
     fn exit_initialization_mode(&mut self) -> Status;
+    /// fmi2SetReal of these value references.
     fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Status;
+    /// fmi2GetReal of these value references into `values`.
     fn get_real(&mut self, vr: &[u32], values: &mut [f64]) -> Status;
+    /// fmi2SetInteger of these value references.
     fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Status;
+    /// fmi2GetInteger of these value references into `values`.
     fn get_integer(&mut self, vr: &[u32], values: &mut [i32]) -> Status;
+    /// fmi2SetBoolean of these value references.
     fn set_boolean(&mut self, vr: &[u32], values: &[bool]) -> Status;
+    /// fmi2GetBoolean of these value references into `values`.
     fn get_boolean(&mut self, vr: &[u32], values: &mut [bool]) -> Status;
+    /// fmi2SetString of these value references.
     fn set_string(&mut self, vr: &[u32], values: &[String]) -> Status;
+    /// fmi2GetString of these value references into `values`.
     fn get_string(&mut self, vr: &[u32], values: &mut [String]) -> Status;
+    /// fmi2DoStep from communication time `t` over the step `h`.
     fn do_step(&mut self, t: f64, h: f64) -> Status;
+    /// fmi2Terminate: the run is over.
     fn terminate(&mut self) -> Status;
     /// fmi2Reset: back to the state right after fmi2Instantiate, every variable at its start
     /// value, for another run of the same instance.
@@ -96,9 +117,13 @@ pub trait Slave: Send {
 /// The variables of a mock: values by value reference.
 #[derive(Clone, Debug, Default)]
 pub struct MockState {
+    /// Real values by value reference.
     pub real: Vec<f64>,
+    /// Integer values by value reference.
     pub integer: Vec<i32>,
+    /// Boolean values by value reference.
     pub boolean: Vec<bool>,
+    /// String values by value reference.
     pub string: Vec<String>,
 }
 
@@ -109,20 +134,27 @@ type EvalFn = Box<dyn FnMut(&mut MockState) + Send>;
 /// outputs from the inputs (called before every get, as an FMU evaluates lazily). Every call is
 /// appended to `calls` (`"name.doStep(t)"`, `"name.set(vr)"`, …) so tests can check the order.
 pub struct MockSlave {
+    /// The instance's name, in the call log.
     pub name: String,
+    /// The current values.
     pub state: MockState,
     /// The state `reset` restores, and the status it returns.
     initial: MockState,
+    /// What `reset` returns (a test sets a failure here).
     pub reset_status: Status,
     /// What `save_state` took, for `restore_state`.
     saved: Option<MockState>,
     step: StepFn,
     eval: EvalFn,
+    /// Every call made, in order, shared with the test.
     pub calls: Arc<Mutex<Vec<String>>>,
+    /// The message `last_message` reports.
     pub message: Option<String>,
 }
 
 impl MockSlave {
+    /// A mock named `name` starting at `state`, stepped by `step`, evaluated by `eval`, logging its
+    /// calls into `calls`.
     pub fn new(
         name: &str,
         state: MockState,

@@ -23,6 +23,7 @@ pub use output::{Format, Results};
 /// The parameter table: column names (`component.variable`) and one row of texts per run.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Table {
+    /// The parameters' names, `component.variable` each.
     pub names: Vec<String>,
     /// `(line in the file, values)`.
     pub rows: Vec<(usize, Vec<String>)>,
@@ -147,6 +148,7 @@ impl Table {
         Table::parse(&text, &path.display().to_string())
     }
 
+    /// Parses `text`, the table file `file` (named in messages), into its names and rows.
     pub fn parse(text: &str, file: &str) -> Result<Table, Error> {
         let mut reader = CsvReader::new(text, file);
         let Some((head, names)) = reader.record()? else {
@@ -194,6 +196,7 @@ pub struct Outcome {
     pub error: Option<(String, i32)>,
     /// The last recorded time (NaN when nothing was recorded) and the steps done.
     pub end_time: f64,
+    /// The communication steps done.
     pub steps: usize,
     /// [`Plan::compute`]'s values; NaN for a failed run.
     pub metrics: Vec<f64>,
@@ -331,10 +334,13 @@ pub struct SweepArgs {
     #[arg(long, short, default_value = "sweep.csv")]
     pub output: std::path::PathBuf,
     #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+    /// Start time of every run [default: the scenario's].
     pub start_time: Option<f64>,
     #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+    /// Stop time of every run [default: the scenario's].
     pub stop_time: Option<f64>,
     #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+    /// Communication step of every run [default: the scenario's].
     pub step: Option<f64>,
     /// A parameter for every run, before the table's values (repeatable).
     #[arg(long = "param", value_name = "COMPONENT.VARIABLE=VALUE")]

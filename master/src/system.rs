@@ -19,37 +19,53 @@ fn at(file: &str, line: usize) -> String {
 /// A variable of the system: component index and index into its model's variables.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct VarRef {
+    /// The component's index in [`System::components`].
     pub comp: usize,
+    /// The variable's index in its model's variables.
     pub var: usize,
 }
 
 #[derive(Clone, Debug)]
+/// A component of the system: an FMU instance with its model description.
 pub struct Component {
+    /// The component's (flattened) name.
     pub name: String,
+    /// Its FMU file.
     pub path: PathBuf,
     /// Shared: a run's copy of the system (its parameters applied) does not copy the models.
     pub model: Arc<ModelInfo>,
 }
 
 #[derive(Clone, Debug)]
+/// A connection between two variables, resolved.
 pub struct Connection {
+    /// The output the value comes from.
     pub from: VarRef,
+    /// The input (or parameter) it goes to.
     pub to: VarRef,
+    /// The connection's linear transformation, when it has one.
     pub transform: Option<LinearTransformation>,
     /// Base type (Enumeration exchanged as Integer).
     pub ty: VarType,
 }
 
 #[derive(Clone, Debug)]
+/// A parameter value for one variable, precedence applied.
 pub struct Parameter {
+    /// The variable.
     pub var: VarRef,
+    /// Its value.
     pub value: Value,
+    /// Where the value came from, for messages.
     pub origin: String,
 }
 
 #[derive(Clone, Debug, Default)]
+/// A scenario resolved against its FMUs' model descriptions and checked: what a run is made from.
 pub struct System {
+    /// Every component.
     pub components: Vec<Component>,
+    /// Every connection.
     pub connections: Vec<Connection>,
     /// Final values (precedence applied), in first-binding order.
     pub parameters: Vec<Parameter>,
@@ -58,14 +74,17 @@ pub struct System {
 }
 
 impl System {
+    /// The model-description entry of `r`.
     pub fn var(&self, r: VarRef) -> &crate::modeldesc::Variable {
         &self.components[r.comp].model.variables[r.var]
     }
 
+    /// `component.variable` of `r`.
     pub fn var_name(&self, r: VarRef) -> String {
         format!("{}.{}", self.components[r.comp].name, self.var(r).name)
     }
 
+    /// The index of the component called `name`.
     pub fn component_index(&self, name: &str) -> Option<usize> {
         self.components.iter().position(|c| c.name == name)
     }

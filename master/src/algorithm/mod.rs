@@ -32,8 +32,13 @@ mod batch;
 use batch::Wave;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// How a communication step exchanges values between the FMUs.
 pub enum Method {
+    /// Every FMU steps from the values of the last communication point (the FMUs may step in
+    /// parallel).
     Jacobi,
+    /// The FMUs step one after another, each from the values the earlier ones produced in this
+    /// step.
     GaussSeidel,
 }
 
@@ -44,7 +49,10 @@ enum Phase {
     Step,
 }
 
+/// The fixed-step co-simulation master: the system's slaves, stepped with zero-order hold between
+/// communication points.
 pub struct Master {
+    /// The system it runs (components, connections, parameters).
     pub system: System,
     slaves: Vec<Box<dyn Slave>>,
     method: Method,
@@ -278,18 +286,23 @@ impl Master {
         Ok(())
     }
 
+    /// The current communication time (s): start plus the steps done times the step.
     pub fn time(&self) -> f64 {
         self.start + self.steps_done as f64 * self.h
     }
+    /// The communication steps done.
     pub fn steps_done(&self) -> u64 {
         self.steps_done
     }
+    /// The communication steps the run takes in all.
     pub fn steps_total(&self) -> u64 {
         self.steps_total
     }
+    /// Whether the run reached its stop time.
     pub fn is_finished(&self) -> bool {
         self.steps_done >= self.steps_total
     }
+    /// The communication step (s).
     pub fn step_size(&self) -> f64 {
         self.h
     }

@@ -18,7 +18,9 @@ use exo_conventions::JOINTS;
 /// How a controller drives the exoskeleton.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Mode {
+    /// It drives the position references `q_ref_*` (the exoskeleton in position mode).
     Position,
+    /// It drives the torque commands `tau_cmd_*` and no position reference (torque mode).
     Torque,
     /// It drives none of the exoskeleton's inputs.
     None,
@@ -48,6 +50,7 @@ pub fn drivable() -> Vec<String> {
 /// How a controller FMU fits the contract.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Fit {
+    /// Which inputs of the exoskeleton it drives.
     pub mode: Mode,
     /// Exoskeleton inputs it drives (its outputs of those names).
     pub drives: Vec<String>,

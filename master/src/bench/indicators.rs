@@ -11,14 +11,19 @@ pub type Joints = [Vec<f64>; 6];
 /// What the indicators read from one run.
 #[derive(Clone, Debug, Default)]
 pub struct Motion {
+    /// The sample times (s).
     pub time: Vec<f64>,
     /// The exoskeleton's joint angles, velocities and accelerations, and its motor torques.
     pub q: Joints,
+    /// The exoskeleton's joint velocities (rad/s).
     pub qd: Joints,
+    /// The exoskeleton's joint accelerations (rad/s²).
     pub qdd: Joints,
+    /// The exoskeleton's motor torques (N·m).
     pub tau_motor: Joints,
     /// The human's interaction torque and own (CNS) torque.
     pub tau_int: Joints,
+    /// The human's own (CNS) torque (N·m).
     pub tau_cns: Joints,
     /// The human's own joint angles when it hangs in compliant straps (`human.q_h_*`); `None`
     /// for a rigid coupling, where they are the exoskeleton's. The gait indicators and the
@@ -34,6 +39,7 @@ pub struct Motion {
     pub cadence_hz: f64,
     /// The actuator saturation (N·m) and the joint limits (rad) of hip, knee and ankle.
     pub tau_max: f64,
+    /// The joint limits (rad), lower and upper, of hip, knee and ankle.
     pub limits: [[f64; 2]; 3],
     /// The perturbation's start and stop times (s), if the run has one.
     pub perturbation: Option<[f64; 2]>,
@@ -109,7 +115,9 @@ pub fn names() -> Vec<String> {
 /// the checks, if it did.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Scores {
+    /// One value per indicator of [`names`], `None` where it does not apply.
     pub values: Vec<Option<f64>>,
+    /// Why the run failed the checks, `None` when it passed.
     pub failure: Option<String>,
 }
 
@@ -229,8 +237,11 @@ fn range(x: &[f64]) -> f64 {
 /// reference's, shifted onto them by the phase alignment; each leg's stride events.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Cycles {
+    /// The person's mean cycle per joint, in [`JOINTS`] order.
     pub measured: Vec<Vec<f64>>,
+    /// The reference's cycle per joint, shifted per leg onto the measured one.
     pub reference: Vec<Vec<f64>>,
+    /// Each leg's stride events (s): right, left.
     pub events: [Vec<f64>; 2],
 }
 

@@ -34,6 +34,7 @@ pub fn table(suite: &Suite, plan: &Plan, outcomes: &[Outcome]) -> Results {
     Results { names, columns }
 }
 
+/// The run's status in the results: "failed" when it has an error, else "ok".
 pub fn status(o: &Outcome) -> &'static str {
     if o.error.is_some() {
         "failed"

@@ -113,24 +113,34 @@ pub fn motion(cols: &Columns, c: &Components) -> Result<Motion, String> {
 /// One run of the suite.
 #[derive(Clone, Debug)]
 pub struct Run {
+    /// The controller's index in the suite.
     pub controller: usize,
+    /// The scenario's index in the suite.
     pub scenario: usize,
+    /// The seed the seeded parameters are drawn from.
     pub seed: u64,
+    /// The index of the session (loaded scenario) it runs on.
     pub session: usize,
+    /// Its options, the scenario's, controller's and seeded parameters among them.
     pub opts: RunOptions,
 }
 
 /// The sessions and the runs, every run's options checked.
 pub struct Plan {
+    /// One loaded session per scenario (and controller FMU).
     pub sessions: Vec<Session>,
+    /// Every run, in the suite's order.
     pub runs: Vec<Run>,
 }
 
 /// A run's outcome: its scores (all missing for a failed run) and why it failed.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Outcome {
+    /// Why the run failed, `None` when it finished.
     pub error: Option<String>,
+    /// The time the run reached (s).
     pub end_time: f64,
+    /// The indicators.
     pub scores: Scores,
     /// The gait cycles against the intended ones (successful runs; the report's figures).
     pub cycles: Option<indicators::Cycles>,

@@ -49,8 +49,11 @@ struct SettingsFile {
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct Components {
+    /// The exoskeleton's component name (default `exo`).
     pub exo: String,
+    /// The human's component name (default `human`).
     pub human: String,
+    /// The controller's component name, which a controller FMU replaces (default `cpg`).
     pub controller: String,
 }
 
@@ -65,12 +68,17 @@ impl Default for Components {
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Controller {
+    /// The controller's name in the results.
     pub name: String,
     #[serde(default)]
+    /// What it is, for the report.
     pub description: String,
     #[serde(default)]
+    /// The FMU that replaces the scenario's controller component (resolved against the suite file);
+    /// `None` keeps the scenario's.
     pub fmu: Option<PathBuf>,
     #[serde(default)]
+    /// Its parameters, `component.variable=value` each.
     pub params: Vec<String>,
 }
 
@@ -79,10 +87,14 @@ pub struct Controller {
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Seeded {
+    /// The parameter, `component.variable`.
     pub name: String,
+    /// The smallest value drawn (inclusive).
     pub min: f64,
+    /// The bound of the values drawn (exclusive).
     pub max: f64,
     #[serde(default)]
+    /// Further parameters set to the drawn value plus their number.
     pub also: BTreeMap<String, f64>,
 }
 
@@ -105,28 +117,44 @@ struct ScenarioFile {
 /// One scenario of the suite, its paths resolved.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scenario {
+    /// The scenario's name in the results.
     pub name: String,
+    /// Its SSP file, resolved against the suite file.
     pub ssp: PathBuf,
+    /// What it tests, for the report.
     pub description: String,
+    /// Its parameters, `component.variable=value` each, applied before the controller's.
     pub params: Vec<String>,
+    /// The stop time (s); `None`: the SSP's.
     pub stop_time: Option<f64>,
+    /// The communication step (s); `None`: the SSP's.
     pub step: Option<f64>,
+    /// The seeds it is run with, one run per seed and controller (the suite's when the scenario
+    /// names none).
     pub seeds: Vec<u64>,
+    /// The parameters drawn from each run's seed.
     pub seeded: Vec<Seeded>,
 }
 
 /// A suite, read and checked.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Suite {
+    /// The suite's name.
     pub name: String,
+    /// The suite file it was read from.
     pub file: PathBuf,
+    /// The scoring settings.
     pub settings: Settings,
+    /// The component names the indicators read.
     pub components: Components,
+    /// The controllers compared.
     pub controllers: Vec<Controller>,
+    /// The scenarios each controller runs.
     pub scenarios: Vec<Scenario>,
 }
 
 impl Suite {
+    /// Reads and checks the suite file at `path`.
     pub fn read(path: &Path) -> Result<Suite, Error> {
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
         Suite::parse(&text, path)

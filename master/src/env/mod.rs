@@ -29,6 +29,7 @@ use std::sync::Arc;
 /// What a step or a reset came to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum StepStatus {
+    /// The step (or reset) succeeded and the episode goes on.
     Ok,
     /// The step reached the episode's end (its last communication point).
     Truncated,
@@ -39,6 +40,7 @@ pub enum StepStatus {
 }
 
 impl StepStatus {
+    /// The status as a number: 0 ok, 1 truncated, 2 non-finite, 3 failed.
     pub fn code(self) -> u8 {
         self as u8
     }
@@ -74,6 +76,7 @@ impl Env {
         self.template.observe.len()
     }
 
+    /// The number of action values a step takes (its targets).
     pub fn action_len(&self) -> usize {
         self.template.targets.len()
     }

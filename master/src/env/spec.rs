@@ -34,8 +34,11 @@ pub enum ResetMode {
 /// `Σ w·(x[i] − x[j])²` over `differences`; `bounds` (index, limit) flag |x[i]| > limit.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Cost {
+    /// Weight of each observed value's square, by observation index.
     pub squares: Vec<f64>,
+    /// (i, j, w): weight `w` of the squared difference of observations `i` and `j`.
     pub differences: Vec<(usize, usize, f64)>,
+    /// (index, limit): the observation at `index` is out of bounds past `|limit|`.
     pub bounds: Vec<(usize, f64)>,
 }
 
@@ -86,6 +89,7 @@ pub struct EnvSpec {
     pub step: Option<f64>,
     /// Communication steps of one episode; the FMUs' stop time is the episode's end.
     pub episode_steps: u64,
+    /// How a reset brings the FMUs back to their initial state.
     pub reset: ResetMode,
     /// Computed after every step and reset ([`crate::env::Env::cost`]); empty: 0, in bounds.
     pub cost: Cost,
@@ -145,6 +149,7 @@ impl Template {
         self.times
     }
 
+    /// What the environment observes, drives and costs.
     pub fn spec(&self) -> &EnvSpec {
         &self.spec
     }

@@ -30,7 +30,9 @@ struct Done {
 pub struct Outputs {
     /// `num_envs × observation_len` values.
     pub obs: Vec<f64>,
+    /// Each instance's step status.
     pub status: Vec<StepStatus>,
+    /// Each instance's message (empty when it has none).
     pub messages: Vec<String>,
     /// Each instance's [`super::Env::cost`].
     pub cost: Vec<(f64, bool)>,
@@ -133,10 +135,12 @@ impl VecEnv {
         Ok(VecEnv { local, workers, n, obs_len, act_len })
     }
 
+    /// The number of environment instances.
     pub fn num_envs(&self) -> usize {
         self.n
     }
 
+    /// The threads the instances step on (the caller's included).
     pub fn threads(&self) -> usize {
         self.workers.len() + 1
     }

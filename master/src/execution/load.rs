@@ -12,8 +12,11 @@ use std::sync::Arc;
 
 /// A scenario with its FMUs' model descriptions, resolved into a [`System`].
 pub struct Loaded {
+    /// The scenario as read.
     pub scenario: Scenario,
+    /// The scenario resolved against its FMUs.
     pub system: System,
+    /// Whether the scenario is a lone `.fmu` (its DefaultExperiment then serves as the scenario's).
     pub single_fmu: bool,
 }
 

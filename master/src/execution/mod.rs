@@ -27,10 +27,15 @@ use crate::algorithm::Method;
 use std::path::PathBuf;
 
 #[derive(Clone, Debug)]
+/// How a run goes: the command line's options (and the API's) besides the scenario.
 pub struct RunOptions {
+    /// The start time (s); `None`: the scenario's, else 0.
     pub start: Option<f64>,
+    /// The stop time (s); `None`: the scenario's.
     pub stop: Option<f64>,
+    /// The communication step (s); `None`: the scenario's.
     pub step: Option<f64>,
+    /// The co-simulation algorithm (Jacobi or Gauss–Seidel).
     pub method: Method,
     /// `component.variable=value`, applied last (in order).
     pub params: Vec<String>,
@@ -42,7 +47,9 @@ pub struct RunOptions {
     pub record: Vec<String>,
     /// Wildcard record patterns match every variable (inputs and parameters too).
     pub record_all: bool,
+    /// Measure the time spent inside FMU calls and in the master (`--timing`).
     pub timing: bool,
+    /// Show a progress bar on the terminal (`--progress`).
     pub progress: bool,
     /// Jacobi: step the FMUs on parallel threads.
     pub parallel: bool,
@@ -95,9 +102,14 @@ pub fn fmu_log_categories(arg: Option<&str>) -> Option<Vec<String>> {
 }
 
 #[derive(Clone, Debug)]
+/// What a finished run reports besides its results.
 pub struct RunSummary {
+    /// The communication steps taken.
     pub steps: u64,
+    /// The time the run ended at (s).
     pub end_time: f64,
+    /// Warnings collected during the run.
     pub warnings: Vec<String>,
+    /// Where the run's time went, when `timing` was asked for.
     pub timing: Option<Timing>,
 }

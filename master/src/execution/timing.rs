@@ -143,9 +143,13 @@ impl Clock {
 /// Where the time of a run went (`--timing`).
 #[derive(Clone, Debug)]
 pub struct Timing {
+    /// The communication steps taken.
     pub steps: u64,
+    /// The FMUs of the system.
     pub fmus: usize,
+    /// The values exchanged per step (connections).
     pub exchanged: usize,
+    /// The values recorded per step.
     pub recorded: usize,
     /// Initialization plus all steps, observers included.
     pub total: Duration,
@@ -153,6 +157,7 @@ pub struct Timing {
     pub in_fmus: Duration,
     /// FMU calls timed, and what timing one costs (whole, and the part inside the interval).
     pub calls: u64,
+    /// What timing one call costs: the whole pair of timer calls, and the part inside the interval.
     pub timer_cost: (Duration, Duration),
 }
 
@@ -178,6 +183,7 @@ impl Timing {
     pub fn master_per_step_us(&self) -> f64 {
         self.master().as_secs_f64() * 1e6 / self.steps.max(1) as f64
     }
+    /// The text `--timing` prints: where the run's time went, the timer's share taken out.
     pub fn report(&self) -> String {
         let steps = self.steps.max(1) as f64;
         let master_us = self.master().as_secs_f64() * 1e6;

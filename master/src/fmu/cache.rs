@@ -36,6 +36,7 @@ use twox_hash::XxHash3_128;
 pub const ENV_DIR: &str = "COSIM_MASTER_CACHE";
 /// The most bytes the cache may hold (a positive integer).
 pub const ENV_MAX: &str = "COSIM_MASTER_CACHE_MAX_BYTES";
+/// The cache's size bound without [`ENV_MAX`]: 2 GiB.
 pub const DEFAULT_MAX_BYTES: u64 = 2 << 30;
 
 const MANIFEST: &str = ".manifest";
@@ -45,11 +46,19 @@ const MANIFEST_HEAD: &str = "cosim-master FMU cache entry 1";
 /// Where an FMU was unpacked: a cache entry (held by a shared lock) or a temporary directory.
 #[derive(Debug)]
 pub enum Unpacked {
-    Cached { dir: PathBuf, _lock: File },
+    /// An entry of the cache, held open by a shared lock so that no other process removes it.
+    Cached {
+        /// The entry's directory.
+        dir: PathBuf,
+        /// The entry's lock file, held with a shared lock while the entry is in use.
+        _lock: File,
+    },
+    /// A temporary directory, removed when dropped (the cache was off or could not take the FMU).
     Temp(tempfile::TempDir),
 }
 
 impl Unpacked {
+    /// The directory the FMU is unpacked in.
     pub fn path(&self) -> &Path {
         match self {
             Unpacked::Cached { dir, .. } => dir,
@@ -57,6 +66,7 @@ impl Unpacked {
         }
     }
 
+    /// Whether it is a cache entry (not a temporary directory).
     pub fn is_cached(&self) -> bool {
         matches!(self, Unpacked::Cached { .. })
     }

@@ -92,6 +92,8 @@ pub fn undefined_symbol(message: &str) -> Option<&str> {
     Some(rest.split(|c: char| c.is_whitespace() || c == ',' || c == ')').next().unwrap_or(rest))
 }
 
+/// Whether `sym` is a symbol of the Python C API (`Py*`, `_Py*`), which a pythonfmu binary expects
+/// its host to provide.
 pub fn is_python_symbol(sym: &str) -> bool {
     sym.starts_with("Py") || sym.starts_with("_Py")
 }

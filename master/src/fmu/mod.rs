@@ -115,7 +115,9 @@ struct Functions {
 /// state the failed call left). New instances come from the FMU loaded again (unpacked anew,
 /// so its library is a separate copy in the process).
 pub struct Fmu {
+    /// The FMU's file, as messages name it.
     pub file: String,
+    /// Its model description.
     pub model: ModelInfo,
     fns: Functions,
     fatal: AtomicBool,
@@ -258,6 +260,7 @@ impl Fmu {
         Ok(Arc::new(Fmu { file, model, fns, fatal, python, path, reloaded, lib, dir }))
     }
 
+    /// The directory it is unpacked in.
     pub fn unpacked_dir(&self) -> &Path {
         self.dir.path()
     }
@@ -471,6 +474,7 @@ pub struct FmuSlave {
 unsafe impl Send for FmuSlave {}
 
 impl FmuSlave {
+    /// The FMU this is an instance of.
     pub fn fmu(&self) -> &Arc<Fmu> {
         &self.fmu
     }

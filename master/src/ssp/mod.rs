@@ -15,21 +15,31 @@ use std::path::{Path, PathBuf};
 use xml_tree::Element;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
+/// An SSP `LinearTransformation` of a connection: the end receives `factor · start + offset`.
 pub struct LinearTransformation {
+    /// The scale.
     pub factor: f64,
+    /// The offset, in the end connector's unit.
     pub offset: f64,
 }
 
 #[derive(Clone, Debug, PartialEq)]
+/// A component's `<Connector>` in the SSD.
 pub struct ConnectorDecl {
+    /// The variable's name in the FMU.
     pub name: String,
+    /// Its kind as written (`input`, `output`, `parameter`, ...).
     pub kind: String,
+    /// Its declared type, when the connector gives one.
     pub ty: Option<VarType>,
+    /// Its unit, when given.
     pub unit: Option<String>,
+    /// The line of the element, for messages.
     pub line: usize,
 }
 
 #[derive(Clone, Debug, PartialEq)]
+/// A `<Component>` of the SSD: one FMU instance.
 pub struct ComponentDecl {
     /// Flattened name: `sub.comp` for a component of nested system `sub`.
     pub name: String,
@@ -37,41 +47,63 @@ pub struct ComponentDecl {
     pub source: String,
     /// Resolved against the scenario's base directory.
     pub path: PathBuf,
+    /// Its declared connectors.
     pub connectors: Vec<ConnectorDecl>,
+    /// The line of the element, for messages.
     pub line: usize,
 }
 
 #[derive(Clone, Debug, PartialEq)]
+/// A `<Connection>` of the SSD, from an output to an input.
 pub struct ConnectionDecl {
+    /// The component the value comes from.
     pub start_element: String,
+    /// Its connector (variable).
     pub start_connector: String,
+    /// The component the value goes to.
     pub end_element: String,
+    /// Its connector (variable).
     pub end_connector: String,
+    /// The connection's linear transformation, when it has one.
     pub transform: Option<LinearTransformation>,
+    /// The line of the element, for messages.
     pub line: usize,
 }
 
 /// One parameter value for `component.variable`, with where it came from (for messages).
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParameterAssignment {
+    /// The component's name.
     pub component: String,
+    /// The variable's name.
     pub variable: String,
+    /// The value.
     pub value: Value,
+    /// Where it came from (`scenario.ssp/params.ssv:12`, `--param`).
     pub origin: String,
 }
 
 #[derive(Debug, Default)]
+/// A scenario read from an SSP or SSD: the system's components, connections, parameter bindings and
+/// default experiment.
 pub struct Scenario {
+    /// The scenario's name (the file name without extension).
     pub name: String,
     /// The SSD as named in messages (`scenario.ssp/SystemStructure.ssd`).
     pub file: String,
+    /// The root system's name.
     pub system_name: String,
+    /// Every component, nested systems flattened.
     pub components: Vec<ComponentDecl>,
+    /// Every connection, between flattened names.
     pub connections: Vec<ConnectionDecl>,
     /// In precedence order: a later entry for the same variable wins.
     pub parameters: Vec<ParameterAssignment>,
+    /// The default experiment's start time (s), when the SSD gives one.
     pub start_time: Option<f64>,
+    /// Its stop time (s), when given.
     pub stop_time: Option<f64>,
+    /// The communication step (s), when an annotation gives one.
     pub step_size: Option<f64>,
     /// Which annotation gave `step_size`.
     pub step_source: Option<String>,

@@ -222,6 +222,7 @@ pub type PackConnection = (String, String, Option<(f64, f64)>);
 /// `component.variable` name, and the experiment.
 #[derive(Clone, Debug, Default)]
 pub struct PackSpec {
+    /// The system structure's name.
     pub name: String,
     /// (component name, FMU file).
     pub components: Vec<(String, std::path::PathBuf)>,
@@ -229,8 +230,11 @@ pub struct PackSpec {
     pub connections: Vec<PackConnection>,
     /// (`component.variable`, value text), parsed by the variable's type.
     pub parameters: Vec<(String, String)>,
+    /// The default experiment's start time (s).
     pub start: f64,
+    /// Its stop time (s).
     pub stop: f64,
+    /// Its communication step (s), written as the step annotations.
     pub step: f64,
 }
 

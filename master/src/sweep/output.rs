@@ -19,16 +19,22 @@ use std::path::Path;
 /// One column's values.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Cells {
+    /// Integers, one per run (`None`: no value).
     Int(Vec<Option<i64>>),
+    /// Reals, one per run.
     Real(Vec<Option<f64>>),
+    /// Booleans, one per run.
     Bool(Vec<Option<bool>>),
+    /// Texts, one per run.
     Text(Vec<Option<String>>),
 }
 
 /// The results table, one row a run.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Results {
+    /// The columns' names.
     pub names: Vec<String>,
+    /// The columns, in the names' order.
     pub columns: Vec<Cells>,
 }
 
@@ -100,7 +106,9 @@ impl Results {
 /// The output formats, by file extension.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {
+    /// Comma-separated text (`.csv`).
     Csv,
+    /// Apache Parquet (`.parquet`).
     Parquet,
 }
 
