@@ -291,6 +291,7 @@ fn execute(cli: Cli) -> Result<(), Error> {
                 output: Some(output.clone()),
                 fmu_log: execution::fmu_log_categories(fmu_log.as_deref()),
                 python_params: false,
+                typed_params: Vec::new(),
                 at,
             };
             run_command(&file, allow_external, &opts, &output, quiet)

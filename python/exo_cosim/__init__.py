@@ -113,7 +113,10 @@ class Session:
             at: At | None = None):
         """Runs once; returns a DataFrame (or a pyarrow Table) with ``time`` and one column per
         recorded ``component.variable``. ``params`` maps ``component.variable`` to a bool,
-        int, float or str and is applied after the scenario's bindings (``--param``);
+        int, float or str and is applied after the scenario's bindings (as ``--param``, but
+        typed: a float reaches a Real bit for bit, an int or integral float an Integer, 0 or 1
+        a Boolean, a str is parsed by the variable's type; anything else raises
+        ``UsageError``);
         ``at`` schedules changes in the middle of the run (``--at``): a list of ``(time,
         {name: value})``, each set at the first communication point at or after ``time``
         (names may be globs, ``"exo.kp_*"``; only tunable parameters and inputs that no

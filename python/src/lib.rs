@@ -15,7 +15,7 @@ use cosim_master::modeldesc::Value;
 use pyo3::create_exception;
 use pyo3::exceptions::{PyException, PyRuntimeError};
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyBytes, PyDict, PyFloat, PyInt, PyList, PyString};
+use pyo3::types::{PyBool, PyBytes, PyDict, PyInt, PyList, PyString};
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{self, RecvTimeoutError};
@@ -54,25 +54,37 @@ fn to_py(py: Python<'_>, e: &Error) -> PyErr {
     py_error(py, &e.to_string(), e.exit_code())
 }
 
-/// A parameter value as `--param` text: Reals in shortest round-trip form.
-fn param_text(name: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
-    let text = if v.is_instance_of::<PyBool>() {
-        v.extract::<bool>()?.to_string()
+/// A Python parameter value as a typed value: bool a Boolean, int an Integer (a Real when it
+/// does not fit 32 bits), float a Real, str a String, any other number (numpy scalars) a Real.
+fn param_value(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Value> {
+    Ok(if v.is_instance_of::<PyBool>() {
+        Value::Boolean(v.extract::<bool>()?)
     } else if v.is_instance_of::<PyInt>() {
-        v.extract::<i64>()?.to_string()
-    } else if v.is_instance_of::<PyFloat>() {
-        format!("{:?}", v.extract::<f64>()?)
+        match v.extract::<i64>().map(i32::try_from) {
+            Ok(Ok(i)) => Value::Integer(i),
+            _ => Value::Real(v.extract::<f64>()?),
+        }
     } else if v.is_instance_of::<PyString>() {
-        v.extract::<String>()?
+        Value::String(v.extract::<String>()?)
     } else if let Ok(x) = v.extract::<f64>() {
-        // numpy scalars and other numbers.
-        format!("{x:?}")
+        Value::Real(x)
     } else {
         return Err(py_error(
             v.py(),
             &format!("parameter {name}: {} is not a bool, int, float or str", v.repr()?),
             exit_code::USAGE,
         ));
+    })
+}
+
+/// A parameter value as `--param` text (for `at=` and the environments): Reals in shortest
+/// round-trip form.
+fn param_text(name: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
+    let text = match param_value(name, v)? {
+        Value::Boolean(b) => b.to_string(),
+        Value::Integer(i) => i.to_string(),
+        Value::Real(x) => format!("{x:?}"),
+        Value::String(s) => s,
     };
     Ok(format!("{name}={text}"))
 }
@@ -106,7 +118,8 @@ fn options(
     if let Some(p) = params {
         for (k, v) in p.iter() {
             let name: String = k.extract()?;
-            opts.params.push(param_text(&name, &v)?);
+            let value = param_value(&name, &v)?;
+            opts.typed_params.push((name, value));
         }
     }
     Ok(opts)

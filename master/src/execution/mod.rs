@@ -62,6 +62,11 @@ pub struct RunOptions {
     pub fmu_log: Option<Vec<String>>,
     /// `params` came from Python's `params=` (errors name them so, not as `--param`).
     pub python_params: bool,
+    /// `component.variable` with a value of its own type (Python's `params=`: bool, int,
+    /// float, str), applied after `params`: a number is converted to the variable's type
+    /// where that is lossless, 0 and 1 count as Booleans, a String is parsed as `--param`
+    /// parses its text.
+    pub typed_params: Vec<(String, crate::modeldesc::Value)>,
     /// Changes in the middle of the run, `TIME:component.variable=value` (`--at`; a glob
     /// name sets every match), landing at the first communication point at or after TIME
     /// ([`crate::schedule`]).
@@ -90,6 +95,7 @@ impl Default for RunOptions {
             output: None,
             fmu_log: None,
             python_params: false,
+            typed_params: Vec::new(),
             at: Vec::new(),
         }
     }

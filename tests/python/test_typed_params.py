@@ -1,0 +1,60 @@
+"""Python's params= arrive typed (issue 21): a float reaches its Real bit for bit, a number
+meets an Integer, Real or Boolean variable where the conversion is lossless, and any other
+value is refused before the run, naming params["component.variable"], the value and the
+variable's type."""
+import numpy as np
+import pytest
+
+from conftest import ROOT
+
+exo_cosim = pytest.importorskip("exo_cosim", reason="exo_cosim is installed by scripts/build")
+
+SSP = ROOT / "target" / "ssp" / "paper_gait.ssp"
+STOP = 0.2  # s: two communication steps; the parameters are constant columns
+
+
+@pytest.fixture(scope="module")
+def session():
+    if not SSP.exists():
+        pytest.fail(f"{SSP} missing: run scripts/build first")
+    return exo_cosim.Session(SSP)
+
+
+def test_typed_values_reach_the_fmus_as_given(session):
+    mass = 75.0 + 1.0 / 3.0  # no short decimal: any text round trip but the shortest one loses it
+    params = {
+        "human.model_file": "",
+        "human.body_mass": mass,
+        "human.body_height": np.float32(1.8),  # a numpy scalar: its float64 value
+        "exo.disturbance_joint": np.int64(2),  # an Integer from a numpy integer
+        "exo.disturbance_torque": 3,  # an int for a Real
+        "exo.ground_enabled": 1,  # 0 and 1 for a Boolean
+    }
+    df = session.run(params, stop_time=STOP, record=list(params)[1:])
+    assert df["human.body_mass"].to_numpy()[0].tobytes() == np.float64(mass).tobytes()
+    assert df["human.body_height"].iloc[0] == float(np.float32(1.8))
+    assert df["exo.disturbance_joint"].iloc[0] == 2
+    assert df["exo.disturbance_torque"].iloc[0] == 3.0
+    assert df["exo.ground_enabled"].iloc[0] == True  # noqa: E712 (a Boolean column)
+
+
+@pytest.mark.parametrize("name, value, message", [
+    ("exo.gravity", True, r'params\["exo.gravity"\]: true is not a valid Real'),
+    ("exo.disturbance_joint", 1.5,
+     r'params\["exo.disturbance_joint"\]: 1.5 is not a valid Integer'),
+    ("exo.disturbance_joint", 2**40,
+     r'params\["exo.disturbance_joint"\]: 1099511627776 is not a valid Integer'),
+    ("exo.ground_enabled", 2, r'params\["exo.ground_enabled"\]: 2 is not a valid Boolean'),
+    ("human.model_file", 3, r'params\["human.model_file"\]: 3 is not a valid String'),
+    ("exo.control_mode", "fast", r'"fast" is not a valid Enumeration'),
+])
+def test_a_value_of_another_type_is_refused_naming_it(session, name, value, message):
+    with pytest.raises(exo_cosim.UsageError, match=message) as e:
+        session.check({name: value}, stop_time=STOP)
+    assert e.value.exit_code == 2
+
+
+def test_a_value_outside_the_declared_range_is_refused_by_the_fmu(session):
+    """The typed value reaches the FMU, whose declared range refuses it (fmi2Error)."""
+    with pytest.raises(exo_cosim.CosimError, match="dt_internal"):
+        session.run({"exo.dt_internal": 0.5}, stop_time=STOP)
