@@ -17,6 +17,7 @@ pub mod model;
 pub mod params;
 pub mod planar;
 pub mod strap;
+pub mod tunnel;
 pub mod variables;
 pub mod world;
 

@@ -8,6 +8,7 @@ use crate::dynamics::{self, Inertia, Terms, Vec7, NDOF};
 use crate::engine::Engine;
 use crate::params::{Params, COUPLING_RIGID, COUPLING_TORQUE, DT_INTERNAL, JOINTS};
 use crate::strap;
+use crate::tunnel;
 use crate::variables::{
     mass_matrix_entries, name, spec, vars, Calculated, InputValues, OutputValues,
 };
@@ -112,6 +113,9 @@ impl Running {
         let p = &self.params;
         if p.control_mode == 0 {
             return u.tau_cmd;
+        }
+        if p.control_mode == tunnel::CONTROL_TUNNEL {
+            return tunnel::command(p, u, q, v, &t.gravity_own);
         }
         // Torque terms known at the start of the step.
         let mut tau0 = [0.0; 6];
@@ -305,7 +309,9 @@ impl Running {
     /// other joints free); say so at initialization.
     fn warn_unstable_explicit_pd(&self, log: &mut dyn Log) {
         let p = &self.params;
-        if p.control_mode != 1 || p.pd_implicit {
+        let explicit =
+            (p.control_mode == 1 && !p.pd_implicit) || p.control_mode == tunnel::CONTROL_TUNNEL;
+        if !explicit {
             return;
         }
         let kin = self.engine.kinematics(p);
@@ -321,7 +327,7 @@ impl Running {
                     "logStatusWarning",
                     &format!(
                         "kd_{} * dt_internal = {:.3} exceeds twice the joint's apparent inertia ({:.4} kg.m2): \
-                         the explicit PD (pd_implicit = false) will oscillate there",
+                         the explicit PD (pd_implicit = false, or the tunnel's wall) will oscillate there",
                         JOINTS[j],
                         p.kd[j] * p.dt_internal,
                         inertia

@@ -60,6 +60,12 @@ pub static CONTROL_MODE: Enumeration = Enumeration {
             value: 1,
             description: "PD on q_ref_*, qd_ref_* plus tau_cmd_* feed-forward",
         },
+        EnumItem {
+            name: "tunnel",
+            value: 2,
+            description: "tau_cmd_* applied, plus a compliant wall (kp_*, kd_*) pulling the \
+                          joint back into a tunnel of half-width tunnel_width_* around q_ref_*",
+        },
     ],
 };
 
@@ -194,7 +200,13 @@ fn doc_pelvis_and_actuation() -> [&'static str; 3] {
          stiff gains stable on light links such as the foot, where an explicit 1 kHz PD with kd \
          = 40 would oscillate. The torque is then saturated at +-tau_max and, when tau_rate_max \
          > 0, rate limited. The torque actually applied is constant over the internal step and \
-         is exactly what tau_motor_* reports.",
+         is exactly what tau_motor_* reports. control_mode 2 (tunnel, the path control of \
+         Duschau-Wicke et al., IEEE TNSRE 2010) applies tau_cmd_* (plus the gravity \
+         compensation as in position mode) and, per joint with e = q_ref - q outside the \
+         tunnel |e| <= tunnel_width, a compliant wall kp (e -+ tunnel_width) + s kd (qd_ref - \
+         qd), s = min(1, (|e| - tunnel_width) / tunnel_width) ramping the damping in so the \
+         torque is continuous at the wall; implicit at the end of the internal step as the \
+         position PD is.",
         "Disturbance: from disturbance_start (inclusive) to disturbance_stop (exclusive), \
          disturbance_torque is added to the actuator of disturbance_joint (1..6, 0 = none) \
          after saturation: it models an external torque on the joint (the paper's 20 N·m \
@@ -323,14 +335,14 @@ fmi2_export::declare! {
     #[derive(Clone, Copy, Debug, PartialEq)]
     pub struct InputValues => InputVrs {
         pub q_ref: [f64; 6] = input {
-            per: JOINTS, unit: "rad", description: "{0}: position reference (control_mode 1)",
+            per: JOINTS, unit: "rad", description: "{0}: position reference (control_mode 1; the tunnel's centre in control_mode 2)",
         },
         pub qd_ref: [f64; 6] = input {
-            per: JOINTS, unit: "rad/s", description: "{0}: velocity reference (control_mode 1)",
+            per: JOINTS, unit: "rad/s", description: "{0}: velocity reference (control_mode 1 and 2)",
         },
         pub tau_cmd: [f64; 6] = input {
             per: JOINTS, unit: "N.m",
-            description: "{0}: torque command (control_mode 0) or feed-forward (control_mode 1)",
+            description: "{0}: torque command (control_mode 0 and 2) or feed-forward (control_mode 1)",
         },
         pub tau_int: [f64; 6] = input {
             per: JOINTS, unit: "N.m",
@@ -492,11 +504,13 @@ fmi2_export::declare! {
     /// carried in the FMU state.
     #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
     pub struct Params => ParamVrs {
-        /// What drives the actuators: 0 torque, 1 position.
+        /// What drives the actuators: 0 torque, 1 position, 2 tunnel (`crate::tunnel`).
         pub control_mode: i32 = parameter {
             start: 1, enumeration: &CONTROL_MODE,
             description: "0 torque (tau_cmd applied), 1 position (PD on q_ref, qd_ref plus \
-                          tau_cmd feed-forward)",
+                          tau_cmd feed-forward), 2 tunnel (tau_cmd applied, plus kp and kd as \
+                          a compliant wall outside a tunnel of half-width tunnel_width around \
+                          q_ref)",
         },
         /// How the human is coupled: [`COUPLING_TORQUE`], [`COUPLING_ADDED_MASS`] or
         /// [`COUPLING_RIGID`].
@@ -583,6 +597,14 @@ fmi2_export::declare! {
             per: JOINTS, unit: "N.m.s/rad", start: [40.0; 6], min: 0.0,
             variability: Variability::Tunable,
             description: "{0}: PD damping",
+        },
+        /// The tunnel's half-width around q_ref_* in control_mode 2 (`crate::tunnel`).
+        pub tunnel_width: [f64; 6] = parameter {
+            per: JOINTS, unit: "rad", start: [0.0873; 6], range: (0.0, 1.0),
+            description: "{0}: control_mode 2 (tunnel): half-width of the tunnel around \
+                          q_ref_*; inside it the joint gets tau_cmd_* only, outside it kp_* \
+                          times the distance to the wall and kd_* on qd_ref_* - qd (ramped in \
+                          over one half-width beyond the wall)",
         },
         /// Reflected rotor inertia of each actuator, added to the joint's diagonal inertia.
         pub armature: [f64; 6] = parameter {
