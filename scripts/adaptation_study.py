@@ -10,9 +10,9 @@ sqrt(mean_t sum_j tau_cns_j^2), and the gait error, sqrt(mean_t sum_j (q_j - int
 Cases: the fixed-trajectory device (the CPG with its adaptation off), the benchmark's
 transparent device throughout (kp = kd = 0, gravity compensation on), the fixed-trajectory
 device removed (made transparent, `at=` of exo_cosim.Session.run) at half time: the
-after-effect (Emken et al. 2007), and the benchmark's assist-as-needed controller
-(target/fmu/assist_as_needed.fmu in the controller's place, packed by the benchmark's own
-planner).
+after-effect (Emken et al. 2007), and the benchmark's assist-as-needed controller (the
+CPG with its adaptation off streaming the path to the exoskeleton's tunnel mode, with the
+parameters of the `assist_as_needed` controller of bench/standard.toml).
 
 Writes to --out (default out/adaptation/): slacking.png, after_effect.png,
 adaptation_strides.csv, after_effect_strides.csv, adaptation_person.json and
@@ -27,6 +27,7 @@ import json
 import math
 import pathlib
 import sys
+import tomllib
 
 import numpy as np
 
@@ -35,7 +36,6 @@ import study
 from study import ROOT
 
 SSP = study.SSP / "active_cadence.ssp"
-AAN_FMU = study.FMU / "assist_as_needed.fmu"
 #: (name, title, when the device becomes transparent: None never, "start" or "half",
 #: the controller: "cpg" the scenario's CPG with its adaptation off, "aan" assist-as-needed).
 CASES = [("guided", "fixed-trajectory device", None, "cpg"),
@@ -51,16 +51,20 @@ def nominal_omega():
     return float(r.expect_ok("active_cadence, 0.1 s")["cpg.omega"][0])
 
 
-def assist_as_needed_ssp(out):
-    """active_cadence with the benchmark's assist-as-needed FMU in the controller's place,
-    packed into `out` by the benchmark's planner from the one-run suite
-    bench/adaptation_study.toml."""
-    from exo_cosim import _native
-    _native.BenchPlan(str(ROOT / "bench" / "adaptation_study.toml"), str(out / "bench"), [], [])
-    return out / "bench" / "ssp" / "assist_as_needed__active_cadence.ssp"
+def assist_as_needed_params():
+    """The `assist_as_needed` controller's parameters in bench/standard.toml, as a dict."""
+    suite = tomllib.loads((ROOT / "bench" / "standard.toml").read_text())
+    (aan,) = [c for c in suite["controller"] if c["name"] == "assist_as_needed"]
+    out = {}
+    for assignment in aan["params"]:
+        name, value = assignment.split("=", 1)
+        out[name] = {"true": True, "false": False}.get(value, None)
+        if out[name] is None:
+            out[name] = int(value) if name.endswith("control_mode") else float(value)
+    return out
 
 
-def run_case(case, stop, extra, omega, aan):
+def run_case(case, stop, extra, omega):
     """{fixed, adapting: per-stride rows (after_effect.strides)} of one case."""
     _, _, when, controller = case
     # The muscle layer shares tau_cns among Rajagopal's muscles (muscles = 1, output only: the
@@ -68,11 +72,12 @@ def run_case(case, stop, extra, omega, aan):
     base = {"human.intent_omega": omega, "human.muscles": 1, **after_effect.person_impedance()}
     if controller == "cpg":
         base["cpg.adaptation"] = False
+    else:
+        base.update(assist_as_needed_params())
     at = None if when is None else [(0.0 if when == "start" else stop / 2, after_effect.REMOVED)]
-    ssp = SSP if controller == "cpg" else aan
     out = {}
     for model, adapt in MODELS:
-        r = study.run(ssp, stop=stop, record=after_effect.RECORD, at=at,
+        r = study.run(SSP, stop=stop, record=after_effect.RECORD, at=at,
                       params={**base, "human.adaptation_person": adapt, **extra})
         out[model] = after_effect.strides(r.expect_ok(f"{case[0]}, {model}"))
     return out
@@ -169,12 +174,12 @@ def main(argv=None):
     ap.add_argument("--out", type=pathlib.Path, default=ROOT / "out" / "adaptation")
     ap.add_argument("--param", action="append", default=[], help="component.variable=value")
     a = ap.parse_args(argv)
-    if not SSP.exists() or not AAN_FMU.exists():
-        raise SystemExit(f"{SSP} or {AAN_FMU} does not exist: run scripts/build first")
+    if not SSP.exists():
+        raise SystemExit(f"{SSP} does not exist: run scripts/build first")
     extra = {k: float(v) for k, v in (p.split("=", 1) for p in a.param)}
     a.out.mkdir(parents=True, exist_ok=True)
-    omega, aan = nominal_omega(), assist_as_needed_ssp(a.out.resolve())
-    results = {c[0]: run_case(c, a.stop_time, extra, omega, aan) for c in CASES}
+    omega = nominal_omega()
+    results = {c[0]: run_case(c, a.stop_time, extra, omega) for c in CASES}
     summary = {n: summarize(results[n]) for n in results}
     removed = after_effect.runs(results)
     after = after_effect.summarize(removed, a.stop_time / 2)
