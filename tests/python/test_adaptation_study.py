@@ -95,3 +95,19 @@ def test_removing_the_device_mid_run_shows_an_after_effect_that_decays(short):
     rows = (out / "after_effect_strides.csv").read_text().splitlines()
     assert rows[0] == "run,stride,t0_s,effort_Nm,error_rad" and len(rows) > 4 * 8
     assert f"{first['adapting']['error_rad']:.3f}" in (out / "adaptation_person.md").read_text()
+
+
+def test_assist_as_needed_leaves_the_adapting_person_between_guidance_and_transparency(short):
+    # The benchmark's assist_as_needed (the exoskeleton's tunnel mode around the nominal gait,
+    # bench/standard.toml): free inside +-5 degrees, a compliant wall outside. The person
+    # slacks less than under guidance and more than in the transparent device (measured at
+    # 60 s, last stride: 8.98 < 12.17 < 12.64 N.m; Σa² 0.073 < 0.095 < 0.099), and the wall
+    # keeps the fixed internal model nearer its gait than the transparent device does (0.079
+    # against 0.096 rad over the last five strides).
+    _, s = short
+    guided, aan, free = (s[c]["adapting"] for c in ("guided", "assist_as_needed", "transparent"))
+    assert guided["effort_last_Nm"] < aan["effort_last_Nm"] < free["effort_last_Nm"]
+    assert guided["sum_a2_last"] < aan["sum_a2_last"] < free["sum_a2_last"]
+    fixed_aan, fixed_free = s["assist_as_needed"]["fixed"], s["transparent"]["fixed"]
+    assert fixed_aan["error_last5_rad"] < fixed_free["error_last5_rad"]
+    assert adaptation_study.assist_as_needed_params()["exo.control_mode"] == 2
