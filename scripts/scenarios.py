@@ -210,7 +210,8 @@ def build_controllers():
     """The benchmark's baseline controller FMUs, built with pythonfmu into target/fmu/:
     python_example.fmu (examples/python-controller/controller.py, position mode, the gait of
     gait.py), assist_as_needed.fmu (bench/controllers/assist_as_needed.py, the virtual
-    tunnel around the same gait) and learned_policy.fmu (build_learned_policy)."""
+    tunnel around the same gait as a position-mode reference: an example, no longer the
+    benchmark's baseline) and learned_policy.fmu (build_learned_policy)."""
     example = ROOT / "examples" / "python-controller"
     data = [example / "gait.py", ROOT / "tests" / "data" / "gait" / "winter_normal_angles.csv"]
     for script, built, name in [(example / "controller.py", "Controller.fmu", "python_example"),

@@ -1,8 +1,14 @@
-"""The benchmark's assist_as_needed baseline: path control with a virtual tunnel around the
-nominal gait, after the Lokomat path controller of Duschau-Wicke, Caprez, Riener et al.,
-"Path control: a method for patient-cooperative robot-aided gait rehabilitation", IEEE TNSRE
-18(1), 2010. Exported as an FMI 2.0 Co-Simulation FMU with pythonfmu (scripts/scenarios.py
-builds target/fmu/assist_as_needed.fmu), position mode.
+"""An example of a pythonfmu feedback controller in position mode: path control with a virtual
+tunnel around the nominal gait, after the Lokomat path controller of Duschau-Wicke, Caprez,
+Riener et al., "Path control: a method for patient-cooperative robot-aided gait
+rehabilitation", IEEE TNSRE 18(1), 2010. Exported as an FMI 2.0 Co-Simulation FMU with
+pythonfmu (scripts/scenarios.py builds target/fmu/assist_as_needed.fmu).
+
+It was the benchmark's assist_as_needed baseline; that baseline is now the tunnel in the
+exoskeleton's own 1 kHz loop (exo.control_mode = 2, bench/standard.toml), since this one's
+tunnel is made of the position PD's reference held over the exchange step, so the stiff PD
+(kp 400) resists the person inside the tunnel (docs/benchmark.md, "The tunnel"). It is kept
+as an example, and as a second pythonfmu FMU for tests/python/test_pythonfmu_turns.py.
 
 Per joint j, with the nominal path q_n(t) (the Winter gait of examples/python-controller/gait.py
 at the stride frequency Omega) and the tunnel half-width `width`:

@@ -115,7 +115,8 @@ impl Running {
             return u.tau_cmd;
         }
         if p.control_mode == tunnel::CONTROL_TUNNEL {
-            return tunnel::command(p, u, q, v, &t.gravity_own);
+            let path = tunnel::Path { q_ref: &u.q_ref, qd_ref: &u.qd_ref, tau_cmd: &u.tau_cmd };
+            return tunnel::command(p, &path, q, v, &t.gravity_own);
         }
         // Torque terms known at the start of the step.
         let mut tau0 = [0.0; 6];

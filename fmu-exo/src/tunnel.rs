@@ -21,7 +21,6 @@
 //! run it.
 
 use crate::dynamics::Vec7;
-use crate::model::Inputs;
 use crate::params::Params;
 
 /// `control_mode` value of the tunnel.
@@ -38,16 +37,29 @@ pub fn wall(kp: f64, kd: f64, w: f64, e: f64, ed: f64) -> f64 {
     kp * depth.copysign(e) + s * kd * ed
 }
 
+/// The streamed path of one communication step: `q_ref_<j>`, `qd_ref_<j>`, `tau_cmd_<j>`.
+pub struct Path<'a> {
+    pub q_ref: &'a [f64; 6],
+    pub qd_ref: &'a [f64; 6],
+    pub tau_cmd: &'a [f64; 6],
+}
+
 /// The actuator torques of the tunnel at the joint state (q, v), before saturation.
-pub fn command(p: &Params, u: &Inputs, q: &[f64; 6], v: &[f64; 6], gravity_own: &Vec7) -> [f64; 6] {
+pub fn command(
+    p: &Params,
+    path: &Path,
+    q: &[f64; 6],
+    v: &[f64; 6],
+    gravity_own: &Vec7,
+) -> [f64; 6] {
     std::array::from_fn(|j| {
-        let mut tau = u.tau_cmd[j];
+        let mut tau = path.tau_cmd[j];
         if p.gravity_compensation {
             tau -= gravity_own[1 + j];
         }
-        let e = u.q_ref[j] - q[j];
+        let e = path.q_ref[j] - q[j];
         if e.abs() > p.tunnel_width[j] {
-            tau += wall(p.kp[j], p.kd[j], p.tunnel_width[j], e, u.qd_ref[j] - v[j]);
+            tau += wall(p.kp[j], p.kd[j], p.tunnel_width[j], e, path.qd_ref[j] - v[j]);
         }
         tau
     })
