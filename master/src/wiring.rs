@@ -31,9 +31,10 @@ const READS: &[Reads] = &[
     Reads {
         model: "exo",
         mode: "control_mode",
-        values: &[1],
+        values: &[1, 2],
         prefixes: &["q_ref_", "qd_ref_"],
-        why: "position mode (control_mode 1) tracks q_ref and qd_ref",
+        why: "position mode (control_mode 1) tracks q_ref and qd_ref; the tunnel (control_mode 2) \
+              is centred on them",
     },
     Reads {
         model: "exo",
