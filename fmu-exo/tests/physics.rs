@@ -341,7 +341,7 @@ fn bad_parameters_fail_with_their_name() {
         ("dt_internal", 0.0),
         ("disturbance_joint", 7.0),
         ("mass_thigh", 0.0),
-        ("control_mode", 2.0),
+        ("control_mode", 3.0),
         ("bws_fraction", 1.5),
     ] {
         match Sim::try_new(&[(name, x)]) {
