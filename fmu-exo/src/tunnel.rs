@@ -39,8 +39,11 @@ pub fn wall(kp: f64, kd: f64, w: f64, e: f64, ed: f64) -> f64 {
 
 /// The streamed path of one communication step: `q_ref_<j>`, `qd_ref_<j>`, `tau_cmd_<j>`.
 pub struct Path<'a> {
+    /// The path's joint angles, `q_ref_<j>` (rad).
     pub q_ref: &'a [f64; 6],
+    /// The path's joint velocities, `qd_ref_<j>` (rad/s).
     pub qd_ref: &'a [f64; 6],
+    /// The feed-forward torques, `tau_cmd_<j>` (N·m).
     pub tau_cmd: &'a [f64; 6],
 }
 

@@ -680,11 +680,12 @@ fmi2_export::declare! {
             description: "{0}: the person's own joint damping that acts without delay (as \
                           person_stiffness_*, on the joint velocity)",
         },
-        /// The compliant straps' joint-space stiffness and damping applied inside the step
+        /// The compliant straps' joint-space stiffness applied inside the step
         /// (`crate::strap`).
         pub strap_stiffness: [f64; 6] = parameter {
             per: JOINTS, unit: "N.m/rad", min: 0.0, description: STRAP_STIFFNESS,
         },
+        /// The compliant straps' joint-space damping applied inside the step (`crate::strap`).
         pub strap_damping: [f64; 6] = parameter {
             per: JOINTS, unit: "N.m.s/rad", min: 0.0,
             description: "{0}: the compliant straps' joint-space damping (the diagonal of \
