@@ -62,6 +62,7 @@ impl Limits {
 
 /// An opened zip archive with the name it is shown by in messages.
 pub struct Archive {
+    path: PathBuf,
     shown: String,
     zip: zip::ZipArchive<File>,
     limits: Limits,
@@ -88,6 +89,7 @@ pub fn normalize(rel: &Path) -> Option<PathBuf> {
 impl Archive {
     /// Opens `path` as a zip archive and checks its entry count.
     pub fn open(path: &Path, limits: Limits) -> Result<Archive, Error> {
+        deferred::materialize(path)?;
         let shown = path.display().to_string();
         let f = File::open(path).map_err(|e| Error::io(path, e))?;
         let zip = zip::ZipArchive::new(f)
@@ -102,7 +104,7 @@ impl Archive {
                 ),
             ));
         }
-        Ok(Archive { shown, zip, limits, written: 0 })
+        Ok(Archive { path: path.to_path_buf(), shown, zip, limits, written: 0 })
     }
 
     /// The archive's name as messages show it.
@@ -171,36 +173,56 @@ impl Archive {
         dir: &Path,
         wanted: &mut dyn FnMut(&Path) -> bool,
     ) -> Result<usize, Error> {
-        self.extract_noting(dir, wanted, false)
+        let mut n = 0;
+        for (i, _, out) in self.selected(dir, wanted)? {
+            let mut file = File::create(&out).map_err(|e| Error::io(&out, e))?;
+            self.copy_entry(i, &mut file)?;
+            file.flush().map_err(|e| Error::io(&out, e))?;
+            n += 1;
+        }
+        Ok(n)
     }
 
-    /// [`Archive::extract`]; with `note`, the digest of every file written is noted for
-    /// [`extracted_digest`] (hashed as it is written, not read again).
-    fn extract_noting(
+    /// The sources `wanted` selects, each read into memory and hashed: one for which
+    /// `cached(digest, len)` is true is not written (see [`deferred`]); the others are written
+    /// with their digest noted for [`extracted_digest`]. Returns how many were selected.
+    fn extract_sources(
         &mut self,
         dir: &Path,
         wanted: &mut dyn FnMut(&Path) -> bool,
-        note: bool,
+        cached: &dyn Fn(u128, u64) -> bool,
     ) -> Result<usize, Error> {
         let mut n = 0;
-        for (i, rel) in self.files()? {
-            if !wanted(&rel) {
-                continue;
-            }
-            let out = dir.join(&rel);
-            if let Some(p) = out.parent() {
-                std::fs::create_dir_all(p).map_err(|e| Error::io(p, e))?;
-            }
-            let file = File::create(&out).map_err(|e| Error::io(&out, e))?;
-            let mut w = Hashing { inner: file, hash: note.then(XxHash3_128::new), len: 0 };
-            self.copy_entry(i, &mut w)?;
-            w.flush().map_err(|e| Error::io(&out, e))?;
-            if let Some(h) = w.hash {
-                note_digest(&out, &w.inner, h.finish_128(), w.len);
+        for (i, rel, out) in self.selected(dir, wanted)? {
+            let mut bytes = Vec::new();
+            self.copy_entry(i, &mut bytes)?;
+            let hash = (XxHash3_128::oneshot(&bytes), bytes.len() as u64);
+            if cached(hash.0, hash.1) {
+                deferred::defer(&out, &self.path, &rel, hash, dir);
+            } else {
+                write_noted(&out, &bytes, hash.0)?;
             }
             n += 1;
         }
         Ok(n)
+    }
+
+    /// The file entries `wanted` selects: index, name and path below `dir` (whose directory
+    /// is made).
+    fn selected(
+        &mut self,
+        dir: &Path,
+        wanted: &mut dyn FnMut(&Path) -> bool,
+    ) -> Result<Vec<(usize, PathBuf, PathBuf)>, Error> {
+        let mut out = Vec::new();
+        for (i, rel) in self.files()? {
+            if wanted(&rel) {
+                let path = dir.join(&rel);
+                create_parent(&path)?;
+                out.push((i, rel, path));
+            }
+        }
+        Ok(out)
     }
 
     /// Inflates entry `i` into `w`, counting the bytes against the limits as they come.
@@ -280,35 +302,33 @@ pub fn unpack_ssp_structure(path: &Path) -> Result<(tempfile::TempDir, Archive),
 
 /// Second stage: the files the components name (their paths resolved below `dir`). A source
 /// that is not in the archive is left for the loader to report with its SSD line.
+/// `cached(digest, len)` says whether the FMU cache holds an FMU's entry: such a source is
+/// not written (the component loads from the entry; [`deferred::materialize`] writes it for
+/// whoever needs the file).
 pub fn extract_sources<'a>(
     zip: &mut Archive,
     dir: &Path,
     sources: impl Iterator<Item = &'a Path>,
+    cached: &dyn Fn(u128, u64) -> bool,
 ) -> Result<usize, Error> {
     let wanted: std::collections::HashSet<PathBuf> =
         sources.filter_map(|p| p.strip_prefix(dir).ok().and_then(normalize)).collect();
-    zip.extract_noting(dir, &mut |rel| wanted.contains(rel), true)
+    zip.extract_sources(dir, &mut |rel| wanted.contains(rel), cached)
 }
 
-/// A writer that hashes what it writes (when `hash` is set).
-struct Hashing {
-    inner: File,
-    hash: Option<XxHash3_128>,
-    len: u64,
+fn create_parent(out: &Path) -> Result<(), Error> {
+    match out.parent() {
+        Some(p) => std::fs::create_dir_all(p).map_err(|e| Error::io(p, e)),
+        None => Ok(()),
+    }
 }
 
-impl Write for Hashing {
-    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
-        let k = self.inner.write(buf)?;
-        if let Some(h) = self.hash.as_mut() {
-            h.write(&buf[..k]);
-        }
-        self.len += k as u64;
-        Ok(k)
-    }
-    fn flush(&mut self) -> std::io::Result<()> {
-        self.inner.flush()
-    }
+/// Writes `bytes` to `out` and notes their digest for [`extracted_digest`].
+fn write_noted(out: &Path, bytes: &[u8], digest: u128) -> Result<(), Error> {
+    let mut file = File::create(out).map_err(|e| Error::io(out, e))?;
+    file.write_all(bytes).and_then(|()| file.flush()).map_err(|e| Error::io(out, e))?;
+    note_digest(out, &file, digest, bytes.len() as u64);
+    Ok(())
 }
 
 /// What this process extracted: file → (digest, length, modification time when written).
@@ -331,6 +351,9 @@ fn note_digest(path: &Path, file: &File, digest: u128, len: u64) {
 /// (an FMU out of an `.ssp`), if it is still as written; the FMU cache then need not read it
 /// again.
 pub fn extracted_digest(path: &Path) -> Option<(u128, u64)> {
+    if let Some(known) = deferred::digest(path) {
+        return Some(known);
+    }
     let meta = std::fs::metadata(path).ok()?;
     let m = EXTRACTED.lock().ok()?;
     let &(digest, len, mtime) = m.as_ref()?.get(path)?;
@@ -390,6 +413,8 @@ pub fn remove_stale_temp_dirs(parent: &Path) -> Vec<PathBuf> {
 fn process_alive(pid: u32) -> bool {
     Path::new("/proc").join(pid.to_string()).exists()
 }
+
+pub mod deferred;
 
 #[cfg(test)]
 mod tests;

@@ -278,11 +278,7 @@ fn bad_options() {
 #[test]
 fn an_fmu_that_allows_one_instance_is_not_instantiated_twice() {
     let dir = tempfile::tempdir().unwrap();
-    let xml = fixture_xml().replace(
-        "canBeInstantiatedOnlyOncePerProcess=\"false\"",
-        "canBeInstantiatedOnlyOncePerProcess=\"true\"",
-    );
-    assert!(xml.contains("canBeInstantiatedOnlyOncePerProcess=\"true\""));
+    let xml = once_per_process_xml();
     make_fmu(&dir.path().join("fixture.fmu"), &xml, Some(&fixture_so()));
     let text = format!("{SSD_HEAD}  </ssd:System>\n  <ssd:DefaultExperiment startTime=\"0\" stopTime=\"1\"/>\n</ssd:SystemStructureDescription>\n");
     let p = dir.path().join("once.ssd");

@@ -133,11 +133,51 @@ fn sources_extracted_from_an_ssp_have_their_digest_noted_while_still_as_written(
     let mut z = Archive::open(&p, LIMITS).unwrap();
     let out = tempfile::tempdir().unwrap();
     let a = out.path().join("resources/a.fmu");
-    assert_eq!(extract_sources(&mut z, out.path(), [a.as_path()].into_iter()).unwrap(), 1);
+    assert_eq!(
+        extract_sources(&mut z, out.path(), [a.as_path()].into_iter(), &|_, _| false).unwrap(),
+        1
+    );
     let digest = XxHash3_128::oneshot(&fmu);
     assert_eq!(extracted_digest(&a), Some((digest, fmu.len() as u64)));
     // Not for other files, nor once the file is no longer the one written.
     assert_eq!(extracted_digest(&out.path().join("SystemStructure.ssd")), None);
     std::fs::write(&a, b"other").unwrap();
     assert_eq!(extracted_digest(&a), None);
+}
+
+#[test]
+fn a_source_the_cache_holds_is_not_written_and_is_written_from_the_archive_when_needed() {
+    let d = tempfile::tempdir().unwrap();
+    let p = d.path().join("s.ssp");
+    let fmu: Vec<u8> = (0..200_000u32).map(|i| (i * 11 % 241) as u8).collect();
+    let entries = [("SystemStructure.ssd", b"<x/>".to_vec()), ("resources/a.fmu", fmu.clone())];
+    zip_with(&p, &entries, zip::CompressionMethod::Deflated);
+    let mut z = Archive::open(&p, LIMITS).unwrap();
+    let out = tempfile::tempdir().unwrap();
+    let a = out.path().join("resources/a.fmu");
+    let hash = (XxHash3_128::oneshot(&fmu), fmu.len() as u64);
+    let cached = |d: u128, n: u64| (d, n) == hash;
+    assert_eq!(extract_sources(&mut z, out.path(), [a.as_path()].into_iter(), &cached).unwrap(), 1);
+    assert!(!a.exists() && deferred::exists(&a));
+    assert_eq!(extracted_digest(&a), Some(hash));
+    // Opening it as an archive writes it first, with the bytes that were hashed (these are
+    // not a zip archive: the error comes from reading the file written).
+    let e = Archive::open(&a, LIMITS).err().unwrap().to_string();
+    assert!(e.contains("not a zip archive"), "{e}");
+    assert_eq!(std::fs::read(&a).unwrap(), fmu);
+    assert_eq!(extracted_digest(&a), Some(hash));
+    deferred::materialize(&a).unwrap();
+    assert_eq!(std::fs::read(&a).unwrap(), fmu);
+    // An archive changed after the scenario was opened is an error naming the entry.
+    let b = tempfile::tempdir().unwrap();
+    let ab = b.path().join("resources/a.fmu");
+    let mut z = Archive::open(&p, LIMITS).unwrap();
+    extract_sources(&mut z, b.path(), [ab.as_path()].into_iter(), &cached).unwrap();
+    zip_with(&p, &[("resources/a.fmu", b"other".to_vec())], zip::CompressionMethod::Stored);
+    let e = deferred::materialize(&ab).unwrap_err().to_string();
+    assert!(e.contains("s.ssp") && e.contains("resources/a.fmu") && e.contains("changed"), "{e}");
+    assert!(!ab.exists());
+    // Once its scenario's directory is gone, so is the source.
+    drop(b);
+    assert!(!deferred::exists(&ab));
 }

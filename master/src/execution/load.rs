@@ -105,7 +105,7 @@ fn read_models(scenario: &Scenario, load: bool) -> Result<(Vec<ModelInfo>, Vec<A
     let mut fmus = Vec::new();
     let mut models: Vec<ModelInfo> = Vec::new();
     for c in &scenario.components {
-        if !c.path.is_file() {
+        if !crate::archive::deferred::exists(&c.path) {
             let at = if c.line > 0 {
                 format!("{}:{}", scenario.file, c.line)
             } else {
@@ -117,7 +117,7 @@ fn read_models(scenario: &Scenario, load: bool) -> Result<(Vec<ModelInfo>, Vec<A
             ));
         }
         if load {
-            let key = c.path.canonicalize().unwrap_or_else(|_| c.path.clone());
+            let key = crate::archive::deferred::canonical(&c.path);
             let fmu = match cache.get(&key) {
                 Some(f) => Arc::clone(f),
                 None => {
@@ -142,11 +142,11 @@ fn read_models(scenario: &Scenario, load: bool) -> Result<(Vec<ModelInfo>, Vec<A
 fn check_once_per_process(scenario: &Scenario, models: &[ModelInfo]) -> Result<(), Error> {
     for (i, c) in scenario.components.iter().enumerate() {
         if models[i].can_be_instantiated_only_once_per_process {
-            let key = c.path.canonicalize().unwrap_or_else(|_| c.path.clone());
+            let key = crate::archive::deferred::canonical(&c.path);
             let users: Vec<&str> = scenario
                 .components
                 .iter()
-                .filter(|d| d.path.canonicalize().unwrap_or_else(|_| d.path.clone()) == key)
+                .filter(|d| crate::archive::deferred::canonical(&d.path) == key)
                 .map(|d| d.name.as_str())
                 .collect();
             if users.len() > 1 {

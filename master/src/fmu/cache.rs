@@ -115,6 +115,13 @@ pub fn unpack(path: &Path, shown: &str) -> Result<Unpacked, Error> {
     }
 }
 
+/// Whether the cache (when on) holds an intact entry for an FMU of this digest and length
+/// (a damaged one is moved away, and the answer is no).
+pub fn holds(digest: u128, len: u64) -> bool {
+    let Ok(Some((root, _))) = settings() else { return false };
+    check_root(&root).is_ok() && use_entry(&root.join(format!("{digest:032x}-{len}"))).is_some()
+}
+
 /// The entry of `path` in the cache at `root`, made if need be.
 fn cached(path: &Path, root: &Path, max: u64) -> Result<Unpacked, String> {
     let (digest, len) = match archive::extracted_digest(path) {

@@ -180,7 +180,7 @@ impl Fmu {
     /// every load, which the dynamic loader loads once).
     fn open_with(path: &Path, shown: &str, fresh: bool) -> Result<Arc<Fmu>, Error> {
         let file = shown.to_string();
-        if !path.is_file() {
+        if !crate::archive::deferred::exists(path) {
             return Err(Error::Fmu { file, message: "file not found".into() });
         }
         let dir = if fresh {

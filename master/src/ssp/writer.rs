@@ -201,6 +201,7 @@ pub fn write_ssp(out: &Path, s: &Scenario, files: &[(String, &Path)]) -> Result<
     z.start_file("SystemStructure.ssd", opts).map_err(zerr)?;
     z.write_all(ssd.as_bytes()).map_err(|e| Error::io(out, e))?;
     for (name, path) in files {
+        crate::archive::deferred::materialize(path)?;
         let data = std::fs::read(path).map_err(|e| Error::io(*path, e))?;
         // FMUs are zip archives already: store them as they are.
         let o = if name.ends_with(".fmu") {

@@ -19,6 +19,16 @@ pub fn fixture_so() -> PathBuf {
     so
 }
 
+/// The fixture's model description declaring `canBeInstantiatedOnlyOncePerProcess`.
+pub fn once_per_process_xml() -> String {
+    let xml = fixture_xml().replace(
+        "canBeInstantiatedOnlyOncePerProcess=\"false\"",
+        "canBeInstantiatedOnlyOncePerProcess=\"true\"",
+    );
+    assert!(xml.contains("canBeInstantiatedOnlyOncePerProcess=\"true\""));
+    xml
+}
+
 /// The fixture's model description, rendered from the variable table compiled into this test
 /// (the same source and build as `fixture_so()`, so the GUIDs agree).
 pub fn fixture_xml() -> String {

@@ -1,0 +1,84 @@
+//! Sources of an `.ssp` that were not written to disk because the FMU cache already holds
+//! their unpacked entry (found by digest and length): the component loads from the entry.
+//! Whoever needs the file itself (the cache's fallback to a temporary directory, an FMU
+//! unpacked afresh, `inspect`, `pack`) writes it with [`materialize`], from the archive again,
+//! and gets an error if the archive no longer holds the bytes that were hashed.
+
+use super::{archive_error, Archive, Limits};
+use crate::error::Error;
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use twox_hash::XxHash3_128;
+
+/// Where a deferred source comes from and what it holds.
+struct Deferred {
+    /// The `.ssp` it is an entry of, and the entry's name.
+    archive: PathBuf,
+    entry: PathBuf,
+    digest: u128,
+    len: u64,
+    /// The scenario's temporary directory: once it is gone, so is the source.
+    scenario_dir: PathBuf,
+}
+
+static DEFERRED: std::sync::Mutex<Option<HashMap<PathBuf, Deferred>>> = std::sync::Mutex::new(None);
+
+fn with<R>(f: impl FnOnce(&mut HashMap<PathBuf, Deferred>) -> R) -> R {
+    let mut m = DEFERRED.lock().unwrap_or_else(|e| e.into_inner());
+    f(m.get_or_insert_with(Default::default))
+}
+
+/// Records `path` (below `scenario_dir`) as the entry `entry` of `archive`, not written.
+/// Sources of scenarios whose directory is gone are forgotten first.
+pub(super) fn defer(path: &Path, archive: &Path, entry: &Path, hash: (u128, u64), dir: &Path) {
+    let (digest, len) = hash;
+    let d = Deferred {
+        archive: archive.to_path_buf(),
+        entry: entry.to_path_buf(),
+        digest,
+        len,
+        scenario_dir: dir.to_path_buf(),
+    };
+    with(|m| {
+        m.retain(|_, d| d.scenario_dir.exists());
+        m.insert(path.to_path_buf(), d);
+    });
+}
+
+/// The digest and length of a deferred source whose scenario is still open.
+pub(super) fn digest(path: &Path) -> Option<(u128, u64)> {
+    with(|m| m.get(path).filter(|d| d.scenario_dir.exists()).map(|d| (d.digest, d.len)))
+}
+
+/// Whether `path` is a file, or a source that [`materialize`] can write.
+pub fn exists(path: &Path) -> bool {
+    path.is_file() || digest(path).is_some()
+}
+
+/// The path canonicalized as it will be once written (its directory exists already).
+pub fn canonical(path: &Path) -> PathBuf {
+    if let Ok(p) = path.canonicalize() {
+        return p;
+    }
+    let parent = path.parent().and_then(|p| p.canonicalize().ok());
+    match (parent, path.file_name()) {
+        (Some(p), Some(name)) => p.join(name),
+        _ => path.to_path_buf(),
+    }
+}
+
+/// Writes `path` if it is a deferred source (a no-op for any other path): the entry is read
+/// from its archive again, within the limits, and must have the digest it had when deferred.
+pub fn materialize(path: &Path) -> Result<(), Error> {
+    let Some(d) = with(|m| m.remove(path)) else { return Ok(()) };
+    let mut zip = Archive::open(&d.archive, Limits::from_env()?)?;
+    let name = d.entry.to_string_lossy().into_owned();
+    let bytes = zip.read(&name)?.unwrap_or_default();
+    if (XxHash3_128::oneshot(&bytes), bytes.len() as u64) != (d.digest, d.len) {
+        return Err(archive_error(
+            zip.shown(),
+            format!("entry \"{name}\" changed since the scenario was opened"),
+        ));
+    }
+    super::write_noted(path, &bytes, d.digest)
+}
