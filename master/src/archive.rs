@@ -183,9 +183,10 @@ impl Archive {
         Ok(n)
     }
 
-    /// The sources `wanted` selects, each read into memory and hashed: one for which
-    /// `cached(digest, len)` is true is not written (see [`deferred`]); the others are written
-    /// with their digest noted for [`extracted_digest`]. Returns how many were selected.
+    /// The sources `wanted` selects, each inflated and hashed without being stored: one for
+    /// which `cached(digest, len)` is true is not written (see [`deferred`]); the others are
+    /// inflated again into their file, hashed as they are written, and their digest noted for
+    /// [`extracted_digest`]. Returns how many were selected.
     fn extract_sources(
         &mut self,
         dir: &Path,
@@ -194,17 +195,29 @@ impl Archive {
     ) -> Result<usize, Error> {
         let mut n = 0;
         for (i, rel, out) in self.selected(dir, wanted)? {
-            let mut bytes = Vec::new();
-            self.copy_entry(i, &mut bytes)?;
-            let hash = (XxHash3_128::oneshot(&bytes), bytes.len() as u64);
+            let mut h = Hashing::new(std::io::sink());
+            self.copy_entry(i, &mut h)?;
+            let hash = (h.hash.finish_128(), h.len);
             if cached(hash.0, hash.1) {
                 deferred::defer(&out, &self.path, &rel, hash, dir);
             } else {
-                write_noted(&out, &bytes, hash.0)?;
+                // The bytes count once against the limits: again as they are written.
+                self.written -= hash.1;
+                self.write_hashed(i, &out)?;
             }
             n += 1;
         }
         Ok(n)
+    }
+
+    /// Inflates entry `i` into the file `out` and notes its digest for [`extracted_digest`].
+    fn write_hashed(&mut self, i: usize, out: &Path) -> Result<(), Error> {
+        let file = File::create(out).map_err(|e| Error::io(out, e))?;
+        let mut w = Hashing::new(file);
+        self.copy_entry(i, &mut w)?;
+        w.flush().map_err(|e| Error::io(out, e))?;
+        note_digest(out, &w.inner, w.hash.finish_128(), w.len);
+        Ok(())
     }
 
     /// The file entries `wanted` selects: index, name and path below `dir` (whose directory
@@ -329,6 +342,31 @@ fn write_noted(out: &Path, bytes: &[u8], digest: u128) -> Result<(), Error> {
     file.write_all(bytes).and_then(|()| file.flush()).map_err(|e| Error::io(out, e))?;
     note_digest(out, &file, digest, bytes.len() as u64);
     Ok(())
+}
+
+/// A writer that hashes what it writes.
+struct Hashing<W> {
+    inner: W,
+    hash: XxHash3_128,
+    len: u64,
+}
+
+impl<W: Write> Hashing<W> {
+    fn new(inner: W) -> Hashing<W> {
+        Hashing { inner, hash: XxHash3_128::new(), len: 0 }
+    }
+}
+
+impl<W: Write> Write for Hashing<W> {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        let k = self.inner.write(buf)?;
+        self.hash.write(&buf[..k]);
+        self.len += k as u64;
+        Ok(k)
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.inner.flush()
+    }
 }
 
 /// What this process extracted: file → (digest, length, modification time when written).
