@@ -51,8 +51,12 @@ fn a_cached_fmu_is_not_written_again_and_is_written_for_whoever_needs_the_file()
     let again = ssp::open(&ssp, false).unwrap();
     let path = &again.components[0].path;
     assert!(!path.exists() && deferred::exists(path), "a cached FMU is not written");
-    deferred::materialize(path).unwrap();
+    // Writing an SSP from the scenario's sources (as `bench` does) writes the file first.
+    let copy = d.path().join("copy.ssp");
+    writer::write_ssp(&copy, &again, &[("resources/fixture.fmu".into(), path.as_path())]).unwrap();
     assert_eq!(std::fs::read(path).unwrap(), std::fs::read(&fmu).unwrap());
+    deferred::materialize(path).unwrap();
+    assert_eq!(run(&copy, &d.path().join("copy.csv"), &cache), reference);
     assert_eq!(run(&ssp, &d.path().join("hit.csv"), &cache), reference);
     // Two runs at once from an empty cache.
     let empty = d.path().join("empty");
