@@ -180,13 +180,14 @@ impl MuscleLayer {
         let tree = &engine.model().tree;
         let (mut muscles, mut path_of, mut slot) = (Vec::new(), Vec::new(), Vec::new());
         let (mut dynamics, mut reflex) = (Vec::new(), Vec::new());
+        let start = Values::from_spec(variables::spec());
         for m in &model_muscles {
             let Some(p) = paths.index(&m.name) else {
                 // Its path had an unsupported element and was skipped (listed in the log).
                 continue;
             };
             let k = MUSCLES.iter().position(|n| *n == m.name);
-            let [strength, fibre_scale, ta, td, gain, threshold] = v.impairment(values, k);
+            let [strength, fibre_scale, ta, td, gain, threshold] = v.impairment(values, &start, k);
             let impaired = m.impaired(strength, fibre_scale).map_err(error)?;
             let mut d = ActivationDynamics::of(&impaired);
             if ta > 0.0 {
@@ -489,8 +490,9 @@ impl MuscleLayer {
 /// A per-muscle parameter set away from its default for a muscle the model does not have is
 /// an error naming it (it would otherwise be ignored without a word).
 fn check_unused_impairment(values: &Values, v: &MuscleVrs, slot: &[Option<usize>]) -> ModelResult {
+    let start = Values::from_spec(variables::spec());
     for (k, name) in MUSCLES.iter().enumerate().filter(|(k, _)| !slot.contains(&Some(*k))) {
-        if let Some(vr) = v.set_impairment(values, k) {
+        if let Some(vr) = v.set_impairment(values, &start, k) {
             return Err(error(format!(
                 "{} is set, but the model has no muscle {name} (or it was left out)",
                 variables::name(vr)

@@ -252,24 +252,30 @@ impl MuscleVrs {
     }
 
     /// Muscle slot `k`'s value of each per-muscle parameter, in [`Self::parameters`]' order
-    /// (the families' declared starts for a muscle without variables, `None`).
-    pub(crate) fn impairment(&self, values: &Values, k: Option<usize>) -> [f64; IMPAIRMENTS] {
+    /// (the families' declared starts, read from `start`, the table's start values, for a
+    /// muscle without variables, `None`).
+    pub(crate) fn impairment(
+        &self,
+        values: &Values,
+        start: &Values,
+        k: Option<usize>,
+    ) -> [f64; IMPAIRMENTS] {
         match k {
             Some(k) => self.parameters().map(|vrs| values.real(vrs[k])),
-            None => self.defaults(),
+            None => self.defaults(start),
         }
     }
 
     /// The families' declared starts (every member of a family starts alike).
-    fn defaults(&self) -> [f64; IMPAIRMENTS] {
-        let start = Values::from_spec(crate::variables::spec());
+    fn defaults(&self, start: &Values) -> [f64; IMPAIRMENTS] {
         self.parameters().map(|vrs| start.real(vrs[0]))
     }
 
-    /// The first per-muscle parameter of muscle `k` set away from its declared start.
-    pub(crate) fn set_impairment(&self, values: &Values, k: usize) -> Option<Vr> {
-        let defaults = self.defaults();
-        let set = self.impairment(values, Some(k));
+    /// The first per-muscle parameter of muscle `k` set away from its declared start
+    /// (`start`: the table's start values).
+    pub(crate) fn set_impairment(&self, values: &Values, start: &Values, k: usize) -> Option<Vr> {
+        let defaults = self.defaults(start);
+        let set = self.impairment(values, start, Some(k));
         (0..IMPAIRMENTS).find(|&f| set[f] != defaults[f]).map(|f| self.parameters()[f][k])
     }
 }
