@@ -34,7 +34,7 @@ pub struct Inputs {
     pub qdd_comm: [f64; 6],
     /// The joint angles and velocities at the communication point, where the person's
     /// undelayed impedance in tau_cns was evaluated (rigid coupling with person_* set).
-    pub person_anchor: Option<([f64; 6], [f64; 6])>,
+    pub person_anchor: Option<strap::Anchor>,
     /// The exoskeleton's state at the communication point, from which the human in compliant
     /// straps extrapolated its motion (couplings 0 and 1 with strap_* set).
     pub strap_anchor: Option<strap::Anchor>,
@@ -405,12 +405,9 @@ pub fn read_inputs(values: &Values) -> ModelResult<Inputs> {
 /// frequency (the ankle's ~45 rad/s at 0.1 s); inside the step it is continuous. `None` when
 /// not in use: the held torque, bit for bit.
 fn person_impedance(u: &Inputs, p: &Params, q: &[f64; 6], v: &[f64; 6]) -> Option<Inputs> {
-    let (q_k, v_k) = u.person_anchor?;
+    let a = u.person_anchor.as_ref()?;
     let mut shifted = *u;
-    for j in 0..6 {
-        shifted.tau_int[j] +=
-            p.person_stiffness[j] * (q[j] - q_k[j]) + p.person_damping[j] * (v[j] - v_k[j]);
-    }
+    strap::spring_about(a, &p.person_stiffness, &p.person_damping, q, v, &mut shifted.tau_int);
     Some(shifted)
 }
 
@@ -434,7 +431,7 @@ fn strap_response(
 
 /// The communication point's joint state, when the rigid coupling applies the person's
 /// undelayed impedance inside the step ([`person_impedance`]).
-fn person_anchor(run: &Running) -> Option<([f64; 6], [f64; 6])> {
+fn person_anchor(run: &Running) -> Option<strap::Anchor> {
     let p = &run.params;
     let used = p.person_stiffness.iter().chain(&p.person_damping).any(|&x| x != 0.0);
     (used && p.coupling == COUPLING_RIGID).then(|| (run.engine.q(), run.engine.qd()))

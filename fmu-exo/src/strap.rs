@@ -32,8 +32,22 @@ pub fn anchor(p: &Params, q: [f64; 6], qd: [f64; 6]) -> Option<Anchor> {
 /// Adds to `tau_int` (the torque on the human; the exoskeleton feels its negative) the straps'
 /// response to the exoskeleton at (q, q̇), moved from the anchor.
 pub fn respond(a: &Anchor, p: &Params, q: &[f64; 6], v: &[f64; 6], tau_int: &mut [f64; 6]) {
+    spring_about(a, &p.strap_stiffness, &p.strap_damping, q, v, tau_int);
+}
+
+/// Adds to `tau_int` a joint-space spring and damper (stiffness `k`, damping `b` per joint)
+/// about the anchor: k (q − q_k) + b (q̇ − q̇_k). The straps' response and the rigid coupling's
+/// undelayed person impedance are both this.
+pub fn spring_about(
+    a: &Anchor,
+    k: &[f64; 6],
+    b: &[f64; 6],
+    q: &[f64; 6],
+    v: &[f64; 6],
+    tau_int: &mut [f64; 6],
+) {
     let (q_k, v_k) = a;
     for j in 0..6 {
-        tau_int[j] += p.strap_stiffness[j] * (q[j] - q_k[j]) + p.strap_damping[j] * (v[j] - v_k[j]);
+        tau_int[j] += k[j] * (q[j] - q_k[j]) + b[j] * (v[j] - v_k[j]);
     }
 }
