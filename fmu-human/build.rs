@@ -1,6 +1,7 @@
 //! Sets `EXO_OSIM_READER_ID`: a fingerprint of the sources that turn a `.osim` file into the
 //! parsed model (the `.osim` reader, the multibody tree, the XML reader) and of `Cargo.lock`
-//! (the versions of the libraries the parsed form is serialized with). The cache of parsed
+//! (the versions of the libraries the parsed form is serialized with), and of the target and
+//! compiler the FMU is built for and with. The cache of parsed
 //! models (`src/model_cache.rs`) keys its entries by it, so a build with a changed reader
 //! never reads an entry an older reader wrote.
 
@@ -35,6 +36,15 @@ fn main() {
     paths.push(root.join("Cargo.lock"));
     // SipHash with fixed keys: the same sources give the same fingerprint on every build.
     let mut h = DefaultHasher::new();
+    for var in ["TARGET", "RUSTC", "PROFILE"] {
+        let value = std::env::var(var).unwrap_or_default();
+        h.write(var.as_bytes());
+        h.write(value.as_bytes());
+    }
+    // The compiler's own version (`rustc -V`), not just its path.
+    let rustc = std::env::var_os("RUSTC").unwrap_or_else(|| "rustc".into());
+    let version = std::process::Command::new(rustc).arg("-V").output();
+    h.write(&version.map(|o| o.stdout).unwrap_or_default());
     for p in &paths {
         println!("cargo:rerun-if-changed={}", p.display());
         let rel = p.strip_prefix(root).unwrap_or(p);

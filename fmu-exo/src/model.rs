@@ -330,10 +330,11 @@ impl Running {
                 log.log(
                     "logStatusWarning",
                     &format!(
-                        "kd_{} (in the tunnel plus tunnel_flow / 0.5 rad/s) * dt_internal = {:.3} exceeds twice \
-                         the joint's apparent inertia ({:.4} kg.m2): the explicit PD (pd_implicit = false, \
-                         or the tunnel's wall and flow) will oscillate there",
+                        "kd_{} (in the tunnel plus tunnel_flow / {} rad/s) * dt_internal = {:.3} exceeds \
+                         twice the joint's apparent inertia ({:.4} kg.m2): the explicit PD (pd_implicit = \
+                         false, or the tunnel's wall and flow) will oscillate there",
                         JOINTS[j],
+                        tunnel::FLOW_SLIP,
                         (p.kd[j] + flow) * p.dt_internal,
                         inertia
                     ),

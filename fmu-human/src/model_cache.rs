@@ -29,7 +29,6 @@ use crate::osim::{self, Kinematics, OsimError, OsimModel};
 use serde::{de::DeserializeOwned, Serialize};
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, SystemTime};
 use twox_hash::XxHash3_128;
 
@@ -65,6 +64,8 @@ pub(crate) const FIT: Format = Format { head: b"exo-cosim fitted muscle paths 1\
 const EXTS: [&str; 2] = [MODEL.ext, FIT.ext];
 /// A temporary file older than this is left over from a killed process.
 const STALE: Duration = Duration::from_secs(600);
+/// The start of a temporary file's name.
+const TMP: &str = ".tmp";
 
 /// What the cache did for one read.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -129,18 +130,10 @@ fn non_empty(name: &str) -> Option<PathBuf> {
 }
 
 /// Reads the model file `path` as [`osim::load_with`] does, through the cache `settings`
-/// (from [`settings`]; `None`: off). Errors are the reader's, whatever the cache does.
-pub fn load(
-    path: &Path,
-    kinematics: Kinematics,
-    settings: Option<(PathBuf, u64)>,
-) -> Result<(OsimModel, Outcome), OsimError> {
-    load_named(path, &path.display().to_string(), kinematics, settings)
-}
-
-/// [`load`], the model's warnings naming the file `name` (e.g. as the FMU's `model_file` wrote
-/// it, not the folder a master unpacked the FMU into this time): the name is part of the key,
-/// so a name that does not change with the unpacking folder lets every run find the entry.
+/// (from [`settings`]; `None`: off), the model's warnings naming the file `name` (e.g. as the
+/// FMU's `model_file` wrote it, not the folder a master unpacked the FMU into this time): the
+/// name is part of the key, so a name that does not change with the unpacking folder lets
+/// every run find the entry. Errors are the reader's, whatever the cache does.
 pub fn load_named(
     path: &Path,
     name: &str,
@@ -212,11 +205,11 @@ pub(crate) fn read_entry<T: DeserializeOwned>(
 /// a model for this one (the key is computable from public bytes).
 fn private_entry(entry: &Path, meta: &std::fs::Metadata) -> Result<(), Option<String>> {
     let root = entry.parent().unwrap_or(Path::new("."));
-    let root_meta = std::fs::symlink_metadata(root).map_err(|e| Some(e.to_string()))?;
-    if !own_private(&root_meta) {
+    let root_meta = std::fs::metadata(root).map_err(|e| Some(e.to_string()))?;
+    if !cache_dir::is_own_private_dir(&root_meta) {
         return Err(Some(format!("{} is not this user's own private directory", root.display())));
     }
-    if !meta.is_file() || !own_private_file(meta) {
+    if !cache_dir::is_own_private_file(meta) {
         return Err(Some("not a plain file of this user that only they may write".into()));
     }
     Ok(())
@@ -272,7 +265,7 @@ pub(crate) fn store<T: Serialize>(
     key: u128,
     value: &T,
 ) -> Result<(), String> {
-    check_root(root)?;
+    cache_dir::ensure_root(root)?;
     let bytes = encode(format, key, value)?;
     let need = bytes.len() as u64;
     if need > max {
@@ -281,14 +274,7 @@ pub(crate) fn store<T: Serialize>(
         ));
     }
     make_room(root, max - need);
-    static SEQ: AtomicU64 = AtomicU64::new(0);
-    let nanos = SystemTime::now().duration_since(SystemTime::UNIX_EPOCH).unwrap_or_default();
-    let tmp = root.join(format!(
-        ".tmp-{}-{}-{}",
-        std::process::id(),
-        nanos.as_nanos(),
-        SEQ.fetch_add(1, Ordering::Relaxed)
-    ));
+    let tmp = root.join(cache_dir::unique_name(TMP));
     let written = write_new(&tmp, &bytes).and_then(|()| std::fs::rename(&tmp, entry));
     written.map_err(|e| {
         let _ = std::fs::remove_file(&tmp);
@@ -303,55 +289,6 @@ fn write_new(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     f.flush()
 }
 
-/// The root exists, belongs to this process's user and only they can write to it.
-fn check_root(root: &Path) -> Result<(), String> {
-    let fail = |e: std::io::Error| format!("cannot create it: {e}");
-    if !root.is_dir() {
-        std::fs::create_dir_all(root).map_err(fail)?;
-        restrict(root).map_err(fail)?;
-    }
-    let meta = std::fs::metadata(root).map_err(fail)?;
-    if !own_private(&meta) {
-        return Err("it is not this user's own directory, or others may write to it".into());
-    }
-    Ok(())
-}
-
-#[cfg(unix)]
-fn restrict(root: &Path) -> std::io::Result<()> {
-    use std::os::unix::fs::PermissionsExt;
-    std::fs::set_permissions(root, std::fs::Permissions::from_mode(0o700))
-}
-
-#[cfg(not(unix))]
-fn restrict(_root: &Path) -> std::io::Result<()> {
-    Ok(())
-}
-
-#[cfg(unix)]
-fn own_private(meta: &std::fs::Metadata) -> bool {
-    use std::os::unix::fs::MetadataExt;
-    let me = std::fs::metadata("/proc/self").map(|m| m.uid()).ok();
-    meta.is_dir() && me.is_none_or(|uid| uid == meta.uid()) && meta.mode() & 0o022 == 0
-}
-
-#[cfg(not(unix))]
-fn own_private(meta: &std::fs::Metadata) -> bool {
-    meta.is_dir()
-}
-
-#[cfg(unix)]
-fn own_private_file(meta: &std::fs::Metadata) -> bool {
-    use std::os::unix::fs::MetadataExt;
-    let me = std::fs::metadata("/proc/self").map(|m| m.uid()).ok();
-    me.is_none_or(|uid| uid == meta.uid()) && meta.mode() & 0o022 == 0
-}
-
-#[cfg(not(unix))]
-fn own_private_file(_meta: &std::fs::Metadata) -> bool {
-    true
-}
-
 /// Removes the least recently used entries until the rest hold at most `budget` bytes, and
 /// temporary files that killed processes left behind. A process reading a removed entry
 /// still reads it whole (the file lives on while open).
@@ -363,24 +300,15 @@ fn make_room(root: &Path, budget: u64) {
         let (name, Ok(meta)) = (e.file_name(), e.metadata()) else { continue };
         let used = meta.modified().unwrap_or(SystemTime::UNIX_EPOCH);
         let name = name.to_string_lossy();
-        if name.starts_with(".tmp-") {
+        if name.starts_with(TMP) {
             if now.duration_since(used).is_ok_and(|age| age > STALE) {
                 let _ = std::fs::remove_file(e.path());
             }
         } else if meta.is_file() && EXTS.iter().any(|x| name.ends_with(&format!(".{x}"))) {
-            entries.push((used, meta.len(), e.path()));
+            entries.push(cache_dir::Entry { used, size: meta.len(), path: e.path() });
         }
     }
-    entries.sort();
-    let mut total: u64 = entries.iter().map(|e| e.1).sum();
-    for (_, size, path) in entries {
-        if total <= budget {
-            break;
-        }
-        if std::fs::remove_file(&path).is_ok() {
-            total -= size;
-        }
-    }
+    cache_dir::evict_lru(entries, budget, |path| std::fs::remove_file(path).is_ok());
 }
 
 #[cfg(test)]

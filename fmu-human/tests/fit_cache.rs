@@ -6,7 +6,7 @@ mod common;
 
 use std::path::{Path, PathBuf};
 
-use common::{bits, reals, set_motion};
+use common::{bits, damaged, entry_of, load_model, reals, set_motion};
 use fmi2_export::{Env, Instance, Status, Value};
 use fmu_human::fit_cache;
 use fmu_human::model_cache::{self, Outcome};
@@ -33,13 +33,6 @@ fn rajagopal() -> (OsimModel, Muscles, Vec<usize>) {
 
 fn bytes_of(s: &PathSurrogate) -> Vec<u8> {
     postcard::to_stdvec(s).unwrap()
-}
-
-fn entry_of(o: &Outcome) -> PathBuf {
-    match o {
-        Outcome::Stored { entry, .. } | Outcome::Hit(entry) => entry.clone(),
-        other => panic!("no entry: {other:?}"),
-    }
 }
 
 fn cached(
@@ -97,19 +90,10 @@ fn a_damaged_fit_entry_is_refused_fitted_again_and_replaced() {
     let (fresh, o) = cached(&model, &paths, &ankles, h, d.path());
     let entry = entry_of(&o);
     let good = std::fs::read(&entry).unwrap();
-    let mut flipped = good.clone();
-    flipped[good.len() - 9] ^= 4;
     // A whole entry of another fit (the right ankle alone) under this one's name.
     let (_, o) = cached(&model, &paths, &ankles[..1], h, &d.path().join("other"));
     let other = std::fs::read(entry_of(&o)).unwrap();
-    let damages: [(&str, Vec<u8>); 5] = [
-        ("truncated", good[..good.len() / 2].to_vec()),
-        ("a flipped bit", flipped),
-        ("garbage", vec![0xa5; good.len()]),
-        ("empty", Vec::new()),
-        ("another fit's entry", other),
-    ];
-    for (what, bytes) in damages {
+    for (what, bytes) in damaged(&good, good.len() - 9, other) {
         std::fs::write(&entry, &bytes).unwrap();
         let (sur, o) = cached(&model, &paths, &ankles, h, d.path());
         assert_eq!(bytes_of(&sur), bytes_of(&fresh), "{what}");
@@ -190,15 +174,15 @@ fn fits_and_parsed_models_share_the_bound_the_least_recently_used_going_first() 
     let size = |o: &Outcome| std::fs::metadata(entry_of(o)).unwrap().len();
     let fit_size = size(&cached(&model, &paths, &ankles, h, &scratch).1);
     let settings = Some((scratch, 1 << 30));
-    let model_size = size(&model_cache::load(&file, kin, settings).unwrap().1);
+    let model_size = size(&load_model(&file, kin, settings).1);
     // A bound that holds either entry, not both.
     let (root, max) = (d.path().join("cache"), fit_size.max(model_size) + 1);
     let settings = || Some((root.clone(), max));
-    let kept = model_cache::load(&file, kin, settings()).unwrap().1;
+    let kept = load_model(&file, kin, settings()).1;
     let fitted = fit_cache::fit(&model, &paths, &ankles, h, settings()).unwrap().1;
     assert!(matches!(fitted, Outcome::Stored { .. }), "{fitted:?}");
     assert!(!entry_of(&kept).exists() && entry_of(&fitted).exists());
-    let again = model_cache::load(&file, kin, settings()).unwrap().1;
+    let again = load_model(&file, kin, settings()).1;
     assert!(matches!(again, Outcome::Stored { .. }), "{again:?}");
     assert!(entry_of(&again).exists() && !entry_of(&fitted).exists());
 }

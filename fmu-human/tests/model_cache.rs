@@ -2,6 +2,9 @@
 //! bit for bit, whatever state the cache is in (cold, warm, a damaged entry, concurrent
 //! writers, no room, no directory).
 
+mod common;
+
+use common::{damaged, entry_of, load_model};
 use fmu_human::model_cache::{self, Outcome, ENV_MAX};
 use fmu_human::osim::{self, Kinematics, OsimModel};
 use std::path::{Path, PathBuf};
@@ -11,7 +14,7 @@ fn resource(name: &str) -> PathBuf {
 }
 
 fn load(path: &Path, root: &Path, max: u64) -> (OsimModel, Outcome) {
-    model_cache::load(path, Kinematics::OpenSim, Some((root.to_path_buf(), max))).unwrap()
+    load_model(path, Kinematics::OpenSim, Some((root.to_path_buf(), max)))
 }
 
 /// The files in `root`, sorted by name.
@@ -23,13 +26,6 @@ fn listing(root: &Path) -> Vec<String> {
     v
 }
 
-fn entry_of(o: &Outcome) -> PathBuf {
-    match o {
-        Outcome::Stored { entry, .. } | Outcome::Hit(entry) => entry.clone(),
-        other => panic!("no entry: {other:?}"),
-    }
-}
-
 #[test]
 fn rajagopal_from_the_cache_is_the_parsed_model_bit_for_bit() {
     let d = tempfile::tempdir().unwrap();
@@ -37,9 +33,9 @@ fn rajagopal_from_the_cache_is_the_parsed_model_bit_for_bit() {
     for kin in [Kinematics::OpenSim, Kinematics::Exact] {
         let reference = osim::load_with(&file, kin).unwrap();
         let settings = Some((d.path().to_path_buf(), model_cache::DEFAULT_MAX_BYTES));
-        let (cold, first) = model_cache::load(&file, kin, settings.clone()).unwrap();
+        let (cold, first) = load_model(&file, kin, settings.clone());
         assert!(matches!(first, Outcome::Stored { refused: None, .. }), "{first:?}");
-        let (warm, second) = model_cache::load(&file, kin, settings).unwrap();
+        let (warm, second) = load_model(&file, kin, settings);
         assert_eq!(second, Outcome::Hit(entry_of(&first)));
         // Equal as values, and the same bytes when serialized (every f64's bits).
         assert_eq!(cold, reference);
@@ -48,7 +44,7 @@ fn rajagopal_from_the_cache_is_the_parsed_model_bit_for_bit() {
     }
     // One entry per kinematics option.
     assert_eq!(listing(d.path()).len(), 2, "{:?}", listing(d.path()));
-    let (_, off) = model_cache::load(&file, Kinematics::OpenSim, None).unwrap();
+    let (_, off) = load_model(&file, Kinematics::OpenSim, None);
     assert_eq!(off, Outcome::Off);
 }
 
@@ -60,23 +56,13 @@ fn a_damaged_entry_is_refused_the_file_parsed_again_and_the_entry_replaced() {
     let (_, o) = load(&file, d.path(), 1 << 20);
     let entry = entry_of(&o);
     let good = std::fs::read(&entry).unwrap();
-    let mut flipped = good.clone();
-    let last = flipped.len() - 1;
-    flipped[last] ^= 1;
     let other = {
         let other_file = d.path().join("other.osim");
         std::fs::copy(&file, &other_file).unwrap();
         let (_, o) = load(&other_file, &d.path().join("other"), 1 << 20);
         std::fs::read(entry_of(&o)).unwrap()
     };
-    let damages: [(&str, Vec<u8>); 5] = [
-        ("truncated", good[..good.len() / 2].to_vec()),
-        ("a flipped bit", flipped),
-        ("garbage", vec![0x5a; good.len()]),
-        ("empty", Vec::new()),
-        ("another file's entry", other),
-    ];
-    for (what, bytes) in damages {
+    for (what, bytes) in damaged(&good, good.len() - 1, other) {
         std::fs::write(&entry, &bytes).unwrap();
         let (model, o) = load(&file, d.path(), 1 << 20);
         assert_eq!(model, reference, "{what}");

@@ -94,3 +94,40 @@ pub fn run(
 pub fn bits(x: &[f64]) -> Vec<u64> {
     x.iter().map(|v| v.to_bits()).collect()
 }
+
+#[allow(dead_code)]
+/// The entry a cache read used or wrote.
+pub fn entry_of(o: &fmu_human::model_cache::Outcome) -> std::path::PathBuf {
+    use fmu_human::model_cache::Outcome;
+    match o {
+        Outcome::Stored { entry, .. } | Outcome::Hit(entry) => entry.clone(),
+        other => panic!("no entry: {other:?}"),
+    }
+}
+
+#[allow(dead_code)]
+/// Damaged versions of a cache entry's bytes `good`, each named: cut in half, one bit of byte
+/// `flip_at` flipped, garbage of the same length, empty, and `other`, another key's whole
+/// entry under this one's name.
+pub fn damaged(good: &[u8], flip_at: usize, other: Vec<u8>) -> [(&'static str, Vec<u8>); 5] {
+    let mut flipped = good.to_vec();
+    flipped[flip_at] ^= 4;
+    [
+        ("truncated", good[..good.len() / 2].to_vec()),
+        ("a flipped bit", flipped),
+        ("garbage", vec![0x5a; good.len()]),
+        ("empty", Vec::new()),
+        ("another key's entry", other),
+    ]
+}
+
+#[allow(dead_code)]
+/// The model file `path` through the model cache `settings`, named by its path.
+pub fn load_model(
+    path: &std::path::Path,
+    kinematics: fmu_human::osim::Kinematics,
+    settings: Option<(std::path::PathBuf, u64)>,
+) -> (fmu_human::osim::OsimModel, fmu_human::model_cache::Outcome) {
+    let name = path.display().to_string();
+    fmu_human::model_cache::load_named(path, &name, kinematics, settings).unwrap()
+}

@@ -28,7 +28,7 @@
 use crate::archive::{self, Archive, Limits};
 use crate::error::Error;
 use std::fs::File;
-use std::os::unix::fs::{MetadataExt, PermissionsExt};
+use std::os::unix::fs::MetadataExt;
 use std::path::{Path, PathBuf};
 use twox_hash::XxHash3_128;
 
@@ -121,14 +121,14 @@ pub fn unpack(path: &Path, shown: &str) -> Result<Unpacked, Error> {
 /// loads from the entry held here, without checking it again.
 pub fn hold(digest: u128, len: u64) -> Option<Unpacked> {
     let Ok(Some((root, _))) = settings() else { return None };
-    check_root(&root).ok()?;
+    cache_dir::ensure_root(&root).ok()?;
     use_entry(&root.join(format!("{digest:032x}-{len}")))
 }
 
 /// The cache's root when the cache is on and the root usable (the user's own, private).
 pub fn usable_root() -> Option<PathBuf> {
     let (root, _) = settings().ok()??;
-    check_root(&root).ok()?;
+    cache_dir::ensure_root(&root).ok()?;
     Some(root)
 }
 
@@ -145,28 +145,13 @@ fn cached(path: &Path, root: &Path, max: u64) -> Result<Unpacked, String> {
         }
     };
     let key = format!("{digest:032x}-{len}");
-    check_root(root)?;
+    cache_dir::ensure_root(root)?;
     let entry = root.join(&key);
     if let Some(u) = use_entry(&entry) {
         return Ok(u);
     }
     insert(path, root, &key, max)?;
     use_entry(&entry).ok_or_else(|| "the new entry was removed at once".to_string())
-}
-
-/// The root exists, belongs to this process's user and only they can write to it.
-fn check_root(root: &Path) -> Result<(), String> {
-    let fail = |e: std::io::Error| format!("cannot create it: {e}");
-    if !root.is_dir() {
-        std::fs::create_dir_all(root).map_err(fail)?;
-        std::fs::set_permissions(root, std::fs::Permissions::from_mode(0o700)).map_err(fail)?;
-    }
-    let meta = std::fs::metadata(root).map_err(fail)?;
-    let me = std::fs::metadata("/proc/self").map(|m| m.uid()).ok();
-    if me.is_some_and(|uid| uid != meta.uid()) || meta.mode() & 0o022 != 0 {
-        return Err("it is not this user's own directory, or others may write to it".into());
-    }
-    Ok(())
 }
 
 /// The entry at `dir` under a shared lock if it is complete and intact; a damaged entry is
@@ -296,27 +281,24 @@ fn entry_size(dir: &Path) -> u64 {
 /// `budget` bytes.
 fn make_room(root: &Path, budget: u64) {
     let Ok(read) = std::fs::read_dir(root) else { return };
-    let mut entries: Vec<(std::time::SystemTime, u64, PathBuf)> = read
+    let entries: Vec<cache_dir::Entry> = read
         .flatten()
         .filter(|e| e.path().join(LOCK).is_file())
         .map(|e| {
             let used = std::fs::metadata(e.path().join(LOCK)).and_then(|m| m.modified());
-            (used.unwrap_or(std::time::UNIX_EPOCH), entry_size(&e.path()), e.path())
+            let (size, path) = (entry_size(&e.path()), e.path());
+            cache_dir::Entry { used: used.unwrap_or(std::time::UNIX_EPOCH), size, path }
         })
         .collect();
-    entries.sort();
-    let mut total: u64 = entries.iter().map(|e| e.1).sum();
-    for (_, size, dir) in entries {
-        if total <= budget {
-            break;
-        }
-        let Ok(lock) = File::open(dir.join(LOCK)) else { continue };
+    cache_dir::evict_lru(entries, budget, |dir| {
+        let Ok(lock) = File::open(dir.join(LOCK)) else { return false };
         // An entry in use by a run is kept.
-        if lock.try_lock().is_ok() {
-            retire(&dir);
-            total -= size;
+        let free = lock.try_lock().is_ok();
+        if free {
+            retire(dir);
         }
-    }
+        free
+    });
 }
 
 #[cfg(test)]

@@ -161,9 +161,12 @@ impl PathSurrogate {
         for (m, fit) in self.fits.iter().enumerate() {
             let ascending = fit.dims.windows(2).all(|w| w[0] < w[1]);
             let inside = fit.dims.iter().all(|&j| j < nd);
-            let size: usize =
-                fit.dims.iter().map(|&j| self.axes.get(j).map_or(0, |a| a.n + 2)).product();
-            if fit.dims.len() > 3 || !ascending || !inside || fit.coef.len() != size {
+            // Grids read back may be of any size: a product that overflows matches nothing.
+            let size = fit
+                .dims
+                .iter()
+                .try_fold(1usize, |acc, &j| acc.checked_mul(self.axes.get(j)?.n.checked_add(2)?));
+            if fit.dims.len() > 3 || !ascending || !inside || size != Some(fit.coef.len()) {
                 return Err(format!("the fit of path {m} does not match its grids"));
             }
         }
@@ -413,3 +416,6 @@ fn fit_batch(
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod check_tests;

@@ -1,5 +1,6 @@
 use super::*;
 use std::io::Write;
+use std::os::unix::fs::PermissionsExt;
 
 /// A small FMU-shaped archive whose binary holds `tag` (so each tag gives another entry).
 fn fmu(dir: &Path, tag: &str, size: usize) -> PathBuf {
