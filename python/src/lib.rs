@@ -56,15 +56,15 @@ fn to_py(py: Python<'_>, e: &Error) -> PyErr {
 }
 
 /// A Python parameter value as a typed value: bool a Boolean, int an Integer (a Real when it
-/// does not fit 32 bits), float a Real, str a String, any other number (numpy scalars) a Real;
-/// errors name it `label` (`params["x.y"]`, `at[0]["x.y"]`).
+/// does not fit 32 bits and a float holds it exactly), float a Real, str a String, any other
+/// number (numpy scalars) a Real; errors name it `label` (`params["x.y"]`, `at[0]["x.y"]`).
 fn param_value(label: &str, v: &Bound<'_, PyAny>) -> PyResult<Value> {
     Ok(if v.is_instance_of::<PyBool>() {
         Value::Boolean(v.extract::<bool>()?)
     } else if v.is_instance_of::<PyInt>() {
         match v.extract::<i64>().map(i32::try_from) {
             Ok(Ok(i)) => Value::Integer(i),
-            _ => Value::Real(v.extract::<f64>()?),
+            _ => Value::Real(exact_float(label, v)?),
         }
     } else if v.is_instance_of::<PyString>() {
         Value::String(v.extract::<String>()?)
@@ -77,6 +77,20 @@ fn param_value(label: &str, v: &Bound<'_, PyAny>) -> PyResult<Value> {
             exit_code::USAGE,
         ));
     })
+}
+
+/// The int `v` as the float that equals it (Python compares an int and a float exactly), or
+/// an error naming `label`: a Real parameter is not silently rounded.
+fn exact_float(label: &str, v: &Bound<'_, PyAny>) -> PyResult<f64> {
+    let inexact = |why: &str| {
+        let msg = format!("{label}: the int {} {why}; give a float", v.repr()?);
+        Err(py_error(v.py(), &msg, exit_code::USAGE))
+    };
+    match v.extract::<f64>() {
+        Ok(x) if v.eq(x)? => Ok(x),
+        Ok(_) => inexact("is not exactly a float (it has more than 53 significant bits)"),
+        Err(_) => inexact("is too large for a float"),
+    }
 }
 
 #[allow(clippy::too_many_arguments)]

@@ -47,11 +47,21 @@ def test_typed_values_reach_the_fmus_as_given(session):
     ("exo.ground_enabled", 2, r'params\["exo.ground_enabled"\]: 2 is not a valid Boolean'),
     ("human.model_file", 3, r'params\["human.model_file"\]: 3 is not a valid String'),
     ("exo.control_mode", "fast", r'"fast" is not a valid Enumeration'),
+    # An int a float cannot hold exactly is not rounded, nor one too large for a float.
+    ("exo.disturbance_torque", 2**53 + 1,
+     r'params\["exo.disturbance_torque"\]: the int 9007199254740993 is not exactly a float'),
+    ("exo.disturbance_torque", 10**400,
+     r'params\["exo.disturbance_torque"\]: the int 1000.* is too large for a float'),
 ])
 def test_a_value_of_another_type_is_refused_naming_it(session, name, value, message):
     with pytest.raises(exo_cosim.UsageError, match=message) as e:
         session.check({name: value}, stop_time=STOP)
     assert e.value.exit_code == 2
+
+
+def test_an_int_beyond_32_bits_that_a_float_holds_exactly_is_a_real(session):
+    session.check({"exo.disturbance_torque": 2**60}, stop_time=STOP)
+    session.check({"exo.disturbance_torque": -(2**53)}, stop_time=STOP)
 
 
 def test_a_value_outside_the_declared_range_is_refused_by_the_fmu(session):
