@@ -10,7 +10,9 @@
 use std::path::Path;
 
 use exo_muscles::activation::{stretch_reflex, ActivationDynamics};
-use exo_muscles::metabolics::{self, Bhargava2004, MuscleConstants, MuscleState, Umberger2010};
+use exo_muscles::metabolics::{
+    self, Bhargava2004, MuscleConstants, MuscleState, Recruitment, Umberger2010,
+};
 use exo_muscles::static_opt::StaticOptimization;
 use exo_muscles::{FiberState, Muscle, MuscleSet, RigidTendon};
 use fmi2_export::{Log, ModelError, ModelResult, Values};
@@ -444,8 +446,10 @@ impl MuscleLayer {
         for (i, m) in self.muscles.iter().enumerate() {
             let fiber: FiberState = self.scratch.fibers[i].state(m, a[i]);
             let state = MuscleState::of(&fiber, u[i], a[i]);
-            frame.umberger += umb.rate(&self.constants[i], &state);
-            frame.bhargava += bha.rate(&self.constants[i], &state);
+            // Both probes' recruitment terms, computed once.
+            let r = Recruitment::of(u[i]);
+            frame.umberger += umb.rate_with(&self.constants[i], &state, r);
+            frame.bhargava += bha.rate_with(&self.constants[i], &state, r);
             frame.effort += a[i] * a[i];
             // StaticOptimization's force: active, along the tendon, no passive fibre force.
             frame.force.push(a[i] * f_so[i]);
@@ -534,6 +538,9 @@ impl MuscleLayer {
     }
 
     fn write(&self, values: &mut Values, f: &Frame) {
+        if self.written(values, f) {
+            return;
+        }
         let v = &variables::vars().muscles;
         for (i, k) in self.slot.iter().enumerate() {
             if let Some(k) = *k {
@@ -549,6 +556,28 @@ impl MuscleLayer {
         for j in 0..NJ {
             values.set_real(v.reserve[j], f.reserve[j]);
         }
+    }
+}
+
+impl MuscleLayer {
+    /// Whether the table holds frame `f`'s outputs already, bit for bit (the doStep after an
+    /// evaluation at the same inputs): then nothing is written again, nor journaled.
+    fn written(&self, values: &Values, f: &Frame) -> bool {
+        let v = &variables::vars().muscles;
+        let same = |vr, x: f64| values.real(vr).to_bits() == x.to_bits();
+        let muscle = |(i, k): (usize, &Option<usize>)| {
+            k.is_none_or(|k| {
+                same(v.activation[k], f.activation[i])
+                    && same(v.force[k], f.force[i])
+                    && same(v.mtu_length[k], f.length[i])
+                    && same(v.mtu_speed[k], f.speed[i])
+            })
+        };
+        same(v.effort, f.effort)
+            && same(v.metabolic_rate, f.umberger)
+            && same(v.metabolic_rate_bhargava, f.bhargava)
+            && (0..NJ).all(|j| same(v.reserve[j], f.reserve[j]))
+            && self.slot.iter().enumerate().all(muscle)
     }
 }
 

@@ -3,13 +3,36 @@
 
 use crate::error::{interval, Limit, ParamError};
 
-/// One quintic Bézier segment: six control points in x and in y.
+/// One quintic Bézier segment: six control points in x and in y, and what makes the
+/// parameter u of a given x cheap to find (built from the points; a saved segment holds the
+/// points only and is rebuilt from them).
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(from = "Points", into = "Points")]
 pub struct Segment {
+    x: [f64; 6],
+    y: [f64; 6],
+    inverse: Inverse,
+}
+
+/// A segment's control points, its saved form.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Points {
     /// The control points' abscissae.
     pub x: [f64; 6],
     /// The control points' ordinates.
     pub y: [f64; 6],
+}
+
+impl From<Points> for Segment {
+    fn from(p: Points) -> Self {
+        Segment::new(p.x, p.y)
+    }
+}
+
+impl From<Segment> for Points {
+    fn from(s: Segment) -> Self {
+        Points { x: s.x, y: s.y }
+    }
 }
 
 /// The control points of a corner from (x0, y0) with slope `dydx0` to (x1, y1) with slope
@@ -39,7 +62,7 @@ pub fn corner(
     let y0m = y0 + curviness * (yc - y0);
     let x1m = x1 + curviness * (xc - x1);
     let y1m = y1 + curviness * (yc - y1);
-    Ok(Segment { x: [x0, x0m, x0m, x1m, x1m, x1], y: [y0, y0m, y0m, y1m, y1m, y1] })
+    Ok(Segment::new([x0, x0m, x0m, x1m, x1m, x1], [y0, y0m, y0m, y1m, y1m, y1]))
 }
 
 /// OpenSim's mapping of a user curviness in [0, 1] to the corner parameter.
@@ -79,33 +102,123 @@ fn bezier(u: f64, p: &[f64; 6], order: u8) -> f64 {
     }
 }
 
+/// Cells of a segment's table of x at evenly spaced u (Newton's start and bracket).
+const CELLS: usize = 16;
+
+/// What finds u(x) in a segment quickly: x(u) − x₀ in powers of u (Horner's scheme, where the
+/// Bernstein form takes three times the operations), tabulated at u = k / [`CELLS`]. The cell
+/// that holds x brackets the root (the table is computed by the same polynomial as Newton's
+/// residual, so the bracket holds bit for bit) and a cubic Hermite interpolation of u(x)
+/// across it starts Newton within about 1e-7, one step from the tolerance.
+#[derive(Clone, Debug, PartialEq)]
+struct Inverse {
+    /// Coefficients of u¹ … u⁵ of x(u) − x₀ (from the forward differences of the points).
+    c: [f64; 5],
+    /// x(u) − x₀ at u = k / CELLS.
+    table: [f64; CELLS + 1],
+    /// The table increases strictly (every curve OpenSim builds); else the bracket is [0, 1].
+    monotone: bool,
+}
+
+impl Inverse {
+    fn new(p: &[f64; 6]) -> Self {
+        let mut d = *p;
+        let mut c = [0.0; 5];
+        for (k, binomial) in [5.0, 10.0, 10.0, 5.0, 1.0].into_iter().enumerate() {
+            for i in 0..5 - k {
+                d[i] = d[i + 1] - d[i];
+            }
+            c[k] = binomial * d[0];
+        }
+        let mut inv = Inverse { c, table: [0.0; CELLS + 1], monotone: true };
+        for k in 1..=CELLS {
+            inv.table[k] = inv.offset(k as f64 / CELLS as f64);
+        }
+        inv.monotone = inv.table.windows(2).all(|w| w[0] < w[1]);
+        inv
+    }
+
+    /// x(u) − x₀.
+    fn offset(&self, u: f64) -> f64 {
+        let c = &self.c;
+        u * (c[0] + u * (c[1] + u * (c[2] + u * (c[3] + u * c[4]))))
+    }
+
+    /// dx/du.
+    fn slope(&self, u: f64) -> f64 {
+        let c = &self.c;
+        c[0] + u * (2.0 * c[1] + u * (3.0 * c[2] + u * (4.0 * c[3] + u * 5.0 * c[4])))
+    }
+
+    /// (lo, hi, u): the bracket of the root of x(u) − x₀ = `xr` and Newton's start in it.
+    fn start(&self, xr: f64) -> (f64, f64, f64) {
+        let span = self.table[CELLS];
+        if !self.monotone {
+            return (0.0, 1.0, if span > 0.0 { (xr / span).clamp(0.0, 1.0) } else { 0.5 });
+        }
+        let k = self.table.partition_point(|&t| t <= xr).clamp(1, CELLS) - 1;
+        let du = 1.0 / CELLS as f64;
+        let (lo, hi) = (k as f64 * du, (k + 1) as f64 * du);
+        let width = self.table[k + 1] - self.table[k];
+        let t = ((xr - self.table[k]) / width).clamp(0.0, 1.0);
+        // The slopes of u(x) in the cell's units, limited to 3 (monotone, and finite where
+        // dx/du vanishes at a segment's end).
+        let m = |u: f64| (width / (du * self.slope(u))).clamp(0.0, 3.0);
+        let (t2, t3) = (t * t, t * t * t);
+        let cell = (t3 - 2.0 * t2 + t) * m(lo) + (3.0 * t2 - 2.0 * t3) + (t3 - t2) * m(hi);
+        (lo, hi, lo + du * cell.clamp(0.0, 1.0))
+    }
+}
+
 impl Segment {
+    /// The segment with control points `x` and `y`.
+    pub fn new(x: [f64; 6], y: [f64; 6]) -> Self {
+        Segment { x, y, inverse: Inverse::new(&x) }
+    }
+
+    /// The control points' abscissae.
+    pub fn x(&self) -> &[f64; 6] {
+        &self.x
+    }
+
+    /// The control points' ordinates.
+    pub fn y(&self) -> &[f64; 6] {
+        &self.y
+    }
+
     /// The parameter u in [0, 1] at which the segment's x equals `x` (x(u) increases
     /// monotonically on every curve OpenSim builds): safeguarded Newton in a shrinking bracket,
     /// to the tolerance OpenSim uses (100 machine epsilons on x).
     fn solve_u(&self, x: f64) -> f64 {
-        let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
-        let span = self.x[5] - self.x[0];
-        let mut u = if span > 0.0 { ((x - self.x[0]) / span).clamp(0.0, 1.0) } else { 0.5 };
+        self.solve(x).0
+    }
+
+    /// [`Self::solve_u`] and the Newton (or bisection) steps it took.
+    fn solve(&self, x: f64) -> (f64, usize) {
+        let xr = x - self.x[0];
+        let inv = &self.inverse;
+        let (mut lo, mut hi, mut u) = inv.start(xr);
         let tol = f64::EPSILON * 100.0;
-        for _ in 0..100 {
-            let f = bezier(u, &self.x, 0) - x;
+        let mut steps = 0;
+        while steps < 100 {
+            let f = inv.offset(u) - xr;
             if f.abs() <= tol {
                 break;
             }
+            steps += 1;
             if f < 0.0 {
                 lo = u;
             } else {
                 hi = u;
             }
-            let df = bezier(u, &self.x, 1);
+            let df = inv.slope(u);
             let next = if df > 0.0 { u - f / df } else { f64::NAN };
             u = if next > lo && next < hi { next } else { 0.5 * (lo + hi) };
             if hi - lo <= f64::EPSILON {
                 break;
             }
         }
-        u
+        (u, steps)
     }
 
     /// y at `x` inside the segment (the first element of [`Segment::eval`], bit for bit).
@@ -151,7 +264,7 @@ impl SmoothCurve {
 
     /// The curve with x and y exchanged (OpenSim's inverse curves swap the control points).
     pub fn swapped(segments: Vec<Segment>, ends: [(f64, f64, f64); 2]) -> Self {
-        let segments = segments.into_iter().map(|s| Segment { x: s.y, y: s.x }).collect();
+        let segments = segments.into_iter().map(|s| Segment::new(s.y, s.x)).collect();
         let [(x0, y0, d0), (x1, y1, d1)] = ends;
         SmoothCurve::new(segments, [(y0, x0, 1.0 / d0), (y1, x1, 1.0 / d1)])
     }
@@ -189,5 +302,64 @@ impl SmoothCurve {
             return f64::NAN;
         }
         self.segment(x).value(x)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::curves::{ActiveForceLength, FiberForceLength, ForceVelocity, TendonForceLength};
+
+    /// u(x) by bisection on the Bernstein form alone (the definition, without the table).
+    fn bisect(s: &Segment, x: f64) -> f64 {
+        let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if bezier(mid, &s.x, 0) < x {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        0.5 * (lo + hi)
+    }
+
+    fn curves() -> Vec<SmoothCurve> {
+        let fv = ForceVelocity::default();
+        vec![
+            ActiveForceLength::default().build().unwrap(),
+            fv.build().unwrap(),
+            ForceVelocity::inverse_defaults().build_inverse().unwrap(),
+            FiberForceLength::default().build().unwrap(),
+            TendonForceLength::default().build().unwrap(),
+        ]
+    }
+
+    #[test]
+    fn the_parameter_meets_the_tolerance_on_the_bernstein_form_in_one_or_two_steps() {
+        let (mut evaluations, mut steps, mut worst) = (0, 0, 0);
+        for c in curves() {
+            for s in &c.segments {
+                for k in 0..=5000 {
+                    let x = s.x[0] + (s.x[5] - s.x[0]) * k as f64 / 5000.0;
+                    let (u, n) = s.solve(x);
+                    let residual = (bezier(u, &s.x, 0) - x).abs();
+                    assert!(residual <= 2e-13, "x = {x}: residual {residual:e}");
+                    let y = (bezier(u, &s.y, 0), bezier(bisect(s, x), &s.y, 0));
+                    assert!((y.0 - y.1).abs() <= 1e-12, "x = {x}: y {} vs {}", y.0, y.1);
+                    (evaluations, steps, worst) = (evaluations + 1, steps + n, worst.max(n));
+                }
+            }
+        }
+        let mean = steps as f64 / evaluations as f64;
+        assert!(mean <= 1.8 && worst <= 3, "Newton steps: mean {mean}, worst {worst}");
+    }
+
+    #[test]
+    fn a_saved_segment_comes_back_with_its_table() {
+        let c = &curves()[0];
+        let points: Vec<Points> = c.segments.iter().cloned().map(Points::from).collect();
+        let back: Vec<Segment> = points.into_iter().map(Segment::from).collect();
+        assert_eq!(back, c.segments);
     }
 }

@@ -1,7 +1,9 @@
 //! Whole-set quantities of one frame: joint torques of given activations (the EMG-driven
 //! direction), and the set's metabolic rates.
 
-use crate::metabolics::{basal_rate, Bhargava2004, MuscleConstants, MuscleState, Umberger2010};
+use crate::metabolics::{
+    basal_rate, Bhargava2004, MuscleConstants, MuscleState, Recruitment, Umberger2010,
+};
 use crate::{InputError, Muscle};
 
 /// Tendon forces (N) of rigid-tendon muscles at activations `a` and the generalized forces
@@ -61,8 +63,9 @@ pub fn metabolic_rates(
         let fiber = m.rigid_tendon_state(lengths[i], speeds[i], activations[i]);
         let s = MuscleState::of(&fiber, excitations[i], m.clamp_activation(activations[i]));
         let c = MuscleConstants::of(m);
-        total.0 += umb.rate(&c, &s);
-        total.1 += bha.rate(&c, &s);
+        let r = Recruitment::of(s.excitation);
+        total.0 += umb.rate_with(&c, &s, r);
+        total.1 += bha.rate_with(&c, &s, r);
     }
     total
 }

@@ -40,6 +40,28 @@ impl MuscleState {
     }
 }
 
+/// sin and cos of π/2·u at excitation u: both probes' fibre recruitment (computed once for
+/// both, [`Umberger2010::rate_with`], [`Bhargava2004::rate_with`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Recruitment {
+    sin: f64,
+    cos: f64,
+}
+
+impl Recruitment {
+    /// The terms at excitation `u`.
+    pub fn of(u: f64) -> Self {
+        let x = FRAC_PI_2 * u;
+        Recruitment { sin: x.sin(), cos: x.cos() }
+    }
+
+    /// (slow, fast): the shares ratio·sin and (1 − ratio)·(1 − cos) of a muscle with a share
+    /// `ratio` of slow-twitch fibres.
+    fn shares(&self, ratio: f64) -> (f64, f64) {
+        (ratio * self.sin, (1.0 - ratio) * (1.0 - self.cos))
+    }
+}
+
 /// The muscle's constants the probes use.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct MuscleConstants {
@@ -104,12 +126,11 @@ impl Default for Umberger2010 {
 
 impl Umberger2010 {
     /// Slow-twitch share of the recruited fibres (Bhargava's recruitment when enabled).
-    fn slow_twitch(&self, ratio: f64, u: f64) -> f64 {
+    fn slow_twitch(&self, ratio: f64, u: f64, r: Recruitment) -> f64 {
         if !self.use_bhargava_recruitment_model {
             return ratio;
         }
-        let slow = ratio * (FRAC_PI_2 * u).sin();
-        let fast = (1.0 - ratio) * (1.0 - (FRAC_PI_2 * u).cos());
+        let (slow, fast) = r.shares(ratio);
         if u == 0.0 {
             1.0
         } else {
@@ -139,9 +160,14 @@ impl Umberger2010 {
 
     /// The muscle's metabolic rate (W).
     pub fn rate(&self, c: &MuscleConstants, s: &MuscleState) -> f64 {
+        self.rate_with(c, s, Recruitment::of(s.excitation))
+    }
+
+    /// [`Self::rate`] with the recruitment terms of the state's excitation given, bit for bit.
+    pub fn rate_with(&self, c: &MuscleConstants, s: &MuscleState, r: Recruitment) -> f64 {
         let (u, a) = (s.excitation, s.activation);
         let big_a = if u > a { u } else { 0.5 * (u + a) };
-        let slow = self.slow_twitch(c.ratio_slow_twitch_fibers, u);
+        let slow = self.slow_twitch(c.ratio_slow_twitch_fibers, u, r);
         let unscaled = 128.0 * (1.0 - slow) + 25.0;
         let am = if s.norm_fiber_length <= 1.0 {
             self.aerobic_factor * big_a.powf(0.6) * unscaled
@@ -225,9 +251,12 @@ pub fn maintenance_length_dependence(l_n: f64) -> f64 {
 impl Bhargava2004 {
     /// The muscle's metabolic rate (W).
     pub fn rate(&self, c: &MuscleConstants, s: &MuscleState) -> f64 {
-        let r = c.ratio_slow_twitch_fibers;
-        let slow = r * (FRAC_PI_2 * s.excitation).sin();
-        let fast = (1.0 - r) * (1.0 - (FRAC_PI_2 * s.excitation).cos());
+        self.rate_with(c, s, Recruitment::of(s.excitation))
+    }
+
+    /// [`Self::rate`] with the recruitment terms of the state's excitation given, bit for bit.
+    pub fn rate_with(&self, c: &MuscleConstants, s: &MuscleState, r: Recruitment) -> f64 {
+        let (slow, fast) = r.shares(c.ratio_slow_twitch_fibers);
         let adot = c.mass
             * (self.activation_constant_slow_twitch * slow
                 + self.activation_constant_fast_twitch * fast);

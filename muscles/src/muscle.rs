@@ -252,9 +252,10 @@ impl Muscle {
         let lce_free = self.pennation.fiber_length(mtu_length, self.tendon_slack_length);
         let lce = lce_free.max(self.min_fiber_length);
         let phi = self.pennation.angle(lce);
+        let cos = phi.cos();
         let lopt = self.optimal_fiber_length;
-        let buckling = mtu_length - lce * phi.cos() < self.tendon_slack_length - SIGNIFICANT_REAL;
-        let mut vce = if buckling { 0.0 } else { mtu_speed * phi.cos() };
+        let buckling = mtu_length - lce * cos < self.tendon_slack_length - SIGNIFICANT_REAL;
+        let mut vce = if buckling { 0.0 } else { mtu_speed * cos };
         let clamped = (lce <= self.min_fiber_length && vce <= 0.0) || lce < self.min_fiber_length;
         if clamped {
             vce = 0.0;
@@ -271,6 +272,7 @@ impl Muscle {
             lce_free,
             lce,
             phi,
+            cos,
             vce,
             lce_n,
             v_n,
@@ -302,6 +304,8 @@ pub struct RigidTendon {
     lce_free: f64,
     lce: f64,
     phi: f64,
+    /// cos φ.
+    cos: f64,
     vce: f64,
     lce_n: f64,
     v_n: f64,
@@ -344,7 +348,7 @@ impl RigidTendon {
         if active + passive < 0.0 {
             passive = -active;
         }
-        let cos = self.phi.cos();
+        let cos = self.cos;
         FiberState {
             fiber_length: self.lce,
             fiber_velocity: self.vce,
@@ -375,7 +379,7 @@ impl RigidTendon {
             return if self.lce_free.is_nan() { f64::NAN } else { 0.0 };
         }
         let fv = if self.buckling {
-            let vce = self.mtu_speed * self.phi.cos();
+            let vce = self.mtu_speed * self.cos;
             c.fv.value(vce / (m.optimal_fiber_length * m.max_contraction_velocity))
         } else {
             self.fv

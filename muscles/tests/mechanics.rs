@@ -25,7 +25,7 @@ fn curves_pass_their_defining_points_with_continuous_slopes() {
     assert!((fse.value(1.049) - 1.0).abs() < 1e-9 && fse.value(1.0).abs() < 1e-12);
     for c in [&fal, &fv, &fpe, &fse] {
         for w in c.segments.windows(2) {
-            let x = w[0].x[5];
+            let x = w[0].x()[5];
             let (l, r) = (c.eval(x - 1e-9), c.eval(x + 1e-9));
             assert!(
                 (l[0] - r[0]).abs() < 1e-7 && (l[1] - r[1]).abs() < 1e-5,
