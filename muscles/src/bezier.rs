@@ -116,6 +116,8 @@ struct Inverse {
     c: [f64; 5],
     /// x(u) − x₀ at u = k / CELLS.
     table: [f64; CELLS + 1],
+    /// du/dx there (infinite where dx/du vanishes).
+    dudx: [f64; CELLS + 1],
     /// The table increases strictly (every curve OpenSim builds); else the bracket is [0, 1].
     monotone: bool,
 }
@@ -130,9 +132,11 @@ impl Inverse {
             }
             c[k] = binomial * d[0];
         }
-        let mut inv = Inverse { c, table: [0.0; CELLS + 1], monotone: true };
-        for k in 1..=CELLS {
-            inv.table[k] = inv.offset(k as f64 / CELLS as f64);
+        let mut inv =
+            Inverse { c, table: [0.0; CELLS + 1], dudx: [0.0; CELLS + 1], monotone: true };
+        for k in 0..=CELLS {
+            let u = k as f64 / CELLS as f64;
+            (inv.table[k], inv.dudx[k]) = (inv.offset(u), 1.0 / inv.slope(u));
         }
         inv.monotone = inv.table.windows(2).all(|w| w[0] < w[1]);
         inv
@@ -163,9 +167,9 @@ impl Inverse {
         let t = ((xr - self.table[k]) / width).clamp(0.0, 1.0);
         // The slopes of u(x) in the cell's units, limited to 3 (monotone, and finite where
         // dx/du vanishes at a segment's end).
-        let m = |u: f64| (width / (du * self.slope(u))).clamp(0.0, 3.0);
+        let m = |k: usize| (width * CELLS as f64 * self.dudx[k]).clamp(0.0, 3.0);
         let (t2, t3) = (t * t, t * t * t);
-        let cell = (t3 - 2.0 * t2 + t) * m(lo) + (3.0 * t2 - 2.0 * t3) + (t3 - t2) * m(hi);
+        let cell = (t3 - 2.0 * t2 + t) * m(k) + (3.0 * t2 - 2.0 * t3) + (t3 - t2) * m(k + 1);
         (lo, hi, lo + du * cell.clamp(0.0, 1.0))
     }
 }

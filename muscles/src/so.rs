@@ -52,6 +52,10 @@ impl Qp {
         &self.a[i * self.m..(i + 1) * self.m]
     }
 
+    fn columns(&self) -> impl Iterator<Item = &[f64]> {
+        (0..self.n()).map(|i| self.column(i))
+    }
+
     /// Checks dimensions, finiteness and lb ≤ ub; the message names the offending entry.
     pub fn check(&self) -> Result<(), InputError> {
         let n = self.n();
@@ -80,30 +84,33 @@ impl Qp {
         Ok(())
     }
 
-    /// x(y) = clamp(Aᵀy), the dual value φ(y) = b·y − Σ (s_i x_i − x_i²/2) and r = b − A x.
-    fn primal(&self, y: &[f64], x: &mut [f64], r: &mut [f64]) -> f64 {
-        r.copy_from_slice(&self.b);
+    /// x(y) = clamp(Aᵀy), the dual value φ(y) = b·y − Σ (s_i x_i − x_i²/2) and r = b − A x;
+    /// s = Aᵀy into `w.s` (the Newton matrix's test of which variables are free).
+    fn primal(&self, y: &[f64], w: &mut Point) -> f64 {
+        w.r.copy_from_slice(&self.b);
         let mut phi = dot(&self.b, y);
-        for (i, xi) in x.iter_mut().enumerate() {
-            let col = self.column(i);
+        let bounds = self.lb.iter().zip(&self.ub);
+        let point = w.x.iter_mut().zip(w.s.iter_mut());
+        for ((col, (lb, ub)), (xi, si)) in self.columns().zip(bounds).zip(point) {
             let s = dot(col, y);
-            *xi = s.clamp(self.lb[i], self.ub[i]);
+            *si = s;
+            *xi = s.clamp(*lb, *ub);
             phi -= s * *xi - 0.5 * *xi * *xi;
-            for (rj, cj) in r.iter_mut().zip(col) {
+            for (rj, cj) in w.r.iter_mut().zip(col) {
                 *rj -= cj * *xi;
             }
         }
         phi
     }
 
-    /// J = Σ_free a_i a_iᵀ (lower triangle, row-major m×m) plus a tiny ridge.
-    fn newton_matrix(&self, y: &[f64], jac: &mut [f64]) {
+    /// J = Σ_free a_i a_iᵀ (lower triangle, row-major m×m) plus a tiny ridge, at the point
+    /// whose s = Aᵀy is `s`.
+    fn newton_matrix(&self, s: &[f64], jac: &mut [f64]) {
         let m = self.m;
         jac.iter_mut().for_each(|v| *v = 0.0);
-        for i in 0..self.n() {
-            let col = self.column(i);
-            let s = dot(col, y);
-            if s > self.lb[i] && s < self.ub[i] {
+        let bounds = self.lb.iter().zip(&self.ub);
+        for ((col, (lb, ub)), s) in self.columns().zip(bounds).zip(s) {
+            if s > lb && s < ub {
                 for p in 0..m {
                     for q in 0..=p {
                         jac[p * m + q] += col[p] * col[q];
@@ -118,7 +125,40 @@ impl Qp {
     }
 }
 
+/// A dual point's primal: x = clamp(s), s = Aᵀy, and the residual r = b − A x.
+#[derive(Clone, Debug, Default)]
+struct Point {
+    x: Vec<f64>,
+    s: Vec<f64>,
+    r: Vec<f64>,
+}
+
+impl Point {
+    fn resize(&mut self, n: usize, m: usize) {
+        self.x.resize(n, 0.0);
+        self.s.resize(n, 0.0);
+        self.r.resize(m, 0.0);
+    }
+}
+
+/// The solver's buffers, kept between frames (a frame allocates only its solution).
+#[derive(Clone, Debug, Default)]
+struct Work {
+    /// The current point and the line search's trial point.
+    at: Point,
+    trial: Point,
+    /// The trial multipliers, the Newton matrix and the Newton direction.
+    yt: Vec<f64>,
+    jac: Vec<f64>,
+    d: Vec<f64>,
+}
+
+/// Σ a_k b_k in order (six terms, the driven coordinates' count, written out: the same sum).
 fn dot(a: &[f64], b: &[f64]) -> f64 {
+    if let (Ok(a), Ok(b)) = (<&[f64; 6]>::try_from(a), <&[f64; 6]>::try_from(b)) {
+        let p: [f64; 6] = std::array::from_fn(|k| a[k] * b[k]);
+        return -0.0 + p[0] + p[1] + p[2] + p[3] + p[4] + p[5];
+    }
     a.iter().zip(b).map(|(p, q)| p * q).sum()
 }
 
@@ -148,6 +188,7 @@ fn cholesky_solve(jac: &mut [f64], m: usize, r: &mut [f64]) {
 #[derive(Clone, Debug, Default)]
 pub struct Solver {
     warm: Vec<f64>,
+    work: Work,
     /// Stop when max |A x − b| is below this times 1 + max |b|.
     pub tolerance: f64,
     /// Newton iterations before giving up.
@@ -157,7 +198,7 @@ pub struct Solver {
 impl Solver {
     /// Tolerance 1e-10 relative to 1 + max |b|, at most 100 Newton iterations.
     pub fn new() -> Self {
-        Solver { warm: Vec::new(), tolerance: 1e-10, max_iterations: 100 }
+        Solver { warm: Vec::new(), work: Work::default(), tolerance: 1e-10, max_iterations: 100 }
     }
 
     /// Forgets the warm start.
@@ -181,47 +222,57 @@ impl Solver {
         qp.check()?;
         let (n, m) = (qp.n(), qp.m);
         let mut y = if self.warm.len() == m { self.warm.clone() } else { vec![0.0; m] };
-        let (mut x, mut r) = (vec![0.0; n], vec![0.0; m]);
-        let (mut xt, mut rt, mut yt) = (vec![0.0; n], vec![0.0; m], vec![0.0; m]);
-        let (mut jac, mut d) = (vec![0.0; m * m], vec![0.0; m]);
+        let w = &mut self.work;
+        w.at.resize(n, m);
+        w.trial.resize(n, m);
+        w.yt.resize(m, 0.0);
+        w.jac.resize(m * m, 0.0);
+        w.d.resize(m, 0.0);
         let tol = self.tolerance * (1.0 + qp.b.iter().fold(0.0_f64, |a, v| a.max(v.abs())));
-        let mut phi = qp.primal(&y, &mut x, &mut r);
+        let mut phi = qp.primal(&y, &mut w.at);
         let mut iterations = 0;
-        while max_abs(&r) > tol && iterations < self.max_iterations {
+        while max_abs(&w.at.r) > tol && iterations < self.max_iterations {
             iterations += 1;
-            qp.newton_matrix(&y, &mut jac);
-            d.copy_from_slice(&r);
-            cholesky_solve(&mut jac, m, &mut d);
-            let slope = dot(&r, &d);
-            let mut t = 1.0;
-            let mut accepted = false;
-            for _ in 0..60 {
-                for k in 0..m {
-                    yt[k] = y[k] + t * d[k];
-                }
-                let phi_t = qp.primal(&yt, &mut xt, &mut rt);
-                if phi_t >= phi + 1e-4 * t * slope || max_abs(&rt) <= tol {
-                    std::mem::swap(&mut y, &mut yt);
-                    std::mem::swap(&mut x, &mut xt);
-                    std::mem::swap(&mut r, &mut rt);
-                    phi = phi_t;
-                    accepted = true;
-                    break;
-                }
-                t *= 0.5;
-            }
-            if !accepted {
-                break;
+            match w.newton_step(qp, &mut y, phi, tol) {
+                Some(next) => phi = next,
+                None => break,
             }
         }
-        let residual = max_abs(&r);
+        let residual = max_abs(&w.at.r);
         let converged = residual <= tol;
         if converged {
             self.warm.clone_from(&y);
         } else {
             self.warm.clear();
         }
+        let x = w.at.x.clone();
         Ok(Solution { x, y, iterations, residual, converged })
+    }
+}
+
+impl Work {
+    /// One Newton step from y (dual value `phi`, primal in `self.at`) with an Armijo line
+    /// search: the new dual value, y and `self.at` moved; None when no step was accepted.
+    fn newton_step(&mut self, qp: &Qp, y: &mut Vec<f64>, phi: f64, tol: f64) -> Option<f64> {
+        let m = qp.m;
+        qp.newton_matrix(&self.at.s, &mut self.jac);
+        self.d.copy_from_slice(&self.at.r);
+        cholesky_solve(&mut self.jac, m, &mut self.d);
+        let slope = dot(&self.at.r, &self.d);
+        let mut t = 1.0;
+        for _ in 0..60 {
+            for ((yt, y), d) in self.yt.iter_mut().zip(y.iter()).zip(&self.d) {
+                *yt = y + t * d;
+            }
+            let phi_t = qp.primal(&self.yt, &mut self.trial);
+            if phi_t >= phi + 1e-4 * t * slope || max_abs(&self.trial.r) <= tol {
+                std::mem::swap(y, &mut self.yt);
+                std::mem::swap(&mut self.at, &mut self.trial);
+                return Some(phi_t);
+            }
+            t *= 0.5;
+        }
+        None
     }
 }
 

@@ -182,14 +182,17 @@ impl PathSurrogate {
         out.speed.clear();
         out.moment_arm.clear();
         out.moment_arm.resize(self.fits.len() * nd, 0.0);
-        let (mut xs, mut grad) = ([0.0; 3], [0.0; 3]);
+        // Each coordinate's basis once, for every path over it.
+        let bases: Vec<spline::Basis> =
+            self.axes.iter().zip(x).map(|(a, &xj)| a.basis(xj)).collect();
+        let (mut at, mut grad) = ([spline::NO_BASIS; 3], [0.0; 3]);
         let mut axes = [Axis { lo: 0.0, h: 1.0, n: 4 }; 3];
         for (m, fit) in self.fits.iter().enumerate() {
             let d = fit.dims.len();
             for (k, &j) in fit.dims.iter().enumerate() {
-                (xs[k], axes[k]) = (x[j], self.axes[j]);
+                (at[k], axes[k]) = (bases[j], self.axes[j]);
             }
-            let length = spline::evaluate(&axes[..d], &fit.coef, &xs[..d], &mut grad);
+            let length = spline::evaluate_at(&axes[..d], &at, &fit.coef, &mut grad);
             let mut speed = 0.0;
             for (k, &j) in fit.dims.iter().enumerate() {
                 out.moment_arm[m * nd + j] = -grad[k];

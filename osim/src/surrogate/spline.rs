@@ -32,7 +32,7 @@ impl Axis {
 
     /// At `x`: the first of the four coefficients that span it, the four basis values and
     /// their derivatives, and how far `x` lies beyond the grid (0 inside it).
-    fn basis(&self, x: f64) -> (usize, [f64; 4], [f64; 4], f64) {
+    pub(crate) fn basis(&self, x: f64) -> Basis {
         let xc = x.clamp(self.lo, self.hi());
         let t = (xc - self.lo) / self.h;
         let cell = (t.floor() as usize).min(self.n - 2);
@@ -146,17 +146,27 @@ pub(crate) fn interpolate(axes: &[Axis], values: &[f64]) -> Vec<f64> {
 /// The spline of coefficients `coef` over `axes` (at most three) at `x` (one value per axis):
 /// its value and gradient. Beyond the grid it continues linearly from the nearest point of the
 /// grid's box.
+#[cfg(test)]
 pub(crate) fn evaluate(axes: &[Axis], coef: &[f64], x: &[f64], grad: &mut [f64]) -> f64 {
-    let d = axes.len();
-    let mut at = [(0usize, [0.0; 4], [0.0; 4], 0.0); 3];
-    for k in 0..d {
+    let mut at = [NO_BASIS; 3];
+    for k in 0..axes.len() {
         at[k] = axes[k].basis(x[k]);
     }
+    evaluate_at(axes, &at, coef, grad)
+}
+
+/// A placeholder basis (of no axis).
+pub(crate) const NO_BASIS: Basis = (0, [0.0; 4], [0.0; 4], 0.0);
+
+/// [`evaluate`] with each axis' basis at its x given (`at[k] = axes[k].basis(x[k])`),
+/// bit for bit.
+pub(crate) fn evaluate_at(axes: &[Axis], at: &[Basis; 3], coef: &[f64], grad: &mut [f64]) -> f64 {
+    let d = axes.len();
     let value = match d {
         0 => coef[0],
         1 => along(&coef[at[0].0..at[0].0 + 4], &at[0].1, &at[0].2, &mut grad[0]),
-        2 => plane(axes[1].n + 2, coef, &at, grad),
-        _ => space([axes[1].n + 2, axes[2].n + 2], coef, &at, grad),
+        2 => plane(axes[1].n + 2, coef, at, grad),
+        _ => space([axes[1].n + 2, axes[2].n + 2], coef, at, grad),
     };
     value + (0..d).map(|k| grad[k] * at[k].3).sum::<f64>()
 }
@@ -172,7 +182,8 @@ fn along(c: &[f64], b: &[f64; 4], db: &[f64; 4], grad: &mut f64) -> f64 {
     v
 }
 
-type Basis = (usize, [f64; 4], [f64; 4], f64);
+/// An axis' basis at a point: (first coefficient, values, derivatives, distance beyond).
+pub(crate) type Basis = (usize, [f64; 4], [f64; 4], f64);
 
 /// Two axes (`stride`: the second's coefficient count): the value, the gradient into `grad`.
 fn plane(stride: usize, coef: &[f64], at: &[Basis; 3], grad: &mut [f64]) -> f64 {
