@@ -442,7 +442,8 @@ impl MuscleLayer {
     ) -> Frame {
         let (umb, bha) = (Umberger2010::default(), Bhargava2004::default());
         let basal = metabolics::basal_rate(self.body_mass);
-        let mut frame = Frame { umberger: basal, bhargava: basal, ..Frame::default() };
+        let force = Vec::with_capacity(self.muscles.len());
+        let mut frame = Frame { umberger: basal, bhargava: basal, force, ..Frame::default() };
         for (i, m) in self.muscles.iter().enumerate() {
             let fiber: FiberState = self.scratch.fibers[i].state(m, a[i]);
             let state = MuscleState::of(&fiber, u[i], a[i]);

@@ -52,10 +52,6 @@ impl Qp {
         &self.a[i * self.m..(i + 1) * self.m]
     }
 
-    fn columns(&self) -> impl Iterator<Item = &[f64]> {
-        (0..self.n()).map(|i| self.column(i))
-    }
-
     /// Checks dimensions, finiteness and lb ≤ ub; the message names the offending entry.
     pub fn check(&self) -> Result<(), InputError> {
         let n = self.n();
@@ -87,17 +83,30 @@ impl Qp {
     /// x(y) = clamp(Aᵀy), the dual value φ(y) = b·y − Σ (s_i x_i − x_i²/2) and r = b − A x;
     /// s = Aᵀy into `w.s` (the Newton matrix's test of which variables are free).
     fn primal(&self, y: &[f64], w: &mut Point) -> f64 {
-        w.r.copy_from_slice(&self.b);
+        // Six equalities (the driven coordinates) with the loops' length known to the compiler.
+        if self.m == 6 {
+            self.primal_of::<6>(y, w)
+        } else {
+            self.primal_of::<0>(y, w)
+        }
+    }
+
+    /// [`Self::primal`] with m = `M` (0: m as the problem says), the same operations in the
+    /// same order either way.
+    fn primal_of<const M: usize>(&self, y: &[f64], w: &mut Point) -> f64 {
+        let m = if M == 0 { self.m } else { M };
+        let (y, r) = (&y[..m], &mut w.r[..m]);
+        r.copy_from_slice(&self.b);
         let mut phi = dot(&self.b, y);
-        let bounds = self.lb.iter().zip(&self.ub);
-        let point = w.x.iter_mut().zip(w.s.iter_mut());
-        for ((col, (lb, ub)), (xi, si)) in self.columns().zip(bounds).zip(point) {
+        for i in 0..self.n() {
+            let col = &self.a[i * m..(i + 1) * m];
             let s = dot(col, y);
-            *si = s;
-            *xi = s.clamp(*lb, *ub);
-            phi -= s * *xi - 0.5 * *xi * *xi;
-            for (rj, cj) in w.r.iter_mut().zip(col) {
-                *rj -= cj * *xi;
+            w.s[i] = s;
+            let xi = s.clamp(self.lb[i], self.ub[i]);
+            w.x[i] = xi;
+            phi -= s * xi - 0.5 * xi * xi;
+            for j in 0..m {
+                r[j] -= col[j] * xi;
             }
         }
         phi
@@ -106,11 +115,22 @@ impl Qp {
     /// J = Σ_free a_i a_iᵀ (lower triangle, row-major m×m) plus a tiny ridge, at the point
     /// whose s = Aᵀy is `s`.
     fn newton_matrix(&self, s: &[f64], jac: &mut [f64]) {
-        let m = self.m;
+        if self.m == 6 {
+            self.newton_matrix_of::<6>(s, jac)
+        } else {
+            self.newton_matrix_of::<0>(s, jac)
+        }
+    }
+
+    /// [`Self::newton_matrix`] with m = `M` (0: m as the problem says).
+    fn newton_matrix_of<const M: usize>(&self, s: &[f64], jac: &mut [f64]) {
+        let m = if M == 0 { self.m } else { M };
+        let jac = &mut jac[..m * m];
         jac.iter_mut().for_each(|v| *v = 0.0);
         let bounds = self.lb.iter().zip(&self.ub);
-        for ((col, (lb, ub)), s) in self.columns().zip(bounds).zip(s) {
-            if s > lb && s < ub {
+        for (i, (si, (lb, ub))) in s[..self.n()].iter().zip(bounds).enumerate() {
+            let col = &self.a[i * m..(i + 1) * m];
+            if si > lb && si < ub {
                 for p in 0..m {
                     for q in 0..=p {
                         jac[p * m + q] += col[p] * col[q];
