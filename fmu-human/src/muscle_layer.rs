@@ -591,17 +591,13 @@ fn gather<F: Fn(usize, usize) -> f64>(
     (length, speed, arm): PerPath<F>,
     to: (&mut Vec<f64>, &mut Vec<f64>, &mut Vec<f64>),
 ) {
-    let n = path_of.len();
     to.0.clear();
     to.0.extend(path_of.iter().map(|&p| length[p]));
     to.1.clear();
     to.1.extend(path_of.iter().map(|&p| speed[p]));
     to.2.clear();
-    to.2.resize(NJ * n, 0.0);
     for j in 0..NJ {
-        for (i, &p) in path_of.iter().enumerate() {
-            to.2[j * n + i] = arm(p, j);
-        }
+        to.2.extend(path_of.iter().map(|&p| arm(p, j)));
     }
 }
 
