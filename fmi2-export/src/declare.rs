@@ -57,6 +57,14 @@
 //! members fill the same placeholders: `{0}` is the outermost key's name, `{1}` the next one's,
 //! and `{0.1}` the outermost key's second text ([`Key::text`]).
 
+use std::borrow::Cow;
+use std::sync::Arc;
+
+mod scope;
+
+pub use scope::Scope;
+use scope::Template;
+
 use crate::model::{ModelError, ModelResult, Values};
 use crate::spec::{
     Causality, Enumeration, Initial, ModelSpec, SpecBuilder, Value, Variability, Vr,
@@ -66,39 +74,39 @@ use crate::spec::{
 #[derive(Clone, Debug, PartialEq)]
 pub struct Key {
     /// The suffix (`r_hip`): `{L}` in a template.
-    pub name: String,
+    pub name: Cow<'static, str>,
     /// Further texts about the key: `{L.0}`, `{L.1}`, ... in a template.
-    pub text: Vec<String>,
+    pub text: Vec<&'static str>,
 }
 
 impl Key {
     /// A key whose texts are `text`.
-    pub fn new(name: impl Into<String>, text: &[&str]) -> Key {
-        Key { name: name.into(), text: text.iter().map(|t| t.to_string()).collect() }
+    pub fn new(name: impl Into<Cow<'static, str>>, text: &[&'static str]) -> Key {
+        Key { name: name.into(), text: text.to_vec() }
     }
 }
 
 /// What a family's `per` accepts: a list of suffixes, of (suffix, text) pairs, or of keys.
 pub trait IntoKeys {
-    /// The keys, in the family's order.
-    fn into_keys(self) -> Vec<Key>;
+    /// The keys, in the family's order (shared by the family's members, not copied).
+    fn into_keys(self) -> Arc<[Key]>;
 }
 
-impl<const N: usize> IntoKeys for [&str; N] {
-    fn into_keys(self) -> Vec<Key> {
-        self.iter().map(|n| Key::new(*n, &[])).collect()
+impl<const N: usize> IntoKeys for [&'static str; N] {
+    fn into_keys(self) -> Arc<[Key]> {
+        self.iter().map(|n| Key { name: Cow::Borrowed(*n), text: Vec::new() }).collect()
     }
 }
 
-impl<const N: usize> IntoKeys for [(&str, &str); N] {
-    fn into_keys(self) -> Vec<Key> {
+impl<const N: usize> IntoKeys for [(&'static str, &'static str); N] {
+    fn into_keys(self) -> Arc<[Key]> {
         self.iter().map(|(n, t)| Key::new(*n, &[t])).collect()
     }
 }
 
 impl IntoKeys for Vec<Key> {
-    fn into_keys(self) -> Vec<Key> {
-        self
+    fn into_keys(self) -> Arc<[Key]> {
+        self.into()
     }
 }
 
@@ -109,7 +117,7 @@ pub fn numbered(n: usize) -> Vec<Key> {
 
 /// The pairs `(keys[i], keys[k])` that `keep(i, k)` selects, row by row: named `<a>_<b>`, with
 /// the two names as texts `{L.0}` and `{L.1}`.
-pub fn pairs(keys: &[&str], keep: impl Fn(usize, usize) -> bool) -> Vec<Key> {
+pub fn pairs(keys: &[&'static str], keep: impl Fn(usize, usize) -> bool) -> Vec<Key> {
     let mut out = Vec::new();
     for (i, a) in keys.iter().enumerate() {
         for (k, b) in keys.iter().enumerate() {
@@ -121,28 +129,33 @@ pub fn pairs(keys: &[&str], keep: impl Fn(usize, usize) -> bool) -> Vec<Key> {
     out
 }
 
-/// The attributes of one declared field, whatever its type.
+/// The attributes of one declared field, whatever its type. Texts are the declaration's own
+/// (`&'static str`) and the keys shared, so a family hands them to its members without copies.
 #[derive(Clone, Debug, Default)]
 pub struct Attrs {
     causality: Option<Causality>,
-    name: String,
-    description: String,
-    unit: Option<String>,
+    name: &'static str,
+    description: &'static str,
+    unit: Option<&'static str>,
     min: Option<f64>,
     max: Option<f64>,
     enumeration: Option<&'static Enumeration>,
     variability: Option<Variability>,
     initial: Option<Initial>,
-    keys: Option<Vec<Key>>,
-    prefix: String,
+    keys: Option<Arc<[Key]>>,
+    prefix: &'static str,
     depends_on: Vec<Vr>,
     initial_depends_on_all: bool,
+    /// `name` parsed, when it has placeholders: parsed once by a family for its members.
+    name_template: Option<Arc<Template>>,
+    /// `description` parsed likewise.
+    description_template: Option<Arc<Template>>,
 }
 
 impl Attrs {
     /// The prefix a group field declares for its members' names.
-    pub fn prefix_of_members(&self) -> &str {
-        &self.prefix
+    pub fn prefix_of_members(&self) -> &'static str {
+        self.prefix
     }
 }
 
@@ -187,17 +200,17 @@ pub struct Decl<T> {
 
 impl<T> Decl<T> {
     /// A field of this kind, named after it unless `name` says otherwise.
-    pub fn new(causality: Option<Causality>, field: &str) -> Self {
-        let attrs = Attrs { causality, name: field.to_string(), ..Attrs::default() };
+    pub fn new(causality: Option<Causality>, field: &'static str) -> Self {
+        let attrs = Attrs { causality, name: field, ..Attrs::default() };
         Decl { attrs, start: None }
     }
     setters! {
         /// The variable's name (or a family's stem), in place of the field's.
-        name(name: &str) => attrs.name = name.to_string();
+        name(name: &'static str) => attrs.name = name;
         /// The description (a template for family members).
-        description(d: &str) => attrs.description = d.to_string();
+        description(d: &'static str) => attrs.description = d;
         /// The unit of a Real.
-        unit(u: &str) => attrs.unit = Some(u.to_string());
+        unit(u: &'static str) => attrs.unit = Some(u);
         /// The declared (and enforced) minimum, inclusive.
         min(lo: f64) => attrs.min = Some(lo);
         /// The declared (and enforced) maximum, inclusive.
@@ -209,7 +222,7 @@ impl<T> Decl<T> {
         /// An `initial` other than the one the causality implies.
         initial(i: Initial) => attrs.initial = Some(i);
         /// Put before the name of every variable in the field (a group's members, for example).
-        prefix(p: &str) => attrs.prefix = p.to_string();
+        prefix(p: &'static str) => attrs.prefix = p;
         /// At initialization the output depends on every known (every exact parameter and
         /// every input): its `<InitialUnknowns>` entry lists none, FMI 2.0's "depends on all".
         initially_depends_on_all(all: bool) => attrs.initial_depends_on_all = all;
@@ -242,83 +255,6 @@ impl<T, const N: usize> Decl<[T; N]> {
     }
 }
 
-/// Where a field is declared: the family keys and name prefixes around it.
-#[derive(Clone, Debug, Default)]
-pub struct Scope {
-    keys: Vec<Key>,
-    prefix: String,
-}
-
-impl Scope {
-    /// This scope inside a group declared with `prefix`.
-    pub fn with_prefix(&self, prefix: &str) -> Scope {
-        Scope { keys: self.keys.clone(), prefix: format!("{}{prefix}", self.prefix) }
-    }
-
-    fn with_key(&self, key: &Key) -> Scope {
-        let mut keys = self.keys.clone();
-        keys.push(key.clone());
-        Scope { keys, prefix: self.prefix.clone() }
-    }
-
-    /// The variable's name: see the module documentation.
-    fn name(&self, attrs: &Attrs) -> String {
-        let mut name = format!("{}{}", self.prefix, attrs.prefix);
-        if attrs.name.contains('{') {
-            name.push_str(&self.expand(&attrs.name));
-        } else {
-            name.push_str(&attrs.name);
-            for k in &self.keys {
-                name.push('_');
-                name.push_str(&k.name);
-            }
-        }
-        name
-    }
-
-    /// `template` with `{L}` and `{L.i}` replaced by the keys' names and texts; any other
-    /// brace is kept.
-    fn expand(&self, template: &str) -> String {
-        let mut out = String::with_capacity(template.len());
-        let mut rest = template;
-        while let Some(open) = rest.find('{') {
-            out.push_str(&rest[..open]);
-            let after = &rest[open + 1..];
-            match after.find('}').and_then(|close| Some((close, self.fill(&after[..close])?))) {
-                Some((close, text)) => {
-                    out.push_str(text);
-                    rest = &after[close + 1..];
-                }
-                None => {
-                    out.push('{');
-                    rest = after;
-                }
-            }
-        }
-        out.push_str(rest);
-        out
-    }
-
-    /// The text of the placeholder `L` or `L.i`, if it is one. Panics on a placeholder this
-    /// scope has no key or text for: an error in the model's declaration, caught by its tests.
-    fn fill(&self, inside: &str) -> Option<&str> {
-        let (level, text) = match inside.split_once('.') {
-            Some((l, t)) => (l.parse::<usize>().ok()?, Some(t.parse::<usize>().ok()?)),
-            None => (inside.parse::<usize>().ok()?, None),
-        };
-        let key = self.keys.get(level).unwrap_or_else(|| missing(inside, &self.keys));
-        Some(match text {
-            Some(i) => key.text.get(i).unwrap_or_else(|| missing(inside, &self.keys)),
-            None => &key.name,
-        })
-    }
-}
-
-/// A placeholder of a template that its scope's keys do not fill.
-fn missing(inside: &str, keys: &[Key]) -> ! {
-    panic!("the placeholder {{{inside}}} names no key text in {keys:?}")
-}
-
 /// A type that can be declared: a scalar, a family (array) or a declared struct.
 pub trait Declared: Sized {
     /// Its value references: a [`Vr`], an array of them, or the struct's value-reference
@@ -328,11 +264,13 @@ pub trait Declared: Sized {
     /// with a context (`struct Outs => OutVrs (ctx: Type)`), that type, typically the value
     /// references of the inputs its outputs depend on.
     type Context;
+    /// How many rows it adds: the table's builder reserves them at once.
+    const COUNT: usize;
     /// Adds its rows to `b`, in order, starting at `start`, and returns their references.
     fn declare(
         b: &mut SpecBuilder,
         attrs: &Attrs,
-        scope: &Scope,
+        scope: &Scope<'_>,
         start: &Self,
         context: &Self::Context,
     ) -> Self::Vrs;
@@ -347,20 +285,24 @@ pub trait Declared: Sized {
 }
 
 /// Adds one scalar row with the attributes of its declaration.
-fn declare_scalar(b: &mut SpecBuilder, attrs: &Attrs, scope: &Scope, start: Value) -> Vr {
-    let name = scope.name(attrs);
-    let description = scope.expand(&attrs.description);
-    let causality = attrs.causality.unwrap_or_else(|| panic!("{name} is declared as a group"));
-    let mut v = match causality {
-        Causality::Parameter => b.parameter(&name, start, &description),
-        Causality::CalculatedParameter => b.calculated_parameter(&name, start, &description),
-        Causality::Input => b.input(&name, start, &description),
-        Causality::Output => b.output(&name, start, &description),
-        Causality::Local => b.local(&name, start, &description),
-        Causality::Independent => panic!("{name}: the independent variable is not declared"),
-    };
-    if let Some(u) = &attrs.unit {
-        v = v.unit(u);
+fn declare_scalar(b: &mut SpecBuilder, attrs: &Attrs, scope: &Scope<'_>, start: Value) -> Vr {
+    let causality =
+        attrs.causality.unwrap_or_else(|| panic!("{} is declared as a group", attrs.name));
+    let (mut name_t, mut description_t) = (None, None);
+    let name_t = template(&attrs.name_template, attrs.name, &mut name_t);
+    let description_t =
+        template(&attrs.description_template, attrs.description, &mut description_t);
+    let name = scope.name(attrs, name_t);
+    if causality == Causality::Independent {
+        panic!("{name}: the independent variable is not declared");
+    }
+    if !attrs.depends_on.is_empty() {
+        assert!(causality == Causality::Output, "{name}: only an output has `depends_on`");
+    }
+    let description = scope.description(attrs.description, description_t);
+    let mut v = b.push(name, causality, start, description);
+    if let Some(u) = attrs.unit {
+        v = v.unit_text(u);
     }
     if let Some(lo) = attrs.min {
         v = v.min(lo);
@@ -378,7 +320,6 @@ fn declare_scalar(b: &mut SpecBuilder, attrs: &Attrs, scope: &Scope, start: Valu
         v = v.initial(i);
     }
     if !attrs.depends_on.is_empty() {
-        assert!(causality == Causality::Output, "{name}: only an output has `depends_on`");
         v = v.depends_on(&attrs.depends_on);
     }
     if attrs.initial_depends_on_all {
@@ -387,16 +328,32 @@ fn declare_scalar(b: &mut SpecBuilder, attrs: &Attrs, scope: &Scope, start: Valu
     v.vr()
 }
 
+/// The parsed template of `text`: the family's (`cached`), or parsed here into `slot`.
+fn template<'t>(
+    cached: &'t Option<Arc<Template>>,
+    text: &'static str,
+    slot: &'t mut Option<Template>,
+) -> Option<&'t Template> {
+    match cached {
+        Some(t) => Some(t),
+        None => {
+            *slot = Template::parse(text);
+            slot.as_ref()
+        }
+    }
+}
+
 /// The scalar types and how each travels in [`Values`].
 macro_rules! scalar {
     ($t:ty, $variant:ident, $zero:expr, $get:ident, $set:ident, $non_finite:expr) => {
         impl Declared for $t {
             type Vrs = Vr;
             type Context = ();
+            const COUNT: usize = 1;
             fn declare(
                 b: &mut SpecBuilder,
                 attrs: &Attrs,
-                scope: &Scope,
+                scope: &Scope<'_>,
                 start: &Self,
                 _: &(),
             ) -> Vr {
@@ -426,7 +383,8 @@ scalar!(bool, Boolean, false, boolean, set_boolean, |_| None);
 impl Declared for String {
     type Vrs = Vr;
     type Context = ();
-    fn declare(b: &mut SpecBuilder, attrs: &Attrs, scope: &Scope, start: &Self, _: &()) -> Vr {
+    const COUNT: usize = 1;
+    fn declare(b: &mut SpecBuilder, attrs: &Attrs, scope: &Scope<'_>, start: &Self, _: &()) -> Vr {
         declare_scalar(b, attrs, scope, Value::String(start.clone()))
     }
     fn read(values: &Values, vr: &Vr) -> Self {
@@ -448,10 +406,11 @@ impl Declared for String {
 impl<T: Declared, const N: usize> Declared for [T; N] {
     type Vrs = [T::Vrs; N];
     type Context = T::Context;
+    const COUNT: usize = N * T::COUNT;
     fn declare(
         b: &mut SpecBuilder,
         attrs: &Attrs,
-        scope: &Scope,
+        scope: &Scope<'_>,
         start: &Self,
         context: &T::Context,
     ) -> Self::Vrs {
@@ -465,7 +424,14 @@ impl<T: Declared, const N: usize> Declared for [T; N] {
             attrs.name,
             keys.len()
         );
-        let inner = Attrs { keys: None, ..attrs.clone() };
+        // The members' attributes: the family's, but for its keys (a shared list, so the
+        // copy is a count, not a list), with its name and description parsed once for all.
+        let inner = Attrs {
+            keys: None,
+            name_template: Template::parse(attrs.name).map(Arc::new),
+            description_template: Template::parse(attrs.description).map(Arc::new),
+            ..attrs.clone()
+        };
         std::array::from_fn(|i| {
             T::declare(b, &inner, &scope.with_key(&keys[i]), &start[i], context)
         })
@@ -556,10 +522,11 @@ macro_rules! declare {
         impl $crate::declare::Declared for $name {
             type Vrs = $vrs;
             type Context = $crate::__declare_context_type!($($cty)?);
+            const COUNT: usize = 0 $( + <$ty as $crate::declare::Declared>::COUNT )*;
             fn declare(
                 b: &mut $crate::SpecBuilder,
                 attrs: &$crate::declare::Attrs,
-                scope: &$crate::declare::Scope,
+                scope: &$crate::declare::Scope<'_>,
                 start: &Self,
                 context: &Self::Context,
             ) -> $vrs {
@@ -615,6 +582,7 @@ macro_rules! declare {
                 let start = <Self as $crate::declare::Declared>::declared_start(context);
                 let attrs = $crate::declare::Attrs::default();
                 let scope = $crate::declare::Scope::default();
+                b.reserve(<Self as $crate::declare::Declared>::COUNT);
                 <Self as $crate::declare::Declared>::declare(b, &attrs, &scope, &start, context)
             }
             /// Every field's value as `values` holds it.

@@ -13,14 +13,14 @@ const FORMAT: &str = "exo-cosim modelDescription 3";
 
 /// The GUID of the model `info` with `variables`, as `{8-4-4-4-12}` hexadecimal digits.
 pub fn of(info: &ModelInfo, variables: &[VarDef]) -> String {
-    let mut f = Feed(XxHash3_128::new());
+    let mut f = Feed { hash: XxHash3_128::new(), buf: [0; FEED_BUFFER], len: 0 };
     f.str(FORMAT);
     f.info(info);
     f.usize(variables.len());
     for v in variables {
         f.var(v);
     }
-    let h = f.0.finish_128();
+    let h = f.finish();
     let (a, b) = ((h >> 64) as u64, h as u64);
     format!(
         "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
@@ -32,25 +32,60 @@ pub fn of(info: &ModelInfo, variables: &[VarDef]) -> String {
     )
 }
 
-/// The hash fed with length-prefixed fields, so that no two tables feed the same bytes.
-struct Feed(XxHash3_128);
+/// The bytes [`Feed`] gathers before it hands them to the hash in one call.
+const FEED_BUFFER: usize = 4096;
+
+/// The hash fed with length-prefixed fields, so that no two tables feed the same bytes. The
+/// fields (mostly a few bytes each) are gathered in `buf` and hashed a buffer at a time: the
+/// digest is that of the concatenated bytes whatever the chunks, and one call per field cost
+/// more than the rest of the table's build.
+struct Feed {
+    hash: XxHash3_128,
+    buf: [u8; FEED_BUFFER],
+    len: usize,
+}
 
 impl Feed {
-    fn bytes(&mut self, b: &[u8]) {
-        self.0.write(&(b.len() as u64).to_le_bytes());
-        self.0.write(b);
+    #[inline]
+    fn write(&mut self, b: &[u8]) {
+        if self.len + b.len() > FEED_BUFFER {
+            self.flush();
+            if b.len() > FEED_BUFFER {
+                self.hash.write(b);
+                return;
+            }
+        }
+        self.buf[self.len..self.len + b.len()].copy_from_slice(b);
+        self.len += b.len();
     }
+    fn flush(&mut self) {
+        self.hash.write(&self.buf[..self.len]);
+        self.len = 0;
+    }
+    fn finish(mut self) -> u128 {
+        self.flush();
+        self.hash.finish_128()
+    }
+    #[inline]
+    fn bytes(&mut self, b: &[u8]) {
+        self.write(&(b.len() as u64).to_le_bytes());
+        self.write(b);
+    }
+    #[inline]
     fn str(&mut self, s: &str) {
         self.bytes(s.as_bytes());
     }
+    #[inline]
     fn usize(&mut self, n: usize) {
-        self.0.write(&(n as u64).to_le_bytes());
+        self.write(&(n as u64).to_le_bytes());
     }
+    #[inline]
     fn f64(&mut self, x: f64) {
-        self.0.write(&x.to_bits().to_le_bytes());
+        self.write(&x.to_bits().to_le_bytes());
     }
+    #[inline]
     fn tag(&mut self, t: u8) {
-        self.0.write(&[t]);
+        self.write(&[t]);
     }
     fn opt_f64(&mut self, x: Option<f64>) {
         match x {
@@ -138,7 +173,7 @@ impl Feed {
             }
             Value::Integer(n) => {
                 self.tag(2);
-                self.0.write(&n.to_le_bytes());
+                self.write(&n.to_le_bytes());
             }
             Value::Boolean(b) => {
                 self.tag(3);
@@ -158,7 +193,7 @@ impl Feed {
         self.usize(items.len());
         for EnumItem { name, value, description } in items.iter() {
             self.str(name);
-            self.0.write(&value.to_le_bytes());
+            self.write(&value.to_le_bytes());
             self.str(description);
         }
     }
@@ -208,6 +243,16 @@ mod tests {
         b.output("y", Value::Real(0.0), "out");
         edit(&mut b);
         b.build().guid
+    }
+
+    #[test]
+    fn the_buffered_feed_hashes_the_concatenated_bytes() {
+        let long = vec![7u8; 3 * FEED_BUFFER + 5];
+        let chunks: [&[u8]; 6] =
+            [b"ab", &long[..FEED_BUFFER - 1], b"cde", &long, &[], &long[..FEED_BUFFER]];
+        let mut f = Feed { hash: XxHash3_128::new(), buf: [0; FEED_BUFFER], len: 0 };
+        chunks.iter().for_each(|c| f.write(c));
+        assert_eq!(f.finish(), XxHash3_128::oneshot(&chunks.concat()));
     }
 
     #[test]

@@ -4,6 +4,8 @@
 //! reference), the GUID, `modelDescription.xml` and the HTML documentation are all derived from
 //! it, so they cannot disagree.
 
+use std::borrow::Cow;
+
 /// Value reference. In exo-cosim a value reference is the variable's index in the table.
 pub type Vr = u32;
 
@@ -56,8 +58,9 @@ pub struct VarDef {
     pub name: String,
     /// The value reference: the variable's index in [`ModelSpec::variables`].
     pub vr: Vr,
-    /// The `ScalarVariable` description, for users.
-    pub description: String,
+    /// The `ScalarVariable` description, for users: the declaration's own text where it has no
+    /// placeholder (no copy per variable), the filled template otherwise.
+    pub description: Cow<'static, str>,
     /// What the variable is for (parameter, input, output, ...).
     pub causality: Causality,
     /// When the variable may change; parameters set after initialization must be
@@ -69,7 +72,7 @@ pub struct VarDef {
     pub start: Value,
     /// The unit of a Real (FMI unit name, e.g. `"rad"`, `"N.m"`); collected into
     /// `UnitDefinitions`.
-    pub unit: Option<String>,
+    pub unit: Option<Cow<'static, str>>,
     /// The declared `min` (inclusive), in `unit`; `fmi2Set*` refuses smaller values.
     pub min: Option<f64>,
     /// The declared `max` (inclusive), in `unit`; `fmi2Set*` refuses larger values.
@@ -199,13 +202,32 @@ pub struct SpecBuilder {
     vars: Vec<VarDef>,
     /// A hash of every name declared so far: a new name is compared with the others only when
     /// its hash was seen (the human FMU's 2,000 variables made the plain scan quadratic).
-    name_hashes: std::collections::HashSet<u64>,
+    name_hashes: std::collections::HashSet<u64, std::hash::BuildHasherDefault<Spread>>,
 }
 
-/// A name's hash for [`SpecBuilder::name_hashes`].
+/// A name's hash for [`SpecBuilder::name_hashes`] (XXH3, already the GUID's digest: a few
+/// instructions for a short name, where SipHash took a tenth of the table's build).
 fn name_hash(name: &str) -> u64 {
-    use std::hash::{BuildHasher, BuildHasherDefault, DefaultHasher};
-    BuildHasherDefault::<DefaultHasher>::default().hash_one(name)
+    twox_hash::XxHash3_64::oneshot(name.as_bytes())
+}
+
+/// The set's hasher over [`name_hash`]es, which are already well spread: the hash itself.
+#[derive(Default)]
+struct Spread(u64);
+
+impl std::hash::Hasher for Spread {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        // Only `u64`s are hashed; fold any other bytes in all the same.
+        for b in bytes {
+            self.0 = self.0.rotate_left(8) ^ u64::from(*b);
+        }
+    }
+    fn write_u64(&mut self, h: u64) {
+        self.0 = h;
+    }
 }
 
 /// Handle to the row just added, to refine it.
@@ -216,7 +238,12 @@ pub struct VarBuilder<'a> {
 impl<'a> VarBuilder<'a> {
     /// Sets the unit of a Real (FMI unit name, e.g. `"rad/s"`).
     pub fn unit(self, unit: &str) -> Self {
-        self.def.unit = Some(unit.to_string());
+        self.def.unit = Some(Cow::Owned(unit.to_string()));
+        self
+    }
+    /// Sets the unit of a Real from a declaration's text, without a copy.
+    pub(crate) fn unit_text(self, unit: &'static str) -> Self {
+        self.def.unit = Some(Cow::Borrowed(unit));
         self
     }
     /// Declares the smallest value the variable takes (inclusive); the layer enforces it.
@@ -285,14 +312,22 @@ impl SpecBuilder {
         SpecBuilder { info, vars: Vec::new(), name_hashes: Default::default() }
     }
 
-    fn push(
+    /// Makes room for `rows` more rows at once (a declared struct reserves its rows).
+    pub fn reserve(&mut self, rows: usize) {
+        self.vars.reserve(rows);
+        self.name_hashes.reserve(rows);
+    }
+
+    /// Adds a row; `name` and `description` are moved in (a declaration hands over the name it
+    /// formatted and, where it has no placeholder, its own static description).
+    pub(crate) fn push(
         &mut self,
-        name: &str,
+        name: String,
         causality: Causality,
         start: Value,
-        description: &str,
+        description: Cow<'static, str>,
     ) -> VarBuilder<'_> {
-        let seen = !self.name_hashes.insert(name_hash(name));
+        let seen = !self.name_hashes.insert(name_hash(&name));
         assert!(
             !(seen && self.vars.iter().any(|v| v.name == name)),
             "duplicate variable name {name}"
@@ -316,9 +351,9 @@ impl SpecBuilder {
         };
         let vr = self.vars.len() as Vr;
         self.vars.push(VarDef {
-            name: name.to_string(),
+            name,
             vr,
-            description: description.to_string(),
+            description,
             causality,
             variability,
             initial,
@@ -335,7 +370,12 @@ impl SpecBuilder {
 
     /// A fixed parameter (set before or during initialization).
     pub fn parameter(&mut self, name: &str, start: Value, description: &str) -> VarBuilder<'_> {
-        self.push(name, Causality::Parameter, start, description)
+        self.push(
+            name.to_string(),
+            Causality::Parameter,
+            start,
+            Cow::Owned(description.to_string()),
+        )
     }
     /// A parameter computed by the model during initialization.
     pub fn calculated_parameter(
@@ -344,19 +384,24 @@ impl SpecBuilder {
         start: Value,
         description: &str,
     ) -> VarBuilder<'_> {
-        self.push(name, Causality::CalculatedParameter, start, description)
+        self.push(
+            name.to_string(),
+            Causality::CalculatedParameter,
+            start,
+            Cow::Owned(description.to_string()),
+        )
     }
     /// An input (continuous for a Real, discrete otherwise), set by the importer before steps.
     pub fn input(&mut self, name: &str, start: Value, description: &str) -> VarBuilder<'_> {
-        self.push(name, Causality::Input, start, description)
+        self.push(name.to_string(), Causality::Input, start, Cow::Owned(description.to_string()))
     }
     /// An output; `start` gives its type and the value it holds before the model computes it.
     pub fn output(&mut self, name: &str, start: Value, description: &str) -> VarBuilder<'_> {
-        self.push(name, Causality::Output, start, description)
+        self.push(name.to_string(), Causality::Output, start, Cow::Owned(description.to_string()))
     }
     /// A local variable: computed by the model, readable for inspection, not for connections.
     pub fn local(&mut self, name: &str, start: Value, description: &str) -> VarBuilder<'_> {
-        self.push(name, Causality::Local, start, description)
+        self.push(name.to_string(), Causality::Local, start, Cow::Owned(description.to_string()))
     }
 
     /// The finished table, with its GUID. Panics on a start value outside its own range or a

@@ -114,7 +114,7 @@ fn scalar_variable(v: &VarDef) -> md::ScalarVariable {
     let mut sv = md::ScalarVariable {
         name: v.name.clone(),
         value_reference: v.vr,
-        description: (!v.description.is_empty()).then(|| v.description.clone()),
+        description: (!v.description.is_empty()).then(|| v.description.to_string()),
         causality: v.causality,
         variability: v.variability,
         initial: v.initial,
@@ -123,7 +123,7 @@ fn scalar_variable(v: &VarDef) -> md::ScalarVariable {
     match &v.start {
         Value::Real(x) => {
             sv.real = Some(md::RealType {
-                unit: v.unit.clone(),
+                unit: v.unit.as_deref().map(str::to_string),
                 // xs:double spells infinity INF; an infinite bound is simply no bound.
                 min: v.min.filter(|x| x.is_finite()),
                 max: v.max.filter(|x| x.is_finite()),
