@@ -292,14 +292,15 @@ fn declare_scalar(b: &mut SpecBuilder, attrs: &Attrs, scope: &Scope<'_>, start: 
     let name_t = template(&attrs.name_template, attrs.name, &mut name_t);
     let description_t =
         template(&attrs.description_template, attrs.description, &mut description_t);
-    let name = scope.name(attrs, name_t);
+    let keys = scope.keys();
+    let name = scope.name(attrs, name_t, &keys);
     if causality == Causality::Independent {
         panic!("{name}: the independent variable is not declared");
     }
     if !attrs.depends_on.is_empty() {
         assert!(causality == Causality::Output, "{name}: only an output has `depends_on`");
     }
-    let description = scope.description(attrs.description, description_t);
+    let description = keys.description(attrs.description, description_t);
     let mut v = b.push(name, causality, start, description);
     if let Some(u) = attrs.unit {
         v = v.unit_text(u);

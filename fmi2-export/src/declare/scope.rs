@@ -50,49 +50,40 @@ impl<'a> Scope<'a> {
         }
     }
 
-    /// The lengths [`Self::push_prefixes`] and [`Self::push_keys`] append, and the number of
-    /// keys.
-    fn lengths(&self) -> (usize, usize, usize) {
-        let (p, k, n) = self.outer.map_or((0, 0, 0), Scope::lengths);
-        let key = self.key.map_or((0, 0), |key| (1 + key.name.len(), 1));
-        (p + self.prefix.len(), k + key.0, n + key.1)
+    /// The lengths [`Self::push_prefixes`] and [`Self::push_keys`] append.
+    fn lengths(&self) -> (usize, usize) {
+        let (p, k) = self.outer.map_or((0, 0), Scope::lengths);
+        (p + self.prefix.len(), k + self.key.map_or(0, |key| 1 + key.name.len()))
     }
 
-    /// The key of `level` (0 the outermost), if the scope has that many.
-    fn key(&self, level: usize) -> Option<&'a Key> {
-        let (_, _, n) = self.lengths();
-        let mut from_inner = n.checked_sub(level + 1)?;
+    /// The family keys, outer to inner, gathered once for a variable's name and description.
+    pub(super) fn keys(&self) -> Keys<'a> {
+        let mut keys = Keys { keys: [None; MAX_KEYS], n: 0 };
         let mut at = Some(self);
         while let Some(s) = at {
             if let Some(k) = s.key {
-                if from_inner == 0 {
-                    return Some(k);
-                }
-                from_inner -= 1;
+                assert!(keys.n < MAX_KEYS, "families nested deeper than {MAX_KEYS} keys");
+                keys.keys[keys.n] = Some(k);
+                keys.n += 1;
             }
             at = s.outer;
         }
-        None
-    }
-
-    /// The keys' names, outer to inner, for messages.
-    fn key_names(&self) -> Vec<&'a str> {
-        let (_, _, n) = self.lengths();
-        (0..n).filter_map(|l| self.key(l)).map(|k| &*k.name).collect()
+        keys.keys[..keys.n].reverse();
+        keys
     }
 
     /// The variable's name: see the module documentation of `declare`. `template` is the
     /// field's name parsed, when it has placeholders.
-    pub(super) fn name(&self, attrs: &Attrs, template: Option<&Template>) -> String {
-        let (prefixes, keys, _) = self.lengths();
+    pub(super) fn name(&self, attrs: &Attrs, template: Option<&Template>, k: &Keys<'_>) -> String {
+        let (prefixes, keys) = self.lengths();
         let mut name;
         match template {
             Some(t) => {
-                let len = prefixes + attrs.prefix.len() + t.len(self);
+                let len = prefixes + attrs.prefix.len() + t.len(k);
                 name = String::with_capacity(len);
                 self.push_prefixes(&mut name);
                 name.push_str(attrs.prefix);
-                t.render_into(self, &mut name);
+                t.render_into(k, &mut name);
             }
             None => {
                 name =
@@ -105,9 +96,30 @@ impl<'a> Scope<'a> {
         }
         name
     }
+}
+
+/// How many family keys may enclose a variable.
+const MAX_KEYS: usize = 8;
+
+/// The family keys around a variable, outer to inner.
+pub(super) struct Keys<'a> {
+    keys: [Option<&'a Key>; MAX_KEYS],
+    n: usize,
+}
+
+impl<'a> Keys<'a> {
+    /// The key of `level` (0 the outermost), if there are that many.
+    fn get(&self, level: usize) -> Option<&'a Key> {
+        self.keys[..self.n].get(level).copied().flatten()
+    }
+
+    /// The keys' names, for messages.
+    fn names(&self) -> Vec<&'a str> {
+        self.keys[..self.n].iter().flatten().map(|k| &*k.name).collect()
+    }
 
     /// The description: the declaration's own text where it has no placeholder (borrowed, not
-    /// copied), the filled template otherwise.
+    /// copied), the template filled with these keys otherwise.
     pub(super) fn description(
         &self,
         text: &'static str,
@@ -169,27 +181,27 @@ impl Template {
 
     /// The text a piece stands for in `scope`. Panics on a placeholder `scope` has no key or
     /// text for: an error in the model's declaration, caught by its tests.
-    fn piece<'s>(p: &'s Piece, scope: &Scope<'s>) -> &'s str {
+    fn piece<'s>(p: &'s Piece, keys: &Keys<'s>) -> &'s str {
         match *p {
             Piece::Text(t) => t,
             Piece::Key { level, text } => {
-                let key = scope.key(level).unwrap_or_else(|| missing(p, scope));
+                let key = keys.get(level).unwrap_or_else(|| missing(p, keys));
                 match text {
                     None => &key.name,
-                    Some(i) => key.text.get(i).copied().unwrap_or_else(|| missing(p, scope)),
+                    Some(i) => key.text.get(i).copied().unwrap_or_else(|| missing(p, keys)),
                 }
             }
         }
     }
 
-    /// The length of the text filled in `scope`.
-    fn len(&self, scope: &Scope<'_>) -> usize {
-        self.0.iter().map(|p| Self::piece(p, scope).len()).sum()
+    /// The length of the text filled with `keys`.
+    fn len(&self, keys: &Keys<'_>) -> usize {
+        self.0.iter().map(|p| Self::piece(p, keys).len()).sum()
     }
 
-    /// Appends the text filled in `scope`.
-    fn render_into(&self, scope: &Scope<'_>, out: &mut String) {
-        self.0.iter().for_each(|p| out.push_str(Self::piece(p, scope)));
+    /// Appends the text filled with `keys`.
+    fn render_into(&self, keys: &Keys<'_>, out: &mut String) {
+        self.0.iter().for_each(|p| out.push_str(Self::piece(p, keys)));
     }
 }
 
@@ -203,13 +215,13 @@ fn placeholder(inside: &str) -> Option<Piece> {
 }
 
 /// A placeholder of a template that its scope's keys do not fill.
-fn missing(p: &Piece, scope: &Scope<'_>) -> ! {
+fn missing(p: &Piece, keys: &Keys<'_>) -> ! {
     let inside = match p {
         Piece::Key { level, text: Some(i) } => format!("{level}.{i}"),
         Piece::Key { level, text: None } => level.to_string(),
         Piece::Text(t) => t.to_string(),
     };
-    panic!("the placeholder {{{inside}}} names no key text in {:?}", scope.key_names())
+    panic!("the placeholder {{{inside}}} names no key text in {:?}", keys.names())
 }
 
 #[cfg(test)]
@@ -223,7 +235,7 @@ mod tests {
         let group = root.with_prefix("g_");
         let outer = group.with_key(&l);
         let inner = outer.with_key(&two);
-        inner.description(text, Template::parse(text).as_ref()).into_owned()
+        inner.keys().description(text, Template::parse(text).as_ref()).into_owned()
     }
 
     #[test]
@@ -239,7 +251,7 @@ mod tests {
     #[test]
     fn a_text_without_a_brace_is_borrowed_not_copied() {
         let text: &'static str = "plain";
-        let d = Scope::default().description(text, Template::parse(text).as_ref());
+        let d = Scope::default().keys().description(text, Template::parse(text).as_ref());
         assert!(matches!(d, Cow::Borrowed(t) if std::ptr::eq(t, text)));
     }
 
@@ -251,10 +263,10 @@ mod tests {
         let group = root.with_prefix("g_");
         let outer = group.with_key(&l);
         let inner = outer.with_key(&two);
-        let name = inner.name(&attrs, None);
+        let name = inner.name(&attrs, None, &inner.keys());
         assert_eq!((name.as_str(), name.capacity()), ("g_p_kp_l_2", 10));
         let t = Template::parse("{1}_of_{0}").expect("a template");
-        assert_eq!(inner.name(&attrs, Some(&t)), "g_p_2_of_l");
+        assert_eq!(inner.name(&attrs, Some(&t), &inner.keys()), "g_p_2_of_l");
     }
 
     #[test]
