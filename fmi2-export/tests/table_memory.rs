@@ -5,8 +5,10 @@
 
 use std::borrow::Cow;
 
+mod common;
+
 use fmi2_export::testing::{held, CountingAlloc};
-use fmi2_export::{ModelInfo, ModelSpec, SpecBuilder};
+use fmi2_export::{ModelSpec, SpecBuilder};
 
 #[global_allocator]
 static ALLOC: CountingAlloc = CountingAlloc;
@@ -27,26 +29,11 @@ fmi2_export::declare! {
     }
 }
 
-fn info() -> ModelInfo {
-    ModelInfo {
-        model_name: "m".into(),
-        model_identifier: "m".into(),
-        description: String::new(),
-        author: String::new(),
-        version: "0".into(),
-        needs_resources: false,
-        default_start: 0.0,
-        default_stop: 1.0,
-        default_step: 0.1,
-        documentation: Vec::new(),
-    }
-}
-
 /// The blocks a table holds: built with `declare`, measured against the same model without
 /// variables.
 fn blocks_held(declare: impl Fn(&mut SpecBuilder)) -> (i64, ModelSpec) {
     let before = held().0;
-    let mut b = SpecBuilder::new(info());
+    let mut b = SpecBuilder::new(common::info("m"));
     declare(&mut b);
     let spec = b.build();
     (held().0 - before, spec)
