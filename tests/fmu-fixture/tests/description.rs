@@ -44,7 +44,7 @@ fn the_guid_fingerprints_the_whole_description() {
     assert_eq!(spec.guid.len(), 38);
     assert_eq!(spec.compute_guid(), spec.guid, "stable");
     let mut changed = spec.clone();
-    changed.variables[0].description.push('!');
+    changed.variables[0].description.to_mut().push('!');
     assert_ne!(changed.compute_guid(), spec.guid, "a description is part of the fingerprint");
     let mut changed = spec.clone();
     changed.info.default_stop += 1.0;
