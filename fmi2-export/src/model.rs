@@ -162,9 +162,14 @@ impl Values {
     }
     /// Writes the Real at `vr`; panics, like [`Values::real`], when it is not a Real.
     pub fn set_real(&mut self, vr: Vr, x: f64) {
-        self.note(vr);
+        // The journal entry written here, not by `note`: no clone of a `Value` per write.
         match self.values.get_mut(vr as usize) {
-            Some(Value::Real(v)) => *v = x,
+            Some(Value::Real(v)) => {
+                if self.journal.on {
+                    self.journal.old.push((vr, Value::Real(*v)));
+                }
+                *v = x
+            }
             other => panic!("value reference {vr} is not a Real: {other:?}"),
         }
     }

@@ -66,7 +66,8 @@ impl Cpg {
         let rates = Self::phase_rates(p, x, omega);
         let accels = Self::phase_accels(p, x, omega_d, &rates);
         let mut out = [JointRef { q: 0.0, qd: 0.0, qdd: 0.0, rho: 0.0, xi: 0.0 }; NJ];
-        let mut phis = [0.0; NJ];
+        let phis: [f64; NJ] = std::array::from_fn(|j| x[ix(j, PHI)]);
+        let trig = harmonics(&phis);
         for j in 0..NJ {
             let (r, xi) = if p.adaptation {
                 let zr = x[ix(j, ZR)];
@@ -82,13 +83,11 @@ impl Cpg {
                     Mapped { x: p.a_xi[j], xd: 0.0, xdd: 0.0 },
                 )
             };
-            let phi = x[ix(j, PHI)];
-            phis[j] = phi;
             // F, F', F'' of the Fourier sum at phi.
             let (mut f, mut f1, mut f2) = (0.0, 0.0, 0.0);
             for l in 0..S {
                 let lf = (l + 1) as f64;
-                let (sn, cs) = (lf * phi).sin_cos();
+                let (sn, cs) = trig[j][l];
                 let (c, d) = (p.fourier[j].c[l], p.fourier[j].d[l]);
                 f += c * cs + d * sn;
                 f1 += lf * (d * cs - c * sn);
@@ -153,6 +152,23 @@ impl Cpg {
     }
 }
 
+/// sin and cos of l phi_j, l = 1 ..= S, for every joint; joints whose phases are equal bit for
+/// bit (without phase coupling, the three joints of a leg) share one evaluation.
+fn harmonics(phis: &[f64; NJ]) -> [[(f64, f64); S]; NJ] {
+    let mut out = [[(0.0, 0.0); S]; NJ];
+    for j in 0..NJ {
+        match (0..j).find(|&k| phis[k].to_bits() == phis[j].to_bits()) {
+            Some(k) => out[j] = out[k],
+            None => {
+                for (l, v) in out[j].iter_mut().enumerate() {
+                    *v = (((l + 1) as f64) * phis[j]).sin_cos();
+                }
+            }
+        }
+    }
+    out
+}
+
 impl Model for Cpg {
     fn spec() -> &'static ModelSpec {
         variables::spec()
@@ -206,12 +222,7 @@ impl Model for Cpg {
         DT_INTERNAL.check_steps(p.dt_internal, h)?;
         let (n, rest) = InternalStep::split_whole(h, p.dt_internal);
         let mut stepper = Stepper::new(p, &held, &self.state()?);
-        for _ in 0..n {
-            stepper.step(p.dt_internal);
-        }
-        if rest > 0.0 {
-            stepper.step(rest);
-        }
+        stepper.run(n, p.dt_internal, rest);
         let x = stepper.state();
         let mut bad: Vec<&str> = Vec::new();
         for (i, xi) in x.iter().enumerate() {

@@ -170,6 +170,7 @@ pub struct JointRef {
 }
 
 /// Critically damped second-order law: x'' = g ((g/4)(target - x) - x').
+#[inline(always)]
 pub(crate) fn law(g: f64, target: f64, x: f64, xd: f64) -> f64 {
     g * (0.25 * g * (target - x) - xd)
 }

@@ -115,6 +115,31 @@ impl<'a> Stepper<'a> {
         }
     }
 
+    /// `n` RK4 steps of length `h`, then one of length `rest` if it is positive.
+    pub fn run(&mut self, n: u64, h: f64, rest: f64) {
+        if self.lanes.is_some() {
+            return crate::simd::run_laws(self, n, h, rest);
+        }
+        for _ in 0..n {
+            self.step(h);
+        }
+        if rest > 0.0 {
+            self.step(rest);
+        }
+    }
+
+    /// [`Stepper::run`] when adapting without phase coupling (`lanes` is set), inlined into
+    /// each build of [`crate::simd::run_laws`].
+    #[inline(always)]
+    pub(crate) fn run_laws(&mut self, n: u64, h: f64, rest: f64) {
+        for _ in 0..n {
+            self.step_laws(h);
+        }
+        if rest > 0.0 {
+            self.step_laws(rest);
+        }
+    }
+
     /// One RK4 step of length `h`.
     pub fn step(&mut self, h: f64) {
         if self.lanes.is_some() {
@@ -149,6 +174,7 @@ impl<'a> Stepper<'a> {
     }
 
     /// E and T: their rates are the same at every stage, so their increment depends on h alone.
+    #[inline(always)]
     fn step_e_t(&mut self, h: f64) {
         if self.inc_h.to_bits() != h.to_bits() {
             self.inc_h = h;
@@ -164,22 +190,30 @@ impl<'a> Stepper<'a> {
     }
 }
 
-/// Lanes of the second-order laws stepped side by side: omega, the six z_rho, the six z_xi
-/// and one idle lane (all zero, so it stays zero), an even count for two-wide vectors.
-const L: usize = 2 + 2 * NJ;
+/// Lanes of the barrier coordinates' laws stepped side by side: the six z_rho, then the six
+/// z_xi (omega's law is stepped beside them, on its own).
+const L: usize = 2 * NJ;
 type Lanes = [f64; L];
+
+/// The targets of the laws at one stage state: omega's and the barrier coordinates'.
+#[derive(Clone, Copy)]
+struct Targets {
+    om: f64,
+    z: Lanes,
+}
 
 impl Stepper<'_> {
     /// Each law's target at E, T of a stage state (`e` holds E then T).
-    fn targets(&self, e: &[f64]) -> Lanes {
+    #[inline(always)]
+    fn targets(&self, e: &[f64]) -> Targets {
         let p = self.p;
-        let mut t = [0.0; L];
-        t[0] = p.omega0 + (0..NJ).map(|k| p.psi[k] * e[k]).sum::<f64>();
+        let om = p.omega0 + (0..NJ).map(|k| p.psi[k] * e[k]).sum::<f64>();
+        let mut z = [0.0; L];
         for j in 0..NJ {
-            t[1 + j] = p.a_rho[j] + p.lambda[j] * e[j];
-            t[1 + NJ + j] = p.a_xi[j] + p.beta[j] * e[NJ + j];
+            z[j] = p.a_rho[j] + p.lambda[j] * e[j];
+            z[NJ + j] = p.a_xi[j] + p.beta[j] * e[NJ + j];
         }
-        t
+        Targets { om, z }
     }
 
     /// The RK4 step when adapting without phase coupling. Then E' and T' are constant, so the
@@ -187,6 +221,7 @@ impl Stepper<'_> {
     /// known before the step; the targets of the laws follow from them, every law (omega,
     /// z_rho, z_xi) is an independent two-state RK4 of `law`, and every phase has the rate
     /// omega of the stage state. The operations on every entry are those of [`reference`].
+    #[inline(always)]
     fn step_laws(&mut self, h: f64) {
         let a = 0.5 * h;
         let c = &self.k[0][EE..NX];
@@ -196,17 +231,25 @@ impl Stepper<'_> {
             e4[i] = self.x[EE + i] + h * c[i];
         }
         let t = [self.targets(&self.x[EE..NX]), self.targets(&e2), self.targets(&e4)];
-        let Some(lanes) = self.lanes.as_mut() else { return };
-        let om = step_lanes(lanes, &t, h);
+        let Some(l) = self.lanes.as_mut() else { return };
+        let om = rk4_law(l.og, [t[0].om, t[1].om, t[2].om], &mut l.oq, &mut l.oqd, h);
+        // Each lane's whole step in registers, lane after lane (the lanes of a vector at once).
+        for i in 0..L {
+            let ti = [t[0].z[i], t[1].z[i], t[2].z[i]];
+            rk4_law(l.g[i], ti, &mut l.q[i], &mut l.qd[i], h);
+        }
         let d = h / 6.0 * (om[0] + 2.0 * om[1] + 2.0 * om[2] + om[3]);
         self.x[PHI..ZR].iter_mut().for_each(|v| *v += d);
         self.step_e_t(h);
     }
 }
 
-/// The laws side by side: gains, values and rates.
+/// The laws: omega's gain, value and rate, and the barrier coordinates' as lanes.
 #[derive(Clone, Copy)]
 struct Lanes3 {
+    og: f64,
+    oq: f64,
+    oqd: f64,
     g: Lanes,
     q: Lanes,
     qd: Lanes,
@@ -215,11 +258,11 @@ struct Lanes3 {
 impl Lanes3 {
     /// The omega and barrier-coordinate entries of the kind-major state `x` as lanes.
     fn new(p: &Params, x: &X) -> Lanes3 {
-        let mut l = Lanes3 { g: [0.0; L], q: [0.0; L], qd: [0.0; L] };
-        (l.g[0], l.q[0], l.qd[0]) = (p.gamma_omega, x[OM], x[OMD]);
+        let (og, oq, oqd) = (p.gamma_omega, x[OM], x[OMD]);
+        let mut l = Lanes3 { og, oq, oqd, g: [0.0; L], q: [0.0; L], qd: [0.0; L] };
         for j in 0..NJ {
-            (l.g[1 + j], l.q[1 + j], l.qd[1 + j]) = (p.gamma_rho, x[ZR + j], x[ZRD + j]);
-            let i = 1 + NJ + j;
+            (l.g[j], l.q[j], l.qd[j]) = (p.gamma_rho, x[ZR + j], x[ZRD + j]);
+            let i = NJ + j;
             (l.g[i], l.q[i], l.qd[i]) = (p.gamma_xi, x[ZX + j], x[ZXD + j]);
         }
         l
@@ -227,59 +270,32 @@ impl Lanes3 {
 
     /// Writes the lanes back into the kind-major state `x`.
     fn store(&self, x: &mut X) {
-        (x[OM], x[OMD]) = (self.q[0], self.qd[0]);
+        (x[OM], x[OMD]) = (self.oq, self.oqd);
         for j in 0..NJ {
-            (x[ZR + j], x[ZRD + j]) = (self.q[1 + j], self.qd[1 + j]);
-            (x[ZX + j], x[ZXD + j]) = (self.q[1 + NJ + j], self.qd[1 + NJ + j]);
+            (x[ZR + j], x[ZRD + j]) = (self.q[j], self.qd[j]);
+            (x[ZX + j], x[ZXD + j]) = (self.q[NJ + j], self.qd[NJ + j]);
         }
     }
 }
 
-/// One RK4 step of every law `q'' = law(g, target, q, q')`, the targets at the stage states
-/// given (`t[0]` first, `t[1]` second and third, `t[2]` fourth); returns lane 0 (omega) at
-/// the four stage states. The stage rates are summed as they come, `((k1 + 2 k2) + 2 k3) +
-/// k4`, the order of the textbook sum.
-fn step_lanes(l: &mut Lanes3, t: &[Lanes; 3], h: f64) -> [f64; 4] {
+/// One RK4 step of the law `q'' = law(g, target, q, q')`, the targets at the stage states
+/// given (`t[0]` first, `t[1]` second and third, `t[2]` fourth); returns q at the four stage
+/// states. The stage rates are summed as they come, `((k1 + 2 k2) + 2 k3) + k4`, the order of
+/// the textbook sum.
+#[inline(always)]
+fn rk4_law(g: f64, t: [f64; 3], q: &mut f64, qd: &mut f64, h: f64) -> [f64; 4] {
     let a = 0.5 * h;
-    let mut st = Stage { y: l.q, yd: l.qd, acc: [0.0; L], accd: [0.0; L] };
-    let om = [st.y[0], 0.0, 0.0, 0.0];
-    st.rates::<0>(l, &t[0], a);
-    let om = [om[0], st.y[0], 0.0, 0.0];
-    st.rates::<1>(l, &t[1], a);
-    let om = [om[0], om[1], st.y[0], 0.0];
-    st.rates::<1>(l, &t[1], h);
-    let om = [om[0], om[1], om[2], st.y[0]];
-    st.rates::<2>(l, &t[2], 0.0);
-    for i in 0..L {
-        l.q[i] += h / 6.0 * st.acc[i];
-        l.qd[i] += h / 6.0 * st.accd[i];
-    }
-    om
-}
-
-/// A stage state of the laws and the weighted sum of the stage rates so far.
-struct Stage {
-    y: Lanes,
-    yd: Lanes,
-    acc: Lanes,
-    accd: Lanes,
-}
-
-impl Stage {
-    /// The rates at this stage state: added to the sum (`W` 0: the first, 1: weight 2, 2:
-    /// the last, weight 1), and the next stage state `q + next k` made.
-    #[inline(always)]
-    fn rates<const W: usize>(&mut self, l: &Lanes3, t: &Lanes, next: f64) {
-        for i in 0..L {
-            let (k, kd) = (self.yd[i], law(l.g[i], t[i], self.y[i], self.yd[i]));
-            match W {
-                0 => (self.acc[i], self.accd[i]) = (k, kd),
-                1 => (self.acc[i], self.accd[i]) = (self.acc[i] + 2.0 * k, self.accd[i] + 2.0 * kd),
-                _ => (self.acc[i], self.accd[i]) = (self.acc[i] + k, self.accd[i] + kd),
-            }
-            (self.y[i], self.yd[i]) = (l.q[i] + next * k, l.qd[i] + next * kd);
-        }
-    }
+    let (q0, qd0) = (*q, *qd);
+    let (k1, kd1) = (qd0, law(g, t[0], q0, qd0));
+    let (y2, yd2) = (q0 + a * k1, qd0 + a * kd1);
+    let (k2, kd2) = (yd2, law(g, t[1], y2, yd2));
+    let (y3, yd3) = (q0 + a * k2, qd0 + a * kd2);
+    let (k3, kd3) = (yd3, law(g, t[1], y3, yd3));
+    let (y4, yd4) = (q0 + h * k3, qd0 + h * kd3);
+    let (k4, kd4) = (yd4, law(g, t[2], y4, yd4));
+    *q = q0 + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    *qd = qd0 + h / 6.0 * (kd1 + 2.0 * kd2 + 2.0 * kd3 + kd4);
+    [q0, y2, y3, y4]
 }
 
 /// The right-hand side at `x` into `dx` (kind-major), but E' and T', which `dx` holds.
@@ -391,18 +407,44 @@ mod tests {
         p
     }
 
+    /// A random state and held inputs.
+    fn start(rng: &mut Lcg) -> (X, Held) {
+        let mut x = [0.0; NX];
+        x.iter_mut().for_each(|v| *v = 3.0 * rng.next());
+        let u = Held {
+            qd: [0.0; NJ].map(|_| 2.0 * rng.next()),
+            tau_h: [0.0; NJ].map(|_| 20.0 * rng.next()),
+        };
+        (x, u)
+    }
+
+    /// `run` (on this processor the AVX build when it has AVX) against `step` one by one
+    /// (the build for every x86-64), with a short last step, adapting without coupling.
+    #[test]
+    fn a_run_is_its_steps_bit_for_bit_whatever_the_build() {
+        let mut rng = Lcg(11);
+        let p = params(true, false, &mut rng);
+        for case in 0..20 {
+            let (x, u) = start(&mut rng);
+            let (n, h, rest) = (37 + case, 1e-3 * (1.0 + rng.next().abs()), 2.3e-4);
+            let (mut run, mut steps) = (Stepper::new(&p, &u, &x), Stepper::new(&p, &u, &x));
+            run.run(n, h, rest);
+            (0..n).for_each(|_| steps.step(h));
+            steps.step(rest);
+            let (a, b) = (run.state(), steps.state());
+            for i in 0..NX {
+                assert_eq!(a[i].to_bits(), b[i].to_bits(), "case {case} entry {i}");
+            }
+        }
+    }
+
     #[test]
     fn the_fast_step_is_the_reference_step_bit_for_bit() {
         let mut rng = Lcg(7);
         for case in 0..4 {
             let p = params(case & 1 == 0, case & 2 == 0, &mut rng);
             for _ in 0..50 {
-                let mut x = [0.0; NX];
-                x.iter_mut().for_each(|v| *v = 3.0 * rng.next());
-                let u = Held {
-                    qd: [0.0; NJ].map(|_| 2.0 * rng.next()),
-                    tau_h: [0.0; NJ].map(|_| 20.0 * rng.next()),
-                };
+                let (mut x, u) = start(&mut rng);
                 let mut fast = Stepper::new(&p, &u, &x);
                 for h in [1e-3, 1e-3, 3.7e-4, 0.02] {
                     reference::rk4(&p, &mut x, &u, h);
