@@ -29,4 +29,6 @@ pub use spec::{
 pub mod ffi;
 pub use ffi::Lazy;
 mod macros;
+// The one module with unsafe outside the C API: the call of a kernel's AVX build.
+pub mod simd;
 pub mod xml;

@@ -14,8 +14,6 @@ pub use exo_conventions::fourier;
 pub mod model;
 pub mod params;
 mod rk4;
-// The one module with unsafe: the call of the AVX build of the RK4 steps (its SAFETY comment).
-mod simd;
 pub mod variables;
 
 pub use model::Cpg;

@@ -118,7 +118,7 @@ impl<'a> Stepper<'a> {
     /// `n` RK4 steps of length `h`, then one of length `rest` if it is positive.
     pub fn run(&mut self, n: u64, h: f64, rest: f64) {
         if self.lanes.is_some() {
-            return crate::simd::run_laws(self, n, h, rest);
+            return fmi2_export::simd::with_avx(RunLaws { s: self, n, h, rest });
         }
         for _ in 0..n {
             self.step(h);
@@ -129,7 +129,7 @@ impl<'a> Stepper<'a> {
     }
 
     /// [`Stepper::run`] when adapting without phase coupling (`lanes` is set), inlined into
-    /// each build of [`crate::simd::run_laws`].
+    /// each build of [`RunLaws`].
     #[inline(always)]
     pub(crate) fn run_laws(&mut self, n: u64, h: f64, rest: f64) {
         for _ in 0..n {
@@ -187,6 +187,23 @@ impl<'a> Stepper<'a> {
         for i in 0..2 * NJ {
             self.x[EE + i] += self.inc[i];
         }
+    }
+}
+
+/// [`Stepper::run_laws`] as a kernel: in an AVX build when the processor has AVX, bit for bit
+/// the SSE2 build.
+pub(crate) struct RunLaws<'s, 'p> {
+    pub(crate) s: &'s mut Stepper<'p>,
+    pub(crate) n: u64,
+    pub(crate) h: f64,
+    pub(crate) rest: f64,
+}
+
+impl fmi2_export::simd::Kernel for RunLaws<'_, '_> {
+    type Output = ();
+    #[inline(always)]
+    fn run(self) {
+        self.s.run_laws(self.n, self.h, self.rest)
     }
 }
 
@@ -418,10 +435,11 @@ mod tests {
         (x, u)
     }
 
-    /// `run` (on this processor the AVX build when it has AVX) against `step` one by one
-    /// (the build for every x86-64), with a short last step, adapting without coupling.
+    /// `run` (on this processor the AVX build when it has AVX) against the SSE2 build (the
+    /// build for every x86-64), with a short last step, adapting without coupling; the
+    /// reference test covers the step itself.
     #[test]
-    fn a_run_is_its_steps_bit_for_bit_whatever_the_build() {
+    fn the_avx_build_is_the_sse2_build_bit_for_bit() {
         let mut rng = Lcg(11);
         let p = params(true, false, &mut rng);
         for case in 0..20 {
@@ -429,8 +447,8 @@ mod tests {
             let (n, h, rest) = (37 + case, 1e-3 * (1.0 + rng.next().abs()), 2.3e-4);
             let (mut run, mut steps) = (Stepper::new(&p, &u, &x), Stepper::new(&p, &u, &x));
             run.run(n, h, rest);
-            (0..n).for_each(|_| steps.step(h));
-            steps.step(rest);
+            let s = &mut steps;
+            fmi2_export::simd::without_avx(RunLaws { s, n, h, rest });
             let (a, b) = (run.state(), steps.state());
             for i in 0..NX {
                 assert_eq!(a[i].to_bits(), b[i].to_bits(), "case {case} entry {i}");

@@ -73,6 +73,7 @@ pub struct Kin {
 
 impl Kin {
     /// The poses of the planar tree at joint angles `q` with the hip axis at height `y`.
+    #[inline(always)]
     pub fn planar(p: &Params, q: &[f64; 6], y: f64) -> Kin {
         let mut origin = [[0.0, y]; 7];
         let mut rot = [[1.0, 0.0]; 7];
@@ -95,6 +96,7 @@ impl Kin {
     }
 
     /// World position of a point given in a link's frame.
+    #[inline(always)]
     pub fn point(&self, link: usize, local: [f64; 2]) -> [f64; 2] {
         let [c, s] = self.rot[link];
         let o = self.origin[link];
@@ -162,6 +164,7 @@ const ANC6: [usize; 3] = ancestors(6);
 /// (rad/s). The links are visited in [`LINKS`] order, each with its ancestors as a constant
 /// array: every loop then has a known length and every index is a constant, with the same
 /// operations in the same order as a loop over [`ANCESTORS`].
+#[inline(always)]
 pub fn terms(k: &Kin, m: &Inertia, qd: &[f64; 6]) -> Terms {
     let mut t = Terms {
         mass: Mat::zeros(),

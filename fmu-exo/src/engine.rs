@@ -40,6 +40,7 @@ impl Engine {
     }
 
     /// Joint angles, rad.
+    #[inline(always)]
     pub fn q(&self) -> [f64; 6] {
         match self {
             Engine::Native(s) => s.q,
@@ -48,6 +49,7 @@ impl Engine {
     }
 
     /// Joint velocities, rad/s.
+    #[inline(always)]
     pub fn qd(&self) -> [f64; 6] {
         match self {
             Engine::Native(s) => s.v,
@@ -56,6 +58,7 @@ impl Engine {
     }
 
     /// Pelvis (hip axis) height and vertical velocity.
+    #[inline(always)]
     pub fn pelvis_y(&self) -> (f64, f64) {
         match self {
             Engine::Native(s) => (s.y, s.vy),
@@ -73,6 +76,7 @@ impl Engine {
 
     /// The kinematics the next step's forces are evaluated at: the native engine's
     /// midpoint, rapier's current state.
+    #[inline(always)]
     pub fn step_kinematics(&self, p: &Params, dt: f64) -> Kin {
         match self {
             Engine::Native(s) => s.step_kinematics(p, dt),
@@ -81,6 +85,7 @@ impl Engine {
     }
 
     /// The joint velocities the next step's velocity-product terms are evaluated at.
+    #[inline(always)]
     pub fn step_velocity(&self, dt: f64) -> [f64; 6] {
         match self {
             Engine::Native(s) => s.step_velocity(dt),
@@ -92,6 +97,7 @@ impl Engine {
     /// and `t` are the kinematics and dynamics terms of [`Engine::step_kinematics`]. With
     /// `m_h` (native engine only) the human's mass matrix is solved with the exoskeleton's.
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     pub fn step(
         &mut self,
         p: &Params,

@@ -14,6 +14,7 @@ use crate::dynamics::{Mat, Vec7};
 
 /// `a⁻¹ rhs` for the symmetric positive definite step matrix `a`; `None` when `a` is not
 /// positive definite.
+#[inline(always)]
 pub fn solve(a: &Mat, rhs: &Vec7) -> Option<Vec7> {
     if pinned_legs(a, rhs) {
         return by_leg(a, rhs);
@@ -28,6 +29,7 @@ const fn rows(l: usize) -> [usize; 3] {
 
 /// The slider pinned, no entry of the lower triangle coupling the legs or the slider, and
 /// every value finite (their sum is: a sum that overflows only sends the matrix to the 7×7).
+#[inline(always)]
 fn pinned_legs(a: &Mat, rhs: &Vec7) -> bool {
     if a[(0, 0)] != 1.0 || rhs[0] != 0.0 {
         return false;
@@ -58,6 +60,7 @@ fn pinned_legs(a: &Mat, rhs: &Vec7) -> bool {
 }
 
 /// The lower-triangular Cholesky factor of one leg's block, as nalgebra computes it in place.
+#[inline(always)]
 fn factor(a: &Mat, leg: usize) -> Option<[[f64; 3]; 3]> {
     let r = rows(leg);
     let mut m = [[0.0; 3]; 3];
@@ -87,6 +90,7 @@ fn factor(a: &Mat, leg: usize) -> Option<[[f64; 3]; 3]> {
     Some(m)
 }
 
+#[inline(always)]
 fn by_leg(a: &Mat, rhs: &Vec7) -> Option<Vec7> {
     let l = [factor(a, 0)?, factor(a, 1)?];
     let mut b = *rhs;

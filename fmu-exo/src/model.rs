@@ -42,6 +42,7 @@ pub struct Inputs {
 
 impl Inputs {
     /// The generalized torque that M_h contributes at joint j for accelerations `a`.
+    #[inline(always)]
     fn m_h_times(&self, a: &[f64; 6]) -> [f64; 6] {
         match &self.m_h {
             Some(m) => std::array::from_fn(|j| (0..6).map(|k| m[j][k] * a[k]).sum()),
@@ -101,6 +102,7 @@ impl Running {
         dynamics::terms(&kin, &self.inertia, &self.engine.qd())
     }
 
+    #[inline(always)]
     fn disturbance(&self, t: f64) -> [f64; 6] {
         let p = &self.params;
         let mut d = [0.0; 6];
@@ -111,6 +113,7 @@ impl Running {
     }
 
     /// The actuator torque for the next internal step, before saturation.
+    #[inline(always)]
     fn command(
         &self,
         u: &Inputs,
@@ -157,6 +160,7 @@ impl Running {
     /// force `constraint` (slider first) taken as known.
     /// Contacts and joint limits are not solved in the prediction.
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     fn predict(
         &self,
         t: &Terms,
@@ -204,6 +208,7 @@ impl Running {
     /// The actuator torques of this step after saturation and rate limit, plus the
     /// disturbance; updates the controller state. Returns the total joint torques the
     /// exoskeleton feels (actuator minus tau_int).
+    #[inline(always)]
     fn actuate(&mut self, raw: &[f64; 6], dist: &[f64; 6], u: &Inputs, dt: f64) -> [f64; 6] {
         let p = &self.params;
         let c = &mut self.ctrl;
@@ -254,6 +259,7 @@ impl Running {
     }
 
     /// One internal step at time `t`.
+    #[inline(always)]
     pub fn internal_step(&mut self, u: &Inputs, t: f64, dt: f64) -> ModelResult {
         let q = self.engine.q();
         let v = self.engine.qd();
@@ -363,6 +369,7 @@ impl Running {
 
 /// An error naming the first joint whose angle `q1` or speed `v1` after the step at `t` is not
 /// finite.
+#[inline(always)]
 fn check_diverged(q1: &[f64; 6], v1: &[f64; 6], t: f64) -> ModelResult {
     for j in 0..6 {
         if !(q1[j].is_finite() && v1[j].is_finite()) {
@@ -380,6 +387,7 @@ fn check_diverged(q1: &[f64; 6], v1: &[f64; 6], t: f64) -> ModelResult {
 }
 
 /// Replaces the pelvis slider's row and column by the identity (fixed pelvis).
+#[inline(always)]
 fn pin_pelvis(a: &mut dynamics::Mat) {
     for k in 0..NDOF {
         a[(0, k)] = 0.0;
@@ -416,6 +424,7 @@ pub fn read_inputs(values: &Values) -> ModelResult<Inputs> {
 /// feedback loop, unstable once the joint's natural frequency nears the exchange's Nyquist
 /// frequency (the ankle's ~45 rad/s at 0.1 s); inside the step it is continuous. `None` when
 /// not in use: the held torque, bit for bit.
+#[inline(always)]
 fn person_impedance(u: &Inputs, p: &Params, q: &[f64; 6], v: &[f64; 6]) -> Option<Inputs> {
     let a = u.person_anchor.as_ref()?;
     let mut shifted = *u;
@@ -427,6 +436,7 @@ fn person_impedance(u: &Inputs, p: &Params, q: &[f64; 6], v: &[f64; 6]) -> Optio
 /// of the step, where it evaluates its forces (it then takes the straps' torque implicitly to
 /// the end of the step, `planar::add_straps`). `None` when not in use: the held tau_int, bit
 /// for bit.
+#[inline(always)]
 fn strap_response(
     u: &Inputs,
     p: &Params,
@@ -548,12 +558,33 @@ impl ExoModel {
         let (n, dt) = InternalStep::split(h, run.params.dt_internal);
         let ctrl = run.ctrl;
         let saved = run.engine.checkpoint(&mut self.scratch).map_err(ModelError::error)?;
-        for i in 0..n {
-            if let Err(e) = run.internal_step(u, t + i as f64 * dt, dt) {
-                run.ctrl = ctrl;
-                run.engine.restore(saved, &self.scratch).map_err(ModelError::error)?;
-                return Err(e);
-            }
+        let steps = Steps { run: &mut *run, u, t, n, dt };
+        if let Err(e) = fmi2_export::simd::with_avx(steps) {
+            run.ctrl = ctrl;
+            run.engine.restore(saved, &self.scratch).map_err(ModelError::error)?;
+            return Err(e);
+        }
+        Ok(())
+    }
+}
+
+/// `n` internal steps of length `dt` from `t`, up to the first that fails, as a kernel: in an
+/// AVX build when the processor has AVX (`internal_step` and what it calls where the time
+/// goes are `inline(always)`), bit for bit the SSE2 build.
+pub(crate) struct Steps<'a> {
+    pub(crate) run: &'a mut Running,
+    pub(crate) u: &'a Inputs,
+    pub(crate) t: f64,
+    pub(crate) n: u64,
+    pub(crate) dt: f64,
+}
+
+impl fmi2_export::simd::Kernel for Steps<'_> {
+    type Output = ModelResult;
+    #[inline(always)]
+    fn run(self) -> ModelResult {
+        for i in 0..self.n {
+            self.run.internal_step(self.u, self.t + i as f64 * self.dt, self.dt)?;
         }
         Ok(())
     }
@@ -596,5 +627,43 @@ impl Model for ExoModel {
             run.write_outputs(values);
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmi2_export::simd::{with_avx, without_avx};
+
+    /// The internal steps' AVX build (on a processor with AVX) against the SSE2 build: 2 s of
+    /// gait-like references with the soles on the belt (contacts, friction), state and
+    /// controller bit for bit after every 10 ms.
+    #[test]
+    fn the_avx_build_of_the_steps_is_the_sse2_build_bit_for_bit() {
+        let mut params = Params::from_values(&Values::from_spec(spec())).unwrap();
+        params.pelvis_clearance = 0.0;
+        let mut runs = [Running::new(params.clone()).unwrap(), Running::new(params).unwrap()];
+        let (h, n) = (0.01, 10);
+        let dt = h / n as f64;
+        for k in 0..200 {
+            let t = k as f64 * h;
+            let mut u = Inputs::default();
+            for j in 0..6 {
+                let ph = 2.0 * std::f64::consts::PI * 0.9 * t + (j / 3) as f64 * 3.1 + j as f64;
+                (u.q_ref[j], u.qd_ref[j]) = (0.4 * ph.sin(), 2.3 * ph.cos());
+            }
+            let [a, b] = &mut runs;
+            with_avx(Steps { run: a, u: &u, t, n, dt }).unwrap();
+            without_avx(Steps { run: b, u: &u, t, n, dt }).unwrap();
+            let bits = |r: &Running| {
+                let (y, vy) = r.engine.pelvis_y();
+                let c = r.ctrl;
+                let all = [r.engine.q(), r.engine.qd(), c.tau_act, c.tau_motor, c.qdd];
+                let mut b: Vec<u64> = all.iter().flatten().map(|x| x.to_bits()).collect();
+                b.extend([y.to_bits(), vy.to_bits()]);
+                b
+            };
+            assert_eq!(bits(&runs[0]), bits(&runs[1]), "t = {t}");
+        }
     }
 }

@@ -54,12 +54,14 @@ pub struct Planar {
 }
 
 /// Contact sphere centres in the foot frame: heel, toe.
+#[inline(always)]
 fn sphere_centres(p: &Params) -> [[f64; 2]; 2] {
     let sole = -p.ankle_height + p.contact_radius;
     [[-p.heel_offset, sole], [p.toe_offset, sole]]
 }
 
 /// Smoothstep of x in [0, 1] and its derivative.
+#[inline(always)]
 fn smoothstep(x: f64) -> (f64, f64) {
     if x >= 1.0 {
         (1.0, 0.0)
@@ -71,6 +73,7 @@ fn smoothstep(x: f64) -> (f64, f64) {
 }
 
 /// The friction coefficient at slip speed `s`, Simscape's smooth stick–slip shape.
+#[inline(always)]
 pub fn friction_coefficient(p: &Params, s: f64) -> f64 {
     let vc = p.friction_critical_velocity;
     if s <= vc {
@@ -91,6 +94,7 @@ struct System {
 
 impl System {
     /// Adds a stiffness `k` and damping `d` along the generalized direction `jac`.
+    #[inline(always)]
     fn add_rank1(&mut self, jac: &[f64; NDOF], k: f64, d: f64, dt: f64, v: &Vec7) {
         let w = dt * d + 0.5 * dt * dt * k;
         let jv: f64 = (0..NDOF).map(|i| jac[i] * v[i]).sum();
@@ -106,6 +110,7 @@ impl System {
         }
     }
 
+    #[inline(always)]
     fn add_force(&mut self, jac: &[f64; NDOF], f: f64) {
         for r in 0..NDOF {
             self.rhs_force[r] += jac[r] * f;
@@ -132,6 +137,7 @@ impl Planar {
     /// extrapolated to its midpoint with the last step's acceleration (evaluated at the
     /// start of the step they would drain energy at first order: 3 % of the free triple
     /// pendulum's over 4 s at 1 ms).
+    #[inline(always)]
     pub fn step_velocity(&self, dt: f64) -> [f64; 6] {
         std::array::from_fn(|j| self.v[j] + 0.5 * dt * self.acc[j])
     }
@@ -142,6 +148,7 @@ impl Planar {
     }
 
     /// The midpoint q½ = q + dt/2 v of the next step: joint angles and pelvis height.
+    #[inline(always)]
     pub fn midpoint(&self, dt: f64) -> ([f64; 6], f64) {
         let q = std::array::from_fn(|j| self.q[j] + 0.5 * dt * self.v[j]);
         let y = if self.slider { self.y + 0.5 * dt * self.vy } else { self.y };
@@ -149,11 +156,13 @@ impl Planar {
     }
 
     /// The kinematics at the midpoint of the next step, where its forces are evaluated.
+    #[inline(always)]
     pub fn step_kinematics(&self, p: &Params, dt: f64) -> Kin {
         let (q, y) = self.midpoint(dt);
         Kin::planar(p, &q, y)
     }
 
+    #[inline(always)]
     fn velocity7(&self) -> Vec7 {
         let mut v = Vec7::zeros();
         v[0] = if self.slider { self.vy } else { 0.0 };
@@ -168,6 +177,7 @@ impl Planar {
     /// `m_h`, the human's joint-space mass matrix (added-mass coupling), is added to the
     /// exoskeleton's, so that the contacts and limits act on both inertias at once.
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     pub fn step(
         &mut self,
         p: &Params,
@@ -198,6 +208,7 @@ impl Planar {
     /// The step's system before contacts and limits: the mass matrix, the gravity and
     /// velocity-product terms, the joint torques, the viscous friction (implicit) and the
     /// pelvis force. Also returns the known generalized forces (all but the friction).
+    #[inline(always)]
     fn smooth_system(
         &self,
         m: &Inertia,
@@ -227,6 +238,7 @@ impl Planar {
     /// Solves the step with the joint limits as an active set: a limit engaged for the step
     /// whose spring would pull at its end (the joint stopping short of the limit or leaving
     /// it) is released and the step solved again. Returns v⁺.
+    #[inline(always)]
     fn solve_with_limits(
         &self,
         p: &Params,
@@ -248,6 +260,7 @@ impl Planar {
     }
 
     /// Solves the step's linear system for v⁺ (pinning the slider with a fixed pelvis).
+    #[inline(always)]
     fn solve(&self, mut sys: System, mass: &Mat, v: &Vec7, dt: f64) -> Result<Vec7, ExoError> {
         let mut rhs = mass * v + dt * (sys.rhs_force + sys.damping_v);
         if !self.slider {
@@ -263,6 +276,7 @@ impl Planar {
 
     /// Commits v⁺, q⁺ and the step's contact and constraint forces.
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     fn finish_step(
         &mut self,
         m: &Inertia,
@@ -307,6 +321,7 @@ impl Planar {
 }
 
 /// The exoskeleton's mass matrix plus, in the added-mass coupling, the human's.
+#[inline(always)]
 fn with_human_mass(mut mass: Mat, m_h: Option<&[[f64; 6]; 6]>) -> Mat {
     if let Some(mh) = m_h {
         for j in 0..6 {
@@ -320,6 +335,7 @@ fn with_human_mass(mut mass: Mat, m_h: Option<&[[f64; 6]; 6]>) -> Mat {
 
 /// Marks as released every engaged limit whose spring would pull at the end of the step
 /// solved to `vplus`; true when any was, so that the step must be solved again.
+#[inline(always)]
 fn release_pulling_limits(
     p: &Params,
     q_half: &[f64; 6],
@@ -361,6 +377,7 @@ struct ContactLin {
 /// velocity at the start of the step, is taken at the end of the step (q⁺, v⁺), as the joint
 /// limits' springs are. Explicit, the hip straps' 330 N·m·s/rad on the exoskeleton's thigh
 /// alone would exceed twice its inertia per 1 ms step.
+#[inline(always)]
 fn add_straps(p: &Params, sys: &mut System, v: &Vec7, dt: f64) {
     for j in 0..6 {
         let mut jac = [0.0; NDOF];
@@ -376,6 +393,7 @@ impl Planar {
     /// within the step that crosses the limit, not one step later; its law is linear, so the
     /// implicit step takes it exactly at the end of the step. Returns the engaged limits'
     /// directions (−1 pushing down from the upper limit, +1 up from the lower one).
+    #[inline(always)]
     fn add_limits(
         &self,
         p: &Params,
@@ -414,6 +432,7 @@ impl Planar {
     }
 
     /// Normal force and friction of each sphere below the ground surface.
+    #[inline(always)]
     fn add_contacts(
         &self,
         p: &Params,
