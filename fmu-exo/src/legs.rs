@@ -93,6 +93,50 @@ fn factor(a: &Mat, leg: usize) -> Option<[[f64; 3]; 3]> {
 #[inline(always)]
 fn by_leg(a: &Mat, rhs: &Vec7) -> Option<Vec7> {
     let l = [factor(a, 0)?, factor(a, 1)?];
+    legs_apart(&l, rhs).or_else(|| in_order(&l, rhs))
+}
+
+/// [`in_order`]'s solution with the legs solved apart (two chains of divisions side by side,
+/// not one after the other), when the terms that tie them in nalgebra's order, products with
+/// the zeros between the legs, only add signed zeros that change nothing: every right-hand
+/// side entry of the legs non-zero, every y and x finite, and the right leg's backward dot
+/// products of rows 1 and 0 non-zero. `None` otherwise (then [`in_order`] solves it).
+#[inline(always)]
+fn legs_apart(l: &[[[f64; 3]; 3]; 2], rhs: &Vec7) -> Option<Vec7> {
+    if (1..7).any(|k| rhs[k] == 0.0) {
+        return None;
+    }
+    let mut b = *rhs;
+    b[0] /= 1.0;
+    let mut ok = true;
+    for i in 0..3 {
+        for (leg, l) in l.iter().enumerate() {
+            let r = rows(leg);
+            let y = b[r[i]] / l[i][i];
+            b[r[i]] = y;
+            ok &= y.is_finite();
+            for k in i + 1..3 {
+                b[r[k]] += -y * l[k][i];
+            }
+        }
+    }
+    for i in (0..3).rev() {
+        for leg in [1, 0] {
+            let (r, l) = (rows(leg), &l[leg]);
+            let mut dot = 0.0;
+            for k in i + 1..3 {
+                dot += l[k][i] * b[r[k]];
+            }
+            ok &= leg == 1 || i == 2 || dot != 0.0;
+            b[r[i]] = (b[r[i]] - dot) / l[i][i];
+            ok &= b[r[i]].is_finite();
+        }
+    }
+    ok.then_some(b)
+}
+
+/// The solution in nalgebra's order over the 7×7, from the legs' factors `l`.
+fn in_order(l: &[[[f64; 3]; 3]; 2], rhs: &Vec7) -> Option<Vec7> {
     let mut b = *rhs;
     // Forward: L y = b. The slider's y is 0 / 1; its column and the right leg's columns add
     // (−y)·0 to the rows below them.
@@ -198,6 +242,40 @@ mod tests {
             for k in 0..7 {
                 assert_eq!(full[k].to_bits(), legs[k].to_bits(), "pattern {pattern}, row {k}");
             }
+        }
+    }
+
+    /// Right-hand sides and blocks where the legs cannot be solved apart (a zero entry, a
+    /// block whose dot products vanish, a solution that overflows) and where they can: every
+    /// case nalgebra's solution bit for bit.
+    #[test]
+    fn the_legs_apart_or_in_order_are_nalgebras_solution_bit_for_bit() {
+        for seed in 0..4_000 {
+            let (mut a, mut rhs) = pinned(seed);
+            match seed % 4 {
+                0 => rhs[1 + (seed as usize / 4) % 6] = [0.0, -0.0][(seed as usize / 24) % 2],
+                1 => {
+                    for (i, j) in [(2, 1), (3, 1), (3, 2), (5, 4), (6, 4), (6, 5)] {
+                        (a[(i, j)], a[(j, i)]) = (0.0, 0.0);
+                    }
+                }
+                2 => {
+                    rhs *= 1e305;
+                    let r = rows((seed as usize / 4) % 2);
+                    for &i in &r {
+                        for &j in &r {
+                            a[(i, j)] *= 1e-9;
+                        }
+                    }
+                }
+                _ => {}
+            }
+            let l = [factor(&a, 0).unwrap(), factor(&a, 1).unwrap()];
+            assert_eq!(legs_apart(&l, &rhs).is_some(), seed % 4 == 3, "seed {seed}");
+            let full = a.cholesky().map(|c| c.solve(&rhs));
+            let legs = solve(&a, &rhs);
+            let bits = |x: Option<Vec7>| x.map(|x| x.map(f64::to_bits));
+            assert_eq!(bits(full), bits(legs), "seed {seed}");
         }
     }
 
