@@ -274,7 +274,10 @@ mod tests {
             assert_eq!(legs_apart(&l, &rhs).is_some(), seed % 4 == 3, "seed {seed}");
             let full = a.cholesky().map(|c| c.solve(&rhs));
             let legs = solve(&a, &rhs);
-            let bits = |x: Option<Vec7>| x.map(|x| x.map(f64::to_bits));
+            // A NaN's sign and payload depend on the operand order the compiler picks, in
+            // nalgebra's code as in this one: every NaN counts as the same.
+            let bits =
+                |x: Option<Vec7>| x.map(|x| x.map(|v| if v.is_nan() { 1 } else { v.to_bits() }));
             assert_eq!(bits(full), bits(legs), "seed {seed}");
         }
     }
