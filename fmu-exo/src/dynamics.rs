@@ -215,10 +215,10 @@ fn add_link<const N: usize>(
     }
     // Only the slider and this link's ancestor joints move it: columns 0, then 1 + anc.
     let col = |i: usize| if i == 0 { 0 } else { 1 + anc[i - 1] };
-    for ia in 0..=N {
+    for ia in 0..N + 1 {
         let a = col(ia);
         let (xa, ya, wa) = (s.mass * jx[a], s.mass * jy[a], s.inertia * jw[a]);
-        for ib in 0..=N {
+        for ib in 0..N + 1 {
             let b = col(ib);
             t.mass[(a, b)] += xa * jx[b] + ya * jy[b] + wa * jw[b];
         }
