@@ -73,6 +73,7 @@ pub struct Kin {
 
 impl Kin {
     /// The poses of the planar tree at joint angles `q` with the hip axis at height `y`.
+    #[inline(always)]
     pub fn planar(p: &Params, q: &[f64; 6], y: f64) -> Kin {
         let mut origin = [[0.0, y]; 7];
         let mut rot = [[1.0, 0.0]; 7];
@@ -95,6 +96,7 @@ impl Kin {
     }
 
     /// World position of a point given in a link's frame.
+    #[inline(always)]
     pub fn point(&self, link: usize, local: [f64; 2]) -> [f64; 2] {
         let [c, s] = self.rot[link];
         let o = self.origin[link];
@@ -162,6 +164,7 @@ const ANC6: [usize; 3] = ancestors(6);
 /// (rad/s). The links are visited in [`LINKS`] order, each with its ancestors as a constant
 /// array: every loop then has a known length and every index is a constant, with the same
 /// operations in the same order as a loop over [`ANCESTORS`].
+#[inline(always)]
 pub fn terms(k: &Kin, m: &Inertia, qd: &[f64; 6]) -> Terms {
     let mut t = Terms {
         mass: Mat::zeros(),
@@ -212,10 +215,10 @@ fn add_link<const N: usize>(
     }
     // Only the slider and this link's ancestor joints move it: columns 0, then 1 + anc.
     let col = |i: usize| if i == 0 { 0 } else { 1 + anc[i - 1] };
-    for ia in 0..=N {
+    for ia in 0..N + 1 {
         let a = col(ia);
         let (xa, ya, wa) = (s.mass * jx[a], s.mass * jy[a], s.inertia * jw[a]);
-        for ib in 0..=N {
+        for ib in 0..N + 1 {
             let b = col(ib);
             t.mass[(a, b)] += xa * jx[b] + ya * jy[b] + wa * jw[b];
         }
