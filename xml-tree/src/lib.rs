@@ -21,12 +21,14 @@
 #![warn(missing_docs)]
 
 mod cursor;
+mod doc;
 mod reader;
 #[cfg(test)]
 mod tests;
 
 use std::path::Path;
 
+pub use doc::{Children, Document, Node};
 pub use reader::{check, parse, parse_bytes, parse_with};
 
 /// How deep elements may nest unless the caller says otherwise. The documents read here nest a
@@ -104,6 +106,14 @@ fn local(name: &str) -> &str {
     name.rsplit(':').next().unwrap_or(name)
 }
 
+/// The value of the attribute with this local name, namespace declarations excluded.
+fn find_attr<'a>(
+    mut attrs: impl Iterator<Item = (&'a str, &'a str)>,
+    name: &str,
+) -> Option<&'a str> {
+    attrs.find(|(k, _)| !k.starts_with("xmlns") && local(k) == name).map(|(_, v)| v)
+}
+
 impl Element {
     /// An element with no attributes, text or children.
     pub fn new(name: impl Into<String>, line: usize, column: usize) -> Self {
@@ -124,10 +134,7 @@ impl Element {
 
     /// Attribute by local name (namespace declarations excluded).
     pub fn attr(&self, name: &str) -> Option<&str> {
-        self.attrs
-            .iter()
-            .find(|(k, _)| !k.starts_with("xmlns") && local(k) == name)
-            .map(|(_, v)| v.as_str())
+        find_attr(self.attrs.iter().map(|(k, v)| (k.as_str(), v.as_str())), name)
     }
 
     /// The first child with this local name.

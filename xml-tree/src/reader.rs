@@ -1,9 +1,13 @@
 //! The event loop that builds the tree (or only checks the document).
 
+use std::borrow::Cow;
+
+use quick_xml::events::attributes::Attributes;
 use quick_xml::events::{BytesDecl, BytesRef, BytesStart, Event};
 use quick_xml::Reader;
 
 use crate::cursor::Cursor;
+use crate::doc::{Document, Entry};
 use crate::{Element, Error, ErrorKind, Limits};
 
 /// Parses a whole document with the default [`Limits`] and returns its root element. `file`
@@ -14,7 +18,7 @@ pub fn parse(text: &str, file: &str) -> Result<Element, Error> {
 
 /// [`parse`] with explicit limits.
 pub fn parse_with(text: &str, file: &str, limits: &Limits) -> Result<Element, Error> {
-    Builder::new(text, file, limits, true)?.run()
+    Ok(Document::parse(text, file, limits)?.root().to_element())
 }
 
 /// Checks that a document is well formed and within `limits` without keeping a tree (only the
@@ -26,6 +30,29 @@ pub fn check(text: &str, file: &str, limits: &Limits) -> Result<(), Error> {
 /// [`parse_with`] on raw bytes: a UTF-8 byte-order mark is skipped, a UTF-16 one or bytes that
 /// are not UTF-8 are an [`ErrorKind::Encoding`] error at their line.
 pub fn parse_bytes(bytes: &[u8], file: &str, limits: &Limits) -> Result<Element, Error> {
+    Ok(Document::parse_bytes(bytes, file, limits)?.root().to_element())
+}
+
+impl<'t> Document<'t> {
+    /// Reads a whole document within `limits`, borrowing from `text` (`file` names it in
+    /// errors). The same checks and errors as [`parse_with`], which builds its tree from this.
+    pub fn parse(text: &'t str, file: &str, limits: &Limits) -> Result<Document<'t>, Error> {
+        Builder::new(text, file, limits, true)?.run()
+    }
+
+    /// [`Document::parse`] on raw bytes, checked as [`parse_bytes`] checks them.
+    pub fn parse_bytes(
+        bytes: &'t [u8],
+        file: &str,
+        limits: &Limits,
+    ) -> Result<Document<'t>, Error> {
+        Document::parse(utf8_text(bytes, file, limits)?, file, limits)
+    }
+}
+
+/// The text of a document's bytes: a UTF-8 byte-order mark is skipped; a UTF-16 one, a
+/// document over the size limit or bytes that are not UTF-8 are errors.
+fn utf8_text<'b>(bytes: &'b [u8], file: &str, limits: &Limits) -> Result<&'b str, Error> {
     let bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
     if bytes.starts_with(b"\xFF\xFE") || bytes.starts_with(b"\xFE\xFF") {
         let message = "the file is UTF-16 (byte-order mark); only UTF-8 is read".to_string();
@@ -40,14 +67,11 @@ pub fn parse_bytes(bytes: &[u8], file: &str, limits: &Limits) -> Result<Element,
     if bytes.len() > limits.max_bytes {
         return Err(too_large(file, bytes.len(), limits));
     }
-    match std::str::from_utf8(bytes) {
-        Ok(text) => parse_with(text, file, limits),
-        Err(e) => {
-            let (line, column) = Cursor::new(bytes).at(e.valid_up_to());
-            let message = format!("invalid UTF-8 (byte {})", e.valid_up_to());
-            Err(Error { file: file.into(), line, column, kind: ErrorKind::Encoding, message })
-        }
-    }
+    std::str::from_utf8(bytes).map_err(|e| {
+        let (line, column) = Cursor::new(bytes).at(e.valid_up_to());
+        let message = format!("invalid UTF-8 (byte {})", e.valid_up_to());
+        Error { file: file.into(), line, column, kind: ErrorKind::Encoding, message }
+    })
 }
 
 fn too_large(file: &str, len: usize, limits: &Limits) -> Error {
@@ -63,31 +87,35 @@ fn too_large(file: &str, len: usize, limits: &Limits) -> Error {
     }
 }
 
-/// Element under construction and the reader's state.
-struct Builder<'t> {
+/// The document under construction and the reader's state.
+struct Builder<'t, 'f> {
     text: &'t str,
-    file: &'t str,
+    file: &'f str,
     limits: Limits,
-    /// Whether to keep attributes, text and children (false: only check).
+    /// Whether to keep attributes, text and finished elements (false: only check; then the
+    /// document holds only the chain of open elements).
     keep: bool,
     cursor: Cursor<'t>,
-    /// The open elements, outermost first.
-    open: Vec<Element>,
-    root: Option<Element>,
+    doc: Document<'t>,
+    /// The indices of the open elements, outermost first.
+    open: Vec<usize>,
+    /// Whether the root element has been closed.
+    done: bool,
 }
 
-impl<'t> Builder<'t> {
-    fn new(text: &'t str, file: &'t str, limits: &Limits, keep: bool) -> Result<Self, Error> {
+impl<'t, 'f> Builder<'t, 'f> {
+    fn new(text: &'t str, file: &'f str, limits: &Limits, keep: bool) -> Result<Self, Error> {
         // Positions then index the text after the mark, as quick-xml's do.
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         if text.len() > limits.max_bytes {
             return Err(too_large(file, text.len(), limits));
         }
         let cursor = Cursor::new(text.as_bytes());
-        Ok(Builder { text, file, limits: *limits, keep, cursor, open: Vec::new(), root: None })
+        let (doc, open, done) = (Document::default(), Vec::new(), false);
+        Ok(Builder { text, file, limits: *limits, keep, cursor, doc, open, done })
     }
 
-    fn run(mut self) -> Result<Element, Error> {
+    fn run(mut self) -> Result<Document<'t>, Error> {
         let mut reader = Reader::from_str(self.text);
         reader.config_mut().check_end_names = true;
         loop {
@@ -118,8 +146,11 @@ impl<'t> Builder<'t> {
                 quick_xml::Error::IllFormed(quick_xml::errors::IllFormedError::MismatchedEndTag {
                     ..
                 }),
-                Some(open),
-            ) => format!(" (<{}> opened at line {})", open.name, open.line),
+                Some(&open),
+            ) => {
+                let open = &self.doc.nodes[open];
+                format!(" (<{}> opened at line {})", open.name, open.line)
+            }
             _ => String::new(),
         };
         self.syntax(pos, format!("{e}{opened}"))
@@ -128,38 +159,35 @@ impl<'t> Builder<'t> {
     fn event(&mut self, event: Event<'t>, at: usize) -> Result<(), Error> {
         match event {
             Event::Start(e) => {
-                let el = self.start(&e, at)?;
-                self.open.push(el);
+                let i = self.start(&e, at)?;
+                self.open.push(i);
             }
             Event::Empty(e) => {
-                let el = self.start(&e, at)?;
-                self.close(el);
+                let i = self.start(&e, at)?;
+                self.close(i);
             }
             Event::End(_) => {
-                let Some(mut el) = self.open.pop() else {
+                let Some(i) = self.open.pop() else {
                     return Err(self.syntax(at, "closing tag without an opening tag"));
                 };
-                trim_in_place(&mut el.text);
-                self.close(el);
+                self.close(i);
             }
             Event::Text(t) => {
                 // The indentation between elements (most of the text events) is dropped as
                 // `text` would drop it, without decoding it first.
-                let top_empty =
-                    self.open.last().is_none_or(|top| !self.keep || top.text.is_empty());
-                if top_empty && is_blank(&t) {
+                if self.top_text_empty() && is_blank(&t) {
                     return Ok(());
                 }
                 let s = t.decode().map_err(|e| self.syntax(at, format!("bad text: {e}")))?;
-                self.text(&s, at)?;
+                self.text(s, at)?;
             }
             Event::CData(t) => {
                 let s = t.decode().map_err(|e| self.syntax(at, format!("bad CDATA: {e}")))?;
-                self.text(&s, at)?;
+                self.text(s, at)?;
             }
             Event::GeneralRef(r) => {
                 let c = self.entity(&r, at)?;
-                self.text(c.encode_utf8(&mut [0; 4]), at)?;
+                self.text(Cow::Owned(c.to_string()), at)?;
             }
             Event::Decl(d) => self.declaration(&d, at)?,
             Event::Comment(_) | Event::PI(_) | Event::DocType(_) | Event::Eof => {}
@@ -167,10 +195,21 @@ impl<'t> Builder<'t> {
         Ok(())
     }
 
-    /// A new element from its start tag, checked against the depth limit.
-    fn start(&mut self, e: &BytesStart<'_>, at: usize) -> Result<Element, Error> {
-        let name = owned(e.name().as_ref());
-        if self.root.is_some() {
+    /// Whether the innermost open element has no text kept yet (or there is none open).
+    fn top_text_empty(&self) -> bool {
+        self.open.last().is_none_or(|&i| !self.keep || self.doc.nodes[i].text.is_empty())
+    }
+
+    /// A new element from its start tag, checked against the depth limit; its index.
+    fn start(&mut self, e: &BytesStart<'t>, at: usize) -> Result<usize, Error> {
+        // The tag's text as the document has it, between `<` and `>` (or `/>`), so that the
+        // names and values borrowed from it live as long as the document.
+        let Some(tag) = self.text.get(at + 1..at + 1 + e.len()) else {
+            return Err(self.syntax(at, "a start tag the reader could not place"));
+        };
+        debug_assert_eq!(tag.as_ptr(), e.as_ptr(), "the tag is placed where the reader read it");
+        let name = tag.get(..e.name().as_ref().len()).unwrap_or(tag);
+        if self.done {
             return Err(self.syntax(at, format!("content after the root element: <{name}>")));
         }
         let depth = self.open.len() + 1;
@@ -182,36 +221,67 @@ impl<'t> Builder<'t> {
             return Err(self.error(at, ErrorKind::TooDeep, message));
         }
         let (line, column) = self.cursor.at(at);
-        let mut el = Element::new(name, line, column);
-        for a in e.attributes() {
+        let first_attr = self.doc.attrs.len();
+        self.attributes(tag, name, at)?;
+        let end_attr = self.doc.attrs.len();
+        let text = Cow::Borrowed("");
+        let i = self.doc.nodes.len();
+        let entry = Entry { name, first_attr, end_attr, text, end: i + 1, line, column };
+        self.doc.nodes.push(entry);
+        Ok(i)
+    }
+
+    /// Checks the attributes of a start tag (`tag`, from its name on) and, when keeping the
+    /// tree, appends them to the document's table.
+    fn attributes(&mut self, tag: &'t str, name: &str, at: usize) -> Result<(), Error> {
+        for a in Attributes::new(tag, name.len()) {
             let a =
-                a.map_err(|err| self.syntax(at, format!("bad attribute in <{}>: {err}", el.name)))?;
-            let key = owned(a.key.as_ref());
-            let value = a.unescape_value().map_err(|err| {
-                self.syntax(at, format!("bad value of attribute {key} in <{}>: {err}", el.name))
+                a.map_err(|err| self.syntax(at, format!("bad attribute in <{name}>: {err}")))?;
+            let key = within(tag, a.key.0).unwrap_or("?");
+            let value = match within(tag, &a.value) {
+                // Without a reference there is nothing to unescape: the text is the value.
+                Some(raw) if !raw.contains('&') => Ok(Cow::Borrowed(raw)),
+                _ => a.unescape_value(),
+            }
+            .map_err(|err| {
+                self.syntax(at, format!("bad value of attribute {key} in <{name}>: {err}"))
             })?;
             if self.keep {
-                el.attrs.push((key, value.into_owned()));
+                self.doc.attrs.push((key, value));
             }
         }
-        Ok(el)
+        Ok(())
     }
 
-    /// Hands a finished element to its parent, or makes it the root.
-    fn close(&mut self, el: Element) {
-        match self.open.last_mut() {
-            Some(parent) if self.keep => parent.children.push(el),
-            Some(_) => {}
-            None => self.root = Some(el),
+    /// Closes element `i`: its text trimmed, its subtree's end noted; when only checking, it
+    /// is forgotten (its descendants already were).
+    fn close(&mut self, i: usize) {
+        let end = self.doc.nodes.len();
+        let entry = &mut self.doc.nodes[i];
+        entry.end = end;
+        match &mut entry.text {
+            Cow::Borrowed(s) => *s = s.trim(),
+            Cow::Owned(s) => trim_in_place(s),
         }
+        if !self.keep {
+            self.doc.nodes.truncate(i);
+        }
+        self.done = self.open.is_empty();
     }
 
-    fn text(&mut self, s: &str, at: usize) -> Result<(), Error> {
-        match self.open.last_mut() {
-            // Leading whitespace would be trimmed anyway: not storing it keeps the
-            // indentation between elements out of memory.
-            Some(top) if self.keep && !(top.text.is_empty() && is_blank(s.as_bytes())) => {
-                top.text.push_str(s)
+    fn text(&mut self, s: Cow<'t, str>, at: usize) -> Result<(), Error> {
+        match self.open.last() {
+            Some(&i) if self.keep => {
+                let text = &mut self.doc.nodes[i].text;
+                // Leading whitespace would be trimmed anyway: not storing it keeps the
+                // indentation between elements out of memory.
+                if text.is_empty() {
+                    if !is_blank(s.as_bytes()) {
+                        *text = s;
+                    }
+                } else {
+                    text.to_mut().push_str(&s);
+                }
             }
             Some(_) => {}
             None if is_blank(s.as_bytes()) => {}
@@ -242,7 +312,7 @@ impl<'t> Builder<'t> {
 
     /// The XML declaration: before the root, and in an encoding the text can be in.
     fn declaration(&mut self, d: &BytesDecl<'_>, at: usize) -> Result<(), Error> {
-        if self.root.is_some() || !self.open.is_empty() {
+        if self.done || !self.open.is_empty() {
             return Err(self.syntax(at, "the XML declaration must come before the root element"));
         }
         let encoding = match d.encoding() {
@@ -259,35 +329,36 @@ impl<'t> Builder<'t> {
         Ok(())
     }
 
-    fn finish(mut self) -> Result<Element, Error> {
-        if let Some(open) = self.open.last() {
-            let (name, line, column) = (open.name.clone(), open.line, open.column);
+    fn finish(self) -> Result<Document<'t>, Error> {
+        if let Some(&open) = self.open.last() {
+            let open = &self.doc.nodes[open];
             let message =
-                format!("malformed XML: <{name}> is never closed (the file ends inside it)");
+                format!("malformed XML: <{}> is never closed (the file ends inside it)", open.name);
             return Err(Error {
                 file: self.file.into(),
-                line,
-                column,
+                line: open.line,
+                column: open.column,
                 kind: ErrorKind::Syntax,
                 message,
             });
         }
-        self.root.take().ok_or_else(|| Error {
-            file: self.file.into(),
-            line: 1,
-            column: 1,
-            kind: ErrorKind::Syntax,
-            message: "malformed XML: no root element".into(),
-        })
+        if !self.done {
+            return Err(Error {
+                file: self.file.into(),
+                line: 1,
+                column: 1,
+                kind: ErrorKind::Syntax,
+                message: "malformed XML: no root element".into(),
+            });
+        }
+        Ok(self.doc)
     }
 }
 
-/// The text of a name (the document is UTF-8 text, so the lossy branch is never taken).
-fn owned(bytes: &[u8]) -> String {
-    match std::str::from_utf8(bytes) {
-        Ok(s) => s.to_owned(),
-        Err(_) => String::from_utf8_lossy(bytes).into_owned(),
-    }
+/// `inner`, a part of `outer`, as the text it is in `outer` (`None` if it is not a part of it).
+fn within<'t>(outer: &'t str, inner: &[u8]) -> Option<&'t str> {
+    let offset = (inner.as_ptr() as usize).checked_sub(outer.as_ptr() as usize)?;
+    outer.get(offset..offset.checked_add(inner.len())?)
 }
 
 fn is_blank(s: &[u8]) -> bool {

@@ -212,3 +212,75 @@ fn the_nonblocking_open_reads_regular_files_whole() {
     std::fs::remove_file(&path).unwrap();
     assert_eq!(got.unwrap(), text.as_bytes());
 }
+
+/// Every element of `root`'s subtree, as (name, attributes, text, line, column, children).
+type Shape = Vec<(String, Vec<(String, String)>, String, usize, usize, usize)>;
+
+fn element_shape(root: &Element) -> Shape {
+    let all = std::iter::once(root).chain(root.descendants());
+    all.map(|e| {
+        (e.name.clone(), e.attrs.clone(), e.text.clone(), e.line, e.column, e.children.len())
+    })
+    .collect()
+}
+
+fn node_shape(root: Node<'_>) -> Shape {
+    let all = std::iter::once(root).chain(root.descendants());
+    all.map(|n| {
+        let attrs = n.attrs().map(|(k, v)| (k.to_string(), v.to_string())).collect();
+        (n.name().into(), attrs, n.text().into(), n.line(), n.column(), n.children().count())
+    })
+    .collect()
+}
+
+#[test]
+fn a_document_reads_what_the_element_tree_reads() {
+    let text = "<?xml version=\"1.0\"?>\n<r:R a=\"1\" xmlns:r=\"u\">\n <x n=\"p&lt;q\" m='&#x41;'>  t1 <y/> t2 &amp; </x>\n\
+                <x/><!-- c --><z><![CDATA[ <k> ]]><w v=\"é\"/></z>\n</r:R>\n";
+    let doc = Document::parse(text, "t.xml", &Limits::default()).unwrap();
+    let root = doc.root();
+    assert_eq!(node_shape(root), element_shape(&parse(text, "t.xml").unwrap()));
+    let x = root.child("x").unwrap();
+    assert_eq!((x.attr("n"), x.attr("m"), x.text()), (Some("p<q"), Some("A"), "t1  t2 &"));
+    assert_eq!(root.attr("r"), None, "namespace declarations are not attributes");
+    assert_eq!(root.children_named("x").count(), 2);
+    assert_eq!(root.descendants_named("w").next().unwrap().attr("v"), Some("é"));
+    // Names and plain values are the document's own text, not copies.
+    let inside = |s: &str| text.as_bytes().as_ptr_range().contains(&s.as_ptr());
+    assert!(inside(x.name()) && inside(root.attr("a").unwrap()));
+    assert_eq!(format!("{x:?}"), "<x> at line 3");
+}
+
+#[test]
+fn a_document_of_bytes_is_checked_as_the_element_tree_is() {
+    let limits = Limits::default();
+    let parse_doc =
+        |b: &[u8]| Document::parse_bytes(b, "t.xml", &limits).map(|d| node_shape(d.root()));
+    let parse_el = |b: &[u8]| parse_bytes(b, "t.xml", &limits).map(|e| element_shape(&e));
+    for bytes in [
+        &b"\xEF\xBB\xBF<a>\n<b c=\"d\"/></a>"[..],
+        b"\xFF\xFE<a/>",
+        b"<a>\n\xC3</a>",
+        b"<a>\n<b></a>",
+        b"<a>\n<b x=\"1\" x=\"2\"/></a>",
+        b"<a/><b/>",
+        b"",
+    ] {
+        assert_eq!(parse_doc(bytes), parse_el(bytes), "{}", String::from_utf8_lossy(bytes));
+    }
+}
+
+#[test]
+fn a_deep_document_converts_to_an_element_tree_without_recursion() {
+    let limits = Limits { max_depth: 400_000, ..Limits::default() };
+    let text = nested(300_000);
+    let doc = Document::parse(&text, "deep.xml", &limits).unwrap();
+    assert_eq!(doc.root().descendants().count(), 299_999);
+    let root = doc.root().to_element();
+    let mut depth = 1;
+    let mut el = &root;
+    while let Some(c) = el.children.first() {
+        (el, depth) = (c, depth + 1);
+    }
+    assert_eq!(depth, 300_000);
+}

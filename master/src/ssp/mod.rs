@@ -12,7 +12,7 @@ use crate::error::Error;
 use crate::modeldesc::{Value, VarType};
 use std::collections::{HashMap, HashSet};
 use std::path::{Path, PathBuf};
-use xml_tree::Element;
+use xml_tree::Node;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 /// An SSP `LinearTransformation` of a connection: the end receives `factor · start + offset`.
@@ -116,27 +116,27 @@ pub struct Scenario {
     pub unpacked: Option<tempfile::TempDir>,
 }
 
-fn num_attr(el: &Element, name: &str, file: &str) -> Result<Option<f64>, Error> {
+fn num_attr(el: Node<'_>, name: &str, file: &str) -> Result<Option<f64>, Error> {
     match el.attr(name) {
         None => Ok(None),
         Some(s) => s.trim().parse::<f64>().map(Some).map_err(|_| Error::Xml {
             file: file.into(),
-            line: el.line,
-            message: format!("attribute {name}=\"{s}\" of <{}> is not a number", el.name),
+            line: el.line(),
+            message: format!("attribute {name}=\"{s}\" of <{}> is not a number", el.name()),
         }),
     }
 }
 
-fn req_attr<'a>(el: &'a Element, name: &str, file: &str) -> Result<&'a str, Error> {
+fn req_attr<'a>(el: Node<'a>, name: &str, file: &str) -> Result<&'a str, Error> {
     el.attr(name).ok_or_else(|| Error::Xml {
         file: file.into(),
-        line: el.line,
-        message: format!("<{}> lacks the attribute {name}", el.name),
+        line: el.line(),
+        message: format!("<{}> lacks the attribute {name}", el.name()),
     })
 }
 
-fn type_of(el: &Element) -> Option<(VarType, Option<String>)> {
-    el.children.iter().find_map(|c| {
+fn type_of(el: Node<'_>) -> Option<(VarType, Option<String>)> {
+    el.children().find_map(|c| {
         let ty = match c.local_name() {
             "Real" => VarType::Real,
             "Integer" => VarType::Integer,
@@ -153,28 +153,28 @@ fn type_of(el: &Element) -> Option<(VarType, Option<String>)> {
 pub type ParameterValues = Vec<(String, Value, usize)>;
 
 /// Reads the parameters of one `<ssv:ParameterSet>` as (name, value, line).
-pub fn parameter_set(set: &Element, file: &str) -> Result<ParameterValues, Error> {
+pub fn parameter_set(set: Node<'_>, file: &str) -> Result<ParameterValues, Error> {
     if set.local_name() != "ParameterSet" {
         return Err(Error::Xml {
             file: file.into(),
-            line: set.line,
-            message: format!("expected <ssv:ParameterSet>, found <{}>", set.name),
+            line: set.line(),
+            message: format!("expected <ssv:ParameterSet>, found <{}>", set.name()),
         });
     }
     let mut out = Vec::new();
     let Some(params) = set.child("Parameters") else { return Ok(out) };
     for p in params.children_named("Parameter") {
         let name = req_attr(p, "name", file)?.to_string();
-        let Some(v) = p.children.first() else {
+        let Some(v) = p.children().next() else {
             return Err(Error::Xml {
                 file: file.into(),
-                line: p.line,
+                line: p.line(),
                 message: format!("parameter {name} has no value element"),
             });
         };
         let bad = |what: &str| Error::Xml {
             file: file.into(),
-            line: v.line,
+            line: v.line(),
             message: format!("parameter {name}: {what}"),
         };
         let text = v.attr("value").ok_or_else(|| bad("no value attribute"))?;
@@ -186,7 +186,7 @@ pub fn parameter_set(set: &Element, file: &str) -> Result<ParameterValues, Error
             other => return Err(bad(&format!("unsupported value type <{other}>"))),
         }
         .ok_or_else(|| bad(&format!("\"{text}\" is not a valid {}", v.local_name())))?;
-        out.push((name, value, p.line));
+        out.push((name, value, p.line()));
     }
     Ok(out)
 }
@@ -195,8 +195,8 @@ pub fn parameter_set(set: &Element, file: &str) -> Result<ParameterValues, Error
 pub fn read_ssv(path: &Path, display: &str) -> Result<ParameterValues, Error> {
     let bytes =
         xml_tree::read_file(path, &xml_tree::Limits::default()).map_err(|e| Error::io(path, e))?;
-    let root = xml_tree::parse_bytes(&bytes, display, &xml_tree::Limits::default())?;
-    parameter_set(&root, display)
+    let doc = xml_tree::Document::parse_bytes(&bytes, display, &xml_tree::Limits::default())?;
+    parameter_set(doc.root(), display)
 }
 
 struct Reader<'a> {
@@ -232,7 +232,7 @@ fn join(prefix: &str, name: &str) -> String {
 impl Reader<'_> {
     fn bindings(
         &mut self,
-        owner: &Element,
+        owner: Node<'_>,
         scope: &str,
         depth: usize,
         component: Option<&str>,
@@ -244,7 +244,7 @@ impl Reader<'_> {
             if pb.child("ParameterMapping").is_some() {
                 return Err(Error::Xml {
                     file: self.file.into(),
-                    line: pb.line,
+                    line: pb.line(),
                     message: "parameter mappings (.ssm) are not supported".into(),
                 });
             }
@@ -278,16 +278,17 @@ impl Reader<'_> {
 
     /// The values of one `<ssd:ParameterBinding>` (from its `.ssv` source or inline) and the
     /// file they come from.
-    fn binding_values(&mut self, pb: &Element) -> Result<(ParameterValues, String), Error> {
+    fn binding_values(&mut self, pb: Node<'_>) -> Result<(ParameterValues, String), Error> {
         let file = self.file;
-        let at_binding = |message: String| Error::Xml { file: file.into(), line: pb.line, message };
+        let at_binding =
+            |message: String| Error::Xml { file: file.into(), line: pb.line(), message };
         if let Some(src) = pb.attr("source") {
             if src.contains("://") && !src.starts_with("file://") {
                 return Err(at_binding(format!(
                     "parameter source \"{src}\" is not a file in the scenario"
                 )));
             }
-            let path = self.confine("ParameterBinding source", src, pb.line)?;
+            let path = self.confine("ParameterBinding source", src, pb.line())?;
             if !path.is_file() {
                 return Err(at_binding(format!("parameter file \"{src}\" does not exist")));
             }
@@ -306,7 +307,7 @@ impl Reader<'_> {
         };
         let set = pv.child("ParameterSet").ok_or_else(|| Error::Xml {
             file: self.file.into(),
-            line: pv.line,
+            line: pv.line(),
             message: "<ssd:ParameterValues> has no <ssv:ParameterSet>".into(),
         })?;
         Ok((parameter_set(set, self.file)?, self.file.to_string()))
@@ -360,10 +361,10 @@ impl Reader<'_> {
         (!real.starts_with(&base)).then(|| format!("resolves to {}", real.display()))
     }
 
-    fn system(&mut self, sys: &Element, scope: &str, depth: usize) -> Result<(), Error> {
+    fn system(&mut self, sys: Node<'_>, scope: &str, depth: usize) -> Result<(), Error> {
         self.systems.insert(scope.to_string());
         if let Some(elements) = sys.child("Elements") {
-            for el in &elements.children {
+            for el in elements.children() {
                 match el.local_name() {
                     "Component" => self.component(el, scope, depth)?,
                     "System" => {
@@ -374,7 +375,7 @@ impl Reader<'_> {
                     other => {
                         return Err(Error::Xml {
                             file: self.file.into(),
-                            line: el.line,
+                            line: el.line(),
                             message: format!(
                                 "element <{other}> is not supported in <ssd:Elements>"
                             ),
@@ -389,20 +390,20 @@ impl Reader<'_> {
         self.bindings(sys, scope, depth, None)
     }
 
-    fn component(&mut self, el: &Element, scope: &str, depth: usize) -> Result<(), Error> {
+    fn component(&mut self, el: Node<'_>, scope: &str, depth: usize) -> Result<(), Error> {
         let name = req_attr(el, "name", self.file)?;
         if name.trim().is_empty() {
             return Err(Error::Xml {
                 file: self.file.into(),
-                line: el.line,
-                message: format!("<{}> has an empty name=\"{name}\"", el.name),
+                line: el.line(),
+                message: format!("<{}> has an empty name=\"{name}\"", el.name()),
             });
         }
         let full = join(scope, name);
         if !self.component_names.insert(full.clone()) {
             return Err(Error::Xml {
                 file: self.file.into(),
-                line: el.line,
+                line: el.line(),
                 message: format!("two components are named \"{full}\""),
             });
         }
@@ -410,7 +411,7 @@ impl Reader<'_> {
             if t != "application/x-fmu-sharedlibrary" {
                 return Err(Error::Xml {
                     file: self.file.into(),
-                    line: el.line,
+                    line: el.line(),
                     message: format!("component {full}: type \"{t}\" is not supported (only FMUs)"),
                 });
             }
@@ -425,12 +426,12 @@ impl Reader<'_> {
                     kind: req_attr(c, "kind", self.file)?.to_string(),
                     ty,
                     unit,
-                    line: c.line,
+                    line: c.line(),
                 });
             }
         }
-        let path = self.confine(&format!("component {full}: source"), &source, el.line)?;
-        let line = el.line;
+        let path = self.confine(&format!("component {full}: source"), &source, el.line())?;
+        let line = el.line();
         self.scenario.components.push(ComponentDecl {
             name: full.clone(),
             source,
@@ -442,7 +443,7 @@ impl Reader<'_> {
     }
 
     /// The `<ssd:Connection>`s of one system, with endpoints flattened to full names.
-    fn connections(&mut self, sys: &Element, conns: &Element, scope: &str) -> Result<(), Error> {
+    fn connections(&mut self, sys: Node<'_>, conns: Node<'_>, scope: &str) -> Result<(), Error> {
         let nested: HashSet<&str> = sys
             .child("Elements")
             .map(|e| e.children_named("System").filter_map(|s| s.attr("name")).collect())
@@ -464,14 +465,14 @@ impl Reader<'_> {
             let start = endpoint(c.attr("startElement"), req_attr(c, "startConnector", self.file)?);
             let end = endpoint(c.attr("endElement"), req_attr(c, "endConnector", self.file)?);
             let transform = self.transform(c)?;
-            self.raw.push((start, end, transform, c.line));
+            self.raw.push((start, end, transform, c.line()));
         }
         Ok(())
     }
 
-    fn transform(&self, c: &Element) -> Result<Option<LinearTransformation>, Error> {
+    fn transform(&self, c: Node<'_>) -> Result<Option<LinearTransformation>, Error> {
         let mut transform = None;
-        for t in &c.children {
+        for t in c.children() {
             match t.local_name() {
                 "LinearTransformation" => {
                     transform = Some(LinearTransformation {
@@ -484,10 +485,10 @@ impl Reader<'_> {
                 | "EnumerationMappingTransformation" => {
                     return Err(Error::Xml {
                         file: self.file.into(),
-                        line: t.line,
+                        line: t.line(),
                         message: format!(
                             "<{}> is not supported; only ssc:LinearTransformation",
-                            t.name
+                            t.name()
                         ),
                     })
                 }
@@ -603,20 +604,21 @@ pub fn parse_ssd_with(
     base: &Path,
     paths: Paths,
 ) -> Result<Scenario, Error> {
-    let root = xml_tree::parse(text, file)?;
+    let doc = xml_tree::Document::parse(text, file, &xml_tree::Limits::default())?;
+    let root = doc.root();
     if root.local_name() != "SystemStructureDescription" {
         return Err(Error::Xml {
             file: file.into(),
-            line: root.line,
+            line: root.line(),
             message: format!(
                 "root element is <{}>, expected <ssd:SystemStructureDescription>",
-                root.name
+                root.name()
             ),
         });
     }
     let sys = root.child("System").ok_or_else(|| Error::Xml {
         file: file.into(),
-        line: root.line,
+        line: root.line(),
         message: "no <ssd:System> in the system structure description".into(),
     })?;
     let mut r = Reader {
@@ -670,7 +672,7 @@ impl Reader<'_> {
     }
 
     /// Start and stop time, and OSP's step size annotation.
-    fn default_experiment(&mut self, de: &Element) -> Result<(), Error> {
+    fn default_experiment(&mut self, de: Node<'_>) -> Result<(), Error> {
         let file = self.file;
         self.scenario.start_time = num_attr(de, "startTime", file)?;
         self.scenario.stop_time = num_attr(de, "stopTime", file)?;
@@ -682,19 +684,19 @@ impl Reader<'_> {
             if let Some(f) = a.descendants_named("FixedStepAlgorithm").next() {
                 let h = num_attr(f, "baseStepSize", file)?.ok_or_else(|| Error::Xml {
                     file: file.into(),
-                    line: f.line,
+                    line: f.line(),
                     message: "<osp:FixedStepAlgorithm> lacks baseStepSize".into(),
                 })?;
                 self.scenario.step_size = Some(h);
                 self.scenario.step_source =
-                    Some(format!("osp:FixedStepAlgorithm baseStepSize ({file}:{})", f.line));
+                    Some(format!("osp:FixedStepAlgorithm baseStepSize ({file}:{})", f.line()));
             }
         }
         Ok(())
     }
 
     /// OMSimulator's step size annotation of the root system; OSP's wins when both are given.
-    fn omsimulator_step(&mut self, ann: &Element) -> Result<(), Error> {
+    fn omsimulator_step(&mut self, ann: Node<'_>) -> Result<(), Error> {
         let file = self.file;
         for a in ann.children_named("Annotation") {
             if a.attr("type") != Some("org.openmodelica") {
@@ -706,11 +708,11 @@ impl Reader<'_> {
                 None => {
                     self.scenario.step_size = Some(h);
                     self.scenario.step_source =
-                        Some(format!("oms:FixedStepMaster stepSize ({file}:{})", f.line));
+                        Some(format!("oms:FixedStepMaster stepSize ({file}:{})", f.line()));
                 }
                 Some(h0) if h0 != h => self.scenario.warnings.push(format!(
                     "{file}:{}: oms:FixedStepMaster stepSize {h} differs from osp:FixedStepAlgorithm baseStepSize {h0}; using {h0}",
-                    f.line
+                    f.line()
                 )),
                 Some(_) => {}
             }
