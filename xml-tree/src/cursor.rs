@@ -1,7 +1,8 @@
 //! Byte offset → line and column, counted incrementally.
 
 /// Converts byte offsets of one text to 1-based (line, column). Offsets asked in increasing
-/// order cost the bytes between them, so a whole document costs one pass; an earlier offset
+/// order cost the bytes between them (newlines found with `memchr`'s vector search), so a
+/// whole document costs one pass; an earlier offset
 /// (only ever asked for an error) restarts the count from the beginning.
 pub(crate) struct Cursor<'t> {
     bytes: &'t [u8],
@@ -22,24 +23,31 @@ impl<'t> Cursor<'t> {
             *self = Cursor::new(self.bytes);
         }
         let chunk = &self.bytes[self.at..pos];
-        let newlines = count(chunk, |b| b == b'\n');
-        let since_newline = match chunk.iter().rposition(|&b| b == b'\n') {
+        let since_newline = match memchr::memrchr(b'\n', chunk) {
             Some(last) => {
-                self.line += newlines;
+                self.line += count(&chunk[..=last], |b| b == b'\n');
                 self.column = 1;
                 &chunk[last + 1..]
             }
             None => chunk,
         };
-        // Every byte that is not a UTF-8 continuation byte starts a new character.
-        self.column += count(since_newline, |b| b & 0xC0 != 0x80);
+        self.column += characters(since_newline);
         self.at = pos;
         (self.line, self.column)
     }
 }
 
+/// How many characters the UTF-8 text `bytes` holds: its length when it is ASCII (checked a
+/// word at a time), else the bytes that are not continuation bytes.
+fn characters(bytes: &[u8]) -> usize {
+    if bytes.is_ascii() {
+        return bytes.len();
+    }
+    count(bytes, |b| b & 0xC0 != 0x80)
+}
+
 /// How many bytes satisfy `pred`, counted in blocks of 255 with byte-wide counters (which the
-/// compiler vectorizes: a document's newlines are counted at many bytes per instruction).
+/// compiler vectorizes).
 fn count(bytes: &[u8], pred: impl Fn(u8) -> bool) -> usize {
     let block = |c: &[u8]| c.iter().fold(0u8, |n, &b| n + u8::from(pred(b))) as usize;
     bytes.chunks(255).map(block).sum()

@@ -2,7 +2,7 @@
 
 use std::borrow::Cow;
 
-use quick_xml::events::attributes::Attributes;
+use quick_xml::events::attributes::{AttrError, Attributes};
 use quick_xml::events::{BytesDecl, BytesRef, BytesStart, Event};
 use quick_xml::Reader;
 
@@ -101,6 +101,8 @@ struct Builder<'t, 'f> {
     open: Vec<usize>,
     /// Whether the root element has been closed.
     done: bool,
+    /// The attribute names of the start tag being read, with their offsets in the tag.
+    keys: Vec<(usize, &'t str)>,
 }
 
 impl<'t, 'f> Builder<'t, 'f> {
@@ -111,8 +113,15 @@ impl<'t, 'f> Builder<'t, 'f> {
             return Err(too_large(file, text.len(), limits));
         }
         let cursor = Cursor::new(text.as_bytes());
-        let (doc, open, done) = (Document::default(), Vec::new(), false);
-        Ok(Builder { text, file, limits: *limits, keep, cursor, doc, open, done })
+        let mut doc = Document::default();
+        if keep {
+            // About what the documents read here hold (an SSD has an element per 54 bytes), so
+            // that the table seldom grows; the attributes' table grows (reserving it too cost
+            // more in the allocator than it saved).
+            doc.nodes.reserve(text.len() / 64);
+        }
+        let (open, done, keys) = (Vec::new(), false, Vec::new());
+        Ok(Builder { text, file, limits: *limits, keep, cursor, doc, open, done, keys })
     }
 
     fn run(mut self) -> Result<Document<'t>, Error> {
@@ -234,10 +243,21 @@ impl<'t, 'f> Builder<'t, 'f> {
     /// Checks the attributes of a start tag (`tag`, from its name on) and, when keeping the
     /// tree, appends them to the document's table.
     fn attributes(&mut self, tag: &'t str, name: &str, at: usize) -> Result<(), Error> {
-        for a in Attributes::new(tag, name.len()) {
+        let mut attributes = Attributes::new(tag, name.len());
+        // Duplicates are found here, in a list kept from tag to tag, not in one the iterator
+        // would allocate for every tag.
+        attributes.with_checks(false);
+        self.keys.clear();
+        for a in attributes {
             let a =
                 a.map_err(|err| self.syntax(at, format!("bad attribute in <{name}>: {err}")))?;
             let key = within(tag, a.key.0).unwrap_or("?");
+            let start = key.as_ptr() as usize - tag.as_ptr() as usize;
+            if let Some(&(earlier, _)) = self.keys.iter().find(|(_, k)| *k == key) {
+                let err = AttrError::Duplicated(start, earlier);
+                return Err(self.syntax(at, format!("bad attribute in <{name}>: {err}")));
+            }
+            self.keys.push((start, key));
             let value = match within(tag, &a.value) {
                 // Without a reference there is nothing to unescape: the text is the value.
                 Some(raw) if !raw.contains('&') => Ok(Cow::Borrowed(raw)),

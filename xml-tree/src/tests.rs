@@ -268,6 +268,12 @@ fn a_document_of_bytes_is_checked_as_the_element_tree_is() {
     ] {
         assert_eq!(parse_doc(bytes), parse_el(bytes), "{}", String::from_utf8_lossy(bytes));
     }
+    // A repeated attribute is reported as quick-xml's own check reports it, at its offset in
+    // the tag and the first one's.
+    let e = parse_doc(b"<a>\n<b  x=\"1\" y=\"3\" x=\"2\"/></a>").unwrap_err();
+    let expected = "malformed XML: bad attribute in <b>: position 15: duplicated attribute, \
+                    previous declaration at position 3";
+    assert_eq!((e.line, e.message.as_str()), (2, expected));
 }
 
 #[test]
