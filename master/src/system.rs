@@ -194,10 +194,11 @@ impl System {
     fn check_connectors(&self, scenario: &Scenario) -> Result<(), Error> {
         for (ci, decl) in scenario.components.iter().enumerate() {
             for con in &decl.connectors {
-                let at = at(&scenario.file, con.line);
+                // Formatted only for an error: a packed SSD declares every variable.
+                let at = || at(&scenario.file, con.line);
                 let (_, v) = self.components[ci].model.variable(&con.name).ok_or_else(|| {
                     Error::scenario(
-                        &at,
+                        at(),
                         format!(
                             "component {}: connector {} is not a variable of {}",
                             decl.name, con.name, decl.source
@@ -207,7 +208,7 @@ impl System {
                 match con.ty {
                     Some(ty) if ty.base() != v.ty.base() => {
                         return Err(Error::scenario(
-                            &at,
+                            at(),
                             format!(
                                 "component {}: connector {} is declared {} but the FMU's variable is {}",
                                 decl.name,
