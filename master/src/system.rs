@@ -165,8 +165,12 @@ impl System {
         Ok(())
     }
 
-    /// Resolves a scenario. `models[i]` is the model description of `scenario.components[i]`.
-    pub fn resolve(scenario: &Scenario, models: Vec<ModelInfo>) -> Result<System, Error> {
+    /// Resolves a scenario. `models[i]` is the model description of `scenario.components[i]`
+    /// (owned, or shared with the loaded FMU).
+    pub fn resolve<M: Into<Arc<ModelInfo>>>(
+        scenario: &Scenario,
+        models: Vec<M>,
+    ) -> Result<System, Error> {
         let mut sys = System {
             components: scenario
                 .components
@@ -175,7 +179,7 @@ impl System {
                 .map(|(c, m)| Component {
                     name: c.name.clone(),
                     path: c.path.clone(),
-                    model: Arc::new(m),
+                    model: m.into(),
                 })
                 .collect(),
             ..Default::default()

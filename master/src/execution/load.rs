@@ -98,12 +98,16 @@ fn lone_fmu(path: &Path) -> Scenario {
     }
 }
 
+/// Each component's model description, and the loaded FMUs (none without `load`).
+type Models = (Vec<Arc<ModelInfo>>, Vec<Arc<Fmu>>);
+
 /// Each component's model description, in order; with `load`, also its FMU unpacked and its
-/// binary loaded (one per file, shared by the components that use it).
-fn read_models(scenario: &Scenario, load: bool) -> Result<(Vec<ModelInfo>, Vec<Arc<Fmu>>), Error> {
+/// binary loaded (one per file, shared by the components that use it). A loaded FMU's
+/// description is shared with the system, not copied.
+fn read_models(scenario: &Scenario, load: bool) -> Result<Models, Error> {
     let mut cache: HashMap<PathBuf, Arc<Fmu>> = HashMap::new();
     let mut fmus = Vec::new();
-    let mut models: Vec<ModelInfo> = Vec::new();
+    let mut models: Vec<Arc<ModelInfo>> = Vec::new();
     for c in &scenario.components {
         if !crate::archive::deferred::exists(&c.path) {
             let at = if c.line > 0 {
@@ -127,19 +131,19 @@ fn read_models(scenario: &Scenario, load: bool) -> Result<(Vec<ModelInfo>, Vec<A
                     f
                 }
             };
-            models.push(fmu.model.clone());
+            models.push(Arc::clone(&fmu.model));
             fmus.push(fmu);
         } else {
             let m = crate::fmu::read_model_description_as(&c.path, &shown_fmu(c, scenario))
                 .map_err(|e| name_fmu(e, c))?;
-            models.push(m);
+            models.push(Arc::new(m));
         }
     }
     Ok((models, fmus))
 }
 
 /// Several instances of one FMU, unless it forbids that.
-fn check_once_per_process(scenario: &Scenario, models: &[ModelInfo]) -> Result<(), Error> {
+fn check_once_per_process(scenario: &Scenario, models: &[Arc<ModelInfo>]) -> Result<(), Error> {
     for (i, c) in scenario.components.iter().enumerate() {
         if models[i].can_be_instantiated_only_once_per_process {
             let key = crate::archive::deferred::canonical(&c.path);

@@ -117,8 +117,8 @@ struct Functions {
 pub struct Fmu {
     /// The FMU's file, as messages name it.
     pub file: String,
-    /// Its model description.
-    pub model: ModelInfo,
+    /// Its model description (shared with the systems resolved from it).
+    pub model: Arc<ModelInfo>,
     fns: Functions,
     fatal: AtomicBool,
     /// Exported with pythonfmu: its calls take the process-wide Python turn ([`turn`]).
@@ -257,6 +257,7 @@ impl Fmu {
         let (fatal, lib) = (AtomicBool::new(false), ManuallyDrop::new(lib));
         let (path, reloaded) = (path.to_path_buf(), Mutex::new(None));
         let python = turn::is_pythonfmu(dir.path());
+        let model = Arc::new(model);
         Ok(Arc::new(Fmu { file, model, fns, fatal, python, path, reloaded, lib, dir }))
     }
 

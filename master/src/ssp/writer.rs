@@ -12,6 +12,7 @@ use model_description::escape as esc;
 use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::Path;
+use std::sync::Arc;
 
 /// Shortest round-trip decimal of a float, as the SSP readers of other tools parse it.
 fn num(x: f64) -> String {
@@ -277,7 +278,7 @@ pub fn pack(out: &Path, spec: &PackSpec) -> Result<(), Error> {
         pack_parameter(&mut s, &mut sys, name, text)?;
     }
     // The connections must form a valid system (types, directions, no double drivers).
-    System::resolve(&s, sys.components.iter().map(|c| (*c.model).clone()).collect())?;
+    System::resolve(&s, sys.components.iter().map(|c| Arc::clone(&c.model)).collect())?;
     let fmus = spec.components.iter().map(|(_, p)| p.as_path());
     crate::execution::refuse_overwriting("pack", out, fmus)?;
     write_ssp(out, &s, &files)
