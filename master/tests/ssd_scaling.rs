@@ -106,9 +106,9 @@ fn a_10_mb_ssd_with_1000_components_parses_in_under_a_second_and_linearly() {
         t_big.as_secs_f64() * 1e3
     );
     let t = Instant::now();
-    let tree = xml_tree::parse(&big, "bench.ssd").unwrap();
-    println!("of which the element tree: {:.1} ms", t.elapsed().as_secs_f64() * 1e3);
-    drop(tree);
+    let doc = xml_tree::Document::parse(&big, "bench.ssd", &xml_tree::Limits::default()).unwrap();
+    println!("of which the XML document: {:.1} ms", t.elapsed().as_secs_f64() * 1e3);
+    drop(doc);
     assert!(t_big < Duration::from_secs(1), "10 MB took {t_big:?}");
     assert!(ratio < 8.0, "4x the size took {ratio:.2}x the time: not linear");
 }
