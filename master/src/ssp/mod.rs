@@ -419,6 +419,8 @@ impl Reader<'_> {
         let source = req_attr(el, "source", self.file)?.to_string();
         let mut connectors = Vec::new();
         if let Some(cs) = el.child("Connectors") {
+            // A packed SSD declares every variable: one allocation for all of them.
+            connectors.reserve_exact(cs.children().count());
             for c in cs.children_named("Connector") {
                 let (ty, unit) = type_of(c).map(|(t, u)| (Some(t), u)).unwrap_or((None, None));
                 connectors.push(ConnectorDecl {
