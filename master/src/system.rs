@@ -165,8 +165,12 @@ impl System {
         Ok(())
     }
 
-    /// Resolves a scenario. `models[i]` is the model description of `scenario.components[i]`.
-    pub fn resolve(scenario: &Scenario, models: Vec<ModelInfo>) -> Result<System, Error> {
+    /// Resolves a scenario. `models[i]` is the model description of `scenario.components[i]`
+    /// (owned, or shared with the loaded FMU).
+    pub fn resolve<M: Into<Arc<ModelInfo>>>(
+        scenario: &Scenario,
+        models: Vec<M>,
+    ) -> Result<System, Error> {
         let mut sys = System {
             components: scenario
                 .components
@@ -175,7 +179,7 @@ impl System {
                 .map(|(c, m)| Component {
                     name: c.name.clone(),
                     path: c.path.clone(),
-                    model: Arc::new(m),
+                    model: m.into(),
                 })
                 .collect(),
             ..Default::default()
@@ -194,10 +198,11 @@ impl System {
     fn check_connectors(&self, scenario: &Scenario) -> Result<(), Error> {
         for (ci, decl) in scenario.components.iter().enumerate() {
             for con in &decl.connectors {
-                let at = at(&scenario.file, con.line);
+                // Formatted only for an error: a packed SSD declares every variable.
+                let at = || at(&scenario.file, con.line);
                 let (_, v) = self.components[ci].model.variable(&con.name).ok_or_else(|| {
                     Error::scenario(
-                        &at,
+                        at(),
                         format!(
                             "component {}: connector {} is not a variable of {}",
                             decl.name, con.name, decl.source
@@ -207,7 +212,7 @@ impl System {
                 match con.ty {
                     Some(ty) if ty.base() != v.ty.base() => {
                         return Err(Error::scenario(
-                            &at,
+                            at(),
                             format!(
                                 "component {}: connector {} is declared {} but the FMU's variable is {}",
                                 decl.name,
