@@ -491,6 +491,8 @@ fn process_alive(pid: u32) -> bool {
 
 pub mod deferred;
 mod memo;
+mod sweep;
+pub use sweep::{remove_stale_temp_dirs_now_and_then, STAMP, SWEEP_INTERVAL};
 
 #[cfg(test)]
 mod tests;

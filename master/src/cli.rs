@@ -238,8 +238,9 @@ where
             return if e.use_stderr() { exit_code::USAGE } else { exit_code::OK };
         }
     };
-    // Directories of runs that were killed before they could clean up.
-    crate::archive::remove_stale_temp_dirs(&std::env::temp_dir());
+    // Directories of runs that were killed before they could clean up (at most once a minute).
+    let tmp = std::env::temp_dir();
+    crate::archive::remove_stale_temp_dirs_now_and_then(&tmp, crate::archive::SWEEP_INTERVAL);
     match execute(cli) {
         Ok(()) => exit_code::OK,
         Err(e) => {
@@ -355,7 +356,7 @@ fn run_command(
     crate::fmu::signals::install();
     let mut csv = CsvObserver::create(output)?;
     let mut observers: [&mut dyn Observer; 1] = [&mut csv];
-    let result = execution::run_with(file, allow_external, opts, &mut observers);
+    let result = execution::run_before_exit(file, allow_external, opts, &mut observers);
     let created = csv.created();
     let summary = result.inspect_err(|e| {
         if quiet || !created {

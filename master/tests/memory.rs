@@ -39,15 +39,6 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static ALLOC: Counting = Counting;
 
-fn temp_dirs_of_this_process() -> usize {
-    let prefix = format!("cosim-master-{}-", std::process::id());
-    std::fs::read_dir(std::env::temp_dir())
-        .unwrap()
-        .flatten()
-        .filter(|e| e.file_name().to_string_lossy().starts_with(&prefix))
-        .count()
-}
-
 #[test]
 fn a_hundred_runs_in_one_process_hold_no_more_memory_than_ten() {
     let dir = tempfile::tempdir().unwrap();

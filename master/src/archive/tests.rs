@@ -98,13 +98,18 @@ fn an_fmu_is_unpacked_without_what_the_master_does_not_use() {
     }
 }
 
-#[test]
-fn stale_directories_of_dead_processes_are_removed() {
-    let parent = tempfile::tempdir().unwrap();
-    // A child that has exited: its pid names a dead process (unless reused at once).
+/// A child that has exited: its pid names a dead process (unless reused at once).
+fn dead_pid() -> u32 {
     let mut child = std::process::Command::new("true").spawn().unwrap();
     let dead = child.id();
     child.wait().unwrap();
+    dead
+}
+
+#[test]
+fn stale_directories_of_dead_processes_are_removed() {
+    let parent = tempfile::tempdir().unwrap();
+    let dead = dead_pid();
     let me = std::process::id();
     let stale = parent.path().join(format!("cosim-master-{dead}-abc"));
     let mine = parent.path().join(format!("cosim-master-{me}-abc"));
@@ -261,4 +266,33 @@ fn a_later_opening_takes_the_sources_digests_from_the_memo_while_the_ssp_is_unch
     zip_with(&p, &entries, zip::CompressionMethod::Stored);
     assert_eq!(open(), (true, Some(hash)));
     assert!(std::fs::read_to_string(&memo).unwrap().contains(&format!("{:032x}", hash.0)));
+}
+
+#[test]
+fn the_start_up_sweep_runs_again_only_after_its_interval() {
+    let parent = tempfile::tempdir().unwrap();
+    let dead = dead_pid();
+    let stale = |tag: &str| parent.path().join(format!("cosim-master-{dead}-{tag}"));
+    let hour = std::time::Duration::from_secs(3600);
+    std::fs::create_dir(stale("a")).unwrap();
+    // No stamp yet: a sweep, which leaves the stamp.
+    assert_eq!(remove_stale_temp_dirs_now_and_then(parent.path(), hour), vec![stale("a")]);
+    assert!(parent.path().join(STAMP).is_file());
+    // Within the interval: no sweep, the new stale directory stays.
+    std::fs::create_dir(stale("b")).unwrap();
+    assert!(remove_stale_temp_dirs_now_and_then(parent.path(), hour).is_empty());
+    assert!(stale("b").exists());
+    // Past it (an interval of zero): swept again.
+    let zero = std::time::Duration::ZERO;
+    assert_eq!(remove_stale_temp_dirs_now_and_then(parent.path(), zero), vec![stale("b")]);
+    // A stamp from the future (a clock set back) does not stop the sweep.
+    std::fs::create_dir(stale("c")).unwrap();
+    let later = std::time::SystemTime::now() + 2 * hour;
+    File::options()
+        .write(true)
+        .open(parent.path().join(STAMP))
+        .unwrap()
+        .set_modified(later)
+        .unwrap();
+    assert_eq!(remove_stale_temp_dirs_now_and_then(parent.path(), hour), vec![stale("c")]);
 }

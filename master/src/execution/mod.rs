@@ -21,7 +21,7 @@ pub use names::{did_you_mean, glob};
 pub use params::apply_cli_parameters;
 pub(crate) use params::{shown, typed_value};
 pub use record::select_recorded;
-pub use run::{run, run_reusable, run_system, run_with};
+pub use run::{run, run_before_exit, run_reusable, run_system, run_with};
 pub use timing::Timing;
 
 use crate::algorithm::Method;

@@ -222,11 +222,35 @@ pub fn run_with(
     opts: &RunOptions,
     observers: &mut [&mut dyn Observer],
 ) -> Result<RunSummary, Error> {
+    run_then(path, (allow_external, false), opts, observers)
+}
+
+/// [`run_with`] for a process that exits next (the CLI): the FMU instances are freed and their
+/// libraries unloaded as by [`run_with`], and the unpacked scenario's directory removed, but
+/// the memory of the scenario, the system and the model descriptions (thousands of small
+/// allocations, 2.5 M instructions to free one by one for `paper_gait`) is left to the
+/// operating system. FMI calls and files are the same as [`run_with`]'s.
+pub fn run_before_exit(
+    path: &Path,
+    allow_external: bool,
+    opts: &RunOptions,
+    observers: &mut [&mut dyn Observer],
+) -> Result<RunSummary, Error> {
+    run_then(path, (allow_external, true), opts, observers)
+}
+
+/// [`run_with`]; `(allow_external, exiting)`: with `exiting`, see [`run_before_exit`].
+fn run_then(
+    path: &Path,
+    (allow_external, exiting): (bool, bool),
+    opts: &RunOptions,
+    observers: &mut [&mut dyn Observer],
+) -> Result<RunSummary, Error> {
     if let Some(out) = &opts.output {
         let sets = opts.parameter_sets.iter().map(PathBuf::as_path);
         refuse_overwriting("--output", out, sets.chain([path]))?;
     }
-    let (loaded, fmus) = load_with(path, true, allow_external)?;
+    let (mut loaded, fmus) = load_with(path, true, allow_external)?;
     if let Some(out) = &opts.output {
         refuse_overwriting("--output", out, loaded.inputs())?;
     }
@@ -245,6 +269,9 @@ pub fn run_with(
     // unpacked scenario) go.
     let summary = run_system(loaded.system.clone(), slaves, single, times, opts, observers);
     drop(fmus);
-    drop(loaded);
+    drop(loaded.scenario.unpacked.take());
+    if exiting {
+        std::mem::forget(loaded);
+    }
     summary
 }

@@ -165,3 +165,13 @@ pub fn read_csv(p: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
         lines.map(|l| l.split(',').map(|c| c.parse().unwrap_or(f64::NAN)).collect()).collect();
     (header, rows)
 }
+
+/// The `cosim-master-<pid>-*` directories of this process in the temporary directory.
+pub fn temp_dirs_of_this_process() -> usize {
+    let prefix = format!("cosim-master-{}-", std::process::id());
+    std::fs::read_dir(std::env::temp_dir())
+        .unwrap()
+        .flatten()
+        .filter(|e| e.file_name().to_string_lossy().starts_with(&prefix))
+        .count()
+}
