@@ -4,7 +4,10 @@
 //! of that to read back.
 //!
 //! The file holds [`FORMAT`], the XXH3-128 digest of the `modelDescription.xml` it was parsed
-//! from, and the [`ModelInfo`] in postcard. It is used only when the format and the digest of
+//! from, and the [`ModelInfo`] in postcard, but for the ModelStructure's dependency lists
+//! (the human's ~30,000 indices), which follow the postcard as plain little-endian `u32`s
+//! ([`pack_dependencies`]): read back in a tight loop, not one serde visit an index. It is
+//! used only when the format and the digest of
 //! the document read now both match; anything else (another master version, a damaged or
 //! foreign file, a document that changed) parses the document again and rewrites the file
 //! (written to a private name, then renamed: concurrent runs never see half of one). Without
@@ -12,13 +15,13 @@
 
 use super::cache::Unpacked;
 use crate::error::Error;
-use crate::modeldesc::ModelInfo;
+use crate::modeldesc::{ModelInfo, Unknown};
 use std::path::Path;
 use twox_hash::XxHash3_128;
 
 /// Names the layout of [`ModelInfo`]: bump it with any change to that struct or its fields'
 /// types (an old file then fails the check and is rewritten).
-pub const FORMAT: &str = "cosim-master modelinfo 1";
+pub const FORMAT: &str = "cosim-master modelinfo 2";
 const FILE: &str = ".modelinfo";
 
 /// What the file holds.
@@ -48,13 +51,58 @@ pub fn model_info(dir: &Unpacked, xml: &str, file: &str) -> Result<ModelInfo, Er
 
 fn read(path: &Path, digest: u128) -> Option<ModelInfo> {
     let bytes = std::fs::read(path).ok()?;
-    let kept: Kept = postcard::from_bytes(&bytes).ok()?;
-    (kept.format == FORMAT && kept.digest == digest).then_some(kept.model)
+    let (kept, tail): (Kept, &[u8]) = postcard::take_from_bytes(&bytes).ok()?;
+    let mut model = (kept.format == FORMAT && kept.digest == digest).then_some(kept.model)?;
+    unpack_dependencies(&mut model, tail)?;
+    Some(model)
+}
+
+/// The unknowns of `model`, outputs first, then initial unknowns.
+fn unknowns(model: &mut ModelInfo) -> impl Iterator<Item = &mut Unknown> {
+    model.outputs.iter_mut().chain(model.initial_unknowns.iter_mut())
+}
+
+/// Takes every unknown's dependencies out of `model` into little-endian `u32`s: for each
+/// unknown, 0 for none given (depends on all knowns), else 1 + their count, then the indices.
+/// `None` when a count or an index does not fit a `u32`.
+fn pack_dependencies(model: &mut ModelInfo) -> Option<Vec<u8>> {
+    let mut out = Vec::new();
+    let mut put = |n: usize| u32::try_from(n).map(|n| out.extend_from_slice(&n.to_le_bytes()));
+    for u in unknowns(model) {
+        match u.dependencies.take() {
+            None => put(0).ok()?,
+            Some(deps) => {
+                put(deps.len() + 1).ok()?;
+                deps.into_iter().try_for_each(&mut put).ok()?;
+            }
+        }
+    }
+    Some(out)
+}
+
+/// Puts back what [`pack_dependencies`] took; `None` (a damaged file) unless `tail` holds
+/// exactly the unknowns' lists.
+fn unpack_dependencies(model: &mut ModelInfo, mut tail: &[u8]) -> Option<()> {
+    let word = |w: &[u8]| u32::from_le_bytes([w[0], w[1], w[2], w[3]]) as usize;
+    for u in unknowns(model) {
+        let (n, rest) = tail.split_at_checked(4)?;
+        let n = word(n);
+        if n > 0 {
+            let (deps, rest) = rest.split_at_checked((n - 1).checked_mul(4)?)?;
+            u.dependencies = Some(deps.chunks_exact(4).map(word).collect());
+            tail = rest;
+        } else {
+            tail = rest;
+        }
+    }
+    tail.is_empty().then_some(())
 }
 
 /// Writes `kept` to `path` through a private name and a rename; a failure leaves no file.
-fn keep(path: &Path, kept: Kept) {
-    let Ok(bytes) = postcard::to_stdvec(&kept) else { return };
+fn keep(path: &Path, mut kept: Kept) {
+    let Some(tail) = pack_dependencies(&mut kept.model) else { return };
+    let Ok(mut bytes) = postcard::to_stdvec(&kept) else { return };
+    bytes.extend_from_slice(&tail);
     static N: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
     let n = N.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     let tmp = path.with_extension(format!("tmp-{}-{n}", std::process::id()));
@@ -106,6 +154,36 @@ mod tests {
         assert_eq!(model_info(&u, XML, "m.fmu").unwrap().variables[0].name, "x");
         // The bad file was replaced by a good one.
         assert!(read(&d.path().join(FILE), XxHash3_128::oneshot(XML.as_bytes())).is_some());
+    }
+
+    #[test]
+    fn dependencies_read_back_as_written_and_a_cut_tail_is_parsed_again() {
+        let xml = XML
+            .replace(
+                "</ModelVariables>",
+                r#"<ScalarVariable name="u" valueReference="1" causality="input"><Real start="0"/></ScalarVariable>
+  <ScalarVariable name="z" valueReference="2" causality="output"><Real/></ScalarVariable>
+  </ModelVariables>"#,
+            )
+            .replace(
+                r#"<Unknown index="1"/></Outputs>"#,
+                r#"<Unknown index="1" dependencies="2"/><Unknown index="3" dependencies=""/></Outputs>
+    <InitialUnknowns><Unknown index="1"/></InitialUnknowns>"#,
+            );
+        let d = tempfile::tempdir().unwrap();
+        let u = cached_dir(d.path());
+        let parsed = model_info(&u, &xml, "m.fmu").unwrap();
+        let deps: Vec<_> = parsed.outputs.iter().map(|o| o.dependencies.clone()).collect();
+        assert_eq!(deps, [Some(vec![1]), Some(vec![])]);
+        assert_eq!(parsed.initial_unknowns[0].dependencies, None);
+        let digest = XxHash3_128::oneshot(xml.as_bytes());
+        assert_eq!(read(&d.path().join(FILE), digest), Some(parsed.clone()));
+        // A file cut inside its dependency lists is not read back: parsed (and kept) again.
+        let bytes = std::fs::read(d.path().join(FILE)).unwrap();
+        std::fs::write(d.path().join(FILE), &bytes[..bytes.len() - 4]).unwrap();
+        assert_eq!(read(&d.path().join(FILE), digest), None);
+        assert_eq!(model_info(&u, &xml, "m.fmu").unwrap(), parsed);
+        assert_eq!(std::fs::read(d.path().join(FILE)).unwrap(), bytes);
     }
 
     #[test]
