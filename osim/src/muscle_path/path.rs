@@ -62,7 +62,18 @@ pub(crate) struct PathScratch {
     /// The same for segments within one body (lengthening speed only).
     same_body: Vec<(usize, V3, V3)>,
     cache: GroundCache,
+    wraps: WrapBuffers,
+}
+
+/// What [`apply_wraps`] keeps between its rounds, reused from muscle to muscle (nothing is
+/// allocated per evaluation once they have grown to the most PathWraps of a path).
+#[derive(Clone, Debug, Default)]
+struct WrapBuffers {
     memo: WrapMemo,
+    /// The order in which the PathWraps are applied.
+    order: Vec<usize>,
+    /// The last action of each PathWrap in the current round.
+    result: Vec<WrapAction>,
 }
 
 /// The wraps of one path evaluation by segment: (wrap object, the bits of the segment's end
@@ -95,8 +106,8 @@ impl PathScratch {
         self.active_points(set, muscle, q, kin);
         self.cache.clear();
         self.cache.resize(muscle.wraps.len(), [None, None]);
-        self.memo.clear();
-        apply_wraps(&mut self.path, set, muscle, kin, &mut self.cache, &mut self.memo);
+        self.wraps.memo.clear();
+        apply_wraps(&mut self.path, set, muscle, kin, &mut self.cache, &mut self.wraps);
         let length = path_length(&self.path, &mut self.cache);
         self.generalized_forces(q.len(), kin);
         PathGeometry { length, force: &self.force, speed: &self.speed }
@@ -236,14 +247,17 @@ fn apply_wraps(
     muscle: &MusclePath,
     kin: &BodyKinematics,
     cache: &mut GroundCache,
-    memo: &mut WrapMemo,
+    bufs: &mut WrapBuffers,
 ) {
     let n = muscle.wraps.len();
     if n == 0 {
         return;
     }
-    let mut order: Vec<usize> = (0..n).collect();
-    let mut result = vec![WrapAction::NoWrap; n];
+    let WrapBuffers { memo, order, result } = bufs;
+    order.clear();
+    order.extend(0..n);
+    result.clear();
+    result.resize(n, WrapAction::NoWrap);
     let max_rounds = if n < 2 { 1 } else { 8 };
     let mut last_length = f64::INFINITY;
     for round in 0..max_rounds {
