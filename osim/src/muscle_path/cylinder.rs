@@ -296,13 +296,7 @@ fn spiral(p1: V3, p2: V3, t1: &mut V3, t2: &mut V3, r: f64, far: bool, single: b
 fn adjust_tangent_point(p: V3, r: &mut V3, w: V3) -> bool {
     let (pr, pr_mag) = normalize_or_zero(*r - p);
     let (rw, rw_mag) = normalize_or_zero(w - *r);
-    let (cos_alpha, cos_omega) = (pr.dot(&DN), rw.dot(&DN));
-    // |acos x − acos y| ≥ |x − y| on [−1, 1]: a difference of the cosines clearly above the
-    // threshold decides without the arc cosines (the margin covers their rounding).
-    let clear = cos_alpha.abs() <= 1.0
-        && cos_omega.abs() <= 1.0
-        && (cos_alpha - cos_omega).abs() > TANGENCY_THRESHOLD + 1e-12;
-    if !clear && !((cos_alpha.acos() - cos_omega.acos()).abs() > TANGENCY_THRESHOLD) {
+    if is_tangent(pr.dot(&DN), rw.dot(&DN)) {
         return false;
     }
     // `closest_point_on_line(p, r, DN)` and `(w, r, DN)`, whose normalizations of p − r =
@@ -313,6 +307,28 @@ fn adjust_tangent_point(p: V3, r: &mut V3, w: V3) -> bool {
     let target = nearest_on_second_line(p, w, pa, wa).unwrap_or(V3::repeat(f64::NAN));
     *r += (target - *r) * 1.5;
     true
+}
+
+/// Whether the angles to the axis of directions with cosines `cos_alpha` and `cos_omega` are
+/// within [`TANGENCY_THRESHOLD`] (OpenSim: `!(|acos α − acos ω| > threshold)`), deciding
+/// without the arc cosines where bounds on them settle it: |acos x − acos y| lies between
+/// |x − y| and |x − y| / √(1 − m²), m = max(|x|, |y|) (the mean value theorem). The margins
+/// cover the rounding of the arc cosines (1e-12 absolute) and of the bound (1 − m² ≥ 1e-3
+/// keeps its relative error near 1e-13), so the answer is the arc cosines' own.
+fn is_tangent(cos_alpha: f64, cos_omega: f64) -> bool {
+    let m = cos_alpha.abs().max(cos_omega.abs());
+    // m ≤ 1 is false for a NaN: then only the arc cosines decide.
+    if m <= 1.0 {
+        let diff = (cos_alpha - cos_omega).abs();
+        if diff > TANGENCY_THRESHOLD + 1e-12 {
+            return false;
+        }
+        let room = 1.0 - m * m;
+        if room >= 1e-3 && diff / room.sqrt() < TANGENCY_THRESHOLD * (1.0 - 1e-9) {
+            return true;
+        }
+    }
+    !((cos_alpha.acos() - cos_omega.acos()).abs() > TANGENCY_THRESHOLD)
 }
 
 /// `v` normalized, and its norm (`WrapMath::NormalizeOrZero`: zero below machine epsilon).
@@ -407,4 +423,42 @@ fn intersect_segment_plane(a: V3, b: V3, n: V3, d: f64) -> Option<V3> {
         return None;
     }
     Some(a + v * t)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The tangency test as OpenSim writes it, with both arc cosines.
+    fn by_arc_cosines(a: f64, b: f64) -> bool {
+        !((a.acos() - b.acos()).abs() > TANGENCY_THRESHOLD)
+    }
+
+    #[test]
+    fn the_tangency_shortcuts_answer_as_the_arc_cosines() {
+        // Cosines across [−1, 1] (and just outside it, and NaN), each against partners at
+        // differences around the threshold and around its bound √(1 − m²) · threshold, where
+        // the shortcuts hand over to the arc cosines.
+        let mut cosines: Vec<f64> = (-1000..=1000).map(|k| k as f64 / 1000.0).collect();
+        cosines.extend([1.0 - 1e-4, -1.0 + 1e-4, 0.9995, -0.9995, 1.0 + 1e-12, f64::NAN]);
+        let mut differences = vec![0.0, 1e-9, 1e-6, 1e-4];
+        for s in [0.5, 0.9, 0.99, 0.999, 0.999999, 1.0, 1.000001, 1.001, 1.1, 2.0] {
+            differences.push(s * TANGENCY_THRESHOLD);
+            for m in [0.0, 0.3, 0.7, 0.9, 0.99, 0.9995] {
+                differences.push(s * TANGENCY_THRESHOLD * (1.0f64 - m * m).sqrt());
+            }
+        }
+        let (mut checked, mut tangent) = (0, 0);
+        for &a in &cosines {
+            for &d in &differences {
+                for b in [a + d, a - d] {
+                    assert_eq!(is_tangent(a, b), by_arc_cosines(a, b), "cosines {a:e}, {b:e}");
+                    checked += 1;
+                    tangent += usize::from(by_arc_cosines(a, b));
+                }
+            }
+        }
+        // Both answers occur often: the comparison is not one-sided.
+        assert!(tangent > checked / 10 && tangent < checked * 9 / 10, "{tangent} of {checked}");
+    }
 }
