@@ -45,14 +45,16 @@ pub fn format_value(v: &Value) -> String {
 /// The rows are formatted and written by a thread of their own, off the step loop: rows are
 /// handed over as their values in batches of [`BATCH_ROWS`] (or fewer, at least every 50 ms;
 /// at most [`BATCHES_IN_FLIGHT`] batches wait), `finish` (and dropping the observer) waits
-/// until every row is written and flushed. A write error is returned by the next `row` that
-/// hands over a batch, or by `finish`.
+/// until every row is written and flushed. The thread starts with the first batch: a run
+/// that ends before one is due (the paper's 20 s scenario: 200 rows in about 30 ms) has its
+/// rows written by `finish` itself, without a thread to start and wait for. A write error is
+/// returned by the next `row` that hands over a batch, or by `finish`.
 pub struct CsvObserver {
     path: PathBuf,
     /// The header line, written when the file is created.
     header: String,
     created: bool,
-    /// The file while no writer thread runs (after `finish`).
+    /// The file while no writer thread runs (before the first batch, after `finish`).
     idle: Option<Out>,
     writer: Option<Writer>,
     /// Rows not yet handed over, and when the last batch was.
@@ -121,20 +123,24 @@ impl CsvObserver {
         self.created
     }
 
+    /// Creates the file with its header (kept as the idle file until a writer thread takes
+    /// it).
+    fn open(&mut self) -> Result<(), Error> {
+        let f = std::fs::File::create(&self.path).map_err(|e| Error::io(&self.path, e))?;
+        self.created = true;
+        let mut w = std::io::BufWriter::new(f);
+        w.write_all(self.header.as_bytes()).map_err(|e| Error::io(&self.path, e))?;
+        self.idle = Some(w);
+        Ok(())
+    }
+
     /// The writer thread, started (and the file created with its header) if need be.
     fn writer(&mut self) -> Result<&Writer, Error> {
         if self.writer.is_none() {
-            let out = match self.idle.take() {
-                Some(out) => out,
-                None => {
-                    let f =
-                        std::fs::File::create(&self.path).map_err(|e| Error::io(&self.path, e))?;
-                    self.created = true;
-                    let mut w = std::io::BufWriter::new(f);
-                    w.write_all(self.header.as_bytes()).map_err(|e| Error::io(&self.path, e))?;
-                    w
-                }
-            };
+            if self.idle.is_none() {
+                self.open()?;
+            }
+            let out = self.idle.take().expect("opened above");
             let (tx, rx) = std::sync::mpsc::sync_channel(BATCHES_IN_FLIGHT);
             let path = self.path.clone();
             let thread = std::thread::Builder::new()
@@ -157,9 +163,13 @@ impl CsvObserver {
         Ok(())
     }
 
-    /// Waits for the writer thread to write and flush every row; its error, if it had one.
+    /// Waits for the writer thread to write and flush every row (or, with no thread started,
+    /// writes and flushes them here); its error, if it had one.
     fn stop(&mut self) -> Result<(), Error> {
-        if !self.batch.is_empty() && self.writer.is_some() {
+        if self.writer.is_none() {
+            return self.write_here();
+        }
+        if !self.batch.is_empty() {
             let batch = std::mem::take(&mut self.batch);
             let _ = self.writer.as_ref().map(|w| w.tx.send(batch));
         }
@@ -173,6 +183,26 @@ impl CsvObserver {
             Ok(Err(e)) => Err(e),
             Err(_) => Err(Error::io(&self.path, std::io::Error::other("the CSV writer failed"))),
         }
+    }
+}
+
+impl CsvObserver {
+    /// Writes the rows waiting to the idle file and flushes it (no writer thread runs).
+    fn write_here(&mut self) -> Result<(), Error> {
+        let Some(out) = self.idle.as_mut() else {
+            if self.batch.is_empty() {
+                return Ok(());
+            }
+            // Only after the writer thread stopped at a write error (already returned).
+            let gone = std::io::Error::other("the results file was closed after a write error");
+            return Err(Error::io(&self.path, gone));
+        };
+        let mut line = String::new();
+        for (time, values) in std::mem::take(&mut self.batch) {
+            format_row(&mut line, time, &values);
+        }
+        out.write_all(line.as_bytes()).map_err(|e| Error::io(&self.path, e))?;
+        out.flush().map_err(|e| Error::io(&self.path, e))
     }
 }
 
@@ -196,8 +226,8 @@ impl Observer for CsvObserver {
 
     fn row(&mut self, time: f64, values: &[Value]) -> Result<(), Error> {
         // The first row creates the file at once (and so reports a file that cannot be made).
-        if self.writer.is_none() {
-            self.writer()?;
+        if !self.created {
+            self.open()?;
         }
         self.batch.push((time, values.to_vec()));
         if self.batch.len() >= BATCH_ROWS || self.sent.elapsed() >= Duration::from_millis(50) {
@@ -286,6 +316,27 @@ mod tests {
         o.finish().unwrap();
         let text = std::fs::read_to_string(&p).unwrap();
         assert_eq!(text, "time,a.x,b.n\n0.0,0.5,3\n0.1,-1e-7,4\n");
+    }
+
+    #[test]
+    fn a_run_shorter_than_a_batch_is_written_without_a_thread_and_a_longer_one_starts_it() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("r.csv");
+        let mut o = CsvObserver::create(&p).unwrap();
+        o.header(&["x".into()]).unwrap();
+        o.row(0.0, &[Value::Real(1.5)]).unwrap();
+        assert!(p.exists() && o.writer.is_none(), "the file at the first row, no thread yet");
+        o.row(0.1, &[Value::Real(2.5)]).unwrap();
+        o.finish().unwrap();
+        assert!(o.writer.is_none());
+        assert_eq!(std::fs::read_to_string(&p).unwrap(), "time,x\n0.0,1.5\n0.1,2.5\n");
+        for k in 0..BATCH_ROWS {
+            o.row(1.0 + k as f64, &[Value::Real(0.0)]).unwrap();
+        }
+        assert!(o.writer.is_some(), "a full batch goes to the writer thread");
+        o.finish().unwrap();
+        let lines = std::fs::read_to_string(&p).unwrap().lines().count();
+        assert_eq!(lines, 3 + BATCH_ROWS);
     }
 
     #[test]
