@@ -66,6 +66,9 @@ pub struct Archive {
     path: PathBuf,
     shown: String,
     zip: zip::ZipArchive<File>,
+    /// The opened file's status (`fstat`): what the `.ssp` memo identifies it by, so that a
+    /// file swapped in at the same path between a `stat` and the opening is not mistaken for it.
+    meta: Option<std::fs::Metadata>,
     limits: Limits,
     written: u64,
 }
@@ -99,6 +102,7 @@ impl Archive {
     fn open_written(path: &Path, limits: Limits) -> Result<Archive, Error> {
         let shown = path.display().to_string();
         let f = File::open(path).map_err(|e| Error::io(path, e))?;
+        let meta = f.metadata().ok();
         let zip = zip::ZipArchive::new(f)
             .map_err(|e| archive_error(&shown, format!("not a zip archive ({e})")))?;
         if zip.len() > limits.entries {
@@ -111,7 +115,7 @@ impl Archive {
                 ),
             ));
         }
-        Ok(Archive { path: path.to_path_buf(), shown, zip, limits, written: 0 })
+        Ok(Archive { path: path.to_path_buf(), shown, zip, meta, limits, written: 0 })
     }
 
     /// The archive's name as messages show it.
@@ -203,7 +207,9 @@ impl Archive {
         cached: &dyn Fn(u128, u64) -> Option<Unpacked>,
         memo_root: Option<&Path>,
     ) -> Result<usize, Error> {
-        let mut digests = memo_root.and_then(|root| memo::Memo::open(root, &self.path));
+        let opened = self.meta.as_ref();
+        let mut digests =
+            memo_root.zip(opened).and_then(|(root, m)| memo::Memo::open(root, &self.path, m));
         let mut n = 0;
         for (i, rel, out) in self.selected(dir, wanted)? {
             let stamp = self.stamp(i)?;

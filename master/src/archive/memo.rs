@@ -42,10 +42,10 @@ pub(super) struct Memo {
 
 impl Memo {
     /// The memo of `ssp` in the FMU cache `root` (empty when there is none, or it is another
-    /// file's or outdated); `None` when the `.ssp` cannot be identified.
-    pub(super) fn open(root: &Path, ssp: &Path) -> Option<Memo> {
+    /// file's or outdated), `m` the status of the `.ssp` as opened (not of whatever the path
+    /// names now); `None` when the `.ssp` cannot be identified.
+    pub(super) fn open(root: &Path, ssp: &Path, m: &std::fs::Metadata) -> Option<Memo> {
         let canon = ssp.canonicalize().ok()?;
-        let m = std::fs::metadata(&canon).ok()?;
         let identity = format!(
             "{} {} {} {}.{:09} {}.{:09} {}",
             m.dev(),
